@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.22)
+project(granudamp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GRANUDAMP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(GRANUDAMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Our code builds without warnings; third-party headers are included as SYSTEM.
+set(GRANUDAMP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+
+# Data flow, one way: engine <- loader <- report <- app.
+add_subdirectory(engine)
+add_subdirectory(loader)
+add_subdirectory(report)
+add_subdirectory(app)
+
+if(GRANUDAMP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GRANUDAMP_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

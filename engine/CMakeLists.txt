@@ -1,0 +1,11 @@
+# The DEM engine: Eigen only; knows nothing of JSON, rendering or reports.
+add_library(granudamp_engine STATIC
+  contact_law.cpp
+  neighbor_list.cpp
+  placement.cpp
+  simulation.cpp
+  world.cpp
+)
+target_include_directories(granudamp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(granudamp_engine PUBLIC Eigen3::Eigen)
+target_compile_options(granudamp_engine PRIVATE ${GRANUDAMP_WARNINGS})

@@ -1,0 +1,112 @@
+#include "neighbor_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace granudamp {
+
+void NeighborList::configure(const CavityGeometry& cavity, double maxRadius, double skin) {
+  cavity_ = cavity;
+  skin_ = skin;
+  cellSize_ = 2.0 * maxRadius + skin;
+  const double extent[3] = {cavity.length, cavity.height, cavity.width};
+  for (int a = 0; a < 3; ++a) {
+    cells_[a] = std::max(1, static_cast<int>(std::floor(extent[a] / cellSize_)));
+  }
+  positionAtBuild_.resize(3, 0);
+}
+
+bool NeighborList::needsRebuild(const Matrix3X& position) const {
+  if (position.cols() != positionAtBuild_.cols()) return true;
+  const double limit = 0.25 * skin_ * skin_;  // (skin / 2)^2
+  return ((position - positionAtBuild_).colwise().squaredNorm().array() > limit).any();
+}
+
+int NeighborList::cellIndex(const Vec3& p) const {
+  int c[3];
+  for (int a = 0; a < 3; ++a) {
+    // Cells are at least cellSize_ wide; a particle outside the cavity goes to a border cell.
+    const double extent = a == 0 ? cavity_.length : (a == 1 ? cavity_.height : cavity_.width);
+    const double width = extent / cells_[a];
+    c[a] = std::clamp(static_cast<int>(std::floor(p[a] / width)), 0, cells_[a] - 1);
+  }
+  return (c[2] * cells_[1] + c[1]) * cells_[0] + c[0];
+}
+
+void NeighborList::rebuild(const ParticleStore& particles, double cavityX) {
+  const int n = particles.size();
+  const int cellCount = cells_[0] * cells_[1] * cells_[2];
+
+  // Counting sort of particles into cells.
+  cellOfParticle_.resize(n);
+  cellStart_.assign(cellCount + 1, 0);
+  const Vec3 origin(cavityX, 0.0, 0.0);
+  for (int i = 0; i < n; ++i) {
+    cellOfParticle_[i] = cellIndex(particles.position.col(i) - origin);
+    ++cellStart_[cellOfParticle_[i] + 1];
+  }
+  for (int c = 0; c < cellCount; ++c) cellStart_[c + 1] += cellStart_[c];
+  particlesByCell_.resize(n);
+  {
+    std::vector<int>& fill = oldOffsets_;  // reused as a cursor before it holds old offsets
+    fill.assign(cellStart_.begin(), cellStart_.end() - 1);
+    for (int i = 0; i < n; ++i) particlesByCell_[fill[cellOfParticle_[i]]++] = i;
+  }
+
+  std::swap(oldOffsets_, offsets);
+  std::swap(oldNeighbors_, neighbors);
+  std::swap(oldHistory_, history);
+  const bool haveOld = static_cast<int>(oldOffsets_.size()) == n + 1;
+
+  offsets.assign(n + 1, 0);
+  neighbors.clear();
+  history.clear();
+  for (int i = 0; i < n; ++i) {
+    const int cell = cellOfParticle_[i];
+    const int cx = cell % cells_[0];
+    const int cy = (cell / cells_[0]) % cells_[1];
+    const int cz = cell / (cells_[0] * cells_[1]);
+    const Vec3 pi = particles.position.col(i);
+    const std::size_t rowStart = neighbors.size();
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int z = cz + dz;
+      if (z < 0 || z >= cells_[2]) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int y = cy + dy;
+        if (y < 0 || y >= cells_[1]) continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int x = cx + dx;
+          if (x < 0 || x >= cells_[0]) continue;
+          const int c = (z * cells_[1] + y) * cells_[0] + x;
+          for (int k = cellStart_[c]; k < cellStart_[c + 1]; ++k) {
+            const int j = particlesByCell_[k];
+            if (j <= i) continue;
+            const double reach = particles.radius[i] + particles.radius[j] + skin_;
+            if ((particles.position.col(j) - pi).squaredNorm() < reach * reach) {
+              neighbors.push_back(j);
+            }
+          }
+        }
+      }
+    }
+    std::sort(neighbors.begin() + static_cast<long>(rowStart), neighbors.end());
+    offsets[i + 1] = static_cast<int>(neighbors.size());
+  }
+
+  // Carry contact history over: both rows are sorted by j, so a merge finds the survivors.
+  history.assign(neighbors.size(), ContactHistory{});
+  if (haveOld) {
+    for (int i = 0; i < n; ++i) {
+      int o = oldOffsets_[i];
+      const int oEnd = oldOffsets_[i + 1];
+      for (int k = offsets[i]; k < offsets[i + 1] && o < oEnd; ++k) {
+        while (o < oEnd && oldNeighbors_[o] < neighbors[k]) ++o;
+        if (o < oEnd && oldNeighbors_[o] == neighbors[k]) history[k] = oldHistory_[o];
+      }
+    }
+  }
+  positionAtBuild_ = particles.position;
+  ++rebuildCount;
+}
+
+}  // namespace granudamp

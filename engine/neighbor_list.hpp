@@ -1,0 +1,43 @@
+#pragma once
+// Verlet neighbour list with a skin, built from a cell grid over the cavity (O(N)), rebuilt
+// only when some particle has moved more than half the skin since the last build. Contact
+// history lives beside the list entries and is carried over at each rebuild.
+#include <vector>
+
+#include "contact_kernel.hpp"
+#include "particle_store.hpp"
+#include "scene.hpp"
+
+namespace granudamp {
+
+class NeighborList {
+ public:
+  // skin: m; the cell size is the largest contact distance plus the skin.
+  void configure(const CavityGeometry& cavity, double maxRadius, double skin);
+
+  bool needsRebuild(const Matrix3X& position) const;
+  // cavityX: the cavity's x offset in the lab frame (the grid moves with it).
+  void rebuild(const ParticleStore& particles, double cavityX);
+
+  // Half list in compressed rows: the neighbours j > i of particle i are
+  // neighbors[offsets[i] .. offsets[i+1]), sorted, each with its contact history.
+  std::vector<int> offsets;
+  std::vector<int> neighbors;
+  std::vector<ContactHistory> history;
+  long rebuildCount = 0;
+
+ private:
+  int cellIndex(const Vec3& positionInCavity) const;
+
+  CavityGeometry cavity_;
+  double skin_ = 0.0;
+  double cellSize_ = 0.0;
+  int cells_[3] = {1, 1, 1};
+  Matrix3X positionAtBuild_;
+  // Scratch kept between rebuilds so that steady state does not allocate.
+  std::vector<int> cellStart_, cellOfParticle_, particlesByCell_;
+  std::vector<int> oldOffsets_, oldNeighbors_;
+  std::vector<ContactHistory> oldHistory_;
+};
+
+}  // namespace granudamp

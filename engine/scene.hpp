@@ -1,0 +1,84 @@
+#pragma once
+// The engine's input: a fully resolved scene, plain numbers only (the loader turns case
+// files into this; tests build it directly). Every field carries its unit.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "material.hpp"
+#include "types.hpp"
+
+namespace granudamp {
+
+struct PrimarySystem {
+  double mass = 0.293;         // kg, M in eq. (1)
+  double stiffness = 1602.7;   // N/m, k
+  double damping = 0.116;      // N s/m, c
+};
+
+enum class ExcitationMode {
+  Base,        // eq. (1): support u = a sin(wt) drives M through k and c; particles act back
+  Prescribed,  // the cavity itself follows X = a sin(wt); no primary system
+};
+
+struct Excitation {
+  ExcitationMode mode = ExcitationMode::Base;
+  double amplitude = 1.0e-3;  // m, a
+  double frequency = 11.2;    // Hz, f = w / 2 pi
+};
+
+struct CavityGeometry {
+  double length = 0.058;  // m, L along x (excitation)
+  double height = 0.038;  // m, H along y (gravity along -y)
+  double width = 0.038;   // m, W along z
+  Material material;      // wall material (eq. (7))
+};
+
+// One kind of particle; a scene may mix several (sizes or materials).
+struct Species {
+  double radius = 0.003;  // m
+  Material material;
+  int count = 0;
+};
+
+enum class TangentialModel {
+  None,     // frictionless: no tangential force, no rotation integrated
+  Mindlin,  // history spring (Mindlin no-slip stiffness) capped by Coulomb, eq. (9) made well-posed
+  Sliding,  // the paper's eq. (9), regularized below slipVelocity
+};
+
+struct ContactSettings {
+  double friction = 0.52;  // mu, particle-particle and particle-wall
+  double alpha = 0.077;    // Tsuji's damping constant, eq. (8)
+  std::optional<double> stiffnessParticle;  // N/m^1.5; absent: eq. (6) from the materials
+  std::optional<double> stiffnessWall;      // N/m^1.5; absent: eq. (7)
+  TangentialModel tangential = TangentialModel::Mindlin;
+  double slipVelocity = 1.0e-3;  // m/s, regularization speed of the Sliding model
+};
+
+struct TimeSettings {
+  double step = 2.0e-6;     // s
+  double settle = 0.5;      // s, settling under gravity before the excitation starts
+  double duration = 4.0;    // s, excited time
+  double window = 2.0;      // s, measurement window at the end of the excited time
+                            //    (rounded down to whole excitation periods)
+};
+
+struct Limits {
+  double maxOverlapRatio = 0.2;  // stop when a contact overlap exceeds this fraction of a radius
+};
+
+struct Scene {
+  PrimarySystem primary;
+  Excitation excitation;
+  CavityGeometry cavity;
+  std::vector<Species> species;
+  ContactSettings contact;
+  Vec3 gravity{0.0, -9.81, 0.0};  // m/s^2
+  TimeSettings time;
+  double skinRatio = 0.2;  // Verlet skin as a fraction of the largest radius
+  Limits limits;
+  std::uint64_t seed = 1;  // initial placement
+};
+
+}  // namespace granudamp

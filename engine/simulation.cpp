@@ -1,0 +1,91 @@
+#include "simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "placement.hpp"
+
+namespace granudamp {
+
+MeasurementWindow measurementWindow(const Scene& scene) {
+  MeasurementWindow w;
+  const double period = 1.0 / scene.excitation.frequency;
+  const double dt = scene.time.step;
+  w.periods = static_cast<int>(std::floor(scene.time.window / period + 1e-9));
+  w.lastStep = std::lround(scene.time.duration / dt);
+  w.firstStep = w.lastStep - std::lround(w.periods * period / dt);
+  w.end = static_cast<double>(w.lastStep) * dt;
+  w.start = static_cast<double>(w.firstStep) * dt;
+  return w;
+}
+
+EnergyBalance energyBalance(ExcitationMode mode, const EnergyLedger& ledger,
+                            const EnergyState& initial, const EnergyState& final) {
+  EnergyBalance b;
+  b.workIn = mode == ExcitationMode::Base ? ledger.supportWork : ledger.wallWork;
+  b.storedChange = final.total() - initial.total();
+  b.dissipated = ledger.normalDamping + ledger.friction + ledger.primaryDamping;
+  b.residual = b.workIn - (b.storedChange + b.dissipated);
+  // Work in is the contract's scale; the guard covers runs with little or no input.
+  const double scale = std::max({std::abs(b.workIn), std::abs(b.dissipated),
+                                 std::abs(initial.total()), 1e-300});
+  b.relativeError = std::abs(b.residual) / scale;
+  return b;
+}
+
+RunResult runSimulation(const Scene& scene) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  World world(scene, placeParticles(scene));
+  RunResult r;
+  r.particleCount = world.particles().size();
+  r.timeStep = scene.time.step;
+  r.initialEnergy = world.energyState();
+
+  world.setDrive(CavityDrive::Held);
+  r.settleSteps = std::lround(scene.time.settle / scene.time.step);
+  for (long s = 0; s < r.settleSteps; ++s) world.step();
+
+  const Clock::time_point excitedStart = Clock::now();
+  world.setDrive(scene.excitation.mode == ExcitationMode::Base ? CavityDrive::Coupled
+                                                                : CavityDrive::Harmonic);
+  r.window = measurementWindow(scene);
+  r.excitedSteps = r.window.lastStep;
+  double sumSquares = 0.0;
+  double wallWorkAtWindow = 0.0;
+  for (long s = 1; s <= r.excitedSteps; ++s) {
+    world.step();
+    if (s == r.window.firstStep) wallWorkAtWindow = world.ledger().wallWork;
+    if (s > r.window.firstStep) {
+      const double x = world.cavityPosition();
+      sumSquares += x * x;
+      r.maxDisplacement = std::max(r.maxDisplacement, std::abs(x));
+    }
+  }
+  const Clock::time_point end = Clock::now();
+
+  const long samples = r.window.lastStep - r.window.firstStep;
+  r.rmsDisplacement = samples > 0 ? std::sqrt(sumSquares / static_cast<double>(samples)) : 0.0;
+  const double windowLength = r.window.end - r.window.start;
+  r.powerInput =
+      windowLength > 0.0 ? (world.ledger().wallWork - wallWorkAtWindow) / windowLength : 0.0;
+  r.finalEnergy = world.energyState();
+  r.ledger = world.ledger();
+  r.balance = energyBalance(scene.excitation.mode, r.ledger, r.initialEnergy, r.finalEnergy);
+  r.wallSeconds = std::chrono::duration<double>(end - start).count();
+  r.excitedWallSeconds = std::chrono::duration<double>(end - excitedStart).count();
+  r.particleStepsPerSecond =
+      r.excitedWallSeconds > 0.0
+          ? static_cast<double>(r.particleCount) * static_cast<double>(r.excitedSteps) /
+                r.excitedWallSeconds
+          : 0.0;
+  r.maxOverlapRatio = world.maxOverlapRatio();
+  r.particlesOutside = world.particlesOutside();
+  r.neighborRebuilds = world.neighborRebuilds();
+  r.stageTimes = world.stageTimes();
+  r.active = world.activeTerms();
+  return r;
+}
+
+}  // namespace granudamp

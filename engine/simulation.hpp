@@ -1,0 +1,53 @@
+#pragma once
+// One run of the paper's procedure: settle under gravity, excite, measure.
+#include "energy.hpp"
+#include "scene.hpp"
+#include "world.hpp"
+
+namespace granudamp {
+
+// The measurement window: the last whole excitation periods that fit in time.window,
+// ending at the end of the excited time.
+struct MeasurementWindow {
+  double start = 0.0;  // s from the start of the excitation
+  double end = 0.0;    // s
+  int periods = 0;
+  long firstStep = 0;  // excited steps (firstStep, lastStep] are sampled
+  long lastStep = 0;
+};
+MeasurementWindow measurementWindow(const Scene& scene);
+
+struct EnergyBalance {
+  double workIn = 0.0;      // J, support work (base) or wall work (prescribed)
+  double storedChange = 0.0;
+  double dissipated = 0.0;
+  double residual = 0.0;    // workIn - (storedChange + dissipated)
+  double relativeError = 0.0;  // |residual| / max(workIn, dissipated, |initial stored|)
+};
+EnergyBalance energyBalance(ExcitationMode mode, const EnergyLedger& ledger,
+                            const EnergyState& initial, const EnergyState& final);
+
+struct RunResult {
+  double rmsDisplacement = 0.0;  // m, primary x (base) or cavity X (prescribed) over the window
+  double maxDisplacement = 0.0;  // m, max |x| over the window
+  MeasurementWindow window;
+  double powerInput = 0.0;       // W, mean power of the walls into the particles over the window
+  EnergyBalance balance;
+  EnergyLedger ledger;
+  EnergyState initialEnergy, finalEnergy;
+  int particleCount = 0;
+  long settleSteps = 0, excitedSteps = 0;
+  double timeStep = 0.0;
+  double wallSeconds = 0.0, excitedWallSeconds = 0.0;
+  double particleStepsPerSecond = 0.0;  // excited phase
+  double maxOverlapRatio = 0.0;
+  int particlesOutside = 0;
+  long neighborRebuilds = 0;
+  StageTimes stageTimes;
+  ActiveTerms active;
+};
+
+// Throws SimulationError (with a diagnosis) when the run becomes unstable.
+RunResult runSimulation(const Scene& scene);
+
+}  // namespace granudamp

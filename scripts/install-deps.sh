@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the build and tests need; installs only what is missing,
+# so running it again is cheap. Needs root (or sudo) only when something is missing.
+set -euo pipefail
+packages=(
+  build-essential cmake
+  libeigen3-dev         # engine: small fixed-size vectors, structure-of-arrays storage
+  nlohmann-json3-dev    # loader/report: case files and result.json
+  libcli11-dev          # app: command-line parsing (subcommands, --set, help texts)
+  libgtest-dev          # tests
+  libbenchmark-dev      # bench
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=""
+[ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo_cmd apt-get update -qq
+$sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"

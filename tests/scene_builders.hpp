@@ -1,0 +1,53 @@
+#pragma once
+// Small scenes for the engine tests, built directly (no case file).
+#include <fenv.h>
+
+#include <vector>
+
+#include "placement.hpp"
+#include "scene.hpp"
+#include "world.hpp"
+
+namespace granudamp::testing {
+
+// Table 1 acrylic resin; E and nu only enter the tangential stiffness ratio when kn is given.
+inline Material acrylic() { return Material{1190.0, 3.2e9, 0.35}; }
+
+// A large, still, gravity-free cavity with `count` Table-1 particles.
+inline Scene isolatedScene(int count, double alpha = 0.0, double friction = 0.0) {
+  Scene s;
+  s.cavity = CavityGeometry{0.1, 0.1, 0.1, acrylic()};
+  s.species = {Species{0.003, acrylic(), count}};
+  s.contact.alpha = alpha;
+  s.contact.friction = friction;
+  s.contact.stiffnessParticle = 1.0e7;
+  s.contact.stiffnessWall = 1.3e7;
+  s.gravity = Vec3::Zero();
+  s.excitation.mode = ExcitationMode::Prescribed;
+  s.excitation.amplitude = 0.0;
+  s.time.step = 1.0e-7;
+  return s;
+}
+
+// A world whose particles start at the given positions and velocities.
+inline World worldWith(const Scene& scene, const std::vector<Vec3>& positions,
+                       const std::vector<Vec3>& velocities) {
+  ParticleStore particles = placeParticles(scene);
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    particles.position.col(static_cast<long>(i)) = positions[i];
+    particles.velocity.col(static_cast<long>(i)) = velocities[i];
+  }
+  World world(scene, std::move(particles));
+  world.setDrive(CavityDrive::Held);
+  return world;
+}
+
+// Floating-point traps so a NaN or overflow stops where it appears (engine tests only; Mesa
+// must run with traps masked).
+class FloatingPointTraps {
+ public:
+  FloatingPointTraps() { feenableexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW); }
+  ~FloatingPointTraps() { fedisableexcept(FE_ALL_EXCEPT); }
+};
+
+}  // namespace granudamp::testing
