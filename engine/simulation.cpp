@@ -34,6 +34,23 @@ EnergyBalance energyBalance(ExcitationMode mode, const EnergyLedger& ledger,
   return b;
 }
 
+std::uint64_t stateHash(const World& world) {
+  std::uint64_t hash = 1469598103934665603ULL;
+  const auto mix = [&hash](const double* data, long count) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(data);
+    for (long k = 0; k < count * static_cast<long>(sizeof(double)); ++k) {
+      hash = (hash ^ bytes[k]) * 1099511628211ULL;
+    }
+  };
+  const ParticleStore& p = world.particles();
+  mix(p.position.data(), p.position.size());
+  mix(p.velocity.data(), p.velocity.size());
+  mix(p.angularVelocity.data(), p.angularVelocity.size());
+  const double cavity[2] = {world.cavityPosition(), world.cavityVelocity()};
+  mix(cavity, 2);
+  return hash;
+}
+
 RunResult runSimulation(const Scene& scene) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
@@ -83,6 +100,7 @@ RunResult runSimulation(const Scene& scene) {
   r.maxOverlapRatio = world.maxOverlapRatio();
   r.particlesOutside = world.particlesOutside();
   r.neighborRebuilds = world.neighborRebuilds();
+  r.stateHash = stateHash(world);
   r.stageTimes = world.stageTimes();
   r.active = world.activeTerms();
   return r;

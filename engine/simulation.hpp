@@ -1,5 +1,7 @@
 #pragma once
 // One run of the paper's procedure: settle under gravity, excite, measure.
+#include <cstdint>
+
 #include "energy.hpp"
 #include "scene.hpp"
 #include "world.hpp"
@@ -43,9 +45,13 @@ struct RunResult {
   double maxOverlapRatio = 0.0;
   int particlesOutside = 0;
   long neighborRebuilds = 0;
+  std::uint64_t stateHash = 0;  // FNV-1a of the final particle and cavity state
   StageTimes stageTimes;
   ActiveTerms active;
 };
+
+// FNV-1a over the bytes of the particle and cavity state: equal hashes, equal states.
+std::uint64_t stateHash(const World& world);
 
 // Throws SimulationError (with a diagnosis) when the run becomes unstable.
 RunResult runSimulation(const Scene& scene);

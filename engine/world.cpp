@@ -89,7 +89,7 @@ World::World(const Scene& scene, ParticleStore particles)
   const int n = particles_.size();
   wallHistory_.assign(static_cast<std::size_t>(6 * n), ContactHistory{});
   outside_.assign(static_cast<std::size_t>(n), 0);
-  neighbors_.configure(scene_.cavity, maxRadius, scene_.skinRatio * maxRadius);
+  if (n > 0) neighbors_.configure(scene_.cavity, maxRadius, scene_.skinRatio * maxRadius);
   refreshForces();
 }
 

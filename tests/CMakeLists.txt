@@ -11,3 +11,7 @@ function(granudamp_test name label)
 endfunction()
 
 granudamp_test(verify_impact verification verify_impact.cpp)
+granudamp_test(verify_energy verification verify_energy.cpp)
+granudamp_test(verify_friction verification verify_friction.cpp)
+granudamp_test(verify_primary verification verify_primary.cpp)
+granudamp_test(verify_bed verification verify_bed.cpp)

@@ -1,0 +1,139 @@
+// Friction: rolling without slip, sliding at the Coulomb limit, rest without creep, the
+// regularized sliding law's creep, and an oblique impact against rigid-body theory.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "contact_law.hpp"
+#include "scene_builders.hpp"
+
+namespace granudamp {
+namespace {
+
+using testing::FloatingPointTraps;
+
+constexpr double kRadius = 0.003;
+constexpr double kG = 9.81;
+
+// A long still floor. A floor accelerating at +a_f is, in its own frame, a still floor under
+// gravity (-a_f, -g, 0); accelerations below are relative to the floor.
+Scene floorScene(double floorAcceleration, double mu, TangentialModel model) {
+  Scene s = testing::isolatedScene(1, 0.077, mu);
+  s.cavity.length = 1.2;
+  s.gravity = Vec3(-floorAcceleration, -kG, 0.0);
+  s.contact.tangential = model;
+  s.time.step = 2.0e-6;
+  return s;
+}
+
+// Starts the sphere resting on the floor at its static Hertz overlap, so no bounce.
+World restingSphere(const Scene& scene, double x) {
+  const World probe(scene, placeParticles(scene));
+  const double mass = probe.particles().mass[0];
+  const double staticOverlap = std::pow(mass * kG / probe.wallCoefficients(0).kn, 2.0 / 3.0);
+  return testing::worldWith(scene, {Vec3(x, kRadius - staticOverlap, 0.05)}, {Vec3::Zero()});
+}
+
+struct Motion {
+  double acceleration;         // m/s^2, x, relative to the floor, from velocities at t1, t2
+  double angularAcceleration;  // rad/s^2, z
+  double slipVelocity;         // m/s, contact point relative to the floor at t2
+};
+
+Motion measure(World& world, double t1, double t2) {
+  const double dt = world.timeStep();
+  const auto& p = world.particles();
+  while (world.driveTime() < t1 - 0.5 * dt) world.step();
+  const double v1 = p.velocity(0, 0), w1 = p.angularVelocity(2, 0);
+  while (world.driveTime() < t2 - 0.5 * dt) world.step();
+  const double v2 = p.velocity(0, 0), w2 = p.angularVelocity(2, 0);
+  // Contact point of the sphere at -r y: v + w x (-r y) = (v_x + r w_z) in x.
+  return Motion{(v2 - v1) / (t2 - t1), (w2 - w1) / (t2 - t1), v2 + kRadius * w2};
+}
+
+// Below a_f = 7/2 mu g a solid sphere rolls: relative acceleration -5/7 a_f (so 2/7 a_f in
+// the ground frame), angular acceleration 5/7 a_f / r, no slip at the contact.
+TEST(Friction, RollsWithoutSlipBelowTheCoulombLimit) {
+  FloatingPointTraps traps;
+  const double mu = 0.52, floorAcceleration = 5.0;
+  ASSERT_LT(floorAcceleration, 3.5 * mu * kG);
+  World world = restingSphere(floorScene(floorAcceleration, mu, TangentialModel::Mindlin), 1.1);
+  const Motion m = measure(world, 0.05, 0.2);
+  EXPECT_NEAR(m.acceleration / (-5.0 / 7.0 * floorAcceleration), 1.0, 2e-3);
+  EXPECT_NEAR(m.angularAcceleration / (5.0 / 7.0 * floorAcceleration / kRadius), 1.0, 2e-3);
+  EXPECT_LT(std::abs(m.slipVelocity), 1e-6);
+  EXPECT_NEAR((m.acceleration + floorAcceleration) / floorAcceleration, 2.0 / 7.0, 1e-3);
+}
+
+// Above the limit it slides: the friction force is mu m g, so the ground-frame acceleration
+// is mu g and the spin-up 5/2 mu g / r; the dissipation is mu m g times the slip distance.
+TEST(Friction, SlidesUnderTheCoulombForceAboveTheLimit) {
+  FloatingPointTraps traps;
+  const double mu = 0.3, floorAcceleration = 20.0;
+  ASSERT_GT(floorAcceleration, 3.5 * mu * kG);
+  World world = restingSphere(floorScene(floorAcceleration, mu, TangentialModel::Mindlin), 1.1);
+  const double mass = world.particles().mass[0];
+  const double x0 = world.particles().position(0, 0);
+  const Motion m = measure(world, 0.05, 0.15);
+  EXPECT_NEAR((m.acceleration + floorAcceleration) / (mu * kG), 1.0, 2e-3);
+  EXPECT_NEAR(m.angularAcceleration / (2.5 * mu * kG / kRadius), 1.0, 2e-3);
+  // Slip distance from the motion: the contact point moves by the integral of the slip
+  // velocity, (-a_f + mu g + 5/2 mu g) t^2 / 2 for constant slip acceleration.
+  const double t = world.driveTime();
+  const double slipDistance = std::abs(-floorAcceleration + 3.5 * mu * kG) * t * t / 2.0;
+  EXPECT_NEAR(world.ledger().friction / (mu * mass * kG * slipDistance), 1.0, 5e-3);
+  EXPECT_LT(world.particles().position(0, 0), x0);
+}
+
+// On a still, level floor a resting sphere stays put: no creep, no chatter.
+TEST(Friction, RestingSphereNeitherCreepsNorChatters) {
+  FloatingPointTraps traps;
+  World world = restingSphere(floorScene(0.0, 0.52, TangentialModel::Mindlin), 0.6);
+  const Vec3 start = world.particles().position.col(0);
+  for (int s = 0; s < 500'000; ++s) world.step();  // 1 s
+  const Vec3 drift = world.particles().position.col(0) - start;
+  EXPECT_LT(drift.norm(), 1e-12);
+  EXPECT_LT(world.particles().velocity.col(0).norm(), 1e-9);
+  EXPECT_LT(world.particles().angularVelocity.col(0).norm(), 1e-6);
+}
+
+// The regularized sliding law (eq. (9) made linear below v_reg) cannot stick: to carry the
+// rolling friction force 2/7 m a_f it must slip at v_reg (2/7) a_f / (mu g). The Mindlin
+// spring carries it at zero slip. This is the measured cost of the regularization.
+TEST(Friction, RegularizedSlidingLawCreepsAtThePredictedSpeed) {
+  FloatingPointTraps traps;
+  const double mu = 0.52, floorAcceleration = 5.0;
+  Scene scene = floorScene(floorAcceleration, mu, TangentialModel::Sliding);
+  World world = restingSphere(scene, 1.1);
+  const Motion m = measure(world, 0.05, 0.2);
+  const double predicted = -scene.contact.slipVelocity * (2.0 / 7.0) * floorAcceleration / (mu * kG);
+  EXPECT_NEAR(m.slipVelocity / predicted, 1.0, 1e-2);
+  EXPECT_NEAR(m.acceleration / (-5.0 / 7.0 * floorAcceleration), 1.0, 2e-3);
+}
+
+// Oblique impact on a wall (Chung and Ooi 2011, test 4) in the gross-sliding regime,
+// tan(theta) > 7/2 mu (1 + e): rigid-body theory gives v_t' = v_t - mu (1 + e) v_n and
+// spin w' = 5/2 mu (1 + e) v_n / r.
+TEST(Friction, ObliqueImpactMatchesRigidBodyReboundWhenSliding) {
+  FloatingPointTraps traps;
+  const double mu = 0.3, speed = 1.0;
+  for (const double degrees : {70.0, 80.0}) {
+    const double theta = degrees * M_PI / 180.0;
+    Scene scene = testing::isolatedScene(1, 0.0, mu);
+    scene.time.step = 2.0e-7;
+    const double vn = speed * std::cos(theta), vt = speed * std::sin(theta);
+    ASSERT_GT(vt / vn, 3.5 * mu * 2.0);
+    World world = testing::worldWith(scene, {Vec3(0.05, kRadius + 1e-7, 0.05)},
+                                     {Vec3(vt, -vn, 0.0)});
+    for (int s = 0; s < 20'000; ++s) world.step();  // 4 ms: several contact times
+    const auto& p = world.particles();
+    const double e = 1.0;  // alpha = 0
+    EXPECT_NEAR(p.velocity(1, 0) / vn, e, 1e-3) << degrees;
+    EXPECT_NEAR(p.velocity(0, 0) / (vt - mu * (1 + e) * vn), 1.0, 1e-2) << degrees;
+    EXPECT_NEAR(-p.angularVelocity(2, 0) / (2.5 * mu * (1 + e) * vn / kRadius), 1.0, 1e-2)
+        << degrees;
+  }
+}
+
+}  // namespace
+}  // namespace granudamp
