@@ -1,1 +1,5 @@
+find_package(benchmark REQUIRED)
 
+add_executable(bench_step bench_step.cpp)
+target_link_libraries(bench_step PRIVATE granudamp_engine benchmark::benchmark)
+target_compile_options(bench_step PRIVATE ${GRANUDAMP_WARNINGS})

@@ -16,7 +16,6 @@ struct ContactHistory {
   Vec3 tangentialForce = Vec3::Zero();  // N, F_t on i at the previous step (work trapezoid)
   double springEnergy = 0.0;            // J, 1/2 k_t |xi|^2 at the previous step
   double dampingForce = 0.0;            // N, normal dissipative force at the previous step
-  bool touching = false;
 };
 
 // Compile-time model: which terms a scene uses (specialized at setup, no per-contact branch).
@@ -88,11 +87,11 @@ inline ContactForce evaluateContact(const PairCoefficients& c, double slipVeloci
     out.tangential = ft;
   }
   out.force += out.tangential;
-  h.touching = true;
   return out;
 }
 
-// A contact that was touching at the previous step and is not now: book the last half of the
+// A contact that was touching at the previous step and is not now (the caller keeps the
+// touching flags apart from the history, so the loop reads history only for real contacts): book the last half of the
 // trapezoids (the force falls to zero) and release the spring energy as dissipation.
 template <class Model>
 inline void endContact(const Vec3& n, const Vec3& vRel, double dt, ContactHistory& h,

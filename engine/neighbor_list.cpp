@@ -56,6 +56,7 @@ void NeighborList::rebuild(const ParticleStore& particles, double cavityX) {
   std::swap(oldOffsets_, offsets);
   std::swap(oldNeighbors_, neighbors);
   std::swap(oldHistory_, history);
+  std::swap(oldTouching_, touching);
   const bool haveOld = static_cast<int>(oldOffsets_.size()) == n + 1;
 
   offsets.assign(n + 1, 0);
@@ -95,13 +96,17 @@ void NeighborList::rebuild(const ParticleStore& particles, double cavityX) {
 
   // Carry contact history over: both rows are sorted by j, so a merge finds the survivors.
   history.assign(neighbors.size(), ContactHistory{});
+  touching.assign(neighbors.size(), 0);
   if (haveOld) {
     for (int i = 0; i < n; ++i) {
       int o = oldOffsets_[i];
       const int oEnd = oldOffsets_[i + 1];
       for (int k = offsets[i]; k < offsets[i + 1] && o < oEnd; ++k) {
         while (o < oEnd && oldNeighbors_[o] < neighbors[k]) ++o;
-        if (o < oEnd && oldNeighbors_[o] == neighbors[k]) history[k] = oldHistory_[o];
+        if (o < oEnd && oldNeighbors_[o] == neighbors[k] && oldTouching_[o]) {
+          history[k] = oldHistory_[o];
+          touching[k] = 1;
+        }
       }
     }
   }

@@ -24,6 +24,7 @@ class NeighborList {
   std::vector<int> offsets;
   std::vector<int> neighbors;
   std::vector<ContactHistory> history;
+  std::vector<unsigned char> touching;  // 1 while the pair is in contact (compact, hot)
   long rebuildCount = 0;
 
  private:
@@ -38,6 +39,7 @@ class NeighborList {
   std::vector<int> cellStart_, cellOfParticle_, particlesByCell_;
   std::vector<int> oldOffsets_, oldNeighbors_;
   std::vector<ContactHistory> oldHistory_;
+  std::vector<unsigned char> oldTouching_;
 };
 
 }  // namespace granudamp

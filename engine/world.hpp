@@ -85,6 +85,7 @@ class World {
   ParticleStore particles_;
   NeighborList neighbors_;
   std::vector<ContactHistory> wallHistory_;  // 6 per particle: -x, +x, -y, +y, -z, +z
+  std::vector<unsigned char> wallTouching_;  // per particle, bit w set while touching wall w
   std::vector<PairCoefficients> pairCoeff_;   // [si * species + sj]
   std::vector<PairCoefficients> wallCoeff_;   // [s]
   std::vector<char> outside_;                 // ever left the cavity

@@ -1,1 +1,9 @@
-
+# Case loading: JSON case files into plain engine structs (the only place strings stop).
+add_library(granudamp_loader STATIC
+  case_loader.cpp
+  case_schema.cpp
+  material_library.cpp
+)
+target_include_directories(granudamp_loader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(granudamp_loader PUBLIC granudamp_engine nlohmann_json::nlohmann_json)
+target_compile_options(granudamp_loader PRIVATE ${GRANUDAMP_WARNINGS})

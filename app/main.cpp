@@ -1,0 +1,122 @@
+// granudamp: the command-line front end. Verbs and exit codes follow shared/interface.md:
+// 0 success, 2 bad input (nothing written under --out), 1 anything else.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "case_loader.hpp"
+#include "result_json.hpp"
+#include "simulation.hpp"
+#include "simulation_error.hpp"
+
+namespace {
+
+using namespace granudamp;
+namespace fs = std::filesystem;
+
+constexpr int kBadInput = 2;
+constexpr int kFailure = 1;
+
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Creates DIR if needed and proves it writable, before any work starts.
+void prepareOutputDirectory(const std::string& dir) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error || !fs::is_directory(dir)) {
+    throw BadInput("--out " + dir + ": cannot create the directory" +
+                   (error ? ": " + error.message() : ""));
+  }
+  const fs::path probe = fs::path(dir) / ".granudamp-write-test";
+  std::ofstream(probe).put('x');
+  const bool writable = fs::exists(probe);
+  fs::remove(probe, error);
+  if (!writable) throw BadInput("--out " + dir + ": the directory is not writable");
+}
+
+int runCommand(const std::string& casePath, const std::string& outDir,
+               const std::vector<std::string>& overrides) {
+  const LoadedCase loaded = loadCase(casePath, overrides);
+  prepareOutputDirectory(outDir);
+  const Scene& scene = loaded.scene;
+  std::cerr << "granudamp run: " << loaded.derived.particleCount << " particles, step "
+            << scene.time.step << " s, settle " << scene.time.settle << " s + excite "
+            << scene.time.duration << " s\n";
+  const RunResult result = runSimulation(scene);
+  const std::string path = (fs::path(outDir) / "result.json").string();
+  writeFileAtomically(path, runResultToJson(result, loaded).dump(2) + "\n");
+  std::printf("rms_displacement %.6g m, max %.6g m, power_input %.4g W\n",
+              result.rmsDisplacement, result.maxDisplacement, result.powerInput);
+  std::printf("energy_balance_error %.2e, max_overlap_ratio %.4f, particles_outside %d\n",
+              result.balance.relativeError, result.maxOverlapRatio, result.particlesOutside);
+  std::printf("%ld steps in %.2f s, %.3g particle-steps/s; wrote %s\n",
+              result.settleSteps + result.excitedSteps, result.wallSeconds,
+              result.particleStepsPerSecond, path.c_str());
+  return 0;
+}
+
+int validateCommand(const std::string& casePath, const std::vector<std::string>& overrides) {
+  const LoadedCase loaded = loadCase(casePath, overrides);
+  std::cout << loaded.resolved.dump(2) << "\n";
+  std::cerr << casePath << ": valid; derived " << derivedToJson(loaded.derived).dump() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"granudamp: DEM simulator of granular impact dampers (Saeki 2002)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", GRANUDAMP_VERSION);
+
+  std::string casePath, outDir;
+  std::vector<std::string> overrides;
+  const auto addCaseOptions = [&](CLI::App* verb) {
+    verb->add_option("CASE", casePath, "case file (JSON)")->required();
+    verb->add_option("--set", overrides, "override one key: PATH=VALUE (VALUE is JSON)")
+        ->type_name("PATH=VALUE")
+        ->take_all()
+        ->allow_extra_args(false);
+  };
+  CLI::App* run = app.add_subcommand("run", "one simulation; writes DIR/result.json");
+  addCaseOptions(run);
+  run->add_option("--out", outDir, "output directory")->required();
+  CLI::App* validate =
+      app.add_subcommand("validate", "check a case and print it with defaults filled in");
+  addCaseOptions(validate);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "granudamp: " << e.what() << "\n" << "run 'granudamp --help' for usage\n";
+    return kBadInput;
+  }
+
+  try {
+    if (run->parsed()) return runCommand(casePath, outDir, overrides);
+    if (validate->parsed()) return validateCommand(casePath, overrides);
+  } catch (const CaseError& e) {
+    for (const std::string& line : e.problems()) std::cerr << line << "\n";
+    return kBadInput;
+  } catch (const BadInput& e) {
+    std::cerr << e.what() << "\n";
+    return kBadInput;
+  } catch (const SimulationError& e) {
+    std::cerr << "granudamp: " << e.what() << "\n";
+    return kFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "granudamp: " << e.what() << "\n";
+    return kFailure;
+  }
+  return kFailure;
+}

@@ -1,0 +1,105 @@
+#include "result_json.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace granudamp {
+
+using nlohmann::json;
+
+namespace {
+
+json energyStateToJson(const EnergyState& e) {
+  return json{{"translational", e.translational},
+              {"rotational", e.rotational},
+              {"gravity", e.gravity},
+              {"normal_elastic", e.normalElastic},
+              {"tangential_elastic", e.tangentialElastic},
+              {"primary_kinetic", e.primaryKinetic},
+              {"primary_spring", e.primarySpring},
+              {"total", e.total()}};
+}
+
+}  // namespace
+
+json runResultToJson(const RunResult& r, const LoadedCase& loaded) {
+  const ActiveTerms& a = r.active;
+  const StageTimes& t = r.stageTimes;
+  std::ostringstream hash;
+  hash << std::hex << r.stateHash;
+  return json{
+      {"granudamp_version", GRANUDAMP_VERSION},
+      {"case_file", loaded.source},
+      {"case", loaded.resolved},
+      {"derived", derivedToJson(loaded.derived)},
+      {"rms_displacement", r.rmsDisplacement},
+      {"max_displacement", r.maxDisplacement},
+      {"measurement_window", {r.window.start, r.window.end}},
+      {"measurement_periods", r.window.periods},
+      {"power_input", r.powerInput},
+      {"energy_balance_error", r.balance.relativeError},
+      {"particle_count", r.particleCount},
+      {"steps", r.settleSteps + r.excitedSteps},
+      {"settle_steps", r.settleSteps},
+      {"excited_steps", r.excitedSteps},
+      {"time_step", r.timeStep},
+      {"wall_seconds", r.wallSeconds},
+      {"excited_wall_seconds", r.excitedWallSeconds},
+      {"particle_steps_per_second", r.particleStepsPerSecond},
+      {"max_overlap_ratio", r.maxOverlapRatio},
+      {"particles_outside", r.particlesOutside},
+      {"neighbor_rebuilds", r.neighborRebuilds},
+      {"state_hash", hash.str()},
+      {"active_terms",
+       {{"particle_contacts", a.particleContacts},
+        {"wall_contacts", a.wallContacts},
+        {"normal_damping", a.normalDamping},
+        {"friction", a.friction},
+        {"rotation", a.rotation},
+        {"gravity", a.gravity},
+        {"primary_system", a.primary}}},
+      {"energy",
+       {{"work_in", r.balance.workIn},
+        {"stored_change", r.balance.storedChange},
+        {"dissipated", r.balance.dissipated},
+        {"residual", r.balance.residual},
+        {"support_work", r.ledger.supportWork},
+        {"wall_work", r.ledger.wallWork},
+        {"normal_damping", r.ledger.normalDamping},
+        {"friction", r.ledger.friction},
+        {"primary_damping", r.ledger.primaryDamping},
+        {"initial", energyStateToJson(r.initialEnergy)},
+        {"final", energyStateToJson(r.finalEnergy)}}},
+      {"stage_seconds",
+       {{"kick", t.kick},
+        {"drift", t.drift},
+        {"neighbor", t.neighbor},
+        {"pair_contacts", t.pairContacts},
+        {"wall_contacts", t.wallContacts},
+        {"primary", t.primary},
+        {"checks", t.checks}}},
+  };
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::remove(temporary.c_str());
+      throw std::runtime_error(path + ": cannot write the file");
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw std::runtime_error(path + ": cannot move the finished file into place");
+  }
+}
+
+}  // namespace granudamp
