@@ -249,6 +249,10 @@ json readJsonFile(const std::string& path) {
     if (colon != std::string::npos) reason = reason.substr(colon + 2);
     throw CaseError({path + ":" + std::to_string(line) + ":" + std::to_string(column) +
                      ": JSON syntax error: " + reason});
+  } catch (const json::out_of_range& e) {  // e.g. 1e999: not a finite double
+    std::string reason = e.what();
+    reason = reason.substr(reason.find(']') + 2);
+    throw CaseError({path + ": JSON number out of range: " + reason});
   }
 }
 
@@ -272,6 +276,8 @@ void applyOverride(json& document, const std::string& assignment) {
     value = json::parse(text);
   } catch (const json::parse_error&) {
     value = text;  // a bare word such as lead or auto
+  } catch (const json::out_of_range&) {
+    throw CaseError({"--set " + assignment + ": the value is not a finite number"});
   }
   // A material sub-key on a named material starts from the library entry.
   for (const std::string base : {"cavity.material", "particles.material"}) {

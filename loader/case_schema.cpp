@@ -101,7 +101,7 @@ std::vector<KeySpec> buildSchema() {
 
       number("gravity", 9.81, "m/s^2", "gravitational acceleration, along -y", 0.0, false),
 
-      KeySpec{"time.step", KeyType::NumberOrAuto, 2.0e-6, "s",
+      KeySpec{"time.step", KeyType::NumberOrAuto, "auto", "s",
               "integration step, or \"auto\" (contact time / steps_per_contact)"},
       number("time.settle", 0.5, "s", "settling under gravity before the excitation", 0.0,
              false),

@@ -15,3 +15,15 @@ granudamp_test(verify_energy verification verify_energy.cpp)
 granudamp_test(verify_friction verification verify_friction.cpp)
 granudamp_test(verify_primary verification verify_primary.cpp)
 granudamp_test(verify_bed verification verify_bed.cpp)
+
+# The executable as users meet it.
+add_executable(cli_test cli_test.cpp)
+target_link_libraries(cli_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_test PRIVATE GRANUDAMP_EXE="$<TARGET_FILE:granudamp>"
+                                            GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
+target_compile_options(cli_test PRIVATE ${GRANUDAMP_WARNINGS})
+add_dependencies(cli_test granudamp)
+gtest_discover_tests(cli_test PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+
+granudamp_test(unit_contact unit unit_contact.cpp)
+granudamp_test(unit_neighbor unit unit_neighbor.cpp)

@@ -1,0 +1,205 @@
+// The command line as a user meets it: exit codes, the exact error texts, and nothing
+// written under --out on bad input. Runs the built executable.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exitCode;
+  std::string out, err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("granudamp-cli-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add);
+    fs::remove_all(dir_);
+  }
+
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+
+  Outcome granudamp(const std::string& args) {
+    const std::string out = (dir_ / "stdout.txt").string(), err = (dir_ / "stderr.txt").string();
+    const std::string command = std::string(GRANUDAMP_EXE) + " " + args + " >" + out + " 2>" + err;
+    const int status = std::system(command.c_str());
+    const auto slurp = [](const std::string& path) {
+      std::ifstream in(path);
+      std::stringstream s;
+      s << in.rdbuf();
+      return s.str();
+    };
+    return Outcome{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  }
+
+  // A short valid case: a few particles, a few periods.
+  std::string quickCase() {
+    return std::string(GRANUDAMP_CASES) + "/table1.json --set particles.count=20" +
+           " --set time.settle=0.02 --set time.duration=0.2 --set time.window=0.1";
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, RunWritesResultWithContractKeys) {
+  const Outcome o = granudamp("run " + quickCase() + " --out " + (dir_ / "run").string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  std::ifstream in(dir_ / "run" / "result.json");
+  const nlohmann::json r = nlohmann::json::parse(in);
+  for (const char* key :
+       {"rms_displacement", "max_displacement", "measurement_window", "power_input",
+        "energy_balance_error", "particle_count", "steps", "time_step", "wall_seconds",
+        "particle_steps_per_second", "max_overlap_ratio", "particles_outside", "active_terms"}) {
+    EXPECT_TRUE(r.contains(key)) << key;
+  }
+  EXPECT_EQ(r["particle_count"], 20);
+  EXPECT_EQ(r["particles_outside"], 0);
+  EXPECT_EQ(r["steps"], 110000);
+  EXPECT_GT(r["rms_displacement"].get<double>(), 0.0);
+  EXPECT_NEAR(r["measurement_window"][1].get<double>() - r["measurement_window"][0].get<double>(),
+              1.0 / 11.2, 1e-6);  // one whole period fits in 0.1 s, to the nearest 2 us step
+}
+
+TEST_F(Cli, ValidatePrintsResolvedCaseThatValidatesAgain) {
+  const std::string minimal = write("minimal.json", R"({"particles": {"mass_ratio": 0.092}})");
+  const Outcome o = granudamp("validate " + minimal);
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const nlohmann::json resolved = nlohmann::json::parse(o.out);
+  EXPECT_EQ(resolved["cavity"]["length"], 0.058);
+  EXPECT_EQ(resolved["contact"]["alpha"], 0.077);
+  EXPECT_EQ(resolved["time"]["window"], 2.0);
+  EXPECT_FALSE(resolved["particles"].contains("count"));
+  const std::string again = write("resolved.json", o.out);
+  EXPECT_EQ(granudamp("validate " + again).exitCode, 0);
+  EXPECT_NE(o.err.find("\"particle_count\":200"), std::string::npos) << o.err;
+}
+
+TEST_F(Cli, SetOverridesAndReplacesTheAlternative) {
+  const std::string base = write("base.json", R"({"particles": {"count": 10}})");
+  const Outcome o = granudamp("validate " + base +
+                              " --set particles.mass_ratio=0.092 --set excitation.mode=prescribed");
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const nlohmann::json resolved = nlohmann::json::parse(o.out);
+  EXPECT_FALSE(resolved["particles"].contains("count"));
+  EXPECT_EQ(resolved["particles"]["mass_ratio"], 0.092);
+  EXPECT_EQ(resolved["excitation"]["mode"], "prescribed");
+}
+
+struct BadCase {
+  const char* name;
+  const char* caseText;  // written to case.json
+  const char* extraArgs;
+  const char* expectedError;  // "FILE" stands for the case file's path
+};
+
+class BadInput : public Cli, public ::testing::WithParamInterface<BadCase> {};
+
+TEST_P(BadInput, ExitsTwoWithTheExactMessageAndWritesNothing) {
+  const BadCase& c = GetParam();
+  const std::string file = write("case.json", c.caseText);
+  const fs::path out = dir_ / "out";
+  const Outcome o = granudamp("run " + file + " --out " + out.string() + " " + c.extraArgs);
+  EXPECT_EQ(o.exitCode, 2);
+  std::string expected = c.expectedError;
+  const std::size_t at = expected.find("FILE");
+  if (at != std::string::npos) expected.replace(at, 4, file);
+  EXPECT_NE(o.err.find(expected), std::string::npos) << "stderr was:\n" << o.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Messages, BadInput,
+    ::testing::Values(
+        BadCase{"MalformedJson", "{\n  \"primary\": {\"mass\": 0.293,\n  \"stiffness\" 5}\n}\n", "",
+                "FILE:3:15: JSON syntax error: syntax error while parsing object separator - "
+                "unexpected number literal; expected ':'"},
+        BadCase{"MisspeltKey", R"({"cavity": {"lenght": 0.07}})", "",
+                "FILE: /cavity/lenght: unknown key; did you mean 'cavity.length'?"},
+        BadCase{"WrongType", R"({"particles": {"count": "many"}})", "",
+                "FILE: /particles/count: must be an integer, got \"many\""},
+        BadCase{"NonPositive", R"({"primary": {"mass": -1}})", "",
+                "FILE: /primary/mass: must be > 0, got -1"},
+        BadCase{"NonFinite", "{}", "--set time.duration=1e999",
+                "--set time.duration=1e999: the value is not a finite number"},
+        BadCase{"NotANumber", "{}", "--set time.step=NaN",
+                "FILE: /time/step: must be a number (s) or \"auto\", got \"NaN\""},
+        BadCase{"AlphaAndRestitution", R"({"contact": {"alpha": 0.1, "restitution": 0.9}})", "",
+                "FILE: /contact: give either alpha or restitution, not both"},
+        BadCase{"TooManyParticles", R"({"particles": {"count": 400}})", "",
+                "FILE: /particles/count: 400 particles of radius 0.003 m do not fit: the "
+                "cavity's placement lattice holds 324"},
+        BadCase{"StepAboveLimit",
+                R"({"time": {"step": 5e-5},
+                    "contact": {"stiffness_particle": 1e7, "stiffness_wall": 1.3e7}})",
+                "",
+                "FILE: /time/step: must be at most 1.09341e-05 s (10 steps per Hertz contact "
+                "time, 0.000109341 s at time.impact_speed 1 m/s); 2.18682e-06 s (50 steps) is "
+                "accurate, or use \"auto\"; got 5e-05"},
+        BadCase{"UnknownSetPath", "{}", "--set cavity.lenght=0.07",
+                "--set cavity.lenght=0.07: 'cavity.lenght' unknown key; did you mean "
+                "'cavity.length'?"},
+        BadCase{"UnknownMaterial", R"({"particles": {"material": "gold"}})", "",
+                "FILE: /particles/material: unknown material; the library has \"acrylic\", "
+                "\"lead\", \"sus304\", \"steel\""},
+        BadCase{"WindowShorterThanPeriod", R"({"time": {"window": 0.05}})", "",
+                "FILE: /time/window: must hold at least one excitation period (0.0892857 s), "
+                "got 0.05"}),
+    [](const ::testing::TestParamInfo<BadCase>& param) { return std::string(param.param.name); });
+
+TEST_F(Cli, ReportsEveryProblemAtOnce) {
+  const std::string file =
+      write("case.json", R"({"primary": {"mass": 0, "stifness": 3}, "gravity": "down"})");
+  const Outcome o = granudamp("validate " + file);
+  EXPECT_EQ(o.exitCode, 2);
+  EXPECT_NE(o.err.find("/primary/mass: must be > 0, got 0"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("/primary/stifness: unknown key"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("/gravity: must be a number (m/s^2), got \"down\""), std::string::npos)
+      << o.err;
+}
+
+TEST_F(Cli, UnwritableOutIsBadInput) {
+  const fs::path locked = dir_ / "locked";
+  fs::create_directories(locked);
+  fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
+  const bool rootIgnoresPermissions = ::geteuid() == 0;
+  const std::string target =
+      rootIgnoresPermissions ? "/proc/granudamp-out" : (locked / "out").string();
+  const Outcome o = granudamp("run " + quickCase() + " --out " + target);
+  EXPECT_EQ(o.exitCode, 2);
+  EXPECT_NE(o.err.find("--out " + target + ": cannot create the directory"), std::string::npos)
+      << o.err;
+}
+
+TEST_F(Cli, MissingFileAndBadCommandLine) {
+  Outcome o = granudamp("validate " + (dir_ / "absent.json").string());
+  EXPECT_EQ(o.exitCode, 2);
+  EXPECT_NE(o.err.find("absent.json: cannot open the file for reading"), std::string::npos);
+  o = granudamp("run " + quickCase());  // no --out
+  EXPECT_EQ(o.exitCode, 2);
+  EXPECT_NE(o.err.find("--out is required"), std::string::npos) << o.err;
+  o = granudamp("frobnicate");
+  EXPECT_EQ(o.exitCode, 2);
+}
+
+}  // namespace

@@ -1,0 +1,116 @@
+// The contact law alone: coefficients from eqs. (6)-(8), the force's sign and value,
+// Newton's third law in the pair loop, the Coulomb cap.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "contact_kernel.hpp"
+#include "contact_law.hpp"
+#include "scene_builders.hpp"
+
+namespace granudamp {
+namespace {
+
+const Material kSteel{7850.0, 206e9, 0.30};
+const Material kLead{11340.0, 16e9, 0.44};
+
+TEST(ContactCoefficients, HertzStiffnessFollowsEquationsSixAndSeven) {
+  ContactSettings settings;
+  const double r = 0.003, m = 1e-3;
+  const PairCoefficients pair = makePairCoefficients(r, m, kSteel, r, m, kLead, settings, {});
+  // Eq. (6): 4/3 sqrt(r r / (r + r)) E_i E_j / ((1 - nu_i^2) E_j + (1 - nu_j^2) E_i).
+  const double eq6 = 4.0 / 3.0 * std::sqrt(r * r / (2 * r)) * kSteel.youngsModulus *
+                     kLead.youngsModulus /
+                     ((1 - 0.09) * kLead.youngsModulus + (1 - 0.44 * 0.44) * kSteel.youngsModulus);
+  EXPECT_NEAR(pair.kn / eq6, 1.0, 1e-12);
+  const PairCoefficients wall =
+      makePairCoefficients(r, m, kSteel, kInfinite, kInfinite, kLead, settings, {});
+  const double eq7 = 4.0 * std::sqrt(r) / 3.0 * kSteel.youngsModulus * kLead.youngsModulus /
+                     ((1 - 0.09) * kLead.youngsModulus + (1 - 0.44 * 0.44) * kSteel.youngsModulus);
+  EXPECT_NEAR(wall.kn / eq7, 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(wall.effMass, m);
+  EXPECT_DOUBLE_EQ(pair.effMass, m / 2);
+  // Eq. (8) with m_eff; Mindlin's kt for identical materials: 8 G* sqrt(R*), G* = G / (2 (2 - nu)).
+  EXPECT_DOUBLE_EQ(pair.dampN, settings.alpha * std::sqrt(m / 2 * pair.kn));
+  const PairCoefficients same = makePairCoefficients(r, m, kSteel, r, m, kSteel, settings, {});
+  const double shear = kSteel.youngsModulus / (2 * 1.3);
+  EXPECT_NEAR(same.kt / (8.0 * shear / (2 * 1.7) * std::sqrt(r / 2)), 1.0, 1e-12);
+  // A given kn keeps the same tangential-to-normal ratio.
+  const PairCoefficients given = makePairCoefficients(r, m, kSteel, r, m, kSteel, settings, 1e7);
+  EXPECT_NEAR(given.kt / given.kn, same.kt / same.kn, 1e-12);
+}
+
+struct Probe {
+  PairCoefficients c;
+  ContactHistory h;
+  EnergyLedger ledger;
+};
+
+Probe probe(double mu) {
+  ContactSettings s;
+  s.friction = mu;
+  return Probe{makePairCoefficients(0.003, 1e-4, kSteel, 0.003, 1e-4, kSteel, s, 1e7), {}, {}};
+}
+
+using Damped = ContactModel<true, TangentialModel::Mindlin>;
+
+TEST(ContactKernel, NormalForceIsRepulsiveHertzPlusTsujiDamping) {
+  Probe p = probe(0.5);
+  const Vec3 n(1, 0, 0);  // from i to j
+  const double delta = 1e-5, approach = 0.2;
+  const ContactForce f = evaluateContact<Damped>(p.c, 1e-3, n, delta, Vec3(approach, 0, 0),
+                                                 1e-6, p.h, p.ledger);
+  const double expected = p.c.kn * std::pow(delta, 1.5) + p.c.dampN * std::pow(delta, 0.25) * approach;
+  EXPECT_NEAR(f.force.x(), -expected, 1e-9 * expected);  // pushes i away from j
+  EXPECT_DOUBLE_EQ(f.force.y(), 0.0);
+  // Separating fast: damping would pull; the total is clipped at zero (no adhesion).
+  Probe q = probe(0.5);
+  const ContactForce pull = evaluateContact<Damped>(q.c, 1e-3, n, 1e-9, Vec3(-50.0, 0, 0), 1e-6,
+                                                    q.h, q.ledger);
+  EXPECT_DOUBLE_EQ(pull.force.norm(), 0.0);
+}
+
+TEST(ContactKernel, TangentialForceOpposesSlipAndIsCappedAtCoulomb) {
+  const double mu = 0.3;
+  Probe p = probe(mu);
+  const Vec3 n(0, -1, 0);  // i above j, normal pointing down to j
+  const double delta = 2e-5;
+  const Vec3 slide(0.5, 0, 0);  // i's contact point moves +x relative to j
+  ContactForce f{};
+  for (int s = 0; s < 2000; ++s) {
+    f = evaluateContact<Damped>(p.c, 1e-3, n, delta, slide, 1e-6, p.h, p.ledger);
+  }
+  const double normal = -f.force.dot(n);
+  EXPECT_GT(normal, 0.0);
+  EXPECT_LT(f.tangential.x(), 0.0);
+  EXPECT_NEAR(f.tangential.norm(), mu * normal, 1e-9 * normal);  // sliding: on the cone
+  EXPECT_NEAR(f.tangential.dot(n), 0.0, 1e-15);
+  EXPECT_GT(p.ledger.friction, 0.0);
+  // Small tangential displacement: sticks, force = -k_t xi below the cap.
+  Probe q = probe(mu);
+  const ContactForce stick =
+      evaluateContact<ContactModel<false, TangentialModel::Mindlin>>(q.c, 1e-3, n, delta,
+                                                                      Vec3(1e-3, 0, 0), 1e-6, q.h, q.ledger);
+  EXPECT_NEAR(stick.tangential.x(), -q.c.kt * std::sqrt(delta) * 1e-9, 1e-20);
+  EXPECT_LT(stick.tangential.norm(), mu * (-stick.force.dot(n)));
+}
+
+// In the world, a pair's forces are equal and opposite and the torques follow eq. (11).
+TEST(ContactKernel, PairLoopObeysNewtonsThirdLaw) {
+  Scene scene = testing::isolatedScene(2, 0.077, 0.5);
+  World world = testing::worldWith(
+      scene, {Vec3(0.05, 0.05, 0.05), Vec3(0.05 + 0.006 - 1e-5, 0.0502, 0.05)},
+      {Vec3(0.1, 0.05, -0.02), Vec3(-0.1, 0.0, 0.03)});
+  world.mutableParticles().angularVelocity.col(0) = Vec3(3, -2, 5);
+  world.refreshForces();
+  for (int s = 0; s < 20; ++s) world.step();
+  const auto& p = world.particles();
+  ASSERT_GT(p.force.col(0).norm(), 0.0);
+  EXPECT_LT((p.force.col(0) + p.force.col(1)).norm(), 1e-12 * p.force.col(0).norm());
+  // Both torques point the same way, scaled by each radius (equal radii here).
+  EXPECT_LT((p.torque.col(0) - p.torque.col(1)).norm(), 1e-12 * p.torque.col(0).norm() + 1e-30);
+  EXPECT_GT(p.torque.col(0).norm(), 0.0);
+}
+
+}  // namespace
+}  // namespace granudamp

@@ -1,0 +1,87 @@
+// The neighbour list against brute force, and the initial placement.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "neighbor_list.hpp"
+#include "placement.hpp"
+#include "scene_builders.hpp"
+
+namespace granudamp {
+namespace {
+
+// Mixed sizes (r = 3.0 and 6.5 mm) at random positions: every pair within contact distance
+// plus skin is in the list, and nothing farther.
+TEST(NeighborList, MatchesBruteForceWithMixedSizes) {
+  Scene scene;
+  scene.cavity = CavityGeometry{0.08, 0.05, 0.04, testing::acrylic()};
+  scene.species = {Species{0.003, testing::acrylic(), 60}, Species{0.0065, testing::acrylic(), 8}};
+  Scene roomy = scene;  // place in a big box only to size and fill the store
+  roomy.cavity = CavityGeometry{0.3, 0.3, 0.3, testing::acrylic()};
+  ParticleStore p = placeParticles(roomy);
+  std::uint64_t state = 7;
+  const auto uniform = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  const double cavityX = 0.013;  // the grid follows the cavity
+  for (int i = 0; i < p.size(); ++i) {
+    p.position.col(i) = Vec3(cavityX + 0.08 * uniform(), 0.05 * uniform(), 0.04 * uniform());
+  }
+  const double skin = 0.2 * 0.0065;
+  NeighborList list;
+  list.configure(scene.cavity, 0.0065, skin);
+  list.rebuild(p, cavityX);
+  std::set<std::pair<int, int>> listed;
+  for (int i = 0; i < p.size(); ++i) {
+    for (int k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+      EXPECT_GT(list.neighbors[k], i);
+      listed.insert({i, list.neighbors[k]});
+    }
+  }
+  std::set<std::pair<int, int>> expected;
+  for (int i = 0; i < p.size(); ++i) {
+    for (int j = i + 1; j < p.size(); ++j) {
+      const double reach = p.radius[i] + p.radius[j] + skin;
+      if ((p.position.col(i) - p.position.col(j)).norm() < reach) expected.insert({i, j});
+    }
+  }
+  EXPECT_GT(expected.size(), 20u);
+  EXPECT_EQ(listed, expected);
+}
+
+TEST(NeighborList, RebuildsOnlyAfterHalfTheSkin) {
+  Scene scene = testing::isolatedScene(4);
+  ParticleStore p = placeParticles(scene);
+  NeighborList list;
+  list.configure(scene.cavity, 0.003, 0.001);
+  list.rebuild(p, 0.0);
+  p.position(0, 2) += 0.00049;
+  EXPECT_FALSE(list.needsRebuild(p.position));
+  p.position(0, 2) += 0.00002;
+  EXPECT_TRUE(list.needsRebuild(p.position));
+}
+
+TEST(Placement, NoOverlapInsideTheCavityAndSeeded) {
+  Scene scene;
+  scene.species = {Species{0.003, testing::acrylic(), 300}};
+  const ParticleStore p = placeParticles(scene);
+  for (int i = 0; i < p.size(); ++i) {
+    const Vec3 x = p.position.col(i);
+    EXPECT_GT(x.minCoeff(), 0.003);
+    EXPECT_LT(x.x(), scene.cavity.length - 0.003);
+    EXPECT_LT(x.y(), scene.cavity.height - 0.003);
+    EXPECT_LT(x.z(), scene.cavity.width - 0.003);
+    for (int j = i + 1; j < p.size(); ++j) {
+      EXPECT_GT((x - p.position.col(j)).norm(), 0.006);
+    }
+  }
+  scene.seed = 2;
+  EXPECT_NE(placeParticles(scene).position, p.position);
+  EXPECT_EQ(placementCapacity(scene.cavity, 0.003), 324);
+  scene.species[0].count = 325;
+  EXPECT_THROW(placeParticles(scene), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace granudamp
