@@ -16,10 +16,13 @@ void NeighborList::configure(const CavityGeometry& cavity, double maxRadius, dou
   positionAtBuild_.resize(3, 0);
 }
 
-bool NeighborList::needsRebuild(const Matrix3X& position) const {
+bool NeighborList::needsRebuild(const Matrix3X& position, double cavityX) const {
   if (position.cols() != positionAtBuild_.cols()) return true;
   const double limit = 0.25 * skin_ * skin_;  // (skin / 2)^2
-  return ((position - positionAtBuild_).colwise().squaredNorm().array() > limit).any();
+  const Vec3 shift(cavityX - cavityXAtBuild_, 0.0, 0.0);
+  return (((position - positionAtBuild_).colwise() - shift).colwise().squaredNorm().array() >
+          limit)
+      .any();
 }
 
 int NeighborList::cellIndex(const Vec3& p) const {
@@ -111,6 +114,7 @@ void NeighborList::rebuild(const ParticleStore& particles, double cavityX) {
     }
   }
   positionAtBuild_ = particles.position;
+  cavityXAtBuild_ = cavityX;
   ++rebuildCount;
 }
 

@@ -15,7 +15,9 @@ class NeighborList {
   // skin: m; the cell size is the largest contact distance plus the skin.
   void configure(const CavityGeometry& cavity, double maxRadius, double skin);
 
-  bool needsRebuild(const Matrix3X& position) const;
+  // Displacements count in the cavity frame: moving everything with the cavity changes no
+  // distance, so the box's own oscillation does not force rebuilds.
+  bool needsRebuild(const Matrix3X& position, double cavityX) const;
   // cavityX: the cavity's x offset in the lab frame (the grid moves with it).
   void rebuild(const ParticleStore& particles, double cavityX);
 
@@ -35,6 +37,7 @@ class NeighborList {
   double cellSize_ = 0.0;
   int cells_[3] = {1, 1, 1};
   Matrix3X positionAtBuild_;
+  double cavityXAtBuild_ = 0.0;
   // Scratch kept between rebuilds so that steady state does not allocate.
   std::vector<int> cellStart_, cellOfParticle_, particlesByCell_;
   std::vector<int> oldOffsets_, oldNeighbors_;

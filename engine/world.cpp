@@ -146,7 +146,7 @@ void World::step() {
   moveCavity();
   times_.drift += secondsSince(mark);
 
-  if (particles_.size() > 0 && neighbors_.needsRebuild(particles_.position)) {
+  if (particles_.size() > 0 && neighbors_.needsRebuild(particles_.position, cavityX_)) {
     neighbors_.rebuild(particles_, cavityX_);
   }
   times_.neighbor += secondsSince(mark);
@@ -155,6 +155,7 @@ void World::step() {
 
   mark = Clock::now();
   kick();
+  times_.kick += secondsSince(mark);
   checkState("contact forces");
   times_.checks += secondsSince(mark);
 }

@@ -43,10 +43,11 @@ KeySpec integer(std::string path, nlohmann::json fallback, std::string doc, doub
 }
 
 std::vector<KeySpec> materialKeys(const std::string& base) {
+  // Required members of a material object: no defaults.
   return {
-      number(base + ".density", 0.0, "kg/m^3", "density", 0.0, true),
-      number(base + ".youngs_modulus", 0.0, "Pa", "Young's modulus E", 0.0, true),
-      bounded(number(base + ".poisson_ratio", 0.0, "-", "Poisson ratio nu", -1.0, true), 0.5,
+      optionalNumber(base + ".density", "kg/m^3", "density", 0.0, true),
+      optionalNumber(base + ".youngs_modulus", "Pa", "Young's modulus E", 0.0, true),
+      bounded(optionalNumber(base + ".poisson_ratio", "-", "Poisson ratio nu", -1.0, true), 0.5,
               true),
   };
 }

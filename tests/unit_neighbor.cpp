@@ -57,9 +57,14 @@ TEST(NeighborList, RebuildsOnlyAfterHalfTheSkin) {
   list.configure(scene.cavity, 0.003, 0.001);
   list.rebuild(p, 0.0);
   p.position(0, 2) += 0.00049;
-  EXPECT_FALSE(list.needsRebuild(p.position));
+  EXPECT_FALSE(list.needsRebuild(p.position, 0.0));
   p.position(0, 2) += 0.00002;
-  EXPECT_TRUE(list.needsRebuild(p.position));
+  EXPECT_TRUE(list.needsRebuild(p.position, 0.0));
+  // Everything moving with the cavity changes no distance.
+  p.position(0, 2) -= 0.00051;
+  p.position.row(0).array() += 0.01;
+  EXPECT_TRUE(list.needsRebuild(p.position, 0.0));
+  EXPECT_FALSE(list.needsRebuild(p.position, 0.01 - 0.0002));
 }
 
 TEST(Placement, NoOverlapInsideTheCavityAndSeeded) {
