@@ -27,3 +27,9 @@ gtest_discover_tests(cli_test PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 
 granudamp_test(unit_contact unit unit_contact.cpp)
 granudamp_test(unit_neighbor unit unit_neighbor.cpp)
+
+add_executable(unit_schema unit_schema.cpp)
+target_link_libraries(unit_schema PRIVATE granudamp_loader GTest::gtest_main)
+target_compile_definitions(unit_schema PRIVATE GRANUDAMP_DOCS="${PROJECT_SOURCE_DIR}/docs")
+target_compile_options(unit_schema PRIVATE ${GRANUDAMP_WARNINGS})
+gtest_discover_tests(unit_schema PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
