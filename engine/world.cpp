@@ -378,13 +378,25 @@ void World::failOverlap(const char* stage) {
     approach = std::abs(vi[axis] - (axis == 0 ? cavityV_ : 0.0));
     coeff = &wallCoeff_[particles_.species[i]];
   }
-  const double speed = std::max(approach, 1e-3);
+  // The impact speed that makes this overlap in an elastic Hertz collision,
+  // delta_max = (5 m v^2 / (4 kN))^(2/5), bounds the speed that caused it.
+  const double radius = worstJ_ >= 0 ? std::min(particles_.radius[i], particles_.radius[worstJ_])
+                                     : particles_.radius[i];
+  const double delta = stepMaxOverlap_ * radius;
+  const double speed = std::max(
+      approach, std::sqrt(0.8 * coeff->kn * delta * delta * std::sqrt(delta) / coeff->effMass));
   const double contactTime = hertzContactTime(coeff->kn, coeff->effMass, speed);
-  std::string advice = "the collision at " + formatNumber(speed) +
-                       " m/s lasts " + formatNumber(contactTime) + " s; time.step " +
-                       formatNumber(dt_) + " s should be at most " +
-                       formatNumber(contactTime / 50.0) +
-                       " s (contact time / 50), or lower the excitation or raise the stiffness";
+  std::string advice = "an impact at about " + formatNumber(speed) + " m/s lasts " +
+                       formatNumber(contactTime) + " s; ";
+  if (dt_ > contactTime / 50.0) {
+    advice += "time.step " + formatNumber(dt_) + " s should be at most " +
+              formatNumber(contactTime / 50.0) + " s (contact time / 50)";
+  } else {
+    advice += "the step resolves it (" + formatNumber(contactTime / dt_) +
+              " steps), so the contacts are too soft for it: raise the stiffness, lower the "
+              "excitation, or raise limits.max_overlap_ratio (" +
+              formatNumber(scene_.limits.maxOverlapRatio) + ")";
+  }
   throw SimulationError(Diagnosis{phaseStage(stage), step_, driveTime(), where, "overlap / radius",
                                   stepMaxOverlap_, advice});
 }

@@ -191,6 +191,18 @@ TEST_F(Cli, UnwritableOutIsBadInput) {
       << o.err;
 }
 
+// A run that crosses a limit stops with exit 1 and a diagnosis, and writes no result.
+TEST_F(Cli, UnstableRunStopsWithDiagnosis) {
+  const Outcome o = granudamp("run " + quickCase() + " --set limits.max_overlap_ratio=0.001" +
+                              " --out " + (dir_ / "run").string());
+  EXPECT_EQ(o.exitCode, 1);
+  EXPECT_NE(o.err.find("unstable simulation: overlap / radius = "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("at contact "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("stage 'settling, contact forces'"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("so the contacts are too soft for it"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(dir_ / "run" / "result.json"));
+}
+
 TEST_F(Cli, MissingFileAndBadCommandLine) {
   Outcome o = granudamp("validate " + (dir_ / "absent.json").string());
   EXPECT_EQ(o.exitCode, 2);
