@@ -5,33 +5,40 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace granudamp {
 
 namespace {
 
-// Sites are 2 r (1 + kGap) apart and kWallGap r from the walls; the jitter (kJitter r per
-// axis) leaves every pair at least 2 r (kGap - 2 sqrt(3) kJitter) > 0 apart.
-constexpr double kGap = 0.05;
-constexpr double kWallGap = 0.03;
-constexpr double kJitter = 0.01;
+// Sites of a hexagonal close packing with neighbour distance 2 r (1 + kGap), kept kWallGap r
+// from the walls; the jitter (kJitter r per axis) leaves every pair at least
+// 2 r (kGap - 2 sqrt(3) kJitter) > 0 apart. Close packing holds about 40% more large spheres
+// than a cubic lattice (Figure 8's 20 spheres of 6.5 mm in the 58 mm cavity need it).
+constexpr double kGap = 0.02;
+constexpr double kWallGap = 0.01;
+constexpr double kJitter = 0.004;
 
-struct Lattice {
-  int sites[3];
-  double spacing;
-  double margin;
-};
-
-Lattice latticeFor(const CavityGeometry& cavity, double r) {
-  Lattice lattice{};
-  lattice.spacing = 2.0 * r * (1.0 + kGap);
-  lattice.margin = r * (1.0 + kWallGap);
-  const double extent[3] = {cavity.length, cavity.height, cavity.width};
-  for (int a = 0; a < 3; ++a) {
-    const double room = extent[a] - 2.0 * lattice.margin;
-    lattice.sites[a] = room < 0.0 ? 0 : static_cast<int>(std::floor(room / lattice.spacing)) + 1;
+std::vector<Vec3> latticeSites(const CavityGeometry& cavity, double r) {
+  const double spacing = 2.0 * r * (1.0 + kGap);
+  const double margin = r * (1.0 + kWallGap);
+  const double rowStep = spacing * std::sqrt(3.0) / 2.0;     // between rows (z) in a layer
+  const double layerStep = spacing * std::sqrt(2.0 / 3.0);   // between layers (y)
+  const double top[3] = {cavity.length - margin, cavity.height - margin, cavity.width - margin};
+  std::vector<Vec3> sites;
+  for (int layer = 0; margin + layer * layerStep <= top[1]; ++layer) {
+    // Layers alternate A, B: B is shifted by (s/2, rowStep/3) over the hollows of A; rows
+    // within a layer alternate by s/2 (a triangular lattice).
+    const double layerShiftZ = (layer % 2) * rowStep / 3.0;
+    for (int row = 0; margin + layerShiftZ + row * rowStep <= top[2]; ++row) {
+      const double rowShiftX = ((row + layer) % 2) * spacing / 2.0;
+      for (int k = 0; margin + rowShiftX + k * spacing <= top[0]; ++k) {
+        sites.emplace_back(margin + rowShiftX + k * spacing, margin + layer * layerStep,
+                           margin + layerShiftZ + row * rowStep);
+      }
+    }
   }
-  return lattice;
+  return sites;
 }
 
 // SplitMix64: a portable, bit-reproducible generator (std distributions are not portable).
@@ -49,8 +56,7 @@ double uniformSymmetric(std::uint64_t& state) {  // in [-1, 1)
 }  // namespace
 
 int placementCapacity(const CavityGeometry& cavity, double maxRadius) {
-  const Lattice lattice = latticeFor(cavity, maxRadius);
-  return lattice.sites[0] * lattice.sites[1] * lattice.sites[2];
+  return static_cast<int>(latticeSites(cavity, maxRadius).size());
 }
 
 ParticleStore placeParticles(const Scene& scene) {
@@ -63,12 +69,12 @@ ParticleStore placeParticles(const Scene& scene) {
   ParticleStore particles;
   particles.resize(total);
   if (total == 0) return particles;
-  const Lattice lattice = latticeFor(scene.cavity, maxRadius);
-  const int capacity = lattice.sites[0] * lattice.sites[1] * lattice.sites[2];
+  const std::vector<Vec3> sites = latticeSites(scene.cavity, maxRadius);
+  const int capacity = static_cast<int>(sites.size());
   if (total > capacity) {
     throw std::invalid_argument(std::to_string(total) + " particles of radius " +
-                                std::to_string(maxRadius) + " m do not fit: the cavity holds " +
-                                std::to_string(capacity) + " on the placement lattice");
+                                std::to_string(maxRadius) + " m do not fit: the placement " +
+                                "lattice holds " + std::to_string(capacity));
   }
   std::uint64_t rng = scene.seed;
   int index = 0;
@@ -76,17 +82,12 @@ ParticleStore placeParticles(const Scene& scene) {
     const Species& species = scene.species[s];
     const double mass = species.material.density * 4.0 / 3.0 * M_PI * std::pow(species.radius, 3);
     for (int k = 0; k < species.count; ++k, ++index) {
-      // Fill x, then z, then y (floor up), so a partial bed starts as flat layers.
-      const int ix = index % lattice.sites[0];
-      const int iz = (index / lattice.sites[0]) % lattice.sites[2];
-      const int iy = index / (lattice.sites[0] * lattice.sites[2]);
-      const int site[3] = {ix, iy, iz};
-      // Smaller species sit at the bottom of their site so they start off the floor alike.
-      for (int a = 0; a < 3; ++a) {
-        const double centre = lattice.margin + site[a] * lattice.spacing;
-        const double drop = a == 1 ? maxRadius - species.radius : 0.0;
-        particles.position(a, index) = centre - drop + kJitter * maxRadius * uniformSymmetric(rng);
-      }
+      // Sites are generated floor up, so a partial bed starts as flat layers. A smaller
+      // species sits at the bottom of its site.
+      Vec3 p = sites[index];
+      p.y() -= maxRadius - species.radius;
+      for (int a = 0; a < 3; ++a) p[a] += kJitter * maxRadius * uniformSymmetric(rng);
+      particles.position.col(index) = p;
       particles.radius[index] = species.radius;
       particles.mass[index] = mass;
       particles.invMass[index] = 1.0 / mass;

@@ -1,5 +1,5 @@
 #pragma once
-// Initial state: particles on a jittered lattice inside the cavity, without overlap.
+// Initial state: particles on a jittered close-packed lattice inside the cavity, without overlap.
 #include "particle_store.hpp"
 #include "scene.hpp"
 

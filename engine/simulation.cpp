@@ -27,9 +27,12 @@ EnergyBalance energyBalance(ExcitationMode mode, const EnergyLedger& ledger,
   b.storedChange = final.total() - initial.total();
   b.dissipated = ledger.normalDamping + ledger.friction + ledger.primaryDamping;
   b.residual = b.workIn - (b.storedChange + b.dissipated);
-  // Work in is the contract's scale; the guard covers runs with little or no input.
-  const double scale = std::max({std::abs(b.workIn), std::abs(b.dissipated),
-                                 std::abs(initial.total()), 1e-300});
+  // The contract's scale is the work put in. A run with none (no excitation) is measured
+  // against the energy that moves instead: dissipated, or the initial kinetic and elastic
+  // energy (gravity's zero is arbitrary, so it is no scale).
+  const double moving = initial.translational + initial.rotational + initial.normalElastic +
+                        initial.tangentialElastic + initial.primaryKinetic + initial.primarySpring;
+  const double scale = b.workIn > 0.0 ? b.workIn : std::max({b.dissipated, moving, 1e-300});
   b.relativeError = std::abs(b.residual) / scale;
   return b;
 }

@@ -24,7 +24,7 @@ struct EnergyBalance {
   double storedChange = 0.0;
   double dissipated = 0.0;
   double residual = 0.0;    // workIn - (storedChange + dissipated)
-  double relativeError = 0.0;  // |residual| / max(workIn, dissipated, |initial stored|)
+  double relativeError = 0.0;  // |residual| / workIn (no work in: / max(dissipated, initial KE + elastic))
 };
 EnergyBalance energyBalance(ExcitationMode mode, const EnergyLedger& ledger,
                             const EnergyState& initial, const EnergyState& final);

@@ -313,7 +313,7 @@ void World::wallForces(double dt) {
     wallForceX += f.x();
   }
   // The walls move only along x, so only the x force does work on the particles.
-  ledger_.wallWork += 0.5 * (wallForceX_ + wallForceX) * (cavityX_ - previousCavityX_);
+  if (dt > 0.0) ledger_.wallWork += 0.5 * (wallForceX_ + wallForceX) * (cavityX_ - previousCavityX_);
   wallForceX_ = wallForceX;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -95,6 +96,12 @@ class Validator {
   void checkObject(const json& object, const std::string& section) {
     for (auto it = object.begin(); it != object.end(); ++it) {
       const std::string path = section.empty() ? it.key() : section + "." + it.key();
+      if (it.key().find('.') != std::string::npos) {
+        problems_.push_back(source_ + ": " + (section.empty() ? "" : pointer(section)) + "/" +
+                            it.key() + ": a key name cannot hold '.'; nest objects instead, "
+                            "e.g. {\"cavity\": {\"length\": ...}}");
+        continue;
+      }
       const KeySpec* spec = findKey(path);
       if (spec) {
         checkValue(*spec, it.value());
@@ -227,6 +234,10 @@ CaseError::CaseError(std::vector<std::string> problems)
     : std::runtime_error(joinLines(problems)), problems_(std::move(problems)) {}
 
 json readJsonFile(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error)) {
+    throw CaseError({path + ": not a regular file"});
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CaseError({path + ": cannot open the file for reading"});
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -256,11 +267,10 @@ json readJsonFile(const std::string& path) {
   }
 }
 
-void applyOverride(json& document, const std::string& assignment) {
+void applyOverride(json& document, const std::string& assignment, const std::string& source) {
+  const std::string where = source + ": --set " + assignment + ": ";
   const std::size_t eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0) {
-    throw CaseError({"--set " + assignment + ": expected PATH=VALUE"});
-  }
+  if (eq == std::string::npos || eq == 0) throw CaseError({where + "expected PATH=VALUE"});
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
   if (!findKey(path)) {
@@ -269,7 +279,7 @@ void applyOverride(json& document, const std::string& assignment) {
     const std::string key = dot == std::string::npos ? path : path.substr(dot + 1);
     const std::string hint = isSection(path) ? "is a section; set one of its keys"
                                              : "unknown key; " + suggestion(key, section);
-    throw CaseError({"--set " + assignment + ": '" + path + "' " + hint});
+    throw CaseError({where + "'" + path + "' " + hint});
   }
   json value;
   try {
@@ -277,19 +287,18 @@ void applyOverride(json& document, const std::string& assignment) {
   } catch (const json::parse_error&) {
     value = text;  // a bare word such as lead or auto
   } catch (const json::out_of_range&) {
-    throw CaseError({"--set " + assignment + ": the value is not a finite number"});
+    throw CaseError({where + "the value is not a finite number"});
   }
-  // A material sub-key on a named material starts from the library entry.
+  // A material sub-key on a named (or default) material starts from the library entry.
   for (const std::string base : {"cavity.material", "particles.material"}) {
-    if (path.rfind(base + ".", 0) == 0) {
-      json* current = locate(document, base, false);
-      if (current && current->is_string()) {
-        if (const auto m = findMaterial(current->get<std::string>())) {
-          *current = json{{"density", m->density},
-                          {"youngs_modulus", m->youngsModulus},
-                          {"poisson_ratio", m->poissonRatio}};
-        }
-      }
+    if (path.rfind(base + ".", 0) != 0) continue;
+    json* current = locate(document, base, false);
+    const json name = current ? *current : findKey(base)->fallback;
+    if (!name.is_string()) continue;
+    if (const auto m = findMaterial(name.get<std::string>())) {
+      *locate(document, base, true) = json{{"density", m->density},
+                                           {"youngs_modulus", m->youngsModulus},
+                                           {"poisson_ratio", m->poissonRatio}};
     }
   }
   // Setting one of a pair of alternatives replaces the other.
@@ -375,6 +384,14 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
   if (has("contact.restitution")) {
     d.restitution = number("contact.restitution");
     s.contact.alpha = alphaFromRestitution(d.restitution);
+    const double maxAlpha = findKey("contact.alpha")->max.value();
+    if (s.contact.alpha > maxAlpha) {
+      v.fail("contact.restitution",
+             "implies alpha = " + formatNumber(s.contact.alpha) + ", above the limit " +
+                 formatNumber(maxAlpha) + " (restitution must be >= " +
+                 formatNumber(restitutionFromAlpha(maxAlpha)) + "), got " +
+                 formatNumber(d.restitution));
+    }
   } else {
     s.contact.alpha = number("contact.alpha");
     d.restitution = restitutionFromAlpha(s.contact.alpha);
@@ -404,7 +421,7 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
     if (species.count > d.placementCapacity) {
       v.fail(has("particles.mass_ratio") ? "particles.mass_ratio" : "particles.count",
              formatNumber(species.count) + " particles of radius " + formatNumber(species.radius) +
-                 " m do not fit: the cavity's placement lattice holds " +
+                 " m do not fit: the placement lattice holds " +
                  std::to_string(d.placementCapacity));
     }
   }
@@ -413,8 +430,14 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
     v.fail("time.window", "must not exceed time.duration (" + formatNumber(s.time.duration) +
                               " s), got " + formatNumber(s.time.window));
   } else if (s.time.window * s.excitation.frequency < 1.0 - 1e-9) {
-    v.fail("time.window", "must hold at least one excitation period (" + formatNumber(period) +
-                              " s), got " + formatNumber(s.time.window));
+    if (find(document, "time.window")) {
+      v.fail("time.window", "must hold at least one excitation period (" + formatNumber(period) +
+                                " s), got " + formatNumber(s.time.window));
+    } else {
+      v.fail("time.duration", "half of it (the default time.window) must hold at least one "
+                              "excitation period (" + formatNumber(period) + " s), got " +
+                                  formatNumber(s.time.duration));
+    }
   }
 
   // Time step against the shortest Hertz contact time at the largest impact speed.
@@ -448,6 +471,11 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
     v.fail("time.step", "must be at most 1/20 of the excitation period (" +
                             formatNumber(period / 20.0) + " s), got " + formatNumber(d.timeStep));
   }
+  const double steps = (s.time.settle + s.time.duration) / d.timeStep;
+  if (steps > 1e11) {
+    v.fail("time.step", "makes " + formatNumber(steps) + " steps over time.settle + "
+                        "time.duration, above the limit of 1e11, got " + formatNumber(d.timeStep));
+  }
   s.time.step = d.timeStep;
   if (!v.ok()) throw CaseError(v.problems());
   out.resolved = std::move(resolved);
@@ -459,7 +487,7 @@ LoadedCase loadCase(const std::string& path, const std::vector<std::string>& ove
   std::vector<std::string> problems;
   for (const std::string& assignment : overrides) {
     try {
-      applyOverride(document, assignment);
+      applyOverride(document, assignment, path);
     } catch (const CaseError& e) {
       problems.insert(problems.end(), e.problems().begin(), e.problems().end());
     }

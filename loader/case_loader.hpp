@@ -43,8 +43,10 @@ struct LoadedCase {
 
 // Reads and parses a JSON file; syntax errors carry line:column.
 nlohmann::json readJsonFile(const std::string& path);
-// Applies "PATH=VALUE" (VALUE parsed as JSON, else taken as a string) to a case document.
-void applyOverride(nlohmann::json& document, const std::string& assignment);
+// Applies "PATH=VALUE" (VALUE parsed as JSON, else taken as a string) to a case document;
+// `source` names the case file in messages.
+void applyOverride(nlohmann::json& document, const std::string& assignment,
+                   const std::string& source);
 // Validates and resolves; `source` names the file in messages.
 LoadedCase resolveCase(const nlohmann::json& document, const std::string& source);
 // readJsonFile + applyOverride for each + resolveCase.

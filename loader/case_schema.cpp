@@ -21,6 +21,13 @@ KeySpec optionalNumber(std::string path, std::string unit, std::string doc, doub
   return k;
 }
 
+KeySpec positiveOrAuto(std::string path, std::string unit, std::string doc) {
+  KeySpec k{std::move(path), KeyType::NumberOrAuto, "auto", std::move(unit), std::move(doc)};
+  k.min = 0.0;
+  k.minExclusive = true;
+  return k;
+}
+
 KeySpec bounded(KeySpec k, double max, bool exclusive) {
   k.max = max;
   k.maxExclusive = exclusive;
@@ -102,8 +109,8 @@ std::vector<KeySpec> buildSchema() {
 
       number("gravity", 9.81, "m/s^2", "gravitational acceleration, along -y", 0.0, false),
 
-      KeySpec{"time.step", KeyType::NumberOrAuto, "auto", "s",
-              "integration step, or \"auto\" (contact time / steps_per_contact)"},
+      positiveOrAuto("time.step", "s",
+                     "integration step, or \"auto\" (contact time / steps_per_contact)"),
       number("time.settle", 0.5, "s", "settling under gravity before the excitation", 0.0,
              false),
       number("time.duration", 4.0, "s", "excited time", 0.0, true),

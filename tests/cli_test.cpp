@@ -95,6 +95,16 @@ TEST_F(Cli, ValidatePrintsResolvedCaseThatValidatesAgain) {
   EXPECT_NE(o.err.find("\"particle_count\":200"), std::string::npos) << o.err;
 }
 
+TEST_F(Cli, SetMaterialMemberStartsFromTheDefaultMaterial) {
+  const Outcome o = granudamp("validate " + write("empty.json", "{}") +
+                              " --set particles.material.density=2000");
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const nlohmann::json m = nlohmann::json::parse(o.out)["particles"]["material"];
+  EXPECT_EQ(m["density"], 2000);
+  EXPECT_EQ(m["youngs_modulus"], 3.2e9);  // acrylic's
+  EXPECT_EQ(m["poisson_ratio"], 0.35);
+}
+
 TEST_F(Cli, SetOverridesAndReplacesTheAlternative) {
   const std::string base = write("base.json", R"({"particles": {"count": 10}})");
   const Outcome o = granudamp("validate " + base +
@@ -141,14 +151,22 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"NonPositive", R"({"primary": {"mass": -1}})", "",
                 "FILE: /primary/mass: must be > 0, got -1"},
         BadCase{"NonFinite", "{}", "--set time.duration=1e999",
-                "--set time.duration=1e999: the value is not a finite number"},
+                "FILE: --set time.duration=1e999: the value is not a finite number"},
         BadCase{"NotANumber", "{}", "--set time.step=NaN",
                 "FILE: /time/step: must be a number (s) or \"auto\", got \"NaN\""},
         BadCase{"AlphaAndRestitution", R"({"contact": {"alpha": 0.1, "restitution": 0.9}})", "",
                 "FILE: /contact: give either alpha or restitution, not both"},
         BadCase{"TooManyParticles", R"({"particles": {"count": 400}})", "",
                 "FILE: /particles/count: 400 particles of radius 0.003 m do not fit: the "
-                "cavity's placement lattice holds 324"},
+                "placement lattice holds 393"},
+        BadCase{"DottedKeyName", R"({"cavity.length": 0.5})", "",
+                "FILE: /cavity.length: a key name cannot hold '.'; nest objects instead"},
+        BadCase{"NonPositiveStep", "{}", "--set time.step=0", "FILE: /time/step: must be > 0, got 0"},
+        BadCase{"RestitutionBeyondAlphaRange", "{}", "--set contact.restitution=1e-3",
+                "FILE: /contact/restitution: implies alpha = "},
+        BadCase{"DefaultWindowTooShort", R"({"time": {"duration": 0.1}})", "",
+                "FILE: /time/duration: half of it (the default time.window) must hold at least "
+                "one excitation period (0.0892857 s), got 0.1"},
         BadCase{"StepAboveLimit",
                 R"({"time": {"step": 5e-5},
                     "contact": {"stiffness_particle": 1e7, "stiffness_wall": 1.3e7}})",
@@ -157,7 +175,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "time, 0.000109341 s at time.impact_speed 1 m/s); 2.18682e-06 s (50 steps) is "
                 "accurate, or use \"auto\"; got 5e-05"},
         BadCase{"UnknownSetPath", "{}", "--set cavity.lenght=0.07",
-                "--set cavity.lenght=0.07: 'cavity.lenght' unknown key; did you mean "
+                "FILE: --set cavity.lenght=0.07: 'cavity.lenght' unknown key; did you mean "
                 "'cavity.length'?"},
         BadCase{"UnknownMaterial", R"({"particles": {"material": "gold"}})", "",
                 "FILE: /particles/material: unknown material; the library has \"acrylic\", "
@@ -198,7 +216,7 @@ TEST_F(Cli, UnstableRunStopsWithDiagnosis) {
   EXPECT_EQ(o.exitCode, 1);
   EXPECT_NE(o.err.find("unstable simulation: overlap / radius = "), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("at contact "), std::string::npos) << o.err;
-  EXPECT_NE(o.err.find("stage 'settling, contact forces'"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find(", contact forces'"), std::string::npos) << o.err;  // phase and stage
   EXPECT_NE(o.err.find("so the contacts are too soft for it"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(dir_ / "run" / "result.json"));
 }
@@ -207,6 +225,9 @@ TEST_F(Cli, MissingFileAndBadCommandLine) {
   Outcome o = granudamp("validate " + (dir_ / "absent.json").string());
   EXPECT_EQ(o.exitCode, 2);
   EXPECT_NE(o.err.find("absent.json: cannot open the file for reading"), std::string::npos);
+  o = granudamp("validate " + dir_.string());
+  EXPECT_EQ(o.exitCode, 2);
+  EXPECT_NE(o.err.find(dir_.string() + ": not a regular file"), std::string::npos) << o.err;
   o = granudamp("run " + quickCase());  // no --out
   EXPECT_EQ(o.exitCode, 2);
   EXPECT_NE(o.err.find("--out is required"), std::string::npos) << o.err;

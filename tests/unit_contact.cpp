@@ -95,6 +95,22 @@ TEST(ContactKernel, TangentialForceOpposesSlipAndIsCappedAtCoulomb) {
   EXPECT_LT(stick.tangential.norm(), mu * (-stick.force.dot(n)));
 }
 
+// A stuck spring whose contact normal turns is carried into the new tangent plane with its
+// length kept (LAMMPS), so a rolling pair neither gains nor loses tangential load.
+TEST(ContactKernel, SpringFollowsARotatingNormalKeepingItsLength) {
+  Probe p = probe(10.0);  // a large mu: stays stuck
+  const double delta = 2e-5;
+  const Vec3 n0(0, -1, 0);
+  evaluateContact<Damped>(p.c, 1e-3, n0, delta, Vec3(0.01, 0, 0), 1e-6, p.h, p.ledger);
+  const double length = p.h.spring.norm();
+  ASSERT_GT(length, 0.0);
+  const double angle = 0.3;
+  const Vec3 n1(std::sin(angle), -std::cos(angle), 0);
+  evaluateContact<Damped>(p.c, 1e-3, n1, delta, Vec3::Zero(), 1e-6, p.h, p.ledger);
+  EXPECT_NEAR(p.h.spring.norm(), length, 1e-12 * length);
+  EXPECT_NEAR(p.h.spring.dot(n1), 0.0, 1e-12 * length);
+}
+
 // In the world, a pair's forces are equal and opposite and the torques follow eq. (11).
 TEST(ContactKernel, PairLoopObeysNewtonsThirdLaw) {
   Scene scene = testing::isolatedScene(2, 0.077, 0.5);

@@ -67,9 +67,11 @@ TEST(NeighborList, RebuildsOnlyAfterHalfTheSkin) {
   EXPECT_FALSE(list.needsRebuild(p.position, 0.01 - 0.0002));
 }
 
+// A full close-packed lattice: no overlap, all inside, seeded; and Figure 8's largest
+// spheres (20 of r = 6.5 mm at lambda = 0.092) fit the 58 mm cavity.
 TEST(Placement, NoOverlapInsideTheCavityAndSeeded) {
   Scene scene;
-  scene.species = {Species{0.003, testing::acrylic(), 300}};
+  scene.species = {Species{0.003, testing::acrylic(), 393}};
   const ParticleStore p = placeParticles(scene);
   for (int i = 0; i < p.size(); ++i) {
     const Vec3 x = p.position.col(i);
@@ -83,9 +85,10 @@ TEST(Placement, NoOverlapInsideTheCavityAndSeeded) {
   }
   scene.seed = 2;
   EXPECT_NE(placeParticles(scene).position, p.position);
-  EXPECT_EQ(placementCapacity(scene.cavity, 0.003), 324);
-  scene.species[0].count = 325;
+  EXPECT_EQ(placementCapacity(scene.cavity, 0.003), 393);
+  scene.species[0].count = 394;
   EXPECT_THROW(placeParticles(scene), std::invalid_argument);
+  EXPECT_GE(placementCapacity(scene.cavity, 0.0065), 20);
 }
 
 }  // namespace

@@ -36,8 +36,9 @@ void stir(World& world, double speed) {
 }
 
 // alpha = 0, mu = 0, c = 0: 120 particles colliding in the Table-1 cavity (with gravity and
-// the primary free to move) keep their total energy. 1e5 steps of 2 us hold some 3000
-// collisions, each resolved in about 50 steps; the symplectic Verlet error stays bounded.
+// the primary free to move) keep their total energy over 1e5 steps of 1 us (about 100 steps
+// per collision; the drift of the symplectic Verlet scheme stays bounded and falls as dt^2).
+// The drift is measured against the kinetic energy put in: gravity's zero is arbitrary.
 TEST(EnergyConservation, ElasticFrictionlessBoxKeepsTotalEnergy) {
   FloatingPointTraps traps;
   Scene scene = table1Box(120);
@@ -45,21 +46,23 @@ TEST(EnergyConservation, ElasticFrictionlessBoxKeepsTotalEnergy) {
   scene.contact.friction = 0.0;
   scene.primary.damping = 0.0;
   scene.excitation.amplitude = 0.0;
+  scene.time.step = 1.0e-6;
   World world(scene, placeParticles(scene));
   world.setDrive(CavityDrive::Coupled);
   stir(world, 0.3);
   const EnergyState initial = world.energyState();
+  const double scale = initial.translational;
   double worst = 0.0;
   for (int s = 1; s <= 100'000; ++s) {
     world.step();
     if (s % 1000 == 0) {
-      worst = std::max(worst, std::abs(world.energyState().total() / initial.total() - 1.0));
+      worst = std::max(worst, std::abs(world.energyState().total() - initial.total()) / scale);
     }
   }
   EXPECT_LT(worst, 1e-5);
   // The test is not vacuous: energy moved between its stores.
   const EnergyState final = world.energyState();
-  EXPECT_GT(std::abs(final.gravity - initial.gravity), 1e-3 * initial.total());
+  EXPECT_GT(std::abs(final.gravity - initial.gravity), 1e-2 * scale);
   EXPECT_GT(final.primaryKinetic + final.primarySpring, 0.0);
 }
 

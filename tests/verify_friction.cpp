@@ -85,7 +85,8 @@ TEST(Friction, SlidesUnderTheCoulombForceAboveTheLimit) {
   EXPECT_LT(world.particles().position(0, 0), x0);
 }
 
-// On a still, level floor a resting sphere stays put: no creep, no chatter.
+// On a still, level floor a resting sphere stays put: the walls and the integrator create no
+// spurious tangential force (no creep, no chatter).
 TEST(Friction, RestingSphereNeitherCreepsNorChatters) {
   FloatingPointTraps traps;
   World world = restingSphere(floorScene(0.0, 0.52, TangentialModel::Mindlin), 0.6);
@@ -95,6 +96,23 @@ TEST(Friction, RestingSphereNeitherCreepsNorChatters) {
   EXPECT_LT(drift.norm(), 1e-12);
   EXPECT_LT(world.particles().velocity.col(0).norm(), 1e-9);
   EXPECT_LT(world.particles().angularVelocity.col(0).norm(), 1e-6);
+}
+
+// A sphere launched sliding (v0, no spin) on a still floor: friction turns slip into rolling,
+// which ends at v = 5/7 v0 (rigid-body theory), after which the contact sticks: no creep
+// (zero slip) and no chatter (the speed stays constant; no rolling resistance is modelled).
+TEST(Friction, SlidingSphereEndsRollingAtFiveSevenths) {
+  FloatingPointTraps traps;
+  const double v0 = 0.05;
+  World world = restingSphere(floorScene(0.0, 0.52, TangentialModel::Mindlin), 0.6);
+  world.mutableParticles().velocity(0, 0) = v0;
+  world.refreshForces();
+  const Motion late = measure(world, 0.1, 0.2);
+  const auto& p = world.particles();
+  EXPECT_NEAR(p.velocity(0, 0) / (5.0 / 7.0 * v0), 1.0, 1e-3);
+  EXPECT_LT(std::abs(late.slipVelocity), 1e-7);
+  EXPECT_LT(std::abs(late.acceleration), 1e-6);
+  EXPECT_NEAR(-p.angularVelocity(2, 0) * kRadius / p.velocity(0, 0), 1.0, 1e-5);
 }
 
 // The regularized sliding law (eq. (9) made linear below v_reg) cannot stick: to carry the

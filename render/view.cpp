@@ -1,0 +1,101 @@
+#include "view.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace granudamp {
+
+namespace {
+
+Eigen::Matrix4f lookAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target,
+                       const Eigen::Vector3f& up) {
+  const Eigen::Vector3f f = (target - eye).normalized();
+  const Eigen::Vector3f s = f.cross(up).normalized();
+  const Eigen::Vector3f u = s.cross(f);
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<1, 3>(0, 0) = s.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -s.dot(eye);
+  m(1, 3) = -u.dot(eye);
+  m(2, 3) = f.dot(eye);
+  return m;
+}
+
+Eigen::Matrix4f ortho(float halfWidth, float halfHeight, float nearPlane, float farPlane) {
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m(0, 0) = 1.0f / halfWidth;
+  m(1, 1) = 1.0f / halfHeight;
+  m(2, 2) = -2.0f / (farPlane - nearPlane);
+  m(2, 3) = -(farPlane + nearPlane) / (farPlane - nearPlane);
+  return m;
+}
+
+Eigen::Matrix4f perspective(float fovY, float aspect, float nearPlane, float farPlane) {
+  const float t = 1.0f / std::tan(0.5f * fovY);
+  Eigen::Matrix4f m = Eigen::Matrix4f::Zero();
+  m(0, 0) = t / aspect;
+  m(1, 1) = t;
+  m(2, 2) = (farPlane + nearPlane) / (nearPlane - farPlane);
+  m(2, 3) = 2.0f * farPlane * nearPlane / (nearPlane - farPlane);
+  m(3, 2) = -1.0f;
+  return m;
+}
+
+}  // namespace
+
+Camera frameCavity(ViewKind kind, double xMin, double xMax, double height, double width,
+                   double aspect) {
+  const Eigen::Vector3f centre(static_cast<float>(0.5 * (xMin + xMax)),
+                               static_cast<float>(0.5 * height), static_cast<float>(0.5 * width));
+  const float lengthX = static_cast<float>(xMax - xMin);
+  const float a = static_cast<float>(aspect);
+  const float margin = 1.12f;
+  Camera c;
+  const float depth = 4.0f * (lengthX + static_cast<float>(height + width));
+  switch (kind) {
+    case ViewKind::Side: {  // looking along -z: x to the right, y up
+      c.view = lookAt(centre + Eigen::Vector3f(0, 0, depth / 2), centre, Eigen::Vector3f::UnitY());
+      const float halfH = 0.5f * margin * std::max(static_cast<float>(height), lengthX / a);
+      c.projection = ortho(halfH * a, halfH, 0.01f * depth, depth);
+      break;
+    }
+    case ViewKind::Top: {  // looking down -y: x to the right, z towards the bottom
+      c.view = lookAt(centre + Eigen::Vector3f(0, depth / 2, 0), centre, -Eigen::Vector3f::UnitZ());
+      const float halfH = 0.5f * margin * std::max(static_cast<float>(width), lengthX / a);
+      c.projection = ortho(halfH * a, halfH, 0.01f * depth, depth);
+      break;
+    }
+    case ViewKind::Perspective: {
+      c.orthographic = false;
+      const float radius = 0.5f * std::sqrt(lengthX * lengthX + static_cast<float>(height * height + width * width));
+      const float fov = 0.6f;  // rad, vertical
+      const float fit = radius / std::sin(0.5f * std::min(fov, fov * a)) * 1.05f;
+      const Eigen::Vector3f direction = Eigen::Vector3f(0.55f, 0.6f, 1.0f).normalized();
+      c.view = lookAt(centre + fit * direction, centre, Eigen::Vector3f::UnitY());
+      c.projection = perspective(fov, a, 0.2f * fit, 3.0f * fit);
+      break;
+    }
+  }
+  return c;
+}
+
+ViewKind parseViewKind(const std::string& name) {
+  if (name == "top") return ViewKind::Top;
+  if (name == "side") return ViewKind::Side;
+  if (name == "perspective") return ViewKind::Perspective;
+  throw std::invalid_argument("unknown view '" + name + "' (top, side, perspective)");
+}
+
+const char* viewKindName(ViewKind kind) {
+  switch (kind) {
+    case ViewKind::Top: return "top";
+    case ViewKind::Side: return "side";
+    case ViewKind::Perspective: return "perspective";
+  }
+  return "?";
+}
+
+}  // namespace granudamp
