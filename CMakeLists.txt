@@ -22,6 +22,7 @@ find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 add_subdirectory(engine)
 add_subdirectory(loader)
 add_subdirectory(report)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(GRANUDAMP_BUILD_TESTS)

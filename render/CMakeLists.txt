@@ -1,0 +1,17 @@
+# Offscreen rendering: OSMesa (llvmpipe) context, OpenGL 3.3 core shaders, FreeType text,
+# libpng output. Link OSMesa only, never libGL.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Freetype REQUIRED)
+find_package(PNG REQUIRED)
+
+add_library(granudamp_render STATIC
+  frame_renderer.cpp
+  glyph_atlas.cpp
+  osmesa_context.cpp
+  png_io.cpp
+  view.cpp
+)
+target_include_directories(granudamp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(granudamp_render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA Freetype::Freetype PNG::PNG)
+target_compile_options(granudamp_render PRIVATE ${GRANUDAMP_WARNINGS})
