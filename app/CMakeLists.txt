@@ -1,7 +1,7 @@
 # The thin executable over engine, loader and report.
 add_executable(granudamp main.cpp)
 target_include_directories(granudamp SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(granudamp PRIVATE granudamp_report)
+target_link_libraries(granudamp PRIVATE granudamp_render)
 target_compile_definitions(granudamp PRIVATE GRANUDAMP_VERSION="${PROJECT_VERSION}")
 target_compile_options(granudamp PRIVATE ${GRANUDAMP_WARNINGS})
 # The contract puts the executable in the build folder itself.

@@ -9,9 +9,12 @@
 #include <vector>
 
 #include "case_loader.hpp"
+#include "offscreen_context.hpp"
 #include "result_json.hpp"
 #include "simulation.hpp"
 #include "simulation_error.hpp"
+#include "trajectory_file.hpp"
+#include "trajectory_renderer.hpp"
 
 namespace {
 
@@ -48,7 +51,17 @@ int runCommand(const std::string& casePath, const std::string& outDir,
   std::cerr << "granudamp run: " << loaded.derived.particleCount << " particles, step "
             << scene.time.step << " s, settle " << scene.time.settle << " s + excite "
             << scene.time.duration << " s\n";
-  const RunResult result = runSimulation(scene);
+  RunResult result;
+  if (loaded.output.trajectory) {
+    TrajectoryWriter writer(outDir, scene);
+    const FrameRecorder recorder{
+        frameSteps(scene, loaded.output.frameInterval, loaded.output.span),
+        [&writer](const World& world) { writer.append(world); }};
+    result = runSimulation(scene, &recorder);
+    writer.finish();
+  } else {
+    result = runSimulation(scene);
+  }
   const std::string path = (fs::path(outDir) / "result.json").string();
   writeFileAtomically(path, runResultToJson(result, loaded).dump(2) + "\n");
   std::printf("rms_displacement %.6g m, max %.6g m, power_input %.4g W\n",
@@ -58,6 +71,25 @@ int runCommand(const std::string& casePath, const std::string& outDir,
   std::printf("%ld steps in %.2f s, %.3g particle-steps/s; wrote %s\n",
               result.settleSteps + result.excitedSteps, result.wallSeconds,
               result.particleStepsPerSecond, path.c_str());
+  if (loaded.output.render) {
+    const std::string frames = (fs::path(outDir) / "frames").string();
+    const RenderSummary summary = renderTrajectory(outDir, frames, loaded.output.rendering);
+    std::printf("rendered %d frames into %s (%.1f ms draw + %.1f ms encode per frame)\n",
+                summary.frames, frames.c_str(), 1e3 * summary.renderSeconds / summary.frames,
+                1e3 * summary.encodeSeconds / summary.frames);
+  }
+  return 0;
+}
+
+int renderCommand(const std::string& runDir, const std::string& outDir,
+                  const RenderSettings& settings) {
+  readTrajectory(runDir, false);  // the index is sound before anything is written
+  prepareOutputDirectory(outDir);
+  const RenderSummary summary = renderTrajectory(runDir, outDir, settings);
+  std::printf("rendered %d frames into %s (%.1f ms draw + %.1f ms encode per frame)%s%s\n",
+              summary.frames, outDir.c_str(), 1e3 * summary.renderSeconds / summary.frames,
+              1e3 * summary.encodeSeconds / summary.frames,
+              summary.contactSheet.empty() ? "" : "; contact sheet ", summary.contactSheet.c_str());
   return 0;
 }
 
@@ -91,6 +123,23 @@ int main(int argc, char** argv) {
       app.add_subcommand("validate", "check a case and print it with defaults filled in");
   addCaseOptions(validate);
 
+  std::string runDir, view = "perspective", colour = "speed";
+  RenderSettings rendering;
+  bool noContactSheet = false;
+  CLI::App* render = app.add_subcommand("render", "turn a run's trajectory into PNG frames");
+  render->add_option("DIR", runDir, "a run's output directory (holding trajectory.json)")->required();
+  render->add_option("--out", outDir, "directory for the frames")->required();
+  render->add_option("--view", view, "perspective, side (x-y) or top (x-z)")
+      ->check(CLI::IsMember({"perspective", "side", "top"}));
+  render->add_option("--colour", colour, "speed, contact or single")
+      ->check(CLI::IsMember({"speed", "contact", "single"}));
+  render->add_option("--width", rendering.width, "pixels")->check(CLI::Range(16, 8192));
+  render->add_option("--height", rendering.height, "pixels")->check(CLI::Range(16, 8192));
+  render->add_option("--speed-max", rendering.speedMax, "m/s, top of the colour bar (0: auto)")
+      ->check(CLI::NonNegativeNumber);
+  render->add_flag("--vtk", rendering.vtk, "also write VTK PolyData and a .pvd for ParaView");
+  render->add_flag("--no-contact-sheet", noContactSheet, "skip contact_sheet.png");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -105,9 +154,23 @@ int main(int argc, char** argv) {
   try {
     if (run->parsed()) return runCommand(casePath, outDir, overrides);
     if (validate->parsed()) return validateCommand(casePath, overrides);
+    if (render->parsed()) {
+      rendering.view = view == "side" ? ViewChoice::Side
+                       : view == "top" ? ViewChoice::Top : ViewChoice::Perspective;
+      rendering.colour = colour == "contact" ? ColourChoice::Contact
+                         : colour == "single" ? ColourChoice::Single : ColourChoice::Speed;
+      rendering.contactSheet = !noContactSheet;
+      return renderCommand(runDir, outDir, rendering);
+    }
   } catch (const CaseError& e) {
     for (const std::string& line : e.problems()) std::cerr << line << "\n";
     return kBadInput;
+  } catch (const TrajectoryError& e) {
+    std::cerr << e.what() << "\n";
+    return kBadInput;
+  } catch (const RenderError& e) {
+    std::cerr << "granudamp: rendering failed: " << e.what() << "\n";
+    return kFailure;
   } catch (const BadInput& e) {
     std::cerr << e.what() << "\n";
     return kBadInput;

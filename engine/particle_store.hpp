@@ -12,6 +12,7 @@ struct ParticleStore {
   Matrix3X angularVelocity;  // rad/s
   Matrix3X force;            // N, total including gravity, from the last force evaluation
   Matrix3X torque;           // N m
+  Eigen::Matrix4Xd orientation;  // unit quaternion (w, x, y, z), body to lab; for output only
   Eigen::VectorXd radius;      // m
   Eigen::VectorXd mass;        // kg
   Eigen::VectorXd invMass;     // 1/kg
@@ -27,6 +28,8 @@ struct ParticleStore {
     angularVelocity.setZero(3, n);
     force.setZero(3, n);
     torque.setZero(3, n);
+    orientation.setZero(4, n);
+    orientation.row(0).setOnes();
     radius.setZero(n);
     mass.setZero(n);
     invMass.setZero(n);

@@ -54,10 +54,24 @@ std::uint64_t stateHash(const World& world) {
   return hash;
 }
 
-RunResult runSimulation(const Scene& scene) {
+std::vector<long> frameSteps(const Scene& scene, double interval, double span) {
+  const double dt = scene.time.step;
+  const long last = std::lround(scene.time.duration / dt);
+  std::vector<long> steps;
+  const double start = std::max(0.0, scene.time.duration - span);
+  for (long k = 0;; ++k) {
+    const long step = std::lround((start + static_cast<double>(k) * interval) / dt);
+    if (step > last) break;
+    if (step >= 1 && (steps.empty() || step > steps.back())) steps.push_back(step);
+  }
+  return steps;
+}
+
+RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
   World world(scene, placeParticles(scene));
+  world.trackOrientation(recorder != nullptr);
   RunResult r;
   r.particleCount = world.particles().size();
   r.timeStep = scene.time.step;
@@ -74,8 +88,13 @@ RunResult runSimulation(const Scene& scene) {
   r.excitedSteps = r.window.lastStep;
   double sumSquares = 0.0;
   double wallWorkAtWindow = 0.0;
+  std::size_t nextFrame = 0;
   for (long s = 1; s <= r.excitedSteps; ++s) {
     world.step();
+    if (recorder && nextFrame < recorder->steps.size() && recorder->steps[nextFrame] == s) {
+      recorder->capture(world);
+      ++nextFrame;
+    }
     if (s == r.window.firstStep) wallWorkAtWindow = world.ledger().wallWork;
     if (s > r.window.firstStep) {
       const double x = world.cavityPosition();

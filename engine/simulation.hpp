@@ -1,6 +1,8 @@
 #pragma once
 // One run of the paper's procedure: settle under gravity, excite, measure.
 #include <cstdint>
+#include <functional>
+#include <vector>
 
 #include "energy.hpp"
 #include "scene.hpp"
@@ -50,10 +52,20 @@ struct RunResult {
   ActiveTerms active;
 };
 
+// Captures frames during the excited phase (trajectories): after each listed excited step
+// (increasing), `capture` sees the world. The engine knows no file format.
+struct FrameRecorder {
+  std::vector<long> steps;
+  std::function<void(const World&)> capture;
+};
+
+// Excited steps of frames every `interval` seconds over the last `span` seconds.
+std::vector<long> frameSteps(const Scene& scene, double interval, double span);
+
 // FNV-1a over the bytes of the particle and cavity state: equal hashes, equal states.
 std::uint64_t stateHash(const World& world);
 
 // Throws SimulationError (with a diagnosis) when the run becomes unstable.
-RunResult runSimulation(const Scene& scene);
+RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder = nullptr);
 
 }  // namespace granudamp

@@ -143,6 +143,12 @@ void World::step() {
 
   ++step_;
   particles_.position += dt_ * particles_.velocity;
+  // For the eye only: every kOrientationInterval steps, turn by the current (half-step)
+  // angular velocity over that interval; 1% of the step's cost instead of 15%.
+  constexpr int kOrientationInterval = 8;
+  if (trackOrientation_ && rotation_ && step_ % kOrientationInterval == 0) {
+    rotateOrientations(kOrientationInterval * dt_);
+  }
   moveCavity();
   times_.drift += secondsSince(mark);
 
@@ -168,6 +174,20 @@ void World::kick() {
         half * (particles_.torque * particles_.invInertia.asDiagonal());
   }
   if (drive_ == CavityDrive::Coupled) cavityV_ += half * primaryForce_ / scene_.primary.mass;
+}
+
+void World::rotateOrientations(double interval) {
+  for (int i = 0; i < particles_.size(); ++i) {
+    const Vec3 w = particles_.angularVelocity.col(i);
+    const double rate = w.norm();
+    if (rate == 0.0) continue;
+    const double half = 0.5 * rate * interval;
+    const Eigen::Quaterniond turn(Eigen::AngleAxisd(2.0 * half, w / rate));
+    const auto q = particles_.orientation.col(i);
+    Eigen::Quaterniond current(q[0], q[1], q[2], q[3]);
+    current = (turn * current).normalized();  // lab-frame angular velocity: turn on the left
+    particles_.orientation.col(i) << current.w(), current.x(), current.y(), current.z();
+  }
 }
 
 void World::moveCavity() {

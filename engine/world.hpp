@@ -41,6 +41,8 @@ class World {
   void step();
   // Recomputes the forces of a state set by hand (tests), without advancing anything.
   void refreshForces();
+  // Orientations are integrated only when asked (they feed trajectories, not the dynamics).
+  void trackOrientation(bool on) { trackOrientation_ = on; }
 
   EnergyState energyState() const;
   const EnergyLedger& ledger() const { return ledger_; }
@@ -72,6 +74,7 @@ class World {
 
   void kick();
   void moveCavity();
+  void rotateOrientations(double angleStep);
   void computeForces(double dt);  // dt = 0: evaluate only, no spring advance, no work booked
   template <class Model> void pairForces(double dt);
   template <class Model> void wallForces(double dt);
@@ -91,6 +94,7 @@ class World {
   std::vector<char> outside_;                 // ever left the cavity
   AnyModel model_;
   bool rotation_ = false;
+  bool trackOrientation_ = false;
 
   double dt_;
   double omega_;

@@ -152,6 +152,9 @@ class Validator {
           fail(k.path, "must be one of " + list + ", got " + shown(v));
         }
         return;
+      case KeyType::Boolean:
+        if (!v.is_boolean()) fail(k.path, "must be true or false, got " + shown(v));
+        return;
       case KeyType::Material:
         if (v.is_string()) {
           if (!findMaterial(v.get<std::string>())) {
@@ -409,6 +412,7 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
   s.time.duration = number("time.duration");
   s.time.window = number("time.window");
 
+  const double period = 1.0 / s.excitation.frequency;
   // Cross-field checks, all reported together.
   const double diameter = 2.0 * species.radius;
   if (diameter >= std::min({s.cavity.length, s.cavity.height, s.cavity.width})) {
@@ -425,7 +429,6 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
                  std::to_string(d.placementCapacity));
     }
   }
-  const double period = 1.0 / s.excitation.frequency;
   if (s.time.window > s.time.duration) {
     v.fail("time.window", "must not exceed time.duration (" + formatNumber(s.time.duration) +
                               " s), got " + formatNumber(s.time.window));
@@ -477,6 +480,30 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
                         "time.duration, above the limit of 1e11, got " + formatNumber(d.timeStep));
   }
   s.time.step = d.timeStep;
+
+  OutputSettings& o = out.output;
+  o.render = get("output.render.enabled").get<bool>();
+  o.trajectory = o.render || get("output.trajectory.enabled").get<bool>();
+  o.frameInterval = has("output.trajectory.interval")
+                        ? number("output.trajectory.interval")
+                        : period / number("output.trajectory.frames_per_period");
+  o.span = std::min(number("output.trajectory.periods") * period, s.time.duration);
+  if (o.frameInterval < d.timeStep) {
+    v.fail(has("output.trajectory.interval") ? "output.trajectory.interval"
+                                             : "output.trajectory.frames_per_period",
+           "frames would be closer than one time step (" + formatNumber(d.timeStep) + " s)");
+  }
+  RenderSettings& rs = o.rendering;
+  const std::string view = get("output.render.view").get<std::string>();
+  rs.view = view == "side" ? ViewChoice::Side : view == "top" ? ViewChoice::Top : ViewChoice::Perspective;
+  rs.width = get("output.render.width").get<int>();
+  rs.height = get("output.render.height").get<int>();
+  const std::string colour = get("output.render.colour").get<std::string>();
+  rs.colour = colour == "contact" ? ColourChoice::Contact
+              : colour == "single" ? ColourChoice::Single : ColourChoice::Speed;
+  rs.speedMax = has("output.render.speed_max") ? number("output.render.speed_max") : 0.0;
+  rs.contactSheet = get("output.render.contact_sheet").get<bool>();
+  rs.vtk = get("output.render.vtk").get<bool>();
   if (!v.ok()) throw CaseError(v.problems());
   out.resolved = std::move(resolved);
   return out;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "output_settings.hpp"
 #include "scene.hpp"
 
 namespace granudamp {
@@ -39,6 +40,7 @@ struct LoadedCase {
   nlohmann::json resolved;  // the case with every default filled in (itself a valid case)
   Scene scene;
   DerivedValues derived;
+  OutputSettings output;
 };
 
 // Reads and parses a JSON file; syntax errors carry line:column.

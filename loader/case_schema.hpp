@@ -14,6 +14,7 @@ enum class KeyType {
   String,        // one of `choices`
   NumberOrAuto,  // a number or the string "auto"
   Material,      // a library name or an object {density, youngs_modulus, poisson_ratio}
+  Boolean,
 };
 
 struct KeySpec {

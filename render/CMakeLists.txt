@@ -10,8 +10,9 @@ add_library(granudamp_render STATIC
   glyph_atlas.cpp
   osmesa_context.cpp
   png_io.cpp
+  trajectory_renderer.cpp
   view.cpp
 )
 target_include_directories(granudamp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(granudamp_render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA Freetype::Freetype PNG::PNG)
+target_link_libraries(granudamp_render PUBLIC granudamp_report PRIVATE PkgConfig::OSMESA Freetype::Freetype PNG::PNG)
 target_compile_options(granudamp_render PRIVATE ${GRANUDAMP_WARNINGS})

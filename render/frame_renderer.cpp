@@ -262,7 +262,8 @@ struct FrameRenderer::Impl {
       smallText->layout(formatValue(s.colourBar.max), labelX, y0 + 0.3f * line, ink, labels);
       smallText->layout(formatValue(s.colourBar.min), labelX, y0 + h + 0.3f * line, ink, labels);
       const float labelWidth = smallText->width(s.colourBar.label);
-      smallText->layout(s.colourBar.label, std::min(x0 + w - labelWidth, x0 - 0.2f * w),
+      smallText->layout(s.colourBar.label,
+                        static_cast<float>(width) - labelWidth - 0.02f * static_cast<float>(height),
                         y0 + h + 1.5f * line, ink, labels);
     }
     glDisable(GL_DEPTH_TEST);

@@ -1,0 +1,26 @@
+#pragma once
+// What a run writes besides result.json: a trajectory, and frames rendered from it.
+
+namespace granudamp {
+
+enum class ViewChoice { Perspective, Side, Top };
+enum class ColourChoice { Speed, Contact, Single };
+
+struct RenderSettings {
+  ViewChoice view = ViewChoice::Perspective;
+  int width = 1280, height = 720;  // pixels
+  ColourChoice colour = ColourChoice::Speed;
+  double speedMax = 0.0;           // m/s, top of the colour bar; 0: the 98th percentile
+  bool contactSheet = true;
+  bool vtk = false;                // also write VTK PolyData (.vtp per frame + .pvd) for ParaView
+};
+
+struct OutputSettings {
+  bool trajectory = false;
+  double frameInterval = 0.0;  // s
+  double span = 0.0;           // s, the last part of the excited time that is recorded
+  bool render = false;         // render DIR/frames after the run
+  RenderSettings rendering;
+};
+
+}  // namespace granudamp

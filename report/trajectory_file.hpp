@@ -1,0 +1,68 @@
+#pragma once
+// Trajectory files: DIR/trajectory.bin (frames of float32 particle records) and
+// DIR/trajectory.json (the index: format, version, particles, cavity, excitation, per-frame
+// time, phase, cavity displacement, floor contacts). Layout in docs/trajectory.md.
+#include <cstdint>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "scene.hpp"
+#include "world.hpp"
+
+namespace granudamp {
+
+inline constexpr int kTrajectoryVersion = 1;
+inline constexpr int kFloatsPerParticle = 10;  // position xyz, orientation wxyz, velocity xyz
+
+class TrajectoryError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct TrajectoryFrame {
+  double time = 0.0;       // s, from the start of the excitation
+  double phase = 0.0;      // degrees, w t mod 360
+  double cavityX = 0.0;    // m
+  double cavityV = 0.0;    // m/s
+  int floorContacts = 0;   // particles touching the floor
+};
+
+struct Trajectory {
+  int particleCount = 0;
+  std::vector<float> radii;  // m
+  double length = 0.0, height = 0.0, width = 0.0;  // m
+  ExcitationMode mode = ExcitationMode::Base;
+  double amplitude = 0.0, frequency = 0.0;
+  std::vector<TrajectoryFrame> frames;
+  std::vector<float> records;  // frames x particles x kFloatsPerParticle
+
+  const float* frameRecords(std::size_t frame) const {
+    return &records[frame * static_cast<std::size_t>(particleCount) * kFloatsPerParticle];
+  }
+};
+
+// Streams frames to DIR/trajectory.bin; finish() writes the index (atomically, last).
+class TrajectoryWriter {
+ public:
+  TrajectoryWriter(const std::string& dir, const Scene& scene);
+  void append(const World& world);
+  void finish();
+  std::size_t frameCount() const { return frames_.size(); }
+
+ private:
+  std::string dir_;
+  Scene scene_;
+  std::ofstream binary_;
+  std::vector<TrajectoryFrame> frames_;
+  std::vector<float> buffer_;
+};
+
+// Reads DIR; a missing file, a wrong format or an older version is a TrajectoryError.
+// withRecords = false reads and checks the index only.
+Trajectory readTrajectory(const std::string& dir, bool withRecords = true);
+
+int countFloorContacts(const float* records, const std::vector<float>& radii);
+
+}  // namespace granudamp
