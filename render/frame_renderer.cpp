@@ -30,6 +30,12 @@ std::array<float, 3> colourMap(float t) {
           stops[i][2] + f * (stops[i + 1][2] - stops[i][2])};
 }
 
+Camera frameCamera(const FrameScene& s, ViewChoice view, int width, int height) {
+  const double pad = std::max(s.length, s.height) * 0.02;
+  return frameCavity(view, s.motionMin - pad, s.motionMax + s.length + pad, s.height, s.width,
+                     static_cast<double>(width) / static_cast<double>(height));
+}
+
 namespace {
 
 GLuint compile(GLenum type, const char* source) {
@@ -74,7 +80,7 @@ std::string formatValue(float v) {
 
 struct FrameRenderer::Impl {
   int width, height;
-  ViewKind view;
+  ViewChoice view;
   GLuint msaaFbo = 0, msaaColour = 0, msaaDepth = 0, resolveFbo = 0, resolveColour = 0;
   GLuint sphereProgram = 0, flatProgram = 0, overlayProgram = 0;
   GLuint sphereVao = 0, cornerVbo = 0, instanceVbo = 0;
@@ -84,7 +90,7 @@ struct FrameRenderer::Impl {
   std::vector<int> order;
   std::vector<GlyphQuadVertex> overlay;
 
-  Impl(int w, int h, ViewKind v) : width(w), height(h), view(v) {
+  Impl(int w, int h, ViewChoice v) : width(w), height(h), view(v) {
     MaskedFloatingPointTraps masked;
     constexpr int kSamples = 4;
     glGenRenderbuffers(1, &msaaColour);
@@ -294,10 +300,7 @@ struct FrameRenderer::Impl {
 
   Image render(const FrameScene& s) {
     MaskedFloatingPointTraps masked;
-    const double pad = std::max(s.length, s.height) * 0.02;
-    const Camera camera = frameCavity(view, s.motionMin - pad, s.motionMax + s.length + pad,
-                                      s.height, s.width,
-                                      static_cast<double>(width) / static_cast<double>(height));
+    const Camera camera = frameCamera(s, view, width, height);
     const Eigen::Matrix4f viewProjection = camera.projection * camera.view;
     glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo);
     glViewport(0, 0, width, height);
@@ -379,7 +382,7 @@ struct FrameRenderer::Impl {
   }
 };
 
-FrameRenderer::FrameRenderer(int width, int height, ViewKind view)
+FrameRenderer::FrameRenderer(int width, int height, ViewChoice view)
     : impl_(std::make_unique<Impl>(width, height, view)) {}
 FrameRenderer::~FrameRenderer() = default;
 Image FrameRenderer::render(const FrameScene& scene) { return impl_->render(scene); }

@@ -33,13 +33,16 @@ struct FrameScene {
   ColourBar colourBar;
 };
 
+// The camera a frame of `scene` is drawn with: the cavity and its motion range, framed.
+Camera frameCamera(const FrameScene& scene, ViewChoice view, int width, int height);
+
 // The colour map used for speeds (perceptually ordered, dark blue to yellow), t in [0, 1].
 std::array<float, 3> colourMap(float t);
 
 class FrameRenderer {
  public:
   // Needs a current OffscreenContext. Throws RenderError.
-  FrameRenderer(int width, int height, ViewKind view);
+  FrameRenderer(int width, int height, ViewChoice view);
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;

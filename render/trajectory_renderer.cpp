@@ -22,15 +22,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-ViewKind viewOf(ViewChoice v) {
-  switch (v) {
-    case ViewChoice::Side: return ViewKind::Side;
-    case ViewChoice::Top: return ViewKind::Top;
-    case ViewChoice::Perspective: break;
-  }
-  return ViewKind::Perspective;
-}
-
 float relativeSpeed(const float* record, double cavityV) {
   const double vx = record[7] - cavityV;
   return static_cast<float>(std::sqrt(vx * vx + record[8] * record[8] + record[9] * record[9]));
@@ -175,7 +166,7 @@ RenderSummary renderTrajectory(const std::string& runDir, const std::string& out
   std::vector<float> positions, orientations, colours;
   json frames = json::array();
   {
-    FrameRenderer renderer(settings.width, settings.height, viewOf(settings.view));
+    FrameRenderer renderer(settings.width, settings.height, settings.view);
     for (std::size_t k = 0; k < t.frames.size(); ++k) {
       Clock::time_point mark = Clock::now();
       splitRecords(t, k, positions, orientations);
@@ -204,7 +195,7 @@ RenderSummary renderTrajectory(const std::string& runDir, const std::string& out
     sheet.width = columns * tileW;
     sheet.height = rows * tileH;
     sheet.rgba.assign(4 * static_cast<std::size_t>(sheet.width) * sheet.height, 255);
-    FrameRenderer tiles(tileW, tileH, viewOf(settings.view));
+    FrameRenderer tiles(tileW, tileH, settings.view);
     for (int tile = 0; tile < columns * rows; ++tile) {
       const double wanted = end - period + period * tile / (columns * rows);
       std::size_t best = 0;

@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace granudamp {
 
@@ -46,7 +45,7 @@ Eigen::Matrix4f perspective(float fovY, float aspect, float nearPlane, float far
 
 }  // namespace
 
-Camera frameCavity(ViewKind kind, double xMin, double xMax, double height, double width,
+Camera frameCavity(ViewChoice kind, double xMin, double xMax, double height, double width,
                    double aspect) {
   const Eigen::Vector3f centre(static_cast<float>(0.5 * (xMin + xMax)),
                                static_cast<float>(0.5 * height), static_cast<float>(0.5 * width));
@@ -56,19 +55,19 @@ Camera frameCavity(ViewKind kind, double xMin, double xMax, double height, doubl
   Camera c;
   const float depth = 4.0f * (lengthX + static_cast<float>(height + width));
   switch (kind) {
-    case ViewKind::Side: {  // looking along -z: x to the right, y up
+    case ViewChoice::Side: {  // looking along -z: x to the right, y up
       c.view = lookAt(centre + Eigen::Vector3f(0, 0, depth / 2), centre, Eigen::Vector3f::UnitY());
       const float halfH = 0.5f * margin * std::max(static_cast<float>(height), lengthX / a);
       c.projection = ortho(halfH * a, halfH, 0.01f * depth, depth);
       break;
     }
-    case ViewKind::Top: {  // looking down -y: x to the right, z towards the bottom
+    case ViewChoice::Top: {  // looking down -y: x to the right, z towards the bottom
       c.view = lookAt(centre + Eigen::Vector3f(0, depth / 2, 0), centre, -Eigen::Vector3f::UnitZ());
       const float halfH = 0.5f * margin * std::max(static_cast<float>(width), lengthX / a);
       c.projection = ortho(halfH * a, halfH, 0.01f * depth, depth);
       break;
     }
-    case ViewKind::Perspective: {
+    case ViewChoice::Perspective: {
       c.orthographic = false;
       const float radius = 0.5f * std::sqrt(lengthX * lengthX + static_cast<float>(height * height + width * width));
       const float fov = 0.6f;  // rad, vertical
@@ -82,20 +81,12 @@ Camera frameCavity(ViewKind kind, double xMin, double xMax, double height, doubl
   return c;
 }
 
-ViewKind parseViewKind(const std::string& name) {
-  if (name == "top") return ViewKind::Top;
-  if (name == "side") return ViewKind::Side;
-  if (name == "perspective") return ViewKind::Perspective;
-  throw std::invalid_argument("unknown view '" + name + "' (top, side, perspective)");
-}
-
-const char* viewKindName(ViewKind kind) {
-  switch (kind) {
-    case ViewKind::Top: return "top";
-    case ViewKind::Side: return "side";
-    case ViewKind::Perspective: return "perspective";
-  }
-  return "?";
+Eigen::Vector2f projectToPixel(const Camera& camera, const Eigen::Vector3f& point, int width,
+                               int height) {
+  const Eigen::Vector4f clip = camera.projection * camera.view * point.homogeneous();
+  const float x = clip.x() / clip.w(), y = clip.y() / clip.w();
+  return {0.5f * (x + 1.0f) * static_cast<float>(width),
+          0.5f * (1.0f - y) * static_cast<float>(height)};
 }
 
 }  // namespace granudamp

@@ -2,11 +2,10 @@
 // Cameras framing the cavity: the paper's views (top: the horizontal x-z plane; side: x-y)
 // and a perspective three-quarter view. Framing follows the cavity and its motion range.
 #include <Eigen/Core>
-#include <string>
+
+#include "output_settings.hpp"
 
 namespace granudamp {
-
-enum class ViewKind { Top, Side, Perspective };
 
 struct Camera {
   Eigen::Matrix4f view = Eigen::Matrix4f::Identity();
@@ -15,10 +14,11 @@ struct Camera {
 };
 
 // Box [xMin, xMax] x [0, H] x [0, W] in the lab frame must fit in an image of the aspect.
-Camera frameCavity(ViewKind kind, double xMin, double xMax, double height, double width,
+Camera frameCavity(ViewChoice kind, double xMin, double xMax, double height, double width,
                    double aspect);
 
-ViewKind parseViewKind(const std::string& name);  // "top", "side", "perspective"
-const char* viewKindName(ViewKind kind);
+// Pixel (x right, y down, pixel centres at +0.5) where a lab-frame point lands.
+Eigen::Vector2f projectToPixel(const Camera& camera, const Eigen::Vector3f& point, int width,
+                               int height);
 
 }  // namespace granudamp

@@ -33,3 +33,18 @@ target_link_libraries(unit_schema PRIVATE granudamp_loader GTest::gtest_main)
 target_compile_definitions(unit_schema PRIVATE GRANUDAMP_DOCS="${PROJECT_SOURCE_DIR}/docs")
 target_compile_options(unit_schema PRIVATE ${GRANUDAMP_WARNINGS})
 gtest_discover_tests(unit_schema PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(render_test render_test.cpp)
+target_link_libraries(render_test PRIVATE granudamp_render GTest::gtest_main)
+target_include_directories(render_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(render_test PRIVATE GRANUDAMP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+target_compile_options(render_test PRIVATE ${GRANUDAMP_WARNINGS})
+gtest_discover_tests(render_test PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+
+# CI keeps fig6b's contact sheet (small) as an artefact: build/artefacts/fig6b/frames/.
+add_test(NAME fig6b_contact_sheet
+         COMMAND granudamp run ${PROJECT_SOURCE_DIR}/cases/fig6b.json
+                 --out ${CMAKE_BINARY_DIR}/artefacts/fig6b
+                 --set time.settle=0.2 --set time.duration=0.6
+                 --set output.render.width=640 --set output.render.height=360)
+set_tests_properties(fig6b_contact_sheet PROPERTIES LABELS render)

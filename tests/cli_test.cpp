@@ -221,6 +221,32 @@ TEST_F(Cli, UnstableRunStopsWithDiagnosis) {
   EXPECT_FALSE(fs::exists(dir_ / "run" / "result.json"));
 }
 
+TEST_F(Cli, RunRecordsATrajectoryAndRendersIt) {
+  const fs::path out = dir_ / "run";
+  const Outcome o = granudamp("run " + quickCase() + " --set output.render.enabled=true" +
+                              " --set output.render.width=160 --set output.render.height=90" +
+                              " --set output.trajectory.frames_per_period=8 --out " + out.string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  EXPECT_TRUE(fs::exists(out / "trajectory.json"));
+  EXPECT_TRUE(fs::exists(out / "frames" / "frame_0015.png"));  // 2 periods x 8 frames
+  EXPECT_FALSE(fs::exists(out / "frames" / "frame_0017.png"));
+  EXPECT_TRUE(fs::exists(out / "frames" / "contact_sheet.png"));
+  // Rendering again, into another folder, with other settings.
+  const Outcome again = granudamp("render " + out.string() + " --out " + (dir_ / "top").string() +
+                                  " --view top --colour contact --width 200 --height 100 --vtk");
+  ASSERT_EQ(again.exitCode, 0) << again.err;
+  EXPECT_TRUE(fs::exists(dir_ / "top" / "vtk" / "trajectory.pvd"));
+}
+
+TEST_F(Cli, RenderRefusesAMissingTrajectoryAndWritesNothing) {
+  const Outcome o = granudamp("render " + dir_.string() + " --out " + (dir_ / "frames").string());
+  EXPECT_EQ(o.exitCode, 2);
+  EXPECT_NE(o.err.find("trajectory.json: no trajectory here"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(dir_ / "frames"));
+  const Outcome badView = granudamp("render " + dir_.string() + " --out x --view sideways");
+  EXPECT_EQ(badView.exitCode, 2);
+}
+
 TEST_F(Cli, MissingFileAndBadCommandLine) {
   Outcome o = granudamp("validate " + (dir_ / "absent.json").string());
   EXPECT_EQ(o.exitCode, 2);

@@ -1,0 +1,200 @@
+// The renderer headless: known positions land where the camera says, in their colours; the
+// background stays clear; PNGs decode; a golden image within a pixel tolerance; trajectories
+// round-trip; bad inputs give clear errors.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "frame_renderer.hpp"
+#include "offscreen_context.hpp"
+#include "placement.hpp"
+#include "scene_builders.hpp"
+#include "trajectory_file.hpp"
+#include "trajectory_renderer.hpp"
+
+namespace granudamp {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Render : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { context_ = OffscreenContext::create(); }
+  static void TearDownTestSuite() { context_.reset(); }
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("granudamp-render-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  static std::unique_ptr<OffscreenContext> context_;
+  fs::path dir_;
+};
+std::unique_ptr<OffscreenContext> Render::context_;
+
+// Three particles in pure red, green and blue in the Table-1 cavity.
+struct ThreeSpheres {
+  std::vector<float> positions{0.012f, 0.004f, 0.019f, 0.029f, 0.019f, 0.019f, 0.046f, 0.030f, 0.019f};
+  std::vector<float> radii{0.003f, 0.004f, 0.005f};
+  std::vector<float> colours{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  FrameScene scene() const {
+    FrameScene s;
+    s.count = 3;
+    s.positions = positions.data();
+    s.radii = radii.data();
+    s.colours = colours.data();
+    s.length = 0.058;
+    s.height = 0.038;
+    s.width = 0.038;
+    return s;
+  }
+};
+
+TEST_F(Render, KnownPositionsShowTheirColoursAndTheBackgroundStaysClear) {
+  const ThreeSpheres spheres;
+  for (const ViewChoice view : {ViewChoice::Side, ViewChoice::Top, ViewChoice::Perspective}) {
+    FrameRenderer renderer(320, 180, view);
+    const FrameScene scene = spheres.scene();
+    const Image image = renderer.render(scene);
+    ASSERT_EQ(image.width, 320);
+    ASSERT_EQ(image.height, 180);
+    const Camera camera = frameCamera(scene, view, 320, 180);
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3f centre(spheres.positions[3 * i], spheres.positions[3 * i + 1],
+                                   spheres.positions[3 * i + 2]);
+      const Eigen::Vector2f px = projectToPixel(camera, centre, 320, 180);
+      const std::uint8_t* p = image.pixel(static_cast<int>(px.x()), static_cast<int>(px.y()));
+      // The lit colour keeps its hue: its own channel leads the others clearly.
+      for (int c = 0; c < 3; ++c) {
+        if (c == i) continue;
+        EXPECT_GT(p[i], p[c] + 60) << "view " << static_cast<int>(view) << " sphere " << i;
+      }
+    }
+    // The top-left corner holds text; the bottom-right corner is background.
+    const std::uint8_t* corner = image.pixel(318, 178);
+    EXPECT_EQ(corner[0], 247);
+    EXPECT_EQ(corner[1], 247);
+    EXPECT_EQ(corner[2], 245);
+    EXPECT_EQ(corner[3], 255);
+  }
+}
+
+TEST_F(Render, PngRoundTripsExactly) {
+  const ThreeSpheres spheres;
+  FrameRenderer renderer(200, 120, ViewChoice::Perspective);
+  const Image image = renderer.render(spheres.scene());
+  const std::string path = (dir_ / "frame.png").string();
+  writePng(path, image);
+  const Image back = readPng(path);
+  EXPECT_EQ(back.width, 200);
+  EXPECT_EQ(back.height, 120);
+  EXPECT_EQ(back.rgba, image.rgba);
+  EXPECT_THROW(readPng((dir_ / "absent.png").string()), RenderError);
+  std::ofstream(dir_ / "broken.png") << "not a png";
+  EXPECT_THROW(readPng((dir_ / "broken.png").string()), RenderError);
+}
+
+// A fixed 320x180 scene against tests/golden/: llvmpipe versions may differ slightly, so at
+// most 0.5% of pixels may differ by more than 12 levels. GRANUDAMP_UPDATE_GOLDEN=1 rewrites
+// the golden on purpose; on failure the actual image is kept beside the build.
+TEST_F(Render, MatchesTheGoldenImage) {
+  Scene scene;
+  scene.species = {Species{0.003, testing::acrylic(), 120}};
+  const ParticleStore particles = placeParticles(scene);
+  std::vector<float> positions, radii, colours;
+  for (int i = 0; i < particles.size(); ++i) {
+    for (int a = 0; a < 3; ++a) positions.push_back(static_cast<float>(particles.position(a, i)));
+    radii.push_back(static_cast<float>(particles.radius[i]));
+    const auto c = colourMap(static_cast<float>(i) / 120.0f);
+    colours.insert(colours.end(), c.begin(), c.end());
+  }
+  FrameScene s;
+  s.count = particles.size();
+  s.positions = positions.data();
+  s.radii = radii.data();
+  s.colours = colours.data();
+  s.length = 0.058;
+  s.height = 0.038;
+  s.width = 0.038;
+  s.lines = {"t = 1.0000 s   phase 90 deg"};
+  s.colourBar = ColourBar{true, 0.0f, 1.0f, "speed (m/s)"};
+  FrameRenderer renderer(320, 180, ViewChoice::Perspective);
+  const Image image = renderer.render(s);
+  const std::string golden = std::string(GRANUDAMP_GOLDEN) + "/perspective_320x180.png";
+  if (std::getenv("GRANUDAMP_UPDATE_GOLDEN")) writePng(golden, image);
+  const Image expected = readPng(golden);
+  ASSERT_EQ(expected.width, image.width);
+  ASSERT_EQ(expected.height, image.height);
+  std::size_t differing = 0;
+  for (std::size_t k = 0; k < image.rgba.size(); k += 4) {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(image.rgba[k + c] - expected.rgba[k + c]));
+    differing += worst > 12;
+  }
+  const double fraction = static_cast<double>(differing) / (320.0 * 180.0);
+  if (fraction >= 0.005) writePng("render_test_actual_perspective_320x180.png", image);
+  EXPECT_LT(fraction, 0.005);
+}
+
+TEST_F(Render, TrajectoryRoundTripsAndRendersFramesAndSheet) {
+  Scene scene = testing::isolatedScene(5, 0.077, 0.5);
+  scene.cavity = CavityGeometry{0.058, 0.038, 0.038, testing::acrylic()};
+  scene.gravity = Vec3(0, -9.81, 0);
+  scene.time.step = 2e-6;
+  scene.excitation = Excitation{ExcitationMode::Prescribed, 2e-3, 11.2};
+  World world(scene, placeParticles(scene));
+  world.trackOrientation(true);
+  world.setDrive(CavityDrive::Harmonic);
+  TrajectoryWriter writer(dir_.string(), scene);
+  for (int f = 0; f < 12; ++f) {
+    for (int s = 0; s < 3000; ++s) world.step();
+    writer.append(world);
+  }
+  writer.finish();
+  const Trajectory t = readTrajectory(dir_.string());
+  ASSERT_EQ(t.frames.size(), 12u);
+  ASSERT_EQ(t.particleCount, 5);
+  EXPECT_NEAR(t.frames.back().time, 12 * 3000 * 2e-6, 1e-12);
+  EXPECT_FLOAT_EQ(t.frameRecords(11)[1], static_cast<float>(world.particles().position(1, 0)));
+  EXPECT_EQ(t.frames.back().floorContacts, countFloorContacts(t.frameRecords(11), t.radii));
+
+  RenderSettings settings;
+  settings.width = 160;
+  settings.height = 90;
+  settings.vtk = true;
+  const fs::path out = dir_ / "frames";
+  const RenderSummary summary = renderTrajectory(dir_.string(), out.string(), settings);
+  EXPECT_EQ(summary.frames, 12);
+  EXPECT_EQ(readPng((out / "frame_0011.png").string()).width, 160);
+  const Image sheet = readPng((out / "contact_sheet.png").string());
+  EXPECT_EQ(sheet.width, 4 * 80);
+  EXPECT_EQ(sheet.height, 2 * 45);
+  EXPECT_TRUE(fs::exists(out / "vtk" / "trajectory.pvd"));
+  EXPECT_TRUE(fs::exists(out / "vtk" / "particles_0011.vtp"));
+  std::ifstream index(out / "frames.json");
+  EXPECT_EQ(nlohmann::json::parse(index)["frames"].size(), 12u);
+}
+
+TEST_F(Render, MissingOrOlderTrajectoriesAreRefusedWithAReason) {
+  try {
+    readTrajectory(dir_.string());
+    FAIL() << "no trajectory: must throw";
+  } catch (const TrajectoryError& e) {
+    EXPECT_NE(std::string(e.what()).find("no trajectory here"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir_ / "trajectory.json") << R"({"format": "granudamp-trajectory", "version": 0})";
+  try {
+    readTrajectory(dir_.string());
+    FAIL() << "older version: must throw";
+  } catch (const TrajectoryError& e) {
+    EXPECT_NE(std::string(e.what()).find("trajectory format version 0 is not supported"),
+              std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace granudamp
