@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(bench_step bench_step.cpp)
 target_link_libraries(bench_step PRIVATE granudamp_engine benchmark::benchmark)
 target_compile_options(bench_step PRIVATE ${GRANUDAMP_WARNINGS})
+
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE granudamp_render benchmark::benchmark)
+target_compile_options(bench_render PRIVATE ${GRANUDAMP_WARNINGS})

@@ -50,7 +50,8 @@ void colourFrame(const Trajectory& t, std::size_t k, const RenderSettings& setti
     if (settings.colour == ColourChoice::Speed) {
       c = colourMap(relativeSpeed(r, t.frames[k].cavityV) / speedScale);
     } else if (settings.colour == ColourChoice::Contact) {
-      c = r[1] < t.radii[static_cast<std::size_t>(i)] ? std::array<float, 3>{0.95f, 0.55f, 0.15f}
+      c = r[1] < kOnFloorReach * t.radii[static_cast<std::size_t>(i)]
+              ? std::array<float, 3>{0.95f, 0.55f, 0.15f}
                                                       : std::array<float, 3>{0.25f, 0.45f, 0.80f};
     }
     std::copy(c.begin(), c.end(), &colours[static_cast<std::size_t>(i) * 3]);
@@ -180,7 +181,8 @@ RenderSummary renderTrajectory(const std::string& runDir, const std::string& out
       summary.encodeSeconds += std::chrono::duration<double>(Clock::now() - drawn).count();
       const TrajectoryFrame& f = t.frames[k];
       frames.push_back({{"file", name}, {"time", f.time}, {"phase_degrees", f.phase},
-                        {"cavity_x", f.cavityX}, {"floor_contacts", f.floorContacts}});
+                        {"cavity_x", f.cavityX}, {"floor_contacts", f.floorContacts},
+                        {"floor_overlaps", f.floorOverlaps}});
     }
     summary.frames = static_cast<int>(t.frames.size());
   }

@@ -11,12 +11,12 @@ namespace granudamp {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-int countFloorContacts(const float* records, const std::vector<float>& radii) {
-  int touching = 0;
+int countNearFloor(const float* records, const std::vector<float>& radii, float reach) {
+  int near = 0;
   for (std::size_t i = 0; i < radii.size(); ++i) {
-    touching += records[i * kFloatsPerParticle + 1] < radii[i];  // centre closer than r to y = 0
+    near += records[i * kFloatsPerParticle + 1] < reach * radii[i];  // y of the centre
   }
-  return touching;
+  return near;
 }
 
 TrajectoryWriter::TrajectoryWriter(const std::string& dir, const Scene& scene)
@@ -47,7 +47,8 @@ void TrajectoryWriter::append(const World& world) {
   f.cavityV = world.cavityVelocity();
   std::vector<float> radii(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) radii[static_cast<std::size_t>(i)] = static_cast<float>(p.radius[i]);
-  f.floorContacts = countFloorContacts(buffer_.data(), radii);
+  f.floorContacts = countNearFloor(buffer_.data(), radii, kOnFloorReach);
+  f.floorOverlaps = countNearFloor(buffer_.data(), radii, 1.0f);
   frames_.push_back(f);
 }
 
@@ -60,7 +61,8 @@ void TrajectoryWriter::finish() {
                       {"phase_degrees", f.phase},
                       {"cavity_x", f.cavityX},
                       {"cavity_v", f.cavityV},
-                      {"floor_contacts", f.floorContacts}});
+                      {"floor_contacts", f.floorContacts},
+                      {"floor_overlaps", f.floorOverlaps}});
   }
   json radii = json::array();
   for (const Species& s : scene_.species) {
@@ -120,7 +122,8 @@ Trajectory readTrajectory(const std::string& dir, bool withRecords) {
     for (const json& f : index.at("frames")) {
       t.frames.push_back(TrajectoryFrame{f.at("time").get<double>(), f.at("phase_degrees").get<double>(),
                                          f.at("cavity_x").get<double>(), f.at("cavity_v").get<double>(),
-                                         f.at("floor_contacts").get<int>()});
+                                         f.at("floor_contacts").get<int>(),
+                                         f.at("floor_overlaps").get<int>()});
     }
   } catch (const json::exception& e) {
     throw TrajectoryError(indexPath.string() + ": malformed index: " + e.what());

@@ -26,7 +26,8 @@ struct TrajectoryFrame {
   double phase = 0.0;      // degrees, w t mod 360
   double cavityX = 0.0;    // m
   double cavityV = 0.0;    // m/s
-  int floorContacts = 0;   // particles touching the floor
+  int floorContacts = 0;   // particles on the floor: centre within 1.05 r of it
+  int floorOverlaps = 0;   // of those, overlapping it at this instant (a rattling bed has few)
 };
 
 struct Trajectory {
@@ -63,6 +64,8 @@ class TrajectoryWriter {
 // withRecords = false reads and checks the index only.
 Trajectory readTrajectory(const std::string& dir, bool withRecords = true);
 
-int countFloorContacts(const float* records, const std::vector<float>& radii);
+// Particles whose centre is within `reach` radii of the floor (1.05: on the floor; 1: overlapping).
+inline constexpr float kOnFloorReach = 1.05f;
+int countNearFloor(const float* records, const std::vector<float>& radii, float reach);
 
 }  // namespace granudamp

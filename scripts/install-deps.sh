@@ -7,6 +7,11 @@ packages=(
   libeigen3-dev         # engine: small fixed-size vectors, structure-of-arrays storage
   nlohmann-json3-dev    # loader/report: case files and result.json
   libcli11-dev          # app: command-line parsing (subcommands, --set, help texts)
+  libosmesa6-dev        # render: headless OpenGL (llvmpipe), no X server or GPU
+  libfreetype-dev       # render: text in frames
+  fonts-dejavu-core     # render: the font
+  libpng-dev            # render: PNG files
+  pkg-config            # finds osmesa
   libgtest-dev          # tests
   libbenchmark-dev      # bench
 )

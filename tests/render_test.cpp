@@ -160,7 +160,9 @@ TEST_F(Render, TrajectoryRoundTripsAndRendersFramesAndSheet) {
   ASSERT_EQ(t.particleCount, 5);
   EXPECT_NEAR(t.frames.back().time, 12 * 3000 * 2e-6, 1e-12);
   EXPECT_FLOAT_EQ(t.frameRecords(11)[1], static_cast<float>(world.particles().position(1, 0)));
-  EXPECT_EQ(t.frames.back().floorContacts, countFloorContacts(t.frameRecords(11), t.radii));
+  EXPECT_EQ(t.frames.back().floorContacts, countNearFloor(t.frameRecords(11), t.radii, 1.05f));
+  EXPECT_EQ(t.frames.back().floorContacts, 5);  // all five rest on the floor
+  EXPECT_LE(t.frames.back().floorOverlaps, 5);
 
   RenderSettings settings;
   settings.width = 160;
