@@ -15,6 +15,7 @@ class RenderError : public std::runtime_error {
 class OffscreenContext {
  public:
   // Makes the context current on this thread; throws RenderError when it cannot be created.
+  // GRANUDAMP_GL_BACKEND picks the backend ("osmesa", the default and the only one built).
   static std::unique_ptr<OffscreenContext> create();
   virtual ~OffscreenContext() = default;
   virtual std::string description() const = 0;  // GL version and renderer

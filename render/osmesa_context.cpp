@@ -5,6 +5,8 @@
 #include <GL/gl.h>
 #include <fenv.h>
 
+#include <cstdlib>
+
 #include "offscreen_context.hpp"
 
 namespace granudamp {
@@ -58,6 +60,11 @@ class OSMesaOffscreenContext final : public OffscreenContext {
 }  // namespace
 
 std::unique_ptr<OffscreenContext> OffscreenContext::create() {
+  const char* backend = std::getenv("GRANUDAMP_GL_BACKEND");
+  if (backend && std::string(backend) != "osmesa") {
+    throw RenderError("GRANUDAMP_GL_BACKEND=" + std::string(backend) +
+                      ": no such OpenGL backend in this build (available: osmesa)");
+  }
   return std::make_unique<OSMesaOffscreenContext>();
 }
 

@@ -238,6 +238,24 @@ TEST_F(Cli, RunRecordsATrajectoryAndRendersIt) {
   EXPECT_TRUE(fs::exists(dir_ / "top" / "vtk" / "trajectory.pvd"));
 }
 
+// When no OpenGL context can be had, rendering stops with the reason (exit 1), after the
+// simulation's own results are written.
+TEST_F(Cli, ContextFailureIsAClearError) {
+  const fs::path out = dir_ / "run";
+  ASSERT_EQ(granudamp("run " + quickCase() + " --set output.trajectory.enabled=true --out " +
+                      out.string()).exitCode, 0);
+  const Outcome o = granudamp("render " + out.string() + " --out " + (dir_ / "f").string() +
+                              " --width 64 --height 36");
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  ::setenv("GRANUDAMP_GL_BACKEND", "none", 1);
+  const Outcome failed = granudamp("render " + out.string() + " --out " + (dir_ / "g").string());
+  ::unsetenv("GRANUDAMP_GL_BACKEND");
+  EXPECT_EQ(failed.exitCode, 1);
+  EXPECT_NE(failed.err.find("rendering failed: GRANUDAMP_GL_BACKEND=none: no such OpenGL "
+                            "backend in this build (available: osmesa)"),
+            std::string::npos) << failed.err;
+}
+
 TEST_F(Cli, RenderRefusesAMissingTrajectoryAndWritesNothing) {
   const Outcome o = granudamp("render " + dir_.string() + " --out " + (dir_ / "frames").string());
   EXPECT_EQ(o.exitCode, 2);
