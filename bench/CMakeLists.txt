@@ -2,6 +2,7 @@ find_package(benchmark REQUIRED)
 
 add_executable(bench_step bench_step.cpp)
 target_link_libraries(bench_step PRIVATE granudamp_engine benchmark::benchmark)
+target_include_directories(bench_step PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # scene builders
 target_compile_options(bench_step PRIVATE ${GRANUDAMP_WARNINGS})
 
 add_executable(bench_render bench_render.cpp)

@@ -5,29 +5,18 @@
 #include <map>
 #include <memory>
 
-#include "placement.hpp"
-#include "world.hpp"
+#include "scene_builders.hpp"
 
 namespace {
 
 using namespace granudamp;
-
-Scene table1Scene(int count) {
-  Scene s;
-  s.cavity.material = Material{1190.0, 3.2e9, 0.35};
-  s.species = {Species{0.003, s.cavity.material, count}};
-  s.contact.stiffnessParticle = 1.0e7;
-  s.contact.stiffnessWall = 1.3e7;
-  s.time.step = 2.0e-6;
-  return s;
-}
 
 // A settled and then shaken bed, made once per particle count and copied for each run.
 const World& shakenBed(int count, double frictionScale) {
   static std::map<std::pair<int, double>, std::unique_ptr<World>> cache;
   auto& slot = cache[{count, frictionScale}];
   if (!slot) {
-    Scene scene = table1Scene(count);
+    Scene scene = granudamp::testing::table1Scene(count);
     scene.contact.friction *= frictionScale;
     slot = std::make_unique<World>(scene, placeParticles(scene));
     slot->setDrive(CavityDrive::Held);

@@ -36,14 +36,12 @@ class Render : public ::testing::Test {
 };
 std::unique_ptr<OffscreenContext> Render::context_;
 
-// Three particles in pure red, green and blue in the Table-1 cavity.
-struct ThreeSpheres {
-  std::vector<float> positions{0.012f, 0.004f, 0.019f, 0.029f, 0.019f, 0.019f, 0.046f, 0.030f, 0.019f};
-  std::vector<float> radii{0.003f, 0.004f, 0.005f};
-  std::vector<float> colours{1, 0, 0, 0, 1, 0, 0, 0, 1};
+// Particles drawn in the Table-1 cavity, from plain arrays.
+struct Spheres {
+  std::vector<float> positions, radii, colours;
   FrameScene scene() const {
     FrameScene s;
-    s.count = 3;
+    s.count = static_cast<int>(radii.size());
     s.positions = positions.data();
     s.radii = radii.data();
     s.colours = colours.data();
@@ -54,8 +52,15 @@ struct ThreeSpheres {
   }
 };
 
+// Three particles in pure red, green and blue.
+Spheres threeSpheres() {
+  return Spheres{{0.012f, 0.004f, 0.019f, 0.029f, 0.019f, 0.019f, 0.046f, 0.030f, 0.019f},
+                 {0.003f, 0.004f, 0.005f},
+                 {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+}
+
 TEST_F(Render, KnownPositionsShowTheirColoursAndTheBackgroundStaysClear) {
-  const ThreeSpheres spheres;
+  const Spheres spheres = threeSpheres();
   for (const ViewChoice view : {ViewChoice::Side, ViewChoice::Top, ViewChoice::Perspective}) {
     FrameRenderer renderer(320, 180, view);
     const FrameScene scene = spheres.scene();
@@ -84,7 +89,7 @@ TEST_F(Render, KnownPositionsShowTheirColoursAndTheBackgroundStaysClear) {
 }
 
 TEST_F(Render, PngRoundTripsExactly) {
-  const ThreeSpheres spheres;
+  const Spheres spheres = threeSpheres();
   FrameRenderer renderer(200, 120, ViewChoice::Perspective);
   const Image image = renderer.render(spheres.scene());
   const std::string path = (dir_ / "frame.png").string();
@@ -105,21 +110,14 @@ TEST_F(Render, MatchesTheGoldenImage) {
   Scene scene;
   scene.species = {Species{0.003, testing::acrylic(), 120}};
   const ParticleStore particles = placeParticles(scene);
-  std::vector<float> positions, radii, colours;
+  Spheres spheres;
   for (int i = 0; i < particles.size(); ++i) {
-    for (int a = 0; a < 3; ++a) positions.push_back(static_cast<float>(particles.position(a, i)));
-    radii.push_back(static_cast<float>(particles.radius[i]));
+    for (int a = 0; a < 3; ++a) spheres.positions.push_back(static_cast<float>(particles.position(a, i)));
+    spheres.radii.push_back(static_cast<float>(particles.radius[i]));
     const auto c = colourMap(static_cast<float>(i) / 120.0f);
-    colours.insert(colours.end(), c.begin(), c.end());
+    spheres.colours.insert(spheres.colours.end(), c.begin(), c.end());
   }
-  FrameScene s;
-  s.count = particles.size();
-  s.positions = positions.data();
-  s.radii = radii.data();
-  s.colours = colours.data();
-  s.length = 0.058;
-  s.height = 0.038;
-  s.width = 0.038;
+  FrameScene s = spheres.scene();
   s.lines = {"t = 1.0000 s   phase 90 deg"};
   s.colourBar = ColourBar{true, 0.0f, 1.0f, "speed (m/s)"};
   FrameRenderer renderer(320, 180, ViewChoice::Perspective);

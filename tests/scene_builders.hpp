@@ -13,6 +13,18 @@ namespace granudamp::testing {
 // Table 1 acrylic resin; E and nu only enter the tangential stiffness ratio when kn is given.
 inline Material acrylic() { return Material{1190.0, 3.2e9, 0.35}; }
 
+// The paper's Table-1 scene: L = 58 mm, H = W = 38 mm, r = 3 mm acrylic, mu = 0.52,
+// alpha = 0.077, kN = 1e7 / 1.3e7 N/m^1.5, dt = 2 us, base excitation a = 1 mm at 11.2 Hz.
+inline Scene table1Scene(int count) {
+  Scene s;
+  s.cavity.material = acrylic();
+  s.species = {Species{0.003, acrylic(), count}};
+  s.contact.stiffnessParticle = 1.0e7;
+  s.contact.stiffnessWall = 1.3e7;
+  s.time.step = 2.0e-6;
+  return s;
+}
+
 // A large, still, gravity-free cavity with `count` Table-1 particles.
 inline Scene isolatedScene(int count, double alpha = 0.0, double friction = 0.0) {
   Scene s;

@@ -12,23 +12,13 @@ namespace {
 
 using testing::FloatingPointTraps;
 
-Scene table1Bed(int count) {
-  Scene s;  // Table 1 defaults: L = 58 mm, H = W = 38 mm, r = 3 mm, mu = 0.52, alpha = 0.077
-  s.cavity.material = testing::acrylic();
-  s.species = {Species{0.003, testing::acrylic(), count}};
-  s.contact.stiffnessParticle = 1.0e7;
-  s.contact.stiffnessWall = 1.3e7;
-  s.time.step = 2.0e-6;
-  return s;
-}
-
 // Dropped from the placement lattice, the bed comes to rest: translational kinetic energy
 // keeps falling, to below 1e-5 of its peak, nothing leaves the cavity, overlaps stay below 1% of
 // the radius. Spin about a contact normal meets no resistance in this model (no rolling or
 // twisting friction, as in the paper), so some rotation persists; it stays tiny.
 TEST(SettledBed, ComesToRestInsideTheCavity) {
   FloatingPointTraps traps;
-  const Scene scene = table1Bed(200);
+  const Scene scene = testing::table1Scene(200);
   World world(scene, placeParticles(scene));
   world.setDrive(CavityDrive::Held);
   double peak = 0.0;
@@ -54,7 +44,7 @@ TEST(SettledBed, ComesToRestInsideTheCavity) {
 
 // The same input gives the same run, bit for bit (state, energies, measurements).
 TEST(Determinism, SameInputSameResultBitForBit) {
-  Scene scene = table1Bed(60);
+  Scene scene = testing::table1Scene(60);
   scene.time.settle = 0.02;
   scene.time.duration = 0.1;
   scene.time.window = 0.09;

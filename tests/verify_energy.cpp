@@ -14,16 +14,6 @@ namespace {
 
 using testing::FloatingPointTraps;
 
-Scene table1Box(int count) {
-  Scene s;
-  s.cavity.material = testing::acrylic();
-  s.species = {Species{0.003, testing::acrylic(), count}};
-  s.contact.stiffnessParticle = 1.0e7;
-  s.contact.stiffnessWall = 1.3e7;
-  s.time.step = 2.0e-6;
-  return s;
-}
-
 // Deterministic pseudo-random velocities in [-speed, speed] per axis.
 void stir(World& world, double speed) {
   std::uint64_t state = 12345;
@@ -41,7 +31,7 @@ void stir(World& world, double speed) {
 // The drift is measured against the kinetic energy put in: gravity's zero is arbitrary.
 TEST(EnergyConservation, ElasticFrictionlessBoxKeepsTotalEnergy) {
   FloatingPointTraps traps;
-  Scene scene = table1Box(120);
+  Scene scene = testing::table1Scene(120);
   scene.contact.alpha = 0.0;
   scene.contact.friction = 0.0;
   scene.primary.damping = 0.0;
@@ -70,7 +60,7 @@ TEST(EnergyConservation, ElasticFrictionlessBoxKeepsTotalEnergy) {
 // excitation): work in = stored change + dissipated within 1e-4 over settling and shaking.
 TEST(EnergyBalance, ClosesWithAllDissipationOn) {
   FloatingPointTraps traps;
-  Scene scene = table1Box(100);
+  Scene scene = testing::table1Scene(100);
   scene.time.settle = 0.1;
   scene.time.duration = 0.3;
   scene.time.window = 0.1;
@@ -88,7 +78,7 @@ TEST(EnergyBalance, ClosesWithAllDissipationOn) {
 // between loading and unloading: it must fall as dt^2 (halving the step divides it by 4).
 TEST(EnergyBalance, ClosesInPrescribedModeAndConvergesAtSecondOrder) {
   FloatingPointTraps traps;
-  Scene scene = table1Box(100);
+  Scene scene = testing::table1Scene(100);
   scene.excitation.mode = ExcitationMode::Prescribed;
   scene.excitation.amplitude = 3.0e-3;
   scene.time.settle = 0.1;
