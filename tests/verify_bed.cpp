@@ -57,6 +57,11 @@ TEST(Determinism, SameInputSameResultBitForBit) {
   EXPECT_EQ(a.ledger.friction, b.ledger.friction);
   EXPECT_EQ(a.stateHash, b.stateHash);
   EXPECT_EQ(a.neighborRebuilds, b.neighborRebuilds);
+  // Recording frames changes nothing in the dynamics.
+  int frames = 0;
+  const FrameRecorder recorder{frameSteps(scene, 0.01, 0.05), [&frames](const World&) { ++frames; }};
+  EXPECT_EQ(runSimulation(scene, &recorder).stateHash, a.stateHash);
+  EXPECT_EQ(frames, 6);  // t = 0.05, 0.06, ..., 0.10 s
   // A different seed is a different run.
   scene.seed = 2;
   EXPECT_NE(runSimulation(scene).stateHash, a.stateHash);
