@@ -43,6 +43,14 @@ void prepareOutputDirectory(const std::string& dir) {
   if (!writable) throw BadInput("--out " + dir + ": the directory is not writable");
 }
 
+void printRenderSummary(const RenderSummary& s, const std::string& dir) {
+  std::printf("rendered %d frames into %s: %.1f frames/s end to end (%.1f ms draw, %.1f ms "
+              "encode per frame, overlapped)%s%s\n",
+              s.frames, dir.c_str(), s.frames / s.wallSeconds, 1e3 * s.renderSeconds / s.frames,
+              1e3 * s.encodeSeconds / s.frames, s.contactSheet.empty() ? "" : "; ",
+              s.contactSheet.c_str());
+}
+
 int runCommand(const std::string& casePath, const std::string& outDir,
                const std::vector<std::string>& overrides) {
   const LoadedCase loaded = loadCase(casePath, overrides);
@@ -74,9 +82,7 @@ int runCommand(const std::string& casePath, const std::string& outDir,
   if (loaded.output.render) {
     const std::string frames = (fs::path(outDir) / "frames").string();
     const RenderSummary summary = renderTrajectory(outDir, frames, loaded.output.rendering);
-    std::printf("rendered %d frames into %s (%.1f ms draw + %.1f ms encode per frame)\n",
-                summary.frames, frames.c_str(), 1e3 * summary.renderSeconds / summary.frames,
-                1e3 * summary.encodeSeconds / summary.frames);
+    printRenderSummary(summary, frames);
   }
   return 0;
 }
@@ -85,11 +91,7 @@ int renderCommand(const std::string& runDir, const std::string& outDir,
                   const RenderSettings& settings) {
   readTrajectory(runDir, false);  // the index is sound before anything is written
   prepareOutputDirectory(outDir);
-  const RenderSummary summary = renderTrajectory(runDir, outDir, settings);
-  std::printf("rendered %d frames into %s (%.1f ms draw + %.1f ms encode per frame)%s%s\n",
-              summary.frames, outDir.c_str(), 1e3 * summary.renderSeconds / summary.frames,
-              1e3 * summary.encodeSeconds / summary.frames,
-              summary.contactSheet.empty() ? "" : "; contact sheet ", summary.contactSheet.c_str());
+  printRenderSummary(renderTrajectory(runDir, outDir, settings), outDir);
   return 0;
 }
 
@@ -125,7 +127,7 @@ int main(int argc, char** argv) {
 
   std::string runDir, view = "perspective", colour = "speed";
   RenderSettings rendering;
-  bool noContactSheet = false;
+  bool noContactSheet = false, noMarks = false;
   CLI::App* render = app.add_subcommand("render", "turn a run's trajectory into PNG frames");
   render->add_option("DIR", runDir, "a run's output directory (holding trajectory.json)")->required();
   render->add_option("--out", outDir, "directory for the frames")->required();
@@ -139,6 +141,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   render->add_flag("--vtk", rendering.vtk, "also write VTK PolyData and a .pvd for ParaView");
   render->add_flag("--no-contact-sheet", noContactSheet, "skip contact_sheet.png");
+  render->add_flag("--no-marks", noMarks, "plain spheres, without the rotation band");
 
   try {
     app.parse(argc, argv);
@@ -160,6 +163,7 @@ int main(int argc, char** argv) {
       rendering.colour = colour == "contact" ? ColourChoice::Contact
                          : colour == "single" ? ColourChoice::Single : ColourChoice::Speed;
       rendering.contactSheet = !noContactSheet;
+      rendering.marks = !noMarks;
       return renderCommand(runDir, outDir, rendering);
     }
   } catch (const CaseError& e) {

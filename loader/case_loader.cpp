@@ -504,6 +504,7 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
   rs.speedMax = has("output.render.speed_max") ? number("output.render.speed_max") : 0.0;
   rs.contactSheet = get("output.render.contact_sheet").get<bool>();
   rs.vtk = get("output.render.vtk").get<bool>();
+  rs.marks = get("output.render.marks").get<bool>();
   if (!v.ok()) throw CaseError(v.problems());
   out.resolved = std::move(resolved);
   return out;

@@ -145,6 +145,8 @@ std::vector<KeySpec> buildSchema() {
                      "top of the speed colour bar (default: 98th percentile)", 0.0, true),
       KeySpec{"output.render.contact_sheet", KeyType::Boolean, true, "",
               "also a grid of one period's phases (contact_sheet.png)"},
+      KeySpec{"output.render.marks", KeyType::Boolean, true, "",
+              "draw a band on each sphere so rotation shows"},
       KeySpec{"output.render.vtk", KeyType::Boolean, false, "",
               "also VTK PolyData frames and a .pvd series for ParaView"},
       bounded(number("limits.max_overlap_ratio", 0.2, "-",

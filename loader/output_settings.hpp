@@ -12,6 +12,7 @@ struct RenderSettings {
   ColourChoice colour = ColourChoice::Speed;
   double speedMax = 0.0;           // m/s, top of the colour bar; 0: the 98th percentile
   bool contactSheet = true;
+  bool marks = true;               // a band on each sphere shows its rotation
   bool vtk = false;                // also write VTK PolyData (.vtp per frame + .pvd) for ParaView
 };
 

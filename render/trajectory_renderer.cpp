@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <nlohmann/json.hpp>
 
 #include "frame_renderer.hpp"
@@ -65,7 +66,7 @@ FrameScene sceneOf(const Trajectory& t, std::size_t k, const std::vector<float>&
   FrameScene s;
   s.count = t.particleCount;
   s.positions = positions.data();
-  s.orientations = orientations.data();
+  s.orientations = settings.marks ? orientations.data() : nullptr;
   s.radii = t.radii.data();
   s.colours = colours.data();
   s.cavityX = t.frames[k].cavityX;
@@ -167,23 +168,32 @@ RenderSummary renderTrajectory(const std::string& runDir, const std::string& out
   std::vector<float> positions, orientations, colours;
   json frames = json::array();
   {
+    // Frame k is encoded on a second thread while frame k + 1 is drawn.
     FrameRenderer renderer(settings.width, settings.height, settings.view);
+    std::future<double> encoding;
+    const Clock::time_point start = Clock::now();
     for (std::size_t k = 0; k < t.frames.size(); ++k) {
-      Clock::time_point mark = Clock::now();
+      const Clock::time_point mark = Clock::now();
       splitRecords(t, k, positions, orientations);
       colourFrame(t, k, settings, speedScale, colours);
-      const Image image = renderer.render(sceneOf(t, k, positions, orientations, colours, settings,
-                                                  speedScale, motionMin, motionMax));
-      const Clock::time_point drawn = Clock::now();
+      Image image = renderer.render(sceneOf(t, k, positions, orientations, colours, settings,
+                                            speedScale, motionMin, motionMax));
+      summary.renderSeconds += std::chrono::duration<double>(Clock::now() - mark).count();
+      if (encoding.valid()) summary.encodeSeconds += encoding.get();
       const std::string name = numbered("frame", k, "png");
-      writePng((fs::path(outDir) / name).string(), image);
-      summary.renderSeconds += std::chrono::duration<double>(drawn - mark).count();
-      summary.encodeSeconds += std::chrono::duration<double>(Clock::now() - drawn).count();
+      encoding = std::async(std::launch::async,
+                            [path = (fs::path(outDir) / name).string(), frame = std::move(image)] {
+                              const Clock::time_point begin = Clock::now();
+                              writePng(path, frame);
+                              return std::chrono::duration<double>(Clock::now() - begin).count();
+                            });
       const TrajectoryFrame& f = t.frames[k];
       frames.push_back({{"file", name}, {"time", f.time}, {"phase_degrees", f.phase},
                         {"cavity_x", f.cavityX}, {"floor_contacts", f.floorContacts},
                         {"floor_overlaps", f.floorOverlaps}});
     }
+    if (encoding.valid()) summary.encodeSeconds += encoding.get();
+    summary.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
     summary.frames = static_cast<int>(t.frames.size());
   }
 
@@ -236,6 +246,7 @@ RenderSummary renderTrajectory(const std::string& runDir, const std::string& out
                       {"height", settings.height},
                       {"render_seconds", summary.renderSeconds},
                       {"encode_seconds", summary.encodeSeconds},
+                      {"frames_wall_seconds", summary.wallSeconds},
                       {"renderer", context->description()}};
   writeFileAtomically((fs::path(outDir) / "frames.json").string(), index.dump(1) + "\n");
   return summary;

@@ -10,7 +10,8 @@ namespace granudamp {
 struct RenderSummary {
   int frames = 0;
   double renderSeconds = 0.0;  // drawing and read-back
-  double encodeSeconds = 0.0;  // PNG encoding and writing
+  double encodeSeconds = 0.0;  // PNG encoding and writing (overlapped with drawing)
+  double wallSeconds = 0.0;    // the frame sequence end to end
   std::string contactSheet;    // path, empty when not made
 };
 

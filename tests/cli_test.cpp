@@ -263,6 +263,14 @@ TEST_F(Cli, RenderRefusesAMissingTrajectoryAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir_ / "frames"));
   const Outcome badView = granudamp("render " + dir_.string() + " --out x --view sideways");
   EXPECT_EQ(badView.exitCode, 2);
+  // With a trajectory present, an unwritable --out is bad input too.
+  const fs::path run = dir_ / "run";
+  ASSERT_EQ(granudamp("run " + quickCase() + " --set output.trajectory.enabled=true --out " +
+                      run.string()).exitCode, 0);
+  const Outcome unwritable = granudamp("render " + run.string() + " --out /proc/granudamp-frames");
+  EXPECT_EQ(unwritable.exitCode, 2);
+  EXPECT_NE(unwritable.err.find("--out /proc/granudamp-frames: cannot create the directory"),
+            std::string::npos) << unwritable.err;
 }
 
 TEST_F(Cli, MissingFileAndBadCommandLine) {
