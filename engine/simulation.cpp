@@ -59,7 +59,8 @@ std::vector<long> frameSteps(const Scene& scene, double interval, double span) {
   const long last = std::lround(scene.time.duration / dt);
   std::vector<long> steps;
   const double start = std::max(0.0, scene.time.duration - span);
-  for (long k = 0;; ++k) {
+  // The span's end is a frame and its start is not, so frames of whole periods loop.
+  for (long k = 1;; ++k) {
     const long step = std::lround((start + static_cast<double>(k) * interval) / dt);
     if (step > last) break;
     if (step >= 1 && (steps.empty() || step > steps.back())) steps.push_back(step);

@@ -59,7 +59,8 @@ struct FrameRecorder {
   std::function<void(const World&)> capture;
 };
 
-// Excited steps of frames every `interval` seconds over the last `span` seconds.
+// Excited steps of frames every `interval` seconds over the last `span` seconds (the end of
+// the span included, its start not).
 std::vector<long> frameSteps(const Scene& scene, double interval, double span);
 
 // FNV-1a over the bytes of the particle and cavity state: equal hashes, equal states.

@@ -488,7 +488,13 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
                         ? number("output.trajectory.interval")
                         : period / number("output.trajectory.frames_per_period");
   o.span = std::min(number("output.trajectory.periods") * period, s.time.duration);
-  if (o.frameInterval < d.timeStep) {
+  if (o.trajectory && o.frameInterval > o.span) {
+    v.fail(has("output.trajectory.interval") ? "output.trajectory.interval"
+                                             : "output.trajectory.frames_per_period",
+           "frames are " + formatNumber(o.frameInterval) + " s apart, longer than the recorded span (" +
+               formatNumber(o.span) + " s, output.trajectory.periods or time.duration)");
+  }
+  if (o.trajectory && o.frameInterval < d.timeStep) {
     v.fail(has("output.trajectory.interval") ? "output.trajectory.interval"
                                              : "output.trajectory.frames_per_period",
            "frames would be closer than one time step (" + formatNumber(d.timeStep) + " s)");

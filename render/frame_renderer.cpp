@@ -31,9 +31,16 @@ std::array<float, 3> colourMap(float t) {
 }
 
 Camera frameCamera(const FrameScene& s, ViewChoice view, int width, int height) {
+  // The cavity fills the left 84% of the image; the right keeps the colour bar clear.
+  constexpr float kUsed = 0.84f;
   const double pad = std::max(s.length, s.height) * 0.02;
-  return frameCavity(view, s.motionMin - pad, s.motionMax + s.length + pad, s.height, s.width,
-                     static_cast<double>(width) / static_cast<double>(height));
+  Camera c = frameCavity(view, s.motionMin - pad, s.motionMax + s.length + pad, s.height, s.width,
+                         kUsed * static_cast<double>(width) / static_cast<double>(height));
+  Eigen::Matrix4f squeeze = Eigen::Matrix4f::Identity();
+  squeeze(0, 0) = kUsed;
+  squeeze(0, 3) = kUsed - 1.0f;  // x_clip' = kUsed x_clip - (1 - kUsed) w_clip
+  c.projection = squeeze * c.projection;
+  return c;
 }
 
 namespace {

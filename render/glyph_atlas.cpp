@@ -35,28 +35,31 @@ GlyphAtlas::GlyphAtlas(int pixelSize) {
   FT_Set_Pixel_Sizes(face, 0, static_cast<FT_UInt>(pixelSize));
   lineHeight_ = static_cast<int>(face->size->metrics.height >> 6);
 
-  // One row of glyphs, each in a cell of the font's maximum size plus a 1-pixel border.
+  // 96 glyphs in a 12 x 8 grid of cells twice the pixel size (room for any glyph and a
+  // border), so the texture stays within GL limits up to 680-pixel text.
   const int cell = pixelSize * 2;
-  const int atlasWidth = cell * 96, atlasHeight = cell;
+  constexpr int kColumns = 12;
+  const int atlasWidth = cell * kColumns, atlasHeight = cell * 8;
   std::vector<unsigned char> pixels(static_cast<std::size_t>(atlasWidth) * atlasHeight, 0);
   for (int c = 32; c < 128; ++c) {
     if (FT_Load_Char(face, static_cast<FT_ULong>(c), FT_LOAD_RENDER)) continue;
     const FT_Bitmap& bitmap = face->glyph->bitmap;
-    const int x0 = (c - 32) * cell + 1;
+    const int x0 = ((c - 32) % kColumns) * cell + 1;
+    const int y0 = ((c - 32) / kColumns) * cell + 1;
     const int w = std::min(static_cast<int>(bitmap.width), cell - 2);
     const int h = std::min(static_cast<int>(bitmap.rows), cell - 2);
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {
-        pixels[static_cast<std::size_t>(y + 1) * atlasWidth + x0 + x] =
+        pixels[static_cast<std::size_t>(y0 + y) * atlasWidth + x0 + x] =
             bitmap.buffer[y * bitmap.pitch + x];
       }
     }
     Glyph& g = glyphs_[c];
     const float aw = static_cast<float>(atlasWidth), ah = static_cast<float>(atlasHeight);
     g.u0 = static_cast<float>(x0) / aw;
-    g.v0 = 1.0f / ah;
+    g.v0 = static_cast<float>(y0) / ah;
     g.u1 = static_cast<float>(x0 + w) / aw;
-    g.v1 = static_cast<float>(h + 1) / ah;
+    g.v1 = static_cast<float>(y0 + h) / ah;
     g.width = w;
     g.height = h;
     g.left = face->glyph->bitmap_left;

@@ -20,10 +20,9 @@ flat out vec4 fragOrientation;
 void main() {
   vec4 centre = view * vec4(sphere.xyz, 1.0);
   float grow = orthographic ? 1.1 : 1.3;  // room for the edge pixel and the perspective bulge
-  // The quad sits at the sphere's front, so every hit lies behind it: with conservative depth
-  // (depth_greater) and front-to-back order, early depth tests still reject hidden fragments.
-  vec3 towardsEye = orthographic ? vec3(0.0, 0.0, 1.0) : normalize(-centre.xyz);
-  vec3 p = centre.xyz + towardsEye * sphere.w + vec3(corner * sphere.w * grow, 0.0);
+  // The quad sits in front of the whole sphere (view z + r), so every hit lies behind it, as
+  // the depth_greater declaration promises (drivers may then keep early depth tests).
+  vec3 p = centre.xyz + vec3(corner * sphere.w * grow, sphere.w);
   fragQuad = p;
   fragCentre = centre.xyz;
   fragRadius = sphere.w;
@@ -69,9 +68,9 @@ void main() {
   float diffuse = max(dot(normal, light), 0.0);
   float specular = pow(max(dot(normal, normalize(light + vec3(0.0, 0.0, 1.0))), 0.0), 40.0);
   vec3 base = fragColour;
-  if (marks) {  // a band on the body's equator shows rotation
+  if (marks) {  // a band around the body's x axis: rolling along x (about z) turns it
     vec3 body = rotateInverse(fragOrientation, transpose(viewRotation) * normal);
-    if (abs(body.z) < 0.16) base *= 0.45;
+    if (abs(body.x) < 0.16) base *= 0.45;
   }
   outColour = vec4(base * (0.28 + 0.72 * diffuse) + 0.25 * specular, coverage);
 }

@@ -135,10 +135,14 @@ void writeVtkFrame(const std::string& path, const Trajectory& t, std::size_t k) 
 RenderSummary renderTrajectory(const std::string& runDir, const std::string& outDir,
                                const RenderSettings& settings) {
   const Trajectory t = readTrajectory(runDir);
-  if (t.frames.empty()) throw TrajectoryError(runDir + "/trajectory.json: holds no frames");
   std::error_code error;
   fs::create_directories(outDir, error);
   if (error) throw RenderError(outDir + ": cannot create: " + error.message());
+  // Frames of an earlier rendering into the same folder would mix with these.
+  for (const auto& entry : fs::directory_iterator(outDir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") fs::remove(entry.path());
+  }
 
   // Speed scale: the 98th percentile over the whole sequence, unless given.
   float speedScale = static_cast<float>(settings.speedMax);
@@ -198,9 +202,10 @@ RenderSummary renderTrajectory(const std::string& runDir, const std::string& out
   }
 
   if (settings.contactSheet) {
-    // Eight tiles at evenly spaced phases of the last recorded period, two rows.
+    // Eight tiles at phases 0, 45, ..., 315 degrees, from the last recorded period (or the
+    // whole recording when it is shorter), two rows.
     const double period = 1.0 / t.frequency;
-    const double end = t.frames.back().time;
+    const double lastPeriodStart = t.frames.back().time - period * (1.0 - 1e-9);
     const int columns = 4, rows = 2;
     const int tileW = std::max(16, settings.width / 2), tileH = std::max(16, settings.height / 2);
     Image sheet;
@@ -208,11 +213,18 @@ RenderSummary renderTrajectory(const std::string& runDir, const std::string& out
     sheet.height = rows * tileH;
     sheet.rgba.assign(4 * static_cast<std::size_t>(sheet.width) * sheet.height, 255);
     FrameRenderer tiles(tileW, tileH, settings.view);
+    const auto phaseDistance = [](double a, double b) {
+      const double d = std::fmod(std::abs(a - b), 360.0);
+      return std::min(d, 360.0 - d);
+    };
     for (int tile = 0; tile < columns * rows; ++tile) {
-      const double wanted = end - period + period * tile / (columns * rows);
-      std::size_t best = 0;
+      const double wanted = 360.0 * tile / (columns * rows);
+      std::size_t best = t.frames.size() - 1;
       for (std::size_t k = 0; k < t.frames.size(); ++k) {
-        if (std::abs(t.frames[k].time - wanted) < std::abs(t.frames[best].time - wanted)) best = k;
+        if (t.frames[k].time < lastPeriodStart && t.frames.front().time < lastPeriodStart) continue;
+        if (phaseDistance(t.frames[k].phase, wanted) < phaseDistance(t.frames[best].phase, wanted)) {
+          best = k;
+        }
       }
       splitRecords(t, best, positions, orientations);
       colourFrame(t, best, settings, speedScale, colours);

@@ -21,9 +21,11 @@ int countNearFloor(const float* records, const std::vector<float>& radii, float 
 
 TrajectoryWriter::TrajectoryWriter(const std::string& dir, const Scene& scene)
     : dir_(dir), scene_(scene) {
+  std::error_code ignored;
+  fs::remove(fs::path(dir) / "trajectory.json", ignored);
   const std::string path = (fs::path(dir) / "trajectory.bin").string();
   binary_.open(path, std::ios::binary | std::ios::trunc);
-  if (!binary_) throw TrajectoryError(path + ": cannot open for writing");
+  if (!binary_) throw std::runtime_error(path + ": cannot open for writing");
 }
 
 void TrajectoryWriter::append(const World& world) {
@@ -38,23 +40,24 @@ void TrajectoryWriter::append(const World& world) {
   }
   binary_.write(reinterpret_cast<const char*>(buffer_.data()),
                 static_cast<std::streamsize>(buffer_.size() * sizeof(float)));
-  if (!binary_) throw TrajectoryError(dir_ + "/trajectory.bin: write failed");
+  if (!binary_) throw std::runtime_error(dir_ + "/trajectory.bin: write failed");
+  if (radii_.empty()) {
+    for (int i = 0; i < n; ++i) radii_.push_back(static_cast<float>(p.radius[i]));
+  }
   TrajectoryFrame f;
   f.time = world.driveTime();
   const double turns = scene_.excitation.frequency * f.time;
   f.phase = 360.0 * (turns - std::floor(turns));
   f.cavityX = world.cavityPosition();
   f.cavityV = world.cavityVelocity();
-  std::vector<float> radii(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) radii[static_cast<std::size_t>(i)] = static_cast<float>(p.radius[i]);
-  f.floorContacts = countNearFloor(buffer_.data(), radii, kOnFloorReach);
-  f.floorOverlaps = countNearFloor(buffer_.data(), radii, 1.0f);
+  f.floorContacts = countNearFloor(buffer_.data(), radii_, kOnFloorReach);
+  f.floorOverlaps = countNearFloor(buffer_.data(), radii_, 1.0f);
   frames_.push_back(f);
 }
 
 void TrajectoryWriter::finish() {
   binary_.close();
-  if (!binary_) throw TrajectoryError(dir_ + "/trajectory.bin: write failed");
+  if (!binary_) throw std::runtime_error(dir_ + "/trajectory.bin: write failed");
   json frames = json::array();
   for (const TrajectoryFrame& f : frames_) {
     frames.push_back({{"time", f.time},
@@ -65,9 +68,7 @@ void TrajectoryWriter::finish() {
                       {"floor_overlaps", f.floorOverlaps}});
   }
   json radii = json::array();
-  for (const Species& s : scene_.species) {
-    for (int k = 0; k < s.count; ++k) radii.push_back(s.radius);
-  }
+  for (const float r : radii_) radii.push_back(r);
   const json index = {
       {"format", "granudamp-trajectory"},
       {"version", kTrajectoryVersion},
@@ -98,25 +99,27 @@ Trajectory readTrajectory(const std::string& dir, bool withRecords) {
   } catch (const json::exception& e) {
     throw TrajectoryError(indexPath.string() + ": not valid JSON: " + e.what());
   }
-  if (index.value("format", "") != "granudamp-trajectory") {
-    throw TrajectoryError(indexPath.string() + ": not a granudamp trajectory index");
-  }
-  const int version = index.value("version", 0);
-  if (version != kTrajectoryVersion) {
-    throw TrajectoryError(indexPath.string() + ": trajectory format version " +
-                          std::to_string(version) + " is not supported (this granudamp reads " +
-                          "version " + std::to_string(kTrajectoryVersion) +
-                          "); rerun the case to record it again");
-  }
   Trajectory t;
   try {
+    if (!index.is_object() || index.value("format", "") != "granudamp-trajectory") {
+      throw TrajectoryError(indexPath.string() + ": not a granudamp trajectory index");
+    }
+    const json& version = index.at("version");
+    if (!version.is_number_integer() || version.get<int>() != kTrajectoryVersion) {
+      throw TrajectoryError(indexPath.string() + ": trajectory format version " + version.dump() +
+                            " is not supported (this granudamp reads version " +
+                            std::to_string(kTrajectoryVersion) + "); rerun the case to record it again");
+    }
     t.particleCount = index.at("particle_count").get<int>();
     for (const json& r : index.at("radii")) t.radii.push_back(r.get<float>());
     t.length = index.at("cavity").at("length").get<double>();
     t.height = index.at("cavity").at("height").get<double>();
     t.width = index.at("cavity").at("width").get<double>();
-    t.mode = index.at("excitation").at("mode") == "base" ? ExcitationMode::Base
-                                                         : ExcitationMode::Prescribed;
+    const std::string mode = index.at("excitation").at("mode").get<std::string>();
+    if (mode != "base" && mode != "prescribed") {
+      throw TrajectoryError(indexPath.string() + ": unknown excitation mode '" + mode + "'");
+    }
+    t.mode = mode == "base" ? ExcitationMode::Base : ExcitationMode::Prescribed;
     t.amplitude = index.at("excitation").at("amplitude").get<double>();
     t.frequency = index.at("excitation").at("frequency").get<double>();
     for (const json& f : index.at("frames")) {
@@ -131,19 +134,25 @@ Trajectory readTrajectory(const std::string& dir, bool withRecords) {
   if (static_cast<int>(t.radii.size()) != t.particleCount) {
     throw TrajectoryError(indexPath.string() + ": radii and particle_count disagree");
   }
-  if (!withRecords) return t;
-  const fs::path binaryPath = fs::path(dir) / index.value("binary", "trajectory.bin");
+  if (t.frames.empty()) throw TrajectoryError(indexPath.string() + ": holds no frames");
+  const fs::path binaryPath = fs::path(dir) / "trajectory.bin";
   const std::size_t expected =
       t.frames.size() * static_cast<std::size_t>(t.particleCount) * kFloatsPerParticle;
+  std::error_code error;
+  const std::uintmax_t size = fs::file_size(binaryPath, error);
+  if (error) throw TrajectoryError(binaryPath.string() + ": missing");
+  if (size != expected * sizeof(float)) {
+    throw TrajectoryError(binaryPath.string() + ": " + std::to_string(size) +
+                          " bytes, but the index describes " + std::to_string(t.frames.size()) +
+                          " frames of " + std::to_string(t.particleCount) + " particles (" +
+                          std::to_string(expected * sizeof(float)) + " bytes)");
+  }
+  if (!withRecords) return t;
   t.records.resize(expected);
   std::ifstream bin(binaryPath, std::ios::binary);
-  if (!bin) throw TrajectoryError(binaryPath.string() + ": missing");
   bin.read(reinterpret_cast<char*>(t.records.data()),
            static_cast<std::streamsize>(expected * sizeof(float)));
-  if (bin.gcount() != static_cast<std::streamsize>(expected * sizeof(float))) {
-    throw TrajectoryError(binaryPath.string() + ": shorter than the index says (" +
-                          std::to_string(t.frames.size()) + " frames)");
-  }
+  if (!bin) throw TrajectoryError(binaryPath.string() + ": read failed");
   return t;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Trajectory files: DIR/trajectory.bin (frames of float32 particle records) and
 // DIR/trajectory.json (the index: format, version, particles, cavity, excitation, per-frame
-// time, phase, cavity displacement, floor contacts). Layout in docs/trajectory.md.
+// time, phase, cavity displacement, floor contacts). Layout in docs/rendering.md.
 #include <cstdint>
 #include <fstream>
 #include <stdexcept>
@@ -16,6 +16,7 @@ namespace granudamp {
 inline constexpr int kTrajectoryVersion = 1;
 inline constexpr int kFloatsPerParticle = 10;  // position xyz, orientation wxyz, velocity xyz
 
+// A trajectory that cannot be read (bad input). Failures to write one are std::runtime_error.
 class TrajectoryError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -44,7 +45,8 @@ struct Trajectory {
   }
 };
 
-// Streams frames to DIR/trajectory.bin; finish() writes the index (atomically, last).
+// Streams frames to DIR/trajectory.bin; finish() writes the index (atomically, last). Any
+// index of an earlier run in DIR is removed first, so it never describes the new binary.
 class TrajectoryWriter {
  public:
   TrajectoryWriter(const std::string& dir, const Scene& scene);
@@ -57,11 +59,11 @@ class TrajectoryWriter {
   Scene scene_;
   std::ofstream binary_;
   std::vector<TrajectoryFrame> frames_;
-  std::vector<float> buffer_;
+  std::vector<float> buffer_, radii_;
 };
 
 // Reads DIR; a missing file, a wrong format or an older version is a TrajectoryError.
-// withRecords = false reads and checks the index only.
+// withRecords = false checks the index and the binary's size without reading the records.
 Trajectory readTrajectory(const std::string& dir, bool withRecords = true);
 
 // Particles whose centre is within `reach` radii of the floor (1.05: on the floor; 1: overlapping).

@@ -229,7 +229,7 @@ TEST_F(Cli, RunRecordsATrajectoryAndRendersIt) {
   ASSERT_EQ(o.exitCode, 0) << o.err;
   EXPECT_TRUE(fs::exists(out / "trajectory.json"));
   EXPECT_TRUE(fs::exists(out / "frames" / "frame_0015.png"));  // 2 periods x 8 frames
-  EXPECT_FALSE(fs::exists(out / "frames" / "frame_0017.png"));
+  EXPECT_FALSE(fs::exists(out / "frames" / "frame_0016.png"));
   EXPECT_TRUE(fs::exists(out / "frames" / "contact_sheet.png"));
   // Rendering again, into another folder, with other settings.
   const Outcome again = granudamp("render " + out.string() + " --out " + (dir_ / "top").string() +
@@ -238,8 +238,8 @@ TEST_F(Cli, RunRecordsATrajectoryAndRendersIt) {
   EXPECT_TRUE(fs::exists(dir_ / "top" / "vtk" / "trajectory.pvd"));
 }
 
-// When no OpenGL context can be had, rendering stops with the reason (exit 1), after the
-// simulation's own results are written.
+// When no OpenGL context can be had, rendering stops with the reason (exit 1). The failure
+// is provoked by naming a backend this build lacks; OSMesa itself is not made to fail.
 TEST_F(Cli, ContextFailureIsAClearError) {
   const fs::path out = dir_ / "run";
   ASSERT_EQ(granudamp("run " + quickCase() + " --set output.trajectory.enabled=true --out " +
@@ -256,6 +256,14 @@ TEST_F(Cli, ContextFailureIsAClearError) {
             std::string::npos) << failed.err;
 }
 
+TEST_F(Cli, TrajectoryOptionsThatRecordNothingAreRefused) {
+  const Outcome o = granudamp("validate " + quickCase() + " --set output.trajectory.enabled=true" +
+                              " --set output.trajectory.interval=1");
+  EXPECT_EQ(o.exitCode, 2);
+  EXPECT_NE(o.err.find("/output/trajectory/interval: frames are 1 s apart, longer than the "
+                       "recorded span"), std::string::npos) << o.err;
+}
+
 TEST_F(Cli, RenderRefusesAMissingTrajectoryAndWritesNothing) {
   const Outcome o = granudamp("render " + dir_.string() + " --out " + (dir_ / "frames").string());
   EXPECT_EQ(o.exitCode, 2);
@@ -267,6 +275,15 @@ TEST_F(Cli, RenderRefusesAMissingTrajectoryAndWritesNothing) {
   const fs::path run = dir_ / "run";
   ASSERT_EQ(granudamp("run " + quickCase() + " --set output.trajectory.enabled=true --out " +
                       run.string()).exitCode, 0);
+  // A truncated binary is refused before anything is written.
+  fs::copy(run, dir_ / "cut", fs::copy_options::recursive);
+  fs::resize_file(dir_ / "cut" / "trajectory.bin", 100);
+  const Outcome cut = granudamp("render " + (dir_ / "cut").string() + " --out " +
+                                (dir_ / "cut-frames").string());
+  EXPECT_EQ(cut.exitCode, 2);
+  EXPECT_NE(cut.err.find("trajectory.bin: 100 bytes, but the index describes"), std::string::npos)
+      << cut.err;
+  EXPECT_FALSE(fs::exists(dir_ / "cut-frames"));
   const Outcome unwritable = granudamp("render " + run.string() + " --out /proc/granudamp-frames");
   EXPECT_EQ(unwritable.exitCode, 2);
   EXPECT_NE(unwritable.err.find("--out /proc/granudamp-frames: cannot create the directory"),

@@ -3,6 +3,8 @@
 // round-trip; bad inputs give clear errors.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -52,9 +54,9 @@ struct Spheres {
   }
 };
 
-// Three particles in pure red, green and blue.
+// Three particles in pure red, green and blue; green nearer the front wall (z = W).
 Spheres threeSpheres() {
-  return Spheres{{0.012f, 0.004f, 0.019f, 0.029f, 0.019f, 0.019f, 0.046f, 0.030f, 0.019f},
+  return Spheres{{0.012f, 0.004f, 0.019f, 0.029f, 0.019f, 0.030f, 0.046f, 0.030f, 0.019f},
                  {0.003f, 0.004f, 0.005f},
                  {1, 0, 0, 0, 1, 0, 0, 0, 1}};
 }
@@ -79,6 +81,20 @@ TEST_F(Render, KnownPositionsShowTheirColoursAndTheBackgroundStaysClear) {
         EXPECT_GT(p[i], p[c] + 60) << "view " << static_cast<int>(view) << " sphere " << i;
       }
     }
+    // Where the views put things, independently of the projection code: x grows to the
+    // right in every view; y grows upwards in the side view; in the top view (looking
+    // down) z grows towards the bottom of the image.
+    const auto pixelOf = [&](int i) {
+      return projectToPixel(camera, Eigen::Vector3f(spheres.positions[3 * i], spheres.positions[3 * i + 1],
+                                                    spheres.positions[3 * i + 2]), 320, 180);
+    };
+    EXPECT_LT(pixelOf(0).x(), pixelOf(2).x());
+    if (view == ViewChoice::Side) {
+      EXPECT_GT(pixelOf(0).y(), pixelOf(2).y());
+    }
+    if (view == ViewChoice::Top) {
+      EXPECT_GT(pixelOf(1).y(), pixelOf(0).y());
+    }
     // The top-left corner holds text; the bottom-right corner is background.
     const std::uint8_t* corner = image.pixel(318, 178);
     EXPECT_EQ(corner[0], 247);
@@ -86,6 +102,34 @@ TEST_F(Render, KnownPositionsShowTheirColoursAndTheBackgroundStaysClear) {
     EXPECT_EQ(corner[2], 245);
     EXPECT_EQ(corner[3], 255);
   }
+}
+
+// The rotation band is a great circle around the body's x axis. Seen from the front (side
+// view), the centre of a sphere shows the band when the body's x axis lies in the image
+// plane, and not when it points at the camera; the orientation used would show the band in
+// the wrong place if the quaternion were applied the wrong way round.
+TEST_F(Render, RotationBandFollowsTheOrientation) {
+  const Eigen::Vector3f facing(0, 0, 1);  // lab normal at the centre in the side view
+  const float quarter = static_cast<float>(M_PI / 2);
+  const Eigen::Quaternionf banded =
+      Eigen::Quaternionf(Eigen::AngleAxisf(-quarter, Eigen::Vector3f::UnitY())) *
+      Eigen::Quaternionf(Eigen::AngleAxisf(-quarter, Eigen::Vector3f::UnitZ()));
+  const Eigen::Quaternionf clear(Eigen::AngleAxisf(quarter, Eigen::Vector3f::UnitY()));
+  ASSERT_LT(std::abs((banded.conjugate() * facing).x()), 0.05f);  // body x of the centre
+  ASSERT_GT(std::abs((banded * facing).x()), 0.9f);               // the wrong way round
+  ASSERT_GT(std::abs((clear.conjugate() * facing).x()), 0.9f);
+  Spheres one{{0.029f, 0.019f, 0.019f}, {0.008f}, {0.9f, 0.9f, 0.9f}};
+  FrameRenderer renderer(320, 180, ViewChoice::Side);
+  const auto centreBrightness = [&](const Eigen::Quaternionf& q) {
+    const std::vector<float> orientation{q.w(), q.x(), q.y(), q.z()};
+    FrameScene s = one.scene();
+    s.orientations = orientation.data();
+    const Image image = renderer.render(s);
+    const Eigen::Vector2f px = projectToPixel(frameCamera(s, ViewChoice::Side, 320, 180),
+                                              Eigen::Vector3f(0.029f, 0.019f, 0.019f), 320, 180);
+    return static_cast<int>(image.pixel(static_cast<int>(px.x()), static_cast<int>(px.y()))[0]);
+  };
+  EXPECT_LT(centreBrightness(banded), 0.6 * centreBrightness(clear));
 }
 
 TEST_F(Render, PngRoundTripsExactly) {
@@ -158,8 +202,8 @@ TEST_F(Render, TrajectoryRoundTripsAndRendersFramesAndSheet) {
   ASSERT_EQ(t.particleCount, 5);
   EXPECT_NEAR(t.frames.back().time, 12 * 3000 * 2e-6, 1e-12);
   EXPECT_FLOAT_EQ(t.frameRecords(11)[1], static_cast<float>(world.particles().position(1, 0)));
-  EXPECT_EQ(t.frames.back().floorContacts, countNearFloor(t.frameRecords(11), t.radii, 1.05f));
-  EXPECT_EQ(t.frames.back().floorContacts, 5);  // all five rest on the floor
+  // All five rest on the floor: their centres are within 1.05 r of it.
+  EXPECT_EQ(t.frames.back().floorContacts, 5);
   EXPECT_LE(t.frames.back().floorOverlaps, 5);
 
   RenderSettings settings;

@@ -61,7 +61,7 @@ TEST(Determinism, SameInputSameResultBitForBit) {
   int frames = 0;
   const FrameRecorder recorder{frameSteps(scene, 0.01, 0.05), [&frames](const World&) { ++frames; }};
   EXPECT_EQ(runSimulation(scene, &recorder).stateHash, a.stateHash);
-  EXPECT_EQ(frames, 6);  // t = 0.05, 0.06, ..., 0.10 s
+  EXPECT_EQ(frames, 5);  // t = 0.06, 0.07, ..., 0.10 s: the span's end, not its start
   // A different seed is a different run.
   scene.seed = 2;
   EXPECT_NE(runSimulation(scene).stateHash, a.stateHash);
