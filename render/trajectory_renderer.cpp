@@ -130,6 +130,24 @@ void writeVtkFrame(const std::string& path, const Trajectory& t, std::size_t k) 
   if (!out) throw RenderError(path + ": write failed");
 }
 
+// The cavity at frame k as a closed box of six quads, displaced by the cavity's x.
+void writeVtkCavity(const std::string& path, const Trajectory& t, std::size_t k) {
+  std::ofstream out(path);
+  const double x0 = t.frames[k].cavityX, L = t.length, H = t.height, W = t.width;
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\">\n<PolyData>\n"
+      << "<Piece NumberOfPoints=\"8\" NumberOfPolys=\"6\">\n<Points>\n"
+      << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  const double corners[8][3] = {{0, 0, 0}, {L, 0, 0}, {L, H, 0}, {0, H, 0},
+                                {0, 0, W}, {L, 0, W}, {L, H, W}, {0, H, W}};
+  for (const auto& c : corners) out << x0 + c[0] << ' ' << c[1] << ' ' << c[2] << '\n';
+  out << "</DataArray>\n</Points>\n<Polys>\n"
+      << "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n"
+      << "0 1 5 4\n3 7 6 2\n0 3 2 1\n4 5 6 7\n0 4 7 3\n1 2 6 5\n</DataArray>\n"
+      << "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">4 8 12 16 20 24</DataArray>\n"
+      << "</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+  if (!out) throw RenderError(path + ": write failed");
+}
+
 }  // namespace
 
 RenderSummary renderTrajectory(const std::string& runDir, const std::string& outDir,
@@ -245,8 +263,12 @@ RenderSummary renderTrajectory(const std::string& runDir, const std::string& out
     std::string collection = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
     for (std::size_t k = 0; k < t.frames.size(); ++k) {
       const std::string name = numbered("particles", k, "vtp");
+      const std::string cavity = numbered("cavity", k, "vtp");
       writeVtkFrame((vtkDir / name).string(), t, k);
-      collection += "<DataSet timestep=\"" + format("%.9g", t.frames[k].time) + "\" file=\"" + name + "\"/>\n";
+      writeVtkCavity((vtkDir / cavity).string(), t, k);
+      const std::string time = format("%.9g", t.frames[k].time);
+      collection += "<DataSet timestep=\"" + time + "\" part=\"0\" file=\"" + name + "\"/>\n";
+      collection += "<DataSet timestep=\"" + time + "\" part=\"1\" file=\"" + cavity + "\"/>\n";
     }
     collection += "</Collection>\n</VTKFile>\n";
     writeFileAtomically((vtkDir / "trajectory.pvd").string(), collection);

@@ -51,7 +51,7 @@ Camera frameCavity(ViewChoice kind, double xMin, double xMax, double height, dou
                                static_cast<float>(0.5 * height), static_cast<float>(0.5 * width));
   const float lengthX = static_cast<float>(xMax - xMin);
   const float a = static_cast<float>(aspect);
-  const float margin = 1.12f;
+  const float margin = 1.3f;  // room above for the text lines
   Camera c;
   const float depth = 4.0f * (lengthX + static_cast<float>(height + width));
   switch (kind) {

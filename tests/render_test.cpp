@@ -147,10 +147,11 @@ TEST_F(Render, PngRoundTripsExactly) {
   EXPECT_THROW(readPng((dir_ / "broken.png").string()), RenderError);
 }
 
-// A fixed 320x180 scene against tests/golden/: llvmpipe versions may differ slightly, so at
-// most 0.5% of pixels may differ by more than 12 levels. GRANUDAMP_UPDATE_GOLDEN=1 rewrites
-// the golden on purpose; on failure the actual image is kept beside the build.
-TEST_F(Render, MatchesTheGoldenImage) {
+// A fixed 320x180 scene in each view against tests/golden/: llvmpipe versions may differ
+// slightly, so at most 0.5% of pixels may differ by more than 12 levels.
+// GRANUDAMP_UPDATE_GOLDEN=1 rewrites the goldens on purpose; on failure the actual image is
+// kept beside the build.
+TEST_F(Render, MatchesTheGoldenImages) {
   Scene scene;
   scene.species = {Species{0.003, testing::acrylic(), 120}};
   const ParticleStore particles = placeParticles(scene);
@@ -164,22 +165,29 @@ TEST_F(Render, MatchesTheGoldenImage) {
   FrameScene s = spheres.scene();
   s.lines = {"t = 1.0000 s   phase 90 deg"};
   s.colourBar = ColourBar{true, 0.0f, 1.0f, "speed (m/s)"};
-  FrameRenderer renderer(320, 180, ViewChoice::Perspective);
-  const Image image = renderer.render(s);
-  const std::string golden = std::string(GRANUDAMP_GOLDEN) + "/perspective_320x180.png";
-  if (std::getenv("GRANUDAMP_UPDATE_GOLDEN")) writePng(golden, image);
-  const Image expected = readPng(golden);
-  ASSERT_EQ(expected.width, image.width);
-  ASSERT_EQ(expected.height, image.height);
-  std::size_t differing = 0;
-  for (std::size_t k = 0; k < image.rgba.size(); k += 4) {
-    int worst = 0;
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(image.rgba[k + c] - expected.rgba[k + c]));
-    differing += worst > 12;
+  const std::pair<ViewChoice, const char*> views[] = {
+      {ViewChoice::Perspective, "perspective"}, {ViewChoice::Side, "side"}, {ViewChoice::Top, "top"}};
+  for (const auto& [view, name] : views) {
+    FrameRenderer renderer(320, 180, view);
+    const Image image = renderer.render(s);
+    const std::string file = std::string(name) + "_320x180.png";
+    const std::string golden = std::string(GRANUDAMP_GOLDEN) + "/" + file;
+    if (std::getenv("GRANUDAMP_UPDATE_GOLDEN")) writePng(golden, image);
+    const Image expected = readPng(golden);
+    ASSERT_EQ(expected.width, image.width);
+    ASSERT_EQ(expected.height, image.height);
+    std::size_t differing = 0;
+    for (std::size_t k = 0; k < image.rgba.size(); k += 4) {
+      int worst = 0;
+      for (int c = 0; c < 3; ++c) {
+        worst = std::max(worst, std::abs(image.rgba[k + c] - expected.rgba[k + c]));
+      }
+      differing += worst > 12;
+    }
+    const double fraction = static_cast<double>(differing) / (320.0 * 180.0);
+    if (fraction >= 0.005) writePng("render_test_actual_" + file, image);
+    EXPECT_LT(fraction, 0.005) << name;
   }
-  const double fraction = static_cast<double>(differing) / (320.0 * 180.0);
-  if (fraction >= 0.005) writePng("render_test_actual_perspective_320x180.png", image);
-  EXPECT_LT(fraction, 0.005);
 }
 
 TEST_F(Render, TrajectoryRoundTripsAndRendersFramesAndSheet) {
@@ -219,6 +227,7 @@ TEST_F(Render, TrajectoryRoundTripsAndRendersFramesAndSheet) {
   EXPECT_EQ(sheet.height, 2 * 45);
   EXPECT_TRUE(fs::exists(out / "vtk" / "trajectory.pvd"));
   EXPECT_TRUE(fs::exists(out / "vtk" / "particles_0011.vtp"));
+  EXPECT_TRUE(fs::exists(out / "vtk" / "cavity_0011.vtp"));
   std::ifstream index(out / "frames.json");
   EXPECT_EQ(nlohmann::json::parse(index)["frames"].size(), 12u);
 }
