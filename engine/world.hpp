@@ -59,7 +59,6 @@ class World {
   double driveTime() const { return static_cast<double>(step_ - driveStart_) * dt_; }
   double cavityPosition() const { return cavityX_; }  // m, X (primary displacement in base mode)
   double cavityVelocity() const { return cavityV_; }  // m/s, full step
-  double supportPosition() const { return support_; }
   double maxOverlapRatio() const { return maxOverlapRatio_; }
   int particlesOutside() const;
   long neighborRebuilds() const { return neighbors_.rebuildCount; }

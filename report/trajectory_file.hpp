@@ -52,7 +52,6 @@ class TrajectoryWriter {
   TrajectoryWriter(const std::string& dir, const Scene& scene);
   void append(const World& world);
   void finish();
-  std::size_t frameCount() const { return frames_.size(); }
 
  private:
   std::string dir_;
