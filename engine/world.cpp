@@ -293,6 +293,11 @@ void World::wallForces(double dt) {
     Vec3 p = particles_.position.col(i);
     p.x() -= cavityX_;
     const double r = particles_.radius[i];
+    // Most particles touch no wall: one test instead of six.
+    if (wallTouching_[i] == 0 && p.x() >= r && p.y() >= r && p.z() >= r &&
+        p.x() <= extent[0] - r && p.y() <= extent[1] - r && p.z() <= extent[2] - r) {
+      continue;
+    }
     const Vec3 v = particles_.velocity.col(i) - wallVelocity;
     const Vec3 w = Model::kRotation ? Vec3(particles_.angularVelocity.col(i)) : Vec3::Zero();
     const PairCoefficients& coeff = wallCoeff_[particles_.species[i]];
