@@ -7,4 +7,5 @@ target_compile_options(bench_step PRIVATE ${GRANUDAMP_WARNINGS})
 
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE granudamp_render benchmark::benchmark)
+target_include_directories(bench_render PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # frame builders
 target_compile_options(bench_render PRIVATE ${GRANUDAMP_WARNINGS})

@@ -3,38 +3,19 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
-#include <vector>
 
 #include "frame_renderer.hpp"
 #include "offscreen_context.hpp"
-#include "placement.hpp"
+#include "render_builders.hpp"
 
 namespace {
 
 using namespace granudamp;
 
 struct Bed {
-  std::vector<float> positions, radii, colours, orientations;
-  FrameScene scene;
+  testing::Spheres spheres = testing::placedBed(300, true);
+  FrameScene scene = spheres.scene();
   Bed() {
-    Scene s;
-    s.species = {Species{0.003, Material{1190.0, 3.2e9, 0.35}, 300}};
-    const ParticleStore p = placeParticles(s);
-    for (int i = 0; i < p.size(); ++i) {
-      for (int a = 0; a < 3; ++a) positions.push_back(static_cast<float>(p.position(a, i)));
-      radii.push_back(0.003f);
-      const auto c = colourMap(static_cast<float>(i % 50) / 50.0f);
-      colours.insert(colours.end(), c.begin(), c.end());
-      orientations.insert(orientations.end(), {1.0f, 0.0f, 0.0f, 0.0f});
-    }
-    scene.count = p.size();
-    scene.positions = positions.data();
-    scene.radii = radii.data();
-    scene.colours = colours.data();
-    scene.orientations = orientations.data();
-    scene.length = 0.058;
-    scene.height = 0.038;
-    scene.width = 0.038;
     scene.motionMin = -0.01;
     scene.motionMax = 0.01;
     scene.lines = {"t = 1.2345 s   phase 123 deg", "x = +1.23 mm   40 on the floor"};

@@ -13,7 +13,7 @@
 #include "frame_renderer.hpp"
 #include "offscreen_context.hpp"
 #include "placement.hpp"
-#include "scene_builders.hpp"
+#include "render_builders.hpp"
 #include "trajectory_file.hpp"
 #include "trajectory_renderer.hpp"
 
@@ -38,27 +38,14 @@ class Render : public ::testing::Test {
 };
 std::unique_ptr<OffscreenContext> Render::context_;
 
-// Particles drawn in the Table-1 cavity, from plain arrays.
-struct Spheres {
-  std::vector<float> positions, radii, colours;
-  FrameScene scene() const {
-    FrameScene s;
-    s.count = static_cast<int>(radii.size());
-    s.positions = positions.data();
-    s.radii = radii.data();
-    s.colours = colours.data();
-    s.length = 0.058;
-    s.height = 0.038;
-    s.width = 0.038;
-    return s;
-  }
-};
+using testing::Spheres;
 
 // Three particles in pure red, green and blue; green nearer the front wall (z = W).
 Spheres threeSpheres() {
   return Spheres{{0.012f, 0.004f, 0.019f, 0.029f, 0.019f, 0.030f, 0.046f, 0.030f, 0.019f},
                  {0.003f, 0.004f, 0.005f},
-                 {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+                 {1, 0, 0, 0, 1, 0, 0, 0, 1},
+                 {}};
 }
 
 TEST_F(Render, KnownPositionsShowTheirColoursAndTheBackgroundStaysClear) {
@@ -118,7 +105,7 @@ TEST_F(Render, RotationBandFollowsTheOrientation) {
   ASSERT_LT(std::abs((banded.conjugate() * facing).x()), 0.05f);  // body x of the centre
   ASSERT_GT(std::abs((banded * facing).x()), 0.9f);               // the wrong way round
   ASSERT_GT(std::abs((clear.conjugate() * facing).x()), 0.9f);
-  Spheres one{{0.029f, 0.019f, 0.019f}, {0.008f}, {0.9f, 0.9f, 0.9f}};
+  Spheres one{{0.029f, 0.019f, 0.019f}, {0.008f}, {0.9f, 0.9f, 0.9f}, {}};
   FrameRenderer renderer(320, 180, ViewChoice::Side);
   const auto centreBrightness = [&](const Eigen::Quaternionf& q) {
     const std::vector<float> orientation{q.w(), q.x(), q.y(), q.z()};
@@ -152,16 +139,7 @@ TEST_F(Render, PngRoundTripsExactly) {
 // GRANUDAMP_UPDATE_GOLDEN=1 rewrites the goldens on purpose; on failure the actual image is
 // kept beside the build.
 TEST_F(Render, MatchesTheGoldenImages) {
-  Scene scene;
-  scene.species = {Species{0.003, testing::acrylic(), 120}};
-  const ParticleStore particles = placeParticles(scene);
-  Spheres spheres;
-  for (int i = 0; i < particles.size(); ++i) {
-    for (int a = 0; a < 3; ++a) spheres.positions.push_back(static_cast<float>(particles.position(a, i)));
-    spheres.radii.push_back(static_cast<float>(particles.radius[i]));
-    const auto c = colourMap(static_cast<float>(i) / 120.0f);
-    spheres.colours.insert(spheres.colours.end(), c.begin(), c.end());
-  }
+  const Spheres spheres = testing::placedBed(120, false);
   FrameScene s = spheres.scene();
   s.lines = {"t = 1.0000 s   phase 90 deg"};
   s.colourBar = ColourBar{true, 0.0f, 1.0f, "speed (m/s)"};
