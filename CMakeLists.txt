@@ -17,6 +17,7 @@ set(GRANUDAMP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+find_package(Threads REQUIRED)
 
 # Data flow, one way: engine <- loader <- report <- app.
 add_subdirectory(engine)

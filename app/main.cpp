@@ -1,11 +1,16 @@
 // granudamp: the command-line front end. Verbs and exit codes follow shared/interface.md:
 // 0 success, 2 bad input (nothing written under --out), 1 anything else.
 #include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "case_loader.hpp"
@@ -13,6 +18,9 @@
 #include "result_json.hpp"
 #include "simulation.hpp"
 #include "simulation_error.hpp"
+#include "study_plan.hpp"
+#include "study_report.hpp"
+#include "study_runner.hpp"
 #include "trajectory_file.hpp"
 #include "trajectory_renderer.hpp"
 
@@ -95,7 +103,41 @@ int renderCommand(const std::string& runDir, const std::string& outDir,
   return 0;
 }
 
+int studyCommand(const std::string& studyPath, const std::string& outDir,
+                 const std::vector<std::string>& overrides, int jobs) {
+  const StudyPlan plan = loadStudy(studyPath, overrides);
+  prepareOutputDirectory(outDir);
+  StudyOptions options;
+  options.outDir = outDir;
+  options.jobs = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.progressBar = isatty(STDERR_FILENO) != 0;
+  if (const char* stop = std::getenv("GRANUDAMP_TEST_STOP_AFTER_RUNS")) {
+    options.stopAfterRuns = std::atol(stop);
+  }
+  std::cerr << "granudamp study: " << plan.curves.size() << " curves, " << plan.xValues.size()
+            << " values of " << plan.xKey << ", fidelity " << plan.fidelity << ", "
+            << options.jobs << " jobs\n";
+  const StudyOutcome outcome = runStudy(plan, options);
+  const fs::path dir(outDir);
+  writeFileAtomically((dir / "report.json").string(),
+                      studyReportJson(plan, outcome).dump(1) + "\n");
+  writeFileAtomically((dir / "points.csv").string(), studyPointsCsv(plan, outcome));
+  int converged = 0;
+  for (const StudyPointRecord& r : outcome.points) converged += r.outcome.value("converged", false);
+  std::printf("%zu points (%d run, %d cached), %d steady, %zu failed, in %.1f s; wrote %s\n",
+              outcome.points.size(), outcome.ran, outcome.reused, converged,
+              outcome.failures.size(), outcome.wallSeconds, (dir / "report.json").c_str());
+  for (const std::string& line : outcome.failures) std::cerr << "failed point: " << line << "\n";
+  return outcome.failures.empty() ? 0 : kFailure;
+}
+
 int validateCommand(const std::string& casePath, const std::vector<std::string>& overrides) {
+  if (isStudyDocument(readJsonFile(casePath))) {
+    const StudyPlan plan = loadStudy(casePath, overrides);
+    std::cout << plan.resolved.dump(2) << "\n";
+    std::cerr << casePath << ": valid study of " << plan.curves.size() << " curves\n";
+    return 0;
+  }
   const LoadedCase loaded = loadCase(casePath, overrides);
   std::cout << loaded.resolved.dump(2) << "\n";
   std::cerr << casePath << ": valid; derived " << derivedToJson(loaded.derived).dump() << "\n";
@@ -122,8 +164,15 @@ int main(int argc, char** argv) {
   addCaseOptions(run);
   run->add_option("--out", outDir, "output directory")->required();
   CLI::App* validate =
-      app.add_subcommand("validate", "check a case and print it with defaults filled in");
+      app.add_subcommand("validate", "check a case or study and print it with defaults filled in");
   addCaseOptions(validate);
+  int jobs = 0;
+  CLI::App* study = app.add_subcommand("study", "a parameter study; writes DIR/report.json");
+  addCaseOptions(study);
+  study->add_option("--out", outDir, "output directory (finished points there are reused)")
+      ->required();
+  study->add_option("--jobs", jobs, "points run at once (default: all cores)")
+      ->check(CLI::Range(1, 1024));
 
   std::string runDir, view = "perspective", colour = "speed";
   RenderSettings rendering;
@@ -157,6 +206,7 @@ int main(int argc, char** argv) {
   try {
     if (run->parsed()) return runCommand(casePath, outDir, overrides);
     if (validate->parsed()) return validateCommand(casePath, overrides);
+    if (study->parsed()) return studyCommand(casePath, outDir, overrides, jobs);
     if (render->parsed()) {
       rendering.view = view == "side" ? ViewChoice::Side
                        : view == "top" ? ViewChoice::Top : ViewChoice::Perspective;

@@ -4,6 +4,7 @@ add_library(granudamp_engine STATIC
   neighbor_list.cpp
   placement.cpp
   simulation.cpp
+  steady_state.cpp
   world.cpp
 )
 target_include_directories(granudamp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -54,6 +54,11 @@ std::uint64_t stateHash(const World& world) {
   return hash;
 }
 
+CavityDrive excitedDrive(const Scene& scene) {
+  return scene.excitation.mode == ExcitationMode::Base ? CavityDrive::Coupled
+                                                        : CavityDrive::Harmonic;
+}
+
 std::vector<long> frameSteps(const Scene& scene, double interval, double span) {
   const double dt = scene.time.step;
   const long last = std::lround(scene.time.duration / dt);
@@ -66,6 +71,26 @@ std::vector<long> frameSteps(const Scene& scene, double interval, double span) {
     if (step >= 1 && (steps.empty() || step > steps.back())) steps.push_back(step);
   }
   return steps;
+}
+
+void summarizeRun(const Scene& scene, const World& world, double wallSeconds,
+                  double excitedWallSeconds, RunResult& r) {
+  r.wallSeconds = wallSeconds;
+  r.excitedWallSeconds = excitedWallSeconds;
+  r.particleStepsPerSecond =
+      excitedWallSeconds > 0.0
+          ? static_cast<double>(r.particleCount) * static_cast<double>(r.excitedSteps) /
+                excitedWallSeconds
+          : 0.0;
+  r.finalEnergy = world.energyState();
+  r.ledger = world.ledger();
+  r.balance = energyBalance(scene.excitation.mode, r.ledger, r.initialEnergy, r.finalEnergy);
+  r.maxOverlapRatio = world.maxOverlapRatio();
+  r.particlesOutside = world.particlesOutside();
+  r.neighborRebuilds = world.neighborRebuilds();
+  r.stateHash = stateHash(world);
+  r.stageTimes = world.stageTimes();
+  r.active = world.activeTerms();
 }
 
 RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder) {
@@ -83,8 +108,7 @@ RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder) {
   for (long s = 0; s < r.settleSteps; ++s) world.step();
 
   const Clock::time_point excitedStart = Clock::now();
-  world.setDrive(scene.excitation.mode == ExcitationMode::Base ? CavityDrive::Coupled
-                                                                : CavityDrive::Harmonic);
+  world.setDrive(excitedDrive(scene));
   r.window = measurementWindow(scene);
   r.excitedSteps = r.window.lastStep;
   double sumSquares = 0.0;
@@ -110,22 +134,8 @@ RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder) {
   const double windowLength = r.window.end - r.window.start;
   r.powerInput =
       windowLength > 0.0 ? (world.ledger().wallWork - wallWorkAtWindow) / windowLength : 0.0;
-  r.finalEnergy = world.energyState();
-  r.ledger = world.ledger();
-  r.balance = energyBalance(scene.excitation.mode, r.ledger, r.initialEnergy, r.finalEnergy);
-  r.wallSeconds = std::chrono::duration<double>(end - start).count();
-  r.excitedWallSeconds = std::chrono::duration<double>(end - excitedStart).count();
-  r.particleStepsPerSecond =
-      r.excitedWallSeconds > 0.0
-          ? static_cast<double>(r.particleCount) * static_cast<double>(r.excitedSteps) /
-                r.excitedWallSeconds
-          : 0.0;
-  r.maxOverlapRatio = world.maxOverlapRatio();
-  r.particlesOutside = world.particlesOutside();
-  r.neighborRebuilds = world.neighborRebuilds();
-  r.stateHash = stateHash(world);
-  r.stageTimes = world.stageTimes();
-  r.active = world.activeTerms();
+  summarizeRun(scene, world, std::chrono::duration<double>(end - start).count(),
+               std::chrono::duration<double>(end - excitedStart).count(), r);
   return r;
 }
 

@@ -66,6 +66,15 @@ std::vector<long> frameSteps(const Scene& scene, double interval, double span);
 // FNV-1a over the bytes of the particle and cavity state: equal hashes, equal states.
 std::uint64_t stateHash(const World& world);
 
+// The cavity's drive while the scene is excited.
+CavityDrive excitedDrive(const Scene& scene);
+
+// Fills the parts of a result that follow from the world at the end of a run (energy
+// balance against r.initialEnergy, overlap, escapes, hash, stage times, active terms) and
+// the timings (particle-steps per second from r.particleCount and r.excitedSteps).
+void summarizeRun(const Scene& scene, const World& world, double wallSeconds,
+                  double excitedWallSeconds, RunResult& r);
+
 // Throws SimulationError (with a diagnosis) when the run becomes unstable.
 RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder = nullptr);
 

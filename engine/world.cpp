@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "simulation_error.hpp"
 
@@ -121,17 +122,22 @@ double World::excitation(double t) const {
   return scene_.excitation.amplitude * std::sin(omega_ * t);
 }
 
-void World::setDrive(CavityDrive drive) {
+void World::setDrive(CavityDrive drive, double startPosition, double startVelocity) {
+  if (drive != CavityDrive::Coupled && (startPosition != 0.0 || startVelocity != 0.0)) {
+    throw std::invalid_argument("only the coupled drive starts from a moving cavity");
+  }
+  particles_.position.row(0).array() += startPosition - cavityX_;
   drive_ = drive;
   driveStart_ = step_;
-  cavityX_ = previousCavityX_ = 0.0;
+  cavityX_ = previousCavityX_ = startPosition;
   support_ = previousSupport_ = 0.0;
-  cavityV_ = 0.0;
+  cavityV_ = startVelocity;
   supportForce_ = damperForce_ = primaryForce_ = 0.0;
   if (drive == CavityDrive::Coupled) {
-    // At t = 0 the support moves at a w while M is at rest: only the damper pulls.
-    damperForce_ = scene_.primary.damping * scene_.excitation.amplitude * omega_;
-    supportForce_ = damperForce_;
+    // At t = 0 the support is at u = 0 moving at a w.
+    const PrimarySystem& p = scene_.primary;
+    damperForce_ = p.damping * (scene_.excitation.amplitude * omega_ - startVelocity);
+    supportForce_ = damperForce_ - p.stiffness * startPosition;
     primaryForce_ = supportForce_ - wallForceX_;
   }
 }

@@ -37,7 +37,9 @@ class World {
   World(const Scene& scene, ParticleStore particles);
 
   // Starts a phase. Harmonic and Coupled take their time origin (t = 0) at this step.
-  void setDrive(CavityDrive drive);
+  // Coupled may start with the primary mass displaced and moving (a continuation); the
+  // particles move along with the cavity so that no contact changes.
+  void setDrive(CavityDrive drive, double startPosition = 0.0, double startVelocity = 0.0);
   void step();
   // Recomputes the forces of a state set by hand (tests), without advancing anything.
   void refreshForces();

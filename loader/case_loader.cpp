@@ -270,12 +270,8 @@ json readJsonFile(const std::string& path) {
   }
 }
 
-void applyOverride(json& document, const std::string& assignment, const std::string& source) {
-  const std::string where = source + ": --set " + assignment + ": ";
-  const std::size_t eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0) throw CaseError({where + "expected PATH=VALUE"});
-  const std::string path = assignment.substr(0, eq);
-  const std::string text = assignment.substr(eq + 1);
+void setCaseValue(json& document, const std::string& path, const json& value,
+                  const std::string& where) {
   if (!findKey(path)) {
     const std::size_t dot = path.rfind('.');
     const std::string section = dot == std::string::npos ? "" : path.substr(0, dot);
@@ -283,14 +279,6 @@ void applyOverride(json& document, const std::string& assignment, const std::str
     const std::string hint = isSection(path) ? "is a section; set one of its keys"
                                              : "unknown key; " + suggestion(key, section);
     throw CaseError({where + "'" + path + "' " + hint});
-  }
-  json value;
-  try {
-    value = json::parse(text);
-  } catch (const json::parse_error&) {
-    value = text;  // a bare word such as lead or auto
-  } catch (const json::out_of_range&) {
-    throw CaseError({where + "the value is not a finite number"});
   }
   // A material sub-key on a named (or default) material starts from the library entry.
   for (const std::string base : {"cavity.material", "particles.material"}) {
@@ -316,6 +304,28 @@ void applyOverride(json& document, const std::string& assignment, const std::str
     }
   }
   *locate(document, path, true) = value;
+}
+
+std::pair<std::string, json> parseAssignment(const std::string& assignment,
+                                             const std::string& where) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) throw CaseError({where + "expected PATH=VALUE"});
+  const std::string text = assignment.substr(eq + 1);
+  json value;
+  try {
+    value = json::parse(text);
+  } catch (const json::parse_error&) {
+    value = text;  // a bare word such as lead or auto
+  } catch (const json::out_of_range&) {
+    throw CaseError({where + "the value is not a finite number"});
+  }
+  return {assignment.substr(0, eq), value};
+}
+
+void applyOverride(json& document, const std::string& assignment, const std::string& source) {
+  const std::string where = source + ": --set " + assignment + ": ";
+  const auto [path, value] = parseAssignment(assignment, where);
+  setCaseValue(document, path, value, where);
 }
 
 LoadedCase resolveCase(const json& document, const std::string& source) {

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "output_settings.hpp"
@@ -45,6 +46,13 @@ struct LoadedCase {
 
 // Reads and parses a JSON file; syntax errors carry line:column.
 nlohmann::json readJsonFile(const std::string& path);
+// Sets one key of a case document by its dotted path (an unknown path is a CaseError that
+// starts with `where`); setting count or mass_ratio (alpha or restitution) drops the other.
+void setCaseValue(nlohmann::json& document, const std::string& path,
+                  const nlohmann::json& value, const std::string& where);
+// Splits "PATH=VALUE" (VALUE parsed as JSON, else taken as a string).
+std::pair<std::string, nlohmann::json> parseAssignment(const std::string& assignment,
+                                                       const std::string& where);
 // Applies "PATH=VALUE" (VALUE parsed as JSON, else taken as a string) to a case document;
 // `source` names the case file in messages.
 void applyOverride(nlohmann::json& document, const std::string& assignment,

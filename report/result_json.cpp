@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -86,7 +87,10 @@ json runResultToJson(const RunResult& r, const LoadedCase& loaded) {
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+  // Unique per process and call: threads of a study write files side by side.
+  static std::atomic<unsigned long> serial{0};
+  const std::string temporary =
+      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(serial++);
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out << text;

@@ -48,3 +48,9 @@ add_test(NAME fig6b_contact_sheet
                  --set time.settle=0.2 --set time.duration=0.6
                  --set output.render.width=640 --set output.render.height=360)
 set_tests_properties(fig6b_contact_sheet PROPERTIES LABELS render)
+
+add_executable(unit_study unit_study.cpp)
+target_link_libraries(unit_study PRIVATE granudamp_report GTest::gtest_main)
+target_include_directories(unit_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(unit_study PRIVATE ${GRANUDAMP_WARNINGS})
+gtest_discover_tests(unit_study PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

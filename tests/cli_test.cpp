@@ -1,66 +1,18 @@
 // The command line as a user meets it: exit codes, the exact error texts, and nothing
 // written under --out on bad input. Runs the built executable.
-#include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
-#include <string>
+
+#include "cli_fixture.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
+using namespace granudamp_test;
 
-struct Outcome {
-  int exitCode;
-  std::string out, err;
-};
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("granudamp-cli-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add);
-    fs::remove_all(dir_);
-  }
-
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-
-  Outcome granudamp(const std::string& args) {
-    const std::string out = (dir_ / "stdout.txt").string(), err = (dir_ / "stderr.txt").string();
-    const std::string command = std::string(GRANUDAMP_EXE) + " " + args + " >" + out + " 2>" + err;
-    const int status = std::system(command.c_str());
-    const auto slurp = [](const std::string& path) {
-      std::ifstream in(path);
-      std::stringstream s;
-      s << in.rdbuf();
-      return s.str();
-    };
-    return Outcome{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-  }
-
-  // A short valid case: a few particles, a few periods.
-  std::string quickCase() {
-    return std::string(GRANUDAMP_CASES) + "/table1.json --set particles.count=20" +
-           " --set time.settle=0.02 --set time.duration=0.2 --set time.window=0.1";
-  }
-
-  fs::path dir_;
-};
+// A short valid case: a few particles, a few periods.
+std::string quickCase() {
+  return std::string(GRANUDAMP_CASES) + "/table1.json --set particles.count=20" +
+         " --set time.settle=0.02 --set time.duration=0.2 --set time.window=0.1";
+}
 
 TEST_F(Cli, RunWritesResultWithContractKeys) {
   const Outcome o = granudamp("run " + quickCase() + " --out " + (dir_ / "run").string());

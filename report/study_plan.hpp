@@ -1,0 +1,61 @@
+#pragma once
+// Study files (JSON) into a plan: the base case, the curves, the x values and, for a peak
+// study, the frequency search; every problem reported at once, like case files, and every
+// point's case resolved before anything runs.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "steady_state.hpp"
+
+namespace granudamp {
+
+enum class StudyKind {
+  FrequencyResponse,  // r.m.s. of x against f, one curve per variant (Figures 3, 5)
+  PeakOverFrequency,  // the maximum r.m.s. over f against a swept key (Figures 7, 8, 9)
+};
+
+enum class SweepDirection { Up, Down };
+
+struct StudyCurve {
+  std::string label;
+  nlohmann::json settings;  // dotted case path -> value (variant and grid values)
+};
+
+struct FrequencySearch {
+  std::vector<double> coarse;  // Hz, the first pass, in increasing order
+  double tolerance = 0.05;     // Hz, refinement stops when the bracket is this narrow
+};
+
+struct StudyPlan {
+  std::string source;  // the study file (for messages)
+  std::string title;
+  StudyKind kind = StudyKind::FrequencyResponse;
+  std::string fidelity;        // preset name
+  nlohmann::json baseCase;     // the base case document with the preset and `set` applied
+  std::vector<StudyCurve> curves;
+  std::string xKey;            // dotted case path of the x axis
+  std::vector<double> xValues; // increasing
+  FrequencySearch frequency;   // peak studies only
+  bool continuation = true;
+  std::vector<SweepDirection> directions;
+  SteadyStateSettings steadyState;
+  nlohmann::json resolved;     // the study with defaults filled in (validate, report.json)
+};
+
+// True when the document is a study (it names a kind) rather than a case.
+bool isStudyDocument(const nlohmann::json& document);
+
+// Reads, applies --set overrides (study keys, or case keys applied to the base case after
+// the preset) and validates; throws CaseError listing every problem.
+StudyPlan loadStudy(const std::string& path, const std::vector<std::string>& overrides);
+StudyPlan resolveStudy(const nlohmann::json& document, const std::string& source,
+                       const std::string& directory, const std::vector<std::string>& overrides);
+
+// The case document of one point: base, curve settings, x value and frequency.
+nlohmann::json pointCase(const StudyPlan& plan, const StudyCurve& curve, double x,
+                         double frequency);
+
+const char* directionName(SweepDirection d);
+
+}  // namespace granudamp

@@ -1,0 +1,170 @@
+#include "study_report.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "code_version.hpp"
+
+namespace granudamp {
+
+using nlohmann::json;
+
+namespace {
+
+// The keys a point varies, in a fixed order: the curves' settings, x, the frequency.
+std::vector<std::string> sweptKeys(const StudyPlan& plan) {
+  std::vector<std::string> keys;
+  const auto add = [&keys](const std::string& k) {
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+  };
+  for (const StudyCurve& c : plan.curves) {
+    for (const auto& [key, value] : c.settings.items()) add(key);
+  }
+  add(plan.xKey);
+  add("excitation.frequency");
+  return keys;
+}
+
+std::string curveLabel(const StudyPlan& plan, int curve, SweepDirection d) {
+  std::string label = plan.curves[curve].label;
+  if (plan.directions.size() > 1) label += std::string(" (") + directionName(d) + ")";
+  return label;
+}
+
+json pointJson(const StudyPlan& plan, const StudyPointRecord& r) {
+  json p = {{"curve", plan.curves[r.curve].label},
+            {"direction", directionName(r.direction)},
+            {"role", r.role}};
+  for (const auto& [key, value] : plan.curves[r.curve].settings.items()) p[key] = value;
+  p[plan.xKey] = r.x;
+  p["excitation.frequency"] = r.frequency;
+  for (const auto& [key, value] : r.outcome.items()) p[key] = value;
+  return p;
+}
+
+json curvesJson(const StudyPlan& plan, const StudyOutcome& outcome) {
+  json curves = json::array();
+  for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
+    for (const SweepDirection d : plan.directions) {
+      json x = json::array(), y = json::array(), converged = json::array();
+      json curve = {{"label", curveLabel(plan, c, d)},
+                    {"direction", directionName(d)},
+                    {"x_key", plan.xKey},
+                    {"y_key", "rms_displacement"}};
+      if (plan.kind == StudyKind::FrequencyResponse) {
+        std::vector<const StudyPointRecord*> points;
+        for (const StudyPointRecord& r : outcome.points) {
+          if (r.curve == c && r.direction == d) points.push_back(&r);
+        }
+        std::sort(points.begin(), points.end(),
+                  [](const auto* a, const auto* b) { return a->x < b->x; });
+        for (const StudyPointRecord* r : points) {
+          x.push_back(r->x);
+          y.push_back(r->outcome.value("rms_displacement", json(nullptr)));
+          converged.push_back(r->outcome.at("converged"));
+        }
+      } else {
+        json frequency = json::array(), bracketed = json::array();
+        for (const StudyPeak& p : outcome.peaks) {
+          if (p.curve != c || p.direction != d) continue;
+          x.push_back(p.x);
+          y.push_back(p.found ? json(p.rms) : json(nullptr));
+          frequency.push_back(p.found ? json(p.frequency) : json(nullptr));
+          converged.push_back(p.found && p.converged);
+          bracketed.push_back(p.found && p.bracketed);
+        }
+        curve["peak_frequency"] = frequency;
+        curve["peak_bracketed"] = bracketed;
+      }
+      curve["x"] = x;
+      curve["y"] = y;
+      curve["converged"] = converged;
+      curves.push_back(curve);
+    }
+  }
+  return curves;
+}
+
+std::string csvField(const json& v) {
+  if (v.is_null()) return "";
+  if (v.is_string()) {
+    std::string text = v.get<std::string>();
+    std::string quoted = "\"";
+    for (const char ch : text) quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    return quoted + "\"";
+  }
+  return v.dump();
+}
+
+}  // namespace
+
+json machineJson() {
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  std::string model;
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);) {
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  }
+  return {{"host", host},
+          {"cores", std::thread::hardware_concurrency()},
+          {"processor", model}};
+}
+
+json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome) {
+  json points = json::array();
+  int converged = 0;
+  for (const StudyPointRecord& r : outcome.points) {
+    points.push_back(pointJson(plan, r));
+    if (r.outcome.value("converged", false)) ++converged;
+  }
+  return {
+      {"granudamp_version", GRANUDAMP_CODE_VERSION},
+      {"study_file", plan.source},
+      {"title", plan.title},
+      {"kind", plan.kind == StudyKind::FrequencyResponse ? "frequency_response"
+                                                          : "peak_over_frequency"},
+      {"fidelity", plan.fidelity},
+      {"study", plan.resolved},
+      {"machine", machineJson()},
+      {"summary",
+       {{"points", outcome.points.size()},
+        {"converged", converged},
+        {"failed", outcome.failures.size()},
+        {"ran", outcome.ran},
+        {"reused", outcome.reused},
+        {"wall_seconds", outcome.wallSeconds}}},
+      {"points", points},
+      {"curves", curvesJson(plan, outcome)},
+  };
+}
+
+std::string studyPointsCsv(const StudyPlan& plan, const StudyOutcome& outcome) {
+  const std::vector<std::string> swept = sweptKeys(plan);
+  static const char* const measured[] = {
+      "rms_displacement", "max_displacement", "converged",      "excited_time",
+      "wall_seconds",     "particle_count",   "power_input",    "energy_balance_error",
+      "max_overlap_ratio", "key",             "continued_from", "error"};
+  std::ostringstream out;
+  out << "curve,direction,role";
+  for (const std::string& k : swept) out << "," << k;
+  for (const char* k : measured) out << "," << k;
+  out << "\n";
+  for (const StudyPointRecord& r : outcome.points) {
+    const json p = pointJson(plan, r);
+    out << csvField(p["curve"]) << "," << p["direction"].get<std::string>() << ","
+        << p["role"].get<std::string>();
+    for (const std::string& k : swept) out << "," << csvField(p.value(k, json(nullptr)));
+    for (const char* k : measured) out << "," << csvField(p.value(k, json(nullptr)));
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace granudamp

@@ -1,0 +1,21 @@
+#pragma once
+// report.json and points.csv of a study (keys in docs/studies.md; the contract's in
+// shared/interface.md).
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "study_plan.hpp"
+#include "study_runner.hpp"
+
+namespace granudamp {
+
+// Every point with its swept values under their dotted paths, and every curve as plotted.
+nlohmann::json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome);
+
+// One row per point: curve, direction, role, the swept keys, then the measured values.
+std::string studyPointsCsv(const StudyPlan& plan, const StudyOutcome& outcome);
+
+// This machine, for the record: host name, cores, processor model.
+nlohmann::json machineJson();
+
+}  // namespace granudamp

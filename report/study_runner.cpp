@@ -1,0 +1,347 @@
+#include "study_runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <mutex>
+#include <numeric>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "case_loader.hpp"
+#include "code_version.hpp"
+#include "peak_search.hpp"
+#include "progress.hpp"
+#include "result_json.hpp"
+#include "simulation_error.hpp"
+
+namespace granudamp {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+std::string pointKey(const json& resolvedCase, const SteadyStateSettings& s,
+                     const std::string& startKey) {
+  const json identity = {
+      {"case", resolvedCase},
+      {"steady_state",
+       {s.blockPeriods, s.blocks, s.tolerance, s.maxTime}},
+      {"start", startKey},
+      {"code", GRANUDAMP_CODE_VERSION},
+  };
+  std::uint64_t hash = 1469598103934665603ULL;
+  for (const char c : identity.dump()) {
+    hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+namespace {
+
+// Where a point starts: fresh (empty key) or from a finished point's end state, read from
+// its file only when a point that continues from it actually runs.
+struct ChainLink {
+  std::string key;
+  std::optional<ContinuationState> state;
+};
+
+struct Job {
+  int curve = 0;
+  SweepDirection direction = SweepDirection::Up;
+  std::vector<double> xs;  // frequency response: frequencies in run order; peak: one x
+  double cost = 0.0;       // for scheduling only: particles times points
+};
+
+std::string formatNumber(double v, int precision = 4) {
+  std::ostringstream out;
+  out.precision(precision);
+  out << v;
+  return out.str();
+}
+
+std::vector<unsigned char> readBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class StudyExecution {
+ public:
+  StudyExecution(const StudyPlan& plan, const StudyOptions& options, Progress& progress)
+      : plan_(plan), options_(options), progress_(progress),
+        pointsDir_(fs::path(options.outDir) / "points") {
+    fs::create_directories(pointsDir_);
+  }
+
+  std::vector<StudyPointRecord> runJob(const Job& job, std::vector<StudyPeak>& peaks) {
+    std::vector<StudyPointRecord> records;
+    if (plan_.kind == StudyKind::FrequencyResponse) {
+      ChainLink link;
+      for (const double f : job.xs) {
+        StudyPointRecord& r = records.emplace_back();
+        r.curve = job.curve;
+        r.direction = job.direction;
+        r.role = "sweep";
+        r.x = r.frequency = f;
+        link = evaluate(r, plan_.continuation ? link : ChainLink{});
+      }
+      return records;
+    }
+    std::vector<double> coarse = plan_.frequency.coarse;
+    if (job.direction == SweepDirection::Down) std::reverse(coarse.begin(), coarse.end());
+    std::vector<std::pair<double, ChainLink>> evaluated;  // frequency, its end state
+    bool failed = false;
+    const auto response = [&](double f) {
+      if (failed) return 0.0;  // the search is already void; run nothing more
+      StudyPointRecord& r = records.emplace_back();
+      r.curve = job.curve;
+      r.direction = job.direction;
+      r.role = evaluated.size() < coarse.size() ? "coarse" : "refine";
+      r.x = job.xs.front();
+      r.frequency = f;
+      // Continue from the nearest frequency done so far (the previous one in the sweep).
+      ChainLink start;
+      if (plan_.continuation && !evaluated.empty()) {
+        const auto nearest = std::min_element(
+            evaluated.begin(), evaluated.end(), [f](const auto& a, const auto& b) {
+              return std::abs(a.first - f) < std::abs(b.first - f);
+            });
+        start = nearest->second;
+      }
+      ChainLink end = evaluate(r, start);
+      if (r.outcome.contains("error")) {
+        failed = true;
+        return 0.0;
+      }
+      evaluated.emplace_back(f, std::move(end));
+      return r.outcome.at("rms_displacement").get<double>();
+    };
+    const PeakSearchResult found = findPeak(coarse, plan_.frequency.tolerance, response);
+    StudyPeak peak;
+    peak.curve = job.curve;
+    peak.direction = job.direction;
+    peak.x = job.xs.front();
+    peak.found = !failed;
+    peak.frequency = found.frequency;
+    peak.rms = found.value;
+    peak.bracketed = found.bracketed;
+    peak.evaluations = found.evaluations;
+    for (const StudyPointRecord& r : records) {
+      if (!failed && r.frequency == found.frequency) peak.converged = r.outcome.at("converged");
+    }
+    peaks.push_back(peak);
+    return records;
+  }
+
+  int ran() const { return ran_; }
+  int reused() const { return reused_; }
+
+ private:
+  // Runs one point (or reuses its file) and returns where the next point may start.
+  ChainLink evaluate(StudyPointRecord& record, ChainLink start) {
+    const StudyCurve& curve = plan_.curves[record.curve];
+    const LoadedCase loaded = resolveCase(pointCase(plan_, curve, record.x, record.frequency),
+                                          plan_.source + " (curve '" + curve.label + "')");
+    // Without particles the closed-form steady state is a better start than any neighbour.
+    if (loaded.derived.particleCount == 0) start = ChainLink{};
+    const std::string key = pointKey(loaded.resolved, plan_.steadyState, start.key);
+    const fs::path pointFile = pointsDir_ / (key + ".json");
+    const fs::path stateFile = pointsDir_ / (key + ".state");
+    if (fs::exists(pointFile) && fs::exists(stateFile)) {
+      try {
+        record.outcome = readJsonFile(pointFile.string());
+        record.reused = true;
+        ++reused_;
+        progress_.pointDone(describe(record), true);
+        return ChainLink{key, std::nullopt};
+      } catch (const CaseError&) {
+        // An unreadable point file is run again (and rewritten).
+      }
+    }
+    if (!start.key.empty() && !start.state) {
+      start.state = ContinuationState::fromBytes(readBytes(pointsDir_ / (start.key + ".state")));
+    }
+    json outcome;
+    ChainLink next;
+    try {
+      const SteadyRun run = runSteadyState(loaded.scene, plan_.steadyState,
+                                           start.state ? &*start.state : nullptr);
+      outcome = outcomeJson(run, loaded);
+      const std::vector<unsigned char> bytes = run.end.toBytes();
+      // The state first: a point file promises that its state is there.
+      writeFileAtomically(stateFile.string(), std::string(bytes.begin(), bytes.end()));
+      next = ChainLink{key, run.end};
+    } catch (const SimulationError& e) {
+      outcome = {{"error", e.what()}, {"converged", false}};
+    } catch (const std::invalid_argument& e) {  // e.g. placement: the particles do not fit
+      outcome = {{"error", e.what()}, {"converged", false}};
+    }
+    outcome["key"] = key;
+    outcome["continued_from"] = start.key.empty() ? json(nullptr) : json(start.key);
+    if (!outcome.contains("error")) {
+      writeFileAtomically(pointFile.string(), outcome.dump(1) + "\n");
+    }
+    record.outcome = outcome;
+    ++ran_;
+    progress_.pointDone(describe(record), false);
+    if (options_.stopAfterRuns > 0 && ran_ >= options_.stopAfterRuns) {
+      std::fflush(stderr);
+      std::_Exit(3);  // the test hook: as abrupt as a kill
+    }
+    return next;
+  }
+
+  static json outcomeJson(const SteadyRun& s, const LoadedCase& loaded) {
+    const RunResult& r = s.run;
+    return {
+        {"rms_displacement", r.rmsDisplacement},
+        {"max_displacement", r.maxDisplacement},
+        {"converged", s.converged},
+        {"excited_time", s.excitedTime},
+        {"settle_time", static_cast<double>(r.settleSteps) * r.timeStep},
+        {"measurement_window", {r.window.start, r.window.end}},
+        {"block_rms", s.blockRms},
+        {"power_input", r.powerInput},
+        {"energy_balance_error", r.balance.relativeError},
+        {"max_overlap_ratio", r.maxOverlapRatio},
+        {"particles_outside", r.particlesOutside},
+        {"particle_count", r.particleCount},
+        {"mass_ratio", loaded.derived.massRatio},
+        {"time_step", r.timeStep},
+        {"steps", r.settleSteps + r.excitedSteps},
+        {"wall_seconds", r.wallSeconds},
+        {"particle_steps_per_second", r.particleStepsPerSecond},
+    };
+  }
+
+  std::string describe(const StudyPointRecord& r) const {
+    std::string text = "'" + plan_.curves[r.curve].label + "'";
+    if (plan_.directions.size() > 1) text += std::string(" ") + directionName(r.direction);
+    if (plan_.kind == StudyKind::PeakOverFrequency) {
+      text += ", " + plan_.xKey + " = " + formatNumber(r.x);
+    }
+    text += ", f = " + formatNumber(r.frequency, 5) + " Hz: ";
+    const json& o = r.outcome;
+    if (o.contains("error")) return text + "FAILED: " + o["error"].get<std::string>();
+    text += "rms " + formatNumber(1e3 * o["rms_displacement"].get<double>()) + " mm, " +
+            (o["converged"].get<bool>() ? "steady after " : "NOT steady after ") +
+            formatNumber(o["excited_time"].get<double>(), 3) + " s (" +
+            formatNumber(o["wall_seconds"].get<double>(), 3) + " s wall)";
+    return text;
+  }
+
+  const StudyPlan& plan_;
+  const StudyOptions& options_;
+  Progress& progress_;
+  fs::path pointsDir_;
+  std::atomic<int> ran_{0}, reused_{0};
+};
+
+std::vector<Job> planJobs(const StudyPlan& plan) {
+  std::vector<Job> jobs;
+  for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
+    const LoadedCase first = resolveCase(
+        pointCase(plan, plan.curves[c], plan.xValues.front(),
+                  plan.kind == StudyKind::PeakOverFrequency ? plan.frequency.coarse.front()
+                                                            : plan.xValues.front()),
+        plan.source);
+    const double particles = 10.0 + first.derived.particleCount;
+    for (const SweepDirection d : plan.directions) {
+      std::vector<double> xs = plan.xValues;
+      if (d == SweepDirection::Down) std::reverse(xs.begin(), xs.end());
+      if (plan.kind == StudyKind::PeakOverFrequency) {
+        for (const double x : xs) {
+          jobs.push_back(Job{c, d, {x}, particles * static_cast<double>(plan.frequency.coarse.size())});
+        }
+      } else if (plan.continuation) {
+        jobs.push_back(Job{c, d, xs, particles * static_cast<double>(xs.size())});
+      } else {
+        for (const double f : xs) jobs.push_back(Job{c, d, {f}, particles});
+      }
+    }
+  }
+  return jobs;
+}
+
+int expectedPoints(const StudyPlan& plan) {
+  const int perCurve =
+      plan.kind == StudyKind::FrequencyResponse
+          ? static_cast<int>(plan.xValues.size())
+          : static_cast<int>(plan.xValues.size()) *
+                (static_cast<int>(plan.frequency.coarse.size()) +
+                 refinementEvaluations(
+                     (plan.frequency.coarse.back() - plan.frequency.coarse.front()) * 2.0 /
+                         static_cast<double>(plan.frequency.coarse.size() - 1),
+                     plan.frequency.tolerance));
+  return perCurve * static_cast<int>(plan.curves.size() * plan.directions.size());
+}
+
+}  // namespace
+
+StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options) {
+  const auto begin = std::chrono::steady_clock::now();
+  const std::vector<Job> jobs = planJobs(plan);
+  Progress progress(expectedPoints(plan), options.progressBar);
+  StudyExecution execution(plan, options, progress);
+
+  // The costliest jobs first, so that the last ones to finish are short.
+  std::vector<std::size_t> order(jobs.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return jobs[a].cost > jobs[b].cost; });
+  std::vector<std::vector<StudyPointRecord>> records(jobs.size());
+  std::vector<std::vector<StudyPeak>> peaks(jobs.size());
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::mutex errorMutex;
+  const auto worker = [&] {
+    for (;;) {
+      const std::size_t slot = next++;
+      if (slot >= order.size()) return;
+      const std::size_t j = order[slot];
+      try {
+        records[j] = execution.runJob(jobs[j], peaks[j]);
+      } catch (...) {
+        const std::lock_guard lock(errorMutex);
+        if (!error) error = std::current_exception();
+        next = order.size();  // start nothing new
+      }
+    }
+  };
+  const int threads = std::clamp(options.jobs, 1, std::max(1, static_cast<int>(jobs.size())));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  progress.finish();
+  if (error) std::rethrow_exception(error);
+
+  StudyOutcome outcome;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    for (StudyPointRecord& r : records[j]) {
+      if (r.outcome.contains("error")) {
+        outcome.failures.push_back("curve '" + plan.curves[r.curve].label + "', " +
+                                   plan.xKey + " = " + formatNumber(r.x, 6) + ", f = " +
+                                   formatNumber(r.frequency, 6) + " Hz: " +
+                                   r.outcome["error"].get<std::string>());
+      }
+      outcome.points.push_back(std::move(r));
+    }
+    for (const StudyPeak& p : peaks[j]) outcome.peaks.push_back(p);
+  }
+  outcome.ran = execution.ran();
+  outcome.reused = execution.reused();
+  outcome.wallSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return outcome;
+}
+
+}  // namespace granudamp

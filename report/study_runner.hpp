@@ -1,0 +1,56 @@
+#pragma once
+// Runs a study's points on a pool of threads. Work is split into jobs that run in order
+// inside: a continuation chain (a curve swept up or down), a peak search (coarse pass and
+// refinement at one x), or a single point. Every finished point is written at once to
+// DIR/points/KEY.json (and KEY.state, its end state for continuation), keyed by a hash of
+// its resolved case, the steady-state settings, the point it continues from and the code
+// version; a rerun reuses what is there and runs the rest.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "study_plan.hpp"
+
+namespace granudamp {
+
+struct StudyOptions {
+  std::string outDir;
+  int jobs = 1;
+  bool progressBar = false;  // a terminal: redraw a bar; otherwise log one line per point
+  long stopAfterRuns = 0;    // test hook: exit at once (like a kill) after this many runs
+};
+
+struct StudyPointRecord {
+  int curve = 0;
+  SweepDirection direction = SweepDirection::Up;
+  std::string role;  // "sweep", "coarse" or "refine"
+  double x = 0.0, frequency = 0.0;
+  nlohmann::json outcome;  // the point file's content: measured values, or "error"
+  bool reused = false;
+};
+
+struct StudyPeak {  // peak studies: one per curve, direction and x
+  int curve = 0;
+  SweepDirection direction = SweepDirection::Up;
+  double x = 0.0;
+  bool found = false;  // false when a point of the search failed
+  double frequency = 0.0, rms = 0.0;
+  bool bracketed = false, converged = false;
+  int evaluations = 0;
+};
+
+struct StudyOutcome {
+  std::vector<StudyPointRecord> points;  // in the plan's order, whatever the job count
+  std::vector<StudyPeak> peaks;
+  std::vector<std::string> failures;     // one line per failed point
+  int ran = 0, reused = 0;
+  double wallSeconds = 0.0;
+};
+
+// A 16-hex-digit FNV-1a hash of everything a point's result depends on.
+std::string pointKey(const nlohmann::json& resolvedCase, const SteadyStateSettings& settings,
+                     const std::string& startKey);
+
+StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options);
+
+}  // namespace granudamp
