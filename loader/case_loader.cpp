@@ -303,6 +303,12 @@ void setCaseValue(json& document, const std::string& path, const json& value,
       if (section->is_object()) section->erase(other.substr(dot + 1));
     }
   }
+  if (value.is_null()) {  // null: back to the default
+    const std::size_t dot = path.rfind('.');
+    json* parent = dot == std::string::npos ? &document : locate(document, path.substr(0, dot), false);
+    if (parent && parent->is_object()) parent->erase(path.substr(dot == std::string::npos ? 0 : dot + 1));
+    return;
+  }
   *locate(document, path, true) = value;
 }
 

@@ -47,7 +47,8 @@ struct LoadedCase {
 // Reads and parses a JSON file; syntax errors carry line:column.
 nlohmann::json readJsonFile(const std::string& path);
 // Sets one key of a case document by its dotted path (an unknown path is a CaseError that
-// starts with `where`); setting count or mass_ratio (alpha or restitution) drops the other.
+// starts with `where`); setting count or mass_ratio (alpha or restitution) drops the other;
+// null removes the key, so that its default applies.
 void setCaseValue(nlohmann::json& document, const std::string& path,
                   const nlohmann::json& value, const std::string& where);
 // Splits "PATH=VALUE" (VALUE parsed as JSON, else taken as a string).

@@ -50,9 +50,18 @@ const std::vector<std::string> kStudyKeys = {"schema_version", "kind",      "tit
                                              "x",              "frequency", "curves",
                                              "grid",           "continuation", "steady_state"};
 
+// Members of `set` and `grid` are dotted case paths themselves: memberKey marks their dots
+// so that pointer() keeps them.
+constexpr char kKeptDot = '\x01';
+std::string memberKey(std::string key) {
+  std::replace(key.begin(), key.end(), '.', kKeptDot);
+  return key;
+}
+
 std::string pointer(const std::string& dotted) {
   std::string p = "/" + dotted;
   std::replace(p.begin(), p.end(), '.', '/');
+  std::replace(p.begin(), p.end(), kKeptDot, '.');
   return p;
 }
 
@@ -443,10 +452,10 @@ StudyPlan resolveStudy(const json& input, const std::string& source,
     } else {
       std::vector<StudyCurve> combos{StudyCurve{"", json::object()}};
       for (const auto& [key, values] : grid->items()) {
-        v.caseKey(json(key), "grid." + key);
+        v.caseKey(json(key), "grid." + memberKey(key));
         std::vector<StudyCurve> next;
         for (const StudyCurve& prefix : combos) {
-          for (const json& value : v.values(values, "grid." + key, false)) {
+          for (const json& value : v.values(values, "grid." + memberKey(key), false)) {
             StudyCurve c = prefix;
             c.label += (c.label.empty() ? "" : ", ") + curveLabel(key, value);
             c.settings[key] = value;
@@ -469,7 +478,7 @@ StudyPlan resolveStudy(const json& input, const std::string& source,
     bool swept = path == plan.xKey || path == "excitation.frequency";
     for (const StudyCurve& c : plan.curves) swept = swept || c.settings.contains(path);
     if (swept) {
-      v.fail("set." + path, "--set " + path + ": the study varies this key");
+      v.fail("set." + memberKey(path), "--set " + path + ": the study varies this key");
     }
   }
 

@@ -54,3 +54,11 @@ target_link_libraries(unit_study PRIVATE granudamp_report GTest::gtest_main)
 target_include_directories(unit_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(unit_study PRIVATE ${GRANUDAMP_WARNINGS})
 gtest_discover_tests(unit_study PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(study_test study_test.cpp)
+target_link_libraries(study_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(study_test PRIVATE GRANUDAMP_EXE="$<TARGET_FILE:granudamp>"
+                                              GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
+target_compile_options(study_test PRIVATE ${GRANUDAMP_WARNINGS})
+add_dependencies(study_test granudamp)
+gtest_discover_tests(study_test PROPERTIES LABELS study DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,174 @@
+// `granudamp study` as a user meets it: the report's contract keys, results independent of
+// the job count, resuming after a kill, and bad studies refused before anything runs.
+#include <nlohmann/json.hpp>
+
+#include "cli_fixture.hpp"
+
+namespace {
+
+using namespace granudamp_test;
+using nlohmann::json;
+
+// A 3-point frequency response of a small bed at preview fidelity, a few seconds in all.
+std::string smallStudy(const std::string& extra = "") {
+  return std::string(R"({
+  "kind": "frequency_response",
+  "base": ")") + GRANUDAMP_CASES + R"(/table1.json",
+  "set": { "particles.count": 30, "time.settle": 0.1 },
+  "x": { "key": "excitation.frequency", "values": [10.5, 11.0, 11.5] },
+  "steady_state": { "block_periods": 2, "max_time": 1.5 })" +
+         extra + "\n}\n";
+}
+
+json readJson(const fs::path& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+// The points without what depends on the machine's speed.
+json comparable(json points) {
+  for (json& p : points) {
+    p.erase("wall_seconds");
+    p.erase("particle_steps_per_second");
+  }
+  return points;
+}
+
+TEST_F(Cli, StudyWritesReportWithContractKeys) {
+  const std::string study = write("study.json", smallStudy());
+  const Outcome o = granudamp("study " + study + " --out " + (dir_ / "out").string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const json report = readJson(dir_ / "out" / "report.json");
+  ASSERT_EQ(report["points"].size(), 3u);
+  for (const json& p : report["points"]) {
+    for (const char* key : {"excitation.frequency", "rms_displacement", "converged",
+                            "wall_seconds", "excited_time", "key"}) {
+      EXPECT_TRUE(p.contains(key)) << key;
+    }
+    EXPECT_GT(p["rms_displacement"].get<double>(), 0.0);
+    EXPECT_EQ(p["particles_outside"], 0);
+  }
+  // Continuation: each point after the first starts from the one before.
+  EXPECT_TRUE(report["points"][0]["continued_from"].is_null());
+  EXPECT_EQ(report["points"][1]["continued_from"], report["points"][0]["key"]);
+  ASSERT_EQ(report["curves"].size(), 1u);
+  const json& curve = report["curves"][0];
+  EXPECT_EQ(curve["x_key"], "excitation.frequency");
+  EXPECT_EQ(curve["y_key"], "rms_displacement");
+  EXPECT_EQ(curve["x"], json::parse("[10.5, 11.0, 11.5]"));
+  EXPECT_EQ(curve["y"][1], report["points"][1]["rms_displacement"]);
+  EXPECT_EQ(report["study"]["fidelity"], "preview");
+  const std::string csv = slurp(dir_ / "out" / "points.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header and 3 points
+  EXPECT_EQ(csv.rfind("curve,direction,role,excitation.frequency,rms_displacement", 0), 0u);
+}
+
+TEST_F(Cli, StudyPointsDoNotDependOnTheJobCount) {
+  // Without continuation every point is its own job, so two jobs really run side by side.
+  const std::string study =
+      write("study.json", smallStudy(R"(, "continuation": { "enabled": false })"));
+  ASSERT_EQ(granudamp("study " + study + " --jobs 1 --out " + (dir_ / "one").string()).exitCode, 0);
+  ASSERT_EQ(granudamp("study " + study + " --jobs 2 --out " + (dir_ / "two").string()).exitCode, 0);
+  const json one = readJson(dir_ / "one" / "report.json");
+  const json two = readJson(dir_ / "two" / "report.json");
+  EXPECT_EQ(comparable(one["points"]), comparable(two["points"]));
+  EXPECT_EQ(one["curves"], two["curves"]);
+}
+
+TEST_F(Cli, KilledStudyResumesRunningOnlyTheMissingPoints) {
+  const std::string study = write("study.json", smallStudy());
+  const std::string out = (dir_ / "resumed").string();
+  // The hook ends the process abruptly after two points, like a kill.
+  const Outcome killed =
+      granudamp("study " + study + " --out " + out, "GRANUDAMP_TEST_STOP_AFTER_RUNS=2");
+  EXPECT_EQ(killed.exitCode, 3);
+  EXPECT_FALSE(fs::exists(fs::path(out) / "report.json"));
+  int finished = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(out) / "points")) {
+    finished += entry.path().extension() == ".json";
+    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos);  // nothing half-written
+  }
+  EXPECT_EQ(finished, 2);
+
+  const Outcome resumed = granudamp("study " + study + " --out " + out);
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("3 points (1 run, 2 cached)"), std::string::npos) << resumed.out;
+  const Outcome whole = granudamp("study " + study + " --out " + (dir_ / "whole").string());
+  ASSERT_EQ(whole.exitCode, 0);
+  const json a = readJson(fs::path(out) / "report.json");
+  const json b = readJson(dir_ / "whole" / "report.json");
+  EXPECT_EQ(comparable(a["points"]), comparable(b["points"]));
+  EXPECT_EQ(a["curves"], b["curves"]);
+
+  // A changed input invalidates only what depends on it: a fourth frequency at the end of
+  // the chain runs alone; a changed tolerance runs everything again.
+  const Outcome extended =
+      granudamp("study " + study + " --set x.values=[10.5,11.0,11.5,12.0] --out " + out);
+  ASSERT_EQ(extended.exitCode, 0) << extended.err;
+  EXPECT_NE(extended.out.find("4 points (1 run, 3 cached)"), std::string::npos) << extended.out;
+  const Outcome retuned =
+      granudamp("study " + study + " --set steady_state.tolerance=0.05 --out " + out);
+  EXPECT_NE(retuned.out.find("3 points (3 run, 0 cached)"), std::string::npos) << retuned.out;
+}
+
+TEST_F(Cli, PeakStudyRefinesAroundTheCoarseMaximum) {
+  const std::string study = write("peak.json", std::string(R"({
+  "kind": "peak_over_frequency",
+  "base": ")") + GRANUDAMP_CASES + R"(/table1.json",
+  "set": { "particles.count": 0 },
+  "x": { "key": "primary.damping", "values": [0.5, 1.0] },
+  "frequency": { "from": 11.0, "to": 12.5, "step": 0.5, "tolerance": 0.02 },
+  "steady_state": { "block_periods": 2, "max_time": 1.0 }
+}
+)");
+  const Outcome o = granudamp("study " + study + " --out " + (dir_ / "peak").string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const json report = readJson(dir_ / "peak" / "report.json");
+  const json& curve = report["curves"][0];
+  EXPECT_EQ(curve["x_key"], "primary.damping");
+  ASSERT_EQ(curve["peak_frequency"].size(), 2u);
+  // Without particles the peak of |x| is the damped oscillator's: 11.77 Hz, refined from
+  // the 0.5 Hz grid to within the 0.02 Hz bracket.
+  for (const json& f : curve["peak_frequency"]) EXPECT_NEAR(f.get<double>(), 11.77, 0.02);
+  EXPECT_EQ(curve["peak_bracketed"], json::parse("[true, true]"));
+  // More damping, a lower peak.
+  EXPECT_GT(curve["y"][0].get<double>(), curve["y"][1].get<double>());
+  int refined = 0;
+  for (const json& p : report["points"]) refined += p["role"] == "refine";
+  EXPECT_GE(refined, 2 * 5);
+}
+
+TEST_F(Cli, BadStudyIsRefusedBeforeAnythingRuns) {
+  const std::string out = (dir_ / "never").string();
+  const struct {
+    const char* extra;
+    const char* message;
+  } cases[] = {
+      {R"(, "grid": { "particles.colour": ["red"] })",
+       "study.json: /grid/particles.colour: not a case key, got \"particles.colour\""},
+      {R"(, "curves": [ { "label": "crowded", "set": { "particles.count": 5000 } } ])",
+       "study.json (curve 'crowded', excitation.frequency = 10.5): /particles/count: 5000 "
+       "particles of radius 0.003 m do not fit: the placement lattice holds 393"},
+      {R"(, "curves": [ { "label": "odd", "set": { "contact.friction": -1 } } ])",
+       "study.json (curve 'odd', excitation.frequency = 10.5): /contact/friction: must be >= 0 "
+       "and <= 100, got -1"},
+  };
+  for (const auto& c : cases) {
+    const std::string study = write("study.json", smallStudy(c.extra));
+    const Outcome o = granudamp("study " + study + " --out " + out);
+    EXPECT_EQ(o.exitCode, 2) << c.extra;
+    EXPECT_NE(o.err.find(c.message), std::string::npos) << o.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  const std::string study = write("study.json", smallStudy());
+  const Outcome empty = granudamp("study " + study + " --set 'x={\"key\":\"excitation.frequency\",\"from\":12,\"to\":11,\"step\":0.5}' --out " + out);
+  EXPECT_EQ(empty.exitCode, 2);
+  EXPECT_NE(empty.err.find("study.json: /x: empty range: to (11) is below from (12)"),
+            std::string::npos) << empty.err;
+  const Outcome swept = granudamp("study " + study + " --set excitation.frequency=3 --out " + out);
+  EXPECT_EQ(swept.exitCode, 2);
+  EXPECT_NE(swept.err.find("the study varies this key"), std::string::npos) << swept.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
