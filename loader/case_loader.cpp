@@ -24,24 +24,6 @@ std::string joinLines(const std::vector<std::string>& lines) {
   return out;
 }
 
-std::string pointer(const std::string& dotted) {
-  std::string p = "/" + dotted;
-  std::replace(p.begin(), p.end(), '.', '/');
-  return p;
-}
-
-std::string shown(const json& value) {
-  std::string s = value.dump();
-  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
-}
-
-std::string formatNumber(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  return out.str();
-}
-
 std::size_t editDistance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -77,10 +59,10 @@ std::string suggestion(const std::string& key, const std::string& section) {
 
 std::string rangeRule(const KeySpec& k) {
   std::string rule;
-  if (k.min) rule += std::string(k.minExclusive ? "> " : ">= ") + formatNumber(*k.min);
+  if (k.min) rule += std::string(k.minExclusive ? "> " : ">= ") + formatValue(*k.min);
   if (k.max) {
     rule += std::string(rule.empty() ? "" : " and ") + (k.maxExclusive ? "< " : "<= ") +
-            formatNumber(*k.max);
+            formatValue(*k.max);
   }
   return rule;
 }
@@ -90,14 +72,14 @@ class Validator {
   explicit Validator(std::string source) : source_(std::move(source)) {}
 
   void fail(const std::string& dotted, const std::string& message) {
-    problems_.push_back(source_ + ": " + pointer(dotted) + ": " + message);
+    problems_.push_back(source_ + ": " + jsonPointer(dotted) + ": " + message);
   }
 
   void checkObject(const json& object, const std::string& section) {
     for (auto it = object.begin(); it != object.end(); ++it) {
       const std::string path = section.empty() ? it.key() : section + "." + it.key();
       if (it.key().find('.') != std::string::npos) {
-        problems_.push_back(source_ + ": " + (section.empty() ? "" : pointer(section)) + "/" +
+        problems_.push_back(source_ + ": " + (section.empty() ? "" : jsonPointer(section)) + "/" +
                             it.key() + ": a key name cannot hold '.'; nest objects instead, "
                             "e.g. {\"cavity\": {\"length\": ...}}");
         continue;
@@ -109,7 +91,7 @@ class Validator {
         if (it.value().is_object()) {
           checkObject(it.value(), path);
         } else {
-          fail(path, "must be an object, got " + shown(it.value()));
+          fail(path, "must be an object, got " + shownValue(it.value()));
         }
       } else {
         fail(path, "unknown key; " + suggestion(it.key(), section));
@@ -122,14 +104,14 @@ class Validator {
       case KeyType::NumberOrAuto:
         if (v.is_string() && v.get<std::string>() == "auto") return;
         if (!v.is_number()) {
-          fail(k.path, "must be a number (" + k.unit + ") or \"auto\", got " + shown(v));
+          fail(k.path, "must be a number (" + k.unit + ") or \"auto\", got " + shownValue(v));
           return;
         }
         checkNumber(k, v);
         return;
       case KeyType::Number:
         if (!v.is_number()) {
-          fail(k.path, "must be a number" + unitNote(k) + ", got " + shown(v));
+          fail(k.path, "must be a number" + unitNote(k) + ", got " + shownValue(v));
           return;
         }
         checkNumber(k, v);
@@ -138,7 +120,7 @@ class Validator {
         if (!v.is_number_integer() &&
             !(v.is_number_float() && std::isfinite(v.get<double>()) &&
               std::floor(v.get<double>()) == v.get<double>())) {
-          fail(k.path, "must be an integer, got " + shown(v));
+          fail(k.path, "must be an integer, got " + shownValue(v));
           return;
         }
         checkNumber(k, v);
@@ -149,11 +131,11 @@ class Validator {
                 k.choices.end()) {
           std::string list;
           for (const std::string& c : k.choices) list += (list.empty() ? "\"" : ", \"") + c + "\"";
-          fail(k.path, "must be one of " + list + ", got " + shown(v));
+          fail(k.path, "must be one of " + list + ", got " + shownValue(v));
         }
         return;
       case KeyType::Boolean:
-        if (!v.is_boolean()) fail(k.path, "must be true or false, got " + shown(v));
+        if (!v.is_boolean()) fail(k.path, "must be true or false, got " + shownValue(v));
         return;
       case KeyType::Material:
         if (v.is_string()) {
@@ -164,7 +146,7 @@ class Validator {
             }
             fail(k.path, "unknown material; the library has " + list +
                              ", or give an object {density, youngs_modulus, poisson_ratio}, "
-                             "got " + shown(v));
+                             "got " + shownValue(v));
           }
         } else if (v.is_object()) {
           checkObject(v, k.path);
@@ -172,7 +154,7 @@ class Validator {
             if (!v.contains(member)) fail(k.path + "." + member, "missing (required in a material)");
           }
         } else {
-          fail(k.path, "must be a material name or an object, got " + shown(v));
+          fail(k.path, "must be a material name or an object, got " + shownValue(v));
         }
         return;
     }
@@ -190,12 +172,12 @@ class Validator {
   void checkNumber(const KeySpec& k, const json& v) {
     const double x = v.get<double>();
     if (!std::isfinite(x)) {
-      fail(k.path, "must be finite, got " + shown(v));
+      fail(k.path, "must be finite, got " + shownValue(v));
       return;
     }
     const bool low = k.min && (k.minExclusive ? x <= *k.min : x < *k.min);
     const bool high = k.max && (k.maxExclusive ? x >= *k.max : x > *k.max);
-    if (low || high) fail(k.path, "must be " + rangeRule(k) + ", got " + shown(v));
+    if (low || high) fail(k.path, "must be " + rangeRule(k) + ", got " + shownValue(v));
   }
 
   std::string source_;
@@ -337,7 +319,7 @@ void applyOverride(json& document, const std::string& assignment, const std::str
 LoadedCase resolveCase(const json& document, const std::string& source) {
   Validator v(source);
   if (!document.is_object()) {
-    v.fail("", "a case must be a JSON object, got " + shown(document));
+    v.fail("", "a case must be a JSON object, got " + shownValue(document));
     throw CaseError(v.problems());
   }
   v.checkObject(document, "");
@@ -386,7 +368,7 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
   if (has("particles.mass_ratio")) {
     const double count = std::round(number("particles.mass_ratio") * s.primary.mass / d.particleMass);
     if (count > 100000) {
-      v.fail("particles.mass_ratio", "gives " + formatNumber(count) +
+      v.fail("particles.mass_ratio", "gives " + formatValue(count) +
                                          " particles, above the limit of 100000");
       throw CaseError(v.problems());
     }
@@ -406,10 +388,10 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
     const double maxAlpha = findKey("contact.alpha")->max.value();
     if (s.contact.alpha > maxAlpha) {
       v.fail("contact.restitution",
-             "implies alpha = " + formatNumber(s.contact.alpha) + ", above the limit " +
-                 formatNumber(maxAlpha) + " (restitution must be >= " +
-                 formatNumber(restitutionFromAlpha(maxAlpha)) + "), got " +
-                 formatNumber(d.restitution));
+             "implies alpha = " + formatValue(s.contact.alpha) + ", above the limit " +
+                 formatValue(maxAlpha) + " (restitution must be >= " +
+                 formatValue(restitutionFromAlpha(maxAlpha)) + "), got " +
+                 formatValue(d.restitution));
     }
   } else {
     s.contact.alpha = number("contact.alpha");
@@ -432,30 +414,30 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
   // Cross-field checks, all reported together.
   const double diameter = 2.0 * species.radius;
   if (diameter >= std::min({s.cavity.length, s.cavity.height, s.cavity.width})) {
-    v.fail("particles.radius", "a particle of diameter " + formatNumber(diameter) +
-                                   " m does not fit in the " + formatNumber(s.cavity.length) +
-                                   " x " + formatNumber(s.cavity.height) + " x " +
-                                   formatNumber(s.cavity.width) + " m cavity");
+    v.fail("particles.radius", "a particle of diameter " + formatValue(diameter) +
+                                   " m does not fit in the " + formatValue(s.cavity.length) +
+                                   " x " + formatValue(s.cavity.height) + " x " +
+                                   formatValue(s.cavity.width) + " m cavity");
   } else {
     d.placementCapacity = placementCapacity(s.cavity, species.radius);
     if (species.count > d.placementCapacity) {
       v.fail(has("particles.mass_ratio") ? "particles.mass_ratio" : "particles.count",
-             formatNumber(species.count) + " particles of radius " + formatNumber(species.radius) +
+             formatValue(species.count) + " particles of radius " + formatValue(species.radius) +
                  " m do not fit: the placement lattice holds " +
                  std::to_string(d.placementCapacity));
     }
   }
   if (s.time.window > s.time.duration) {
-    v.fail("time.window", "must not exceed time.duration (" + formatNumber(s.time.duration) +
-                              " s), got " + formatNumber(s.time.window));
+    v.fail("time.window", "must not exceed time.duration (" + formatValue(s.time.duration) +
+                              " s), got " + formatValue(s.time.window));
   } else if (s.time.window * s.excitation.frequency < 1.0 - 1e-9) {
     if (find(document, "time.window")) {
-      v.fail("time.window", "must hold at least one excitation period (" + formatNumber(period) +
-                                " s), got " + formatNumber(s.time.window));
+      v.fail("time.window", "must hold at least one excitation period (" + formatValue(period) +
+                                " s), got " + formatValue(s.time.window));
     } else {
       v.fail("time.duration", "half of it (the default time.window) must hold at least one "
-                              "excitation period (" + formatNumber(period) + " s), got " +
-                                  formatNumber(s.time.duration));
+                              "excitation period (" + formatValue(period) + " s), got " +
+                                  formatValue(s.time.duration));
     }
   }
 
@@ -477,23 +459,23 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
   } else {
     d.timeStep = number("time.step");
     if (d.timeStep > d.stepLimit && species.count > 0) {
-      v.fail("time.step", "must be at most " + formatNumber(d.stepLimit) +
+      v.fail("time.step", "must be at most " + formatValue(d.stepLimit) +
                               " s (10 steps per Hertz contact time, " +
-                              formatNumber(d.contactTime) + " s at time.impact_speed " +
-                              formatNumber(impactSpeed) + " m/s); " +
-                              formatNumber(d.contactTime / 50.0) +
+                              formatValue(d.contactTime) + " s at time.impact_speed " +
+                              formatValue(impactSpeed) + " m/s); " +
+                              formatValue(d.contactTime / 50.0) +
                               " s (50 steps) is accurate, or use \"auto\"; got " +
-                              formatNumber(d.timeStep));
+                              formatValue(d.timeStep));
     }
   }
   if (d.timeStep > period / 20.0) {
     v.fail("time.step", "must be at most 1/20 of the excitation period (" +
-                            formatNumber(period / 20.0) + " s), got " + formatNumber(d.timeStep));
+                            formatValue(period / 20.0) + " s), got " + formatValue(d.timeStep));
   }
   const double steps = (s.time.settle + s.time.duration) / d.timeStep;
   if (steps > 1e11) {
-    v.fail("time.step", "makes " + formatNumber(steps) + " steps over time.settle + "
-                        "time.duration, above the limit of 1e11, got " + formatNumber(d.timeStep));
+    v.fail("time.step", "makes " + formatValue(steps) + " steps over time.settle + "
+                        "time.duration, above the limit of 1e11, got " + formatValue(d.timeStep));
   }
   s.time.step = d.timeStep;
 
@@ -507,13 +489,13 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
   if (o.trajectory && o.frameInterval > o.span) {
     v.fail(has("output.trajectory.interval") ? "output.trajectory.interval"
                                              : "output.trajectory.frames_per_period",
-           "frames are " + formatNumber(o.frameInterval) + " s apart, longer than the recorded span (" +
-               formatNumber(o.span) + " s, output.trajectory.periods or time.duration)");
+           "frames are " + formatValue(o.frameInterval) + " s apart, longer than the recorded span (" +
+               formatValue(o.span) + " s, output.trajectory.periods or time.duration)");
   }
   if (o.trajectory && o.frameInterval < d.timeStep) {
     v.fail(has("output.trajectory.interval") ? "output.trajectory.interval"
                                              : "output.trajectory.frames_per_period",
-           "frames would be closer than one time step (" + formatNumber(d.timeStep) + " s)");
+           "frames would be closer than one time step (" + formatValue(d.timeStep) + " s)");
   }
   RenderSettings& rs = o.rendering;
   const std::string view = get("output.render.view").get<std::string>();
@@ -544,6 +526,24 @@ LoadedCase loadCase(const std::string& path, const std::vector<std::string>& ove
   }
   if (!problems.empty()) throw CaseError(problems);
   return resolveCase(document, path);
+}
+
+std::string jsonPointer(const std::string& dotted) {
+  std::string p = "/" + dotted;
+  std::replace(p.begin(), p.end(), '.', '/');
+  return p;
+}
+
+std::string shownValue(const json& value) {
+  std::string s = value.dump();
+  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+}
+
+std::string formatValue(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
 }
 
 json derivedToJson(const DerivedValues& d) {

@@ -65,4 +65,9 @@ LoadedCase loadCase(const std::string& path, const std::vector<std::string>& ove
 
 nlohmann::json derivedToJson(const DerivedValues& d);
 
+// Pieces of error messages, shared by the case and study loaders.
+std::string jsonPointer(const std::string& dotted);  // "a.b" -> "/a/b"
+std::string shownValue(const nlohmann::json& value); // compact JSON, cut at 60 characters
+std::string formatValue(double v);                   // 6 significant digits
+
 }  // namespace granudamp

@@ -47,8 +47,8 @@ void Progress::drawBar() {
   // Cached points cost nothing: estimate the rest from the points that ran.
   const int ran = done_ - reused_;
   std::string left;
-  if (ran > 0) left = "about " + formatDuration(elapsed / ran * (total_ - done_)) + " left";
-  std::fprintf(stderr, "\r[%s%s] %d/%d points, %s elapsed %s\033[K",
+  if (ran > 0) left = ", about " + formatDuration(elapsed / ran * (total_ - done_)) + " left";
+  std::fprintf(stderr, "\r[%s%s] %d/%d points, %s elapsed%s\033[K",
                std::string(static_cast<std::size_t>(filled), '#').c_str(),
                std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(), done_, total_,
                formatDuration(elapsed).c_str(), left.c_str());

@@ -59,22 +59,9 @@ std::string memberKey(std::string key) {
 }
 
 std::string pointer(const std::string& dotted) {
-  std::string p = "/" + dotted;
-  std::replace(p.begin(), p.end(), '.', '/');
+  std::string p = jsonPointer(dotted);
   std::replace(p.begin(), p.end(), kKeptDot, '.');
   return p;
-}
-
-std::string shown(const json& value) {
-  const std::string text = value.dump();
-  return text.size() > 60 ? text.substr(0, 57) + "..." : text;
-}
-
-std::string formatValue(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  return out.str();
 }
 
 // The symbols the paper uses in its legends, for labels of grid curves.
@@ -105,7 +92,7 @@ class StudyValidator {
 
   void fail(const std::string& dotted, const std::string& rule, const json* value = nullptr) {
     problems_.push_back(source_ + ": " + pointer(dotted) + ": " + rule +
-                        (value ? ", got " + shown(*value) : ""));
+                        (value ? ", got " + shownValue(*value) : ""));
   }
   void add(const std::vector<std::string>& problems) {
     problems_.insert(problems_.end(), problems.begin(), problems.end());
