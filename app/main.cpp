@@ -17,6 +17,8 @@
 #include "offscreen_context.hpp"
 #include "result_json.hpp"
 #include "simulation.hpp"
+#include "claims.hpp"
+#include "reproduction_page.hpp"
 #include "simulation_error.hpp"
 #include "study_plan.hpp"
 #include "study_report.hpp"
@@ -59,10 +61,9 @@ void printRenderSummary(const RenderSummary& s, const std::string& dir) {
               s.contactSheet.c_str());
 }
 
-int runCommand(const std::string& casePath, const std::string& outDir,
-               const std::vector<std::string>& overrides) {
-  const LoadedCase loaded = loadCase(casePath, overrides);
-  prepareOutputDirectory(outDir);
+// A loaded case into outDir (already prepared): result.json, and the trajectory and frames
+// when the case asks for them.
+int executeRun(const LoadedCase& loaded, const std::string& outDir) {
   const Scene& scene = loaded.scene;
   std::cerr << "granudamp run: " << loaded.derived.particleCount << " particles, step "
             << scene.time.step << " s, settle " << scene.time.settle << " s + excite "
@@ -95,6 +96,13 @@ int runCommand(const std::string& casePath, const std::string& outDir,
   return 0;
 }
 
+int runCommand(const std::string& casePath, const std::string& outDir,
+               const std::vector<std::string>& overrides) {
+  const LoadedCase loaded = loadCase(casePath, overrides);
+  prepareOutputDirectory(outDir);
+  return executeRun(loaded, outDir);
+}
+
 int renderCommand(const std::string& runDir, const std::string& outDir,
                   const RenderSettings& settings) {
   readTrajectory(runDir, false);  // the index is sound before anything is written
@@ -103,24 +111,35 @@ int renderCommand(const std::string& runDir, const std::string& outDir,
   return 0;
 }
 
-int studyCommand(const std::string& studyPath, const std::string& outDir,
-                 const std::vector<std::string>& overrides, int jobs) {
-  const StudyPlan plan = loadStudy(studyPath, overrides);
-  prepareOutputDirectory(outDir);
+int defaultJobs(int jobs) {
+  return jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+// A loaded study into outDir (already prepared): points, plots, report.json, points.csv.
+int executeStudy(const StudyPlan& plan, const std::string& outDir, const std::string& stem,
+                 int jobs) {
   StudyOptions options;
   options.outDir = outDir;
-  options.jobs = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.jobs = defaultJobs(jobs);
   options.progressBar = isatty(STDERR_FILENO) != 0;
   if (const char* stop = std::getenv("GRANUDAMP_TEST_STOP_AFTER_RUNS")) {
     options.stopAfterRuns = std::atol(stop);
   }
-  std::cerr << "granudamp study: " << plan.curves.size() << " curves, " << plan.xValues.size()
-            << " values of " << plan.xKey << ", fidelity " << plan.fidelity << ", "
-            << options.jobs << " jobs\n";
+  std::cerr << "granudamp study " << stem << ": " << plan.curves.size() << " curves, "
+            << plan.xValues.size() << " values of " << plan.xKey << ", fidelity "
+            << plan.fidelity << ", " << options.jobs << " jobs\n";
   const StudyOutcome outcome = runStudy(plan, options);
   const fs::path dir(outDir);
+  // The report is written even when plotting fails: the points are what took the time.
+  StudyPlots plots;
+  std::string plotProblem;
+  try {
+    plots = renderStudyPlots(plan, outcome, outDir, stem);
+  } catch (const PlotError& e) {
+    plotProblem = e.what();
+  }
   writeFileAtomically((dir / "report.json").string(),
-                      studyReportJson(plan, outcome).dump(1) + "\n");
+                      studyReportJson(plan, outcome, plots).dump(1) + "\n");
   writeFileAtomically((dir / "points.csv").string(), studyPointsCsv(plan, outcome));
   int converged = 0;
   for (const StudyPointRecord& r : outcome.points) converged += r.outcome.value("converged", false);
@@ -128,7 +147,66 @@ int studyCommand(const std::string& studyPath, const std::string& outDir,
               outcome.points.size(), outcome.ran, outcome.reused, converged,
               outcome.failures.size(), outcome.wallSeconds, (dir / "report.json").c_str());
   for (const std::string& line : outcome.failures) std::cerr << "failed point: " << line << "\n";
-  return outcome.failures.empty() ? 0 : kFailure;
+  if (!plotProblem.empty()) std::cerr << "granudamp: no plots: " << plotProblem << "\n";
+  return outcome.failures.empty() && plotProblem.empty() ? 0 : kFailure;
+}
+
+int studyCommand(const std::string& studyPath, const std::string& outDir,
+                 const std::vector<std::string>& overrides, int jobs) {
+  const StudyPlan plan = loadStudy(studyPath, overrides);
+  prepareOutputDirectory(outDir);
+  return executeStudy(plan, outDir, fs::path(studyPath).stem().string(), jobs);
+}
+
+std::string casesDirectory() {
+  const char* custom = std::getenv("GRANUDAMP_CASES");
+  return custom ? custom : GRANUDAMP_CASES_DIR;
+}
+
+int reproduceCommand(const std::string& figure, const std::string& outDir,
+                     const std::vector<std::string>& overrides, int jobs) {
+  std::vector<const PaperFigure*> figures;
+  for (const PaperFigure& f : paperFigures()) {
+    if (figure == "all" || figure == f.name) figures.push_back(&f);
+  }
+  if (figures.empty()) {
+    std::string names;
+    for (const PaperFigure& f : paperFigures()) names += std::string(" ") + f.name;
+    throw BadInput("reproduce: unknown figure '" + figure + "'; one of" + names + " or all");
+  }
+  // Study keys (fidelity, steady_state...) concern the studies; case keys apply to all.
+  std::vector<std::string> caseOverrides;
+  for (const std::string& o : overrides) {
+    if (!isStudyKey(o.substr(0, o.find('=')))) caseOverrides.push_back(o);
+  }
+  // Everything is loaded before anything is written.
+  std::vector<StudyPlan> plans;
+  std::vector<LoadedCase> runs;
+  for (const PaperFigure* f : figures) {
+    const std::string file = (fs::path(casesDirectory()) / (std::string(f->name) + ".json")).string();
+    if (f->study) {
+      plans.push_back(loadStudy(file, overrides));
+    } else {
+      runs.push_back(loadCase(file, caseOverrides));
+    }
+  }
+  prepareOutputDirectory(outDir);
+  int status = 0;
+  std::size_t nextPlan = 0, nextRun = 0;
+  for (const PaperFigure* f : figures) {
+    const std::string dir = (fs::path(outDir) / f->name).string();
+    prepareOutputDirectory(dir);
+    const int result = f->study ? executeStudy(plans[nextPlan++], dir, f->name, jobs)
+                                : executeRun(runs[nextRun++], dir);
+    status = std::max(status, result);
+  }
+  const std::string page = writeReproductionPage(outDir);
+  for (const ClaimCheck& c : checkClaims(readReproduction(outDir))) {
+    std::printf("%-7s %d. %s (Fig. %s): %s\n", verdictName(c.verdict), c.number,
+                c.statement.c_str(), c.figures.c_str(), c.evidence.c_str());
+  }
+  std::printf("report: %s\n", page.c_str());
+  return status;
 }
 
 int validateCommand(const std::string& casePath, const std::vector<std::string>& overrides) {
@@ -173,6 +251,18 @@ int main(int argc, char** argv) {
       ->required();
   study->add_option("--jobs", jobs, "points run at once (default: all cores)")
       ->check(CLI::Range(1, 1024));
+  std::string figure;
+  CLI::App* reproduce =
+      app.add_subcommand("reproduce", "run a figure of the paper (or all) and write index.html");
+  reproduce->add_option("FIGURE", figure, "fig3a ... fig9b, or all")->required();
+  reproduce->add_option("--out", outDir, "output directory (finished points there are reused)")
+      ->required();
+  reproduce->add_option("--jobs", jobs, "points run at once (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  reproduce->add_option("--set", overrides, "override a study or case key: PATH=VALUE")
+      ->type_name("PATH=VALUE")
+      ->take_all()
+      ->allow_extra_args(false);
 
   std::string runDir, view = "perspective", colour = "speed";
   RenderSettings rendering;
@@ -207,6 +297,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return runCommand(casePath, outDir, overrides);
     if (validate->parsed()) return validateCommand(casePath, overrides);
     if (study->parsed()) return studyCommand(casePath, outDir, overrides, jobs);
+    if (reproduce->parsed()) return reproduceCommand(figure, outDir, overrides, jobs);
     if (render->parsed()) {
       rendering.view = view == "side" ? ViewChoice::Side
                        : view == "top" ? ViewChoice::Top : ViewChoice::Perspective;

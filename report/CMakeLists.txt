@@ -1,9 +1,13 @@
 # Reports: result.json of a run, trajectories, and parameter studies (plan, runner, report).
 add_library(granudamp_report STATIC
+  claims.cpp
   peak_search.cpp
+  plot.cpp
   progress.cpp
+  reproduction_page.cpp
   result_json.cpp
   study_plan.cpp
+  study_plots.cpp
   study_report.cpp
   study_runner.cpp
   trajectory_file.cpp

@@ -27,12 +27,12 @@ struct FidelityPreset {
 const std::vector<FidelityPreset>& presets() {
   static const std::vector<FidelityPreset> table = {
       {"preview",
-       {{"time.step", "auto"}, {"time.steps_per_contact", 20}, {"time.settle", 0.3}},
-       {4, 3, 0.02, 6.0},
-       0.1},
+       {{"time.step", "auto"}, {"time.steps_per_contact", 12}, {"time.settle", 0.2}},
+       {3, 2, 0.03, 3.0},
+       0.2},
       {"paper",
        {{"time.step", "auto"}, {"time.steps_per_contact", 50}, {"time.settle", 0.5}},
-       {10, 3, 0.005, 30.0},
+       {10, 3, 0.01, 20.0},
        0.02},
   };
   return table;
@@ -232,6 +232,11 @@ bool isStudyDocument(const json& document) {
   return document.is_object() && document.contains("kind");
 }
 
+bool isStudyKey(const std::string& path) {
+  const std::string head = path.substr(0, path.find('.'));
+  return std::find(kStudyKeys.begin(), kStudyKeys.end(), head) != kStudyKeys.end();
+}
+
 const char* directionName(SweepDirection d) { return d == SweepDirection::Up ? "up" : "down"; }
 
 json pointCase(const StudyPlan& plan, const StudyCurve& curve, double x, double frequency) {
@@ -258,7 +263,7 @@ StudyPlan resolveStudy(const json& input, const std::string& source,
     const std::string where = source + ": --set " + assignment + ": ";
     auto [path, value] = parseAssignment(assignment, where);
     const std::string head = path.substr(0, path.find('.'));
-    if (std::find(kStudyKeys.begin(), kStudyKeys.end(), head) != kStudyKeys.end()) {
+    if (isStudyKey(path)) {
       json* at = &document;
       std::size_t begin = 0;
       if ((head == "set" || head == "grid") && path.size() > head.size()) {
@@ -266,6 +271,16 @@ StudyPlan resolveStudy(const json& input, const std::string& source,
         if (!document[head].is_object()) document[head] = json::object();
         document[head][path.substr(head.size() + 1)] = value;
         continue;
+      }
+      // A list replaces a range and a range bound replaces a list.
+      for (const std::string axis : {"x", "frequency"}) {
+        if (!document.contains(axis) || !document[axis].is_object()) continue;
+        if (path == axis + ".values") {
+          for (const char* bound : {"from", "to", "step", "count"}) document[axis].erase(bound);
+        } else if (path == axis + ".from" || path == axis + ".to" || path == axis + ".step" ||
+                   path == axis + ".count") {
+          document[axis].erase("values");
+        }
       }
       for (;;) {
         const std::size_t dot = path.find('.', begin);

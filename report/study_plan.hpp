@@ -45,6 +45,9 @@ struct StudyPlan {
 
 // True when the document is a study (it names a kind) rather than a case.
 bool isStudyDocument(const nlohmann::json& document);
+// True when a dotted --set path names a study key (fidelity, steady_state.tolerance, ...)
+// rather than a case key.
+bool isStudyKey(const std::string& path);
 
 // Reads, applies --set overrides (study keys, or case keys applied to the base case after
 // the preset) and validates; throws CaseError listing every problem.

@@ -45,15 +45,17 @@ json pointJson(const StudyPlan& plan, const StudyPointRecord& r) {
   return p;
 }
 
-json curvesJson(const StudyPlan& plan, const StudyOutcome& outcome) {
+json curvesJson(const StudyPlan& plan, const StudyOutcome& outcome, const StudyPlots& plots) {
   json curves = json::array();
   for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
     for (const SweepDirection d : plan.directions) {
       json x = json::array(), y = json::array(), converged = json::array();
       json curve = {{"label", curveLabel(plan, c, d)},
+                    {"curve", plan.curves[c].label},
                     {"direction", directionName(d)},
                     {"x_key", plan.xKey},
-                    {"y_key", "rms_displacement"}};
+                    {"y_key", "rms_displacement"},
+                    {"png", plots.curves}};
       if (plan.kind == StudyKind::FrequencyResponse) {
         std::vector<const StudyPointRecord*> points;
         for (const StudyPointRecord& r : outcome.points) {
@@ -77,6 +79,7 @@ json curvesJson(const StudyPlan& plan, const StudyOutcome& outcome) {
           bracketed.push_back(p.found && p.bracketed);
         }
         curve["peak_frequency"] = frequency;
+        curve["peak_frequency_png"] = plots.peakFrequency;
         curve["peak_bracketed"] = bracketed;
       }
       curve["x"] = x;
@@ -117,7 +120,8 @@ json machineJson() {
           {"processor", model}};
 }
 
-json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome) {
+json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
+                     const StudyPlots& plots) {
   json points = json::array();
   int converged = 0;
   for (const StudyPointRecord& r : outcome.points) {
@@ -141,7 +145,7 @@ json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome) {
         {"reused", outcome.reused},
         {"wall_seconds", outcome.wallSeconds}}},
       {"points", points},
-      {"curves", curvesJson(plan, outcome)},
+      {"curves", curvesJson(plan, outcome, plots)},
   };
 }
 

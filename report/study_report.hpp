@@ -5,12 +5,15 @@
 #include <string>
 
 #include "study_plan.hpp"
+#include "study_plots.hpp"
 #include "study_runner.hpp"
 
 namespace granudamp {
 
-// Every point with its swept values under their dotted paths, and every curve as plotted.
-nlohmann::json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome);
+// Every point with its swept values under their dotted paths, and every curve as plotted
+// (with the names of the PNGs that show it).
+nlohmann::json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
+                               const StudyPlots& plots);
 
 // One row per point: curve, direction, role, the swept keys, then the measured values.
 std::string studyPointsCsv(const StudyPlan& plan, const StudyOutcome& outcome);

@@ -12,6 +12,7 @@ packages=(
   fonts-dejavu-core     # render: the font
   libpng-dev            # render: PNG files
   pkg-config            # finds osmesa
+  gnuplot-nox           # report: response curves (PNG through its cairo terminal)
   libgtest-dev          # tests
   libbenchmark-dev      # bench
 )

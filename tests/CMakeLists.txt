@@ -41,6 +41,7 @@ granudamp_library_test(unit_schema unit granudamp_loader unit_schema.cpp)
 target_compile_definitions(unit_schema PRIVATE GRANUDAMP_DOCS="${PROJECT_SOURCE_DIR}/docs")
 granudamp_library_test(unit_study unit granudamp_report unit_study.cpp)
 
+granudamp_library_test(report_test unit granudamp_render report_test.cpp)
 granudamp_library_test(render_test render granudamp_render render_test.cpp)
 target_compile_definitions(render_test PRIVATE GRANUDAMP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 
@@ -51,3 +52,20 @@ add_test(NAME fig6b_contact_sheet
                  --set time.settle=0.2 --set time.duration=0.6
                  --set output.render.width=640 --set output.render.height=360)
 set_tests_properties(fig6b_contact_sheet PROPERTIES LABELS render)
+
+# The paper's Figure 5(a) reproduced end to end at preview fidelity; CI keeps the folder
+# (index.html, the study's PNGs, report.json) as an artefact: build/artefacts/reproduce/.
+add_test(NAME reproduce_fig5a
+         COMMAND granudamp reproduce fig5a --out ${CMAKE_BINARY_DIR}/artefacts/reproduce)
+set_tests_properties(reproduce_fig5a PROPERTIES LABELS reproduce FIXTURES_SETUP reproduction
+                                               TIMEOUT 900)
+# One ctest entry (not discovered per case) so that it can wait for the reproduction.
+add_executable(browser_test browser_test.cpp)
+target_link_libraries(browser_test PRIVATE granudamp_render GTest::gtest_main)
+target_include_directories(browser_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(browser_test PRIVATE
+                           GRANUDAMP_EXE="$<TARGET_FILE:granudamp>"
+                           GRANUDAMP_REPRODUCTION="${CMAKE_BINARY_DIR}/artefacts/reproduce")
+target_compile_options(browser_test PRIVATE ${GRANUDAMP_WARNINGS})
+add_test(NAME browser_test COMMAND browser_test)
+set_tests_properties(browser_test PROPERTIES LABELS reproduce FIXTURES_REQUIRED reproduction)

@@ -1,0 +1,301 @@
+#include "claims.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+
+namespace granudamp {
+
+using nlohmann::json;
+
+namespace {
+
+struct Curve {
+  std::string label;
+  std::vector<double> x, y;  // as in report.json (SI); NaN for failed points
+  json parameters;           // the curve's swept keys, from its first point
+  bool bare = false;         // a curve without particles
+};
+
+std::vector<Curve> curvesOf(const json& report) {
+  std::vector<Curve> out;
+  for (const json& c : report.at("curves")) {
+    Curve curve;
+    curve.label = c.at("label");
+    for (std::size_t i = 0; i < c.at("x").size(); ++i) {
+      curve.x.push_back(c["x"][i]);
+      curve.y.push_back(c["y"][i].is_number() ? c["y"][i].get<double>()
+                                              : std::numeric_limits<double>::quiet_NaN());
+    }
+    for (const json& p : report.at("points")) {
+      if (p.at("curve") != c.at("curve") || p.at("direction") != c.at("direction")) continue;
+      curve.parameters = p;
+      curve.bare = p.value("particle_count", -1) == 0;
+      break;
+    }
+    out.push_back(curve);
+  }
+  return out;
+}
+
+std::size_t argMax(const std::vector<double>& v) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    if (v[i] > v[best] || std::isnan(v[best])) best = i;
+  }
+  return best;
+}
+
+std::size_t argMin(const std::vector<double>& v) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    if (v[i] < v[best] || std::isnan(v[best])) best = i;
+  }
+  return best;
+}
+
+double mean(const std::vector<double>& v) {
+  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(digits);
+  out << v;
+  return out.str();
+}
+
+std::string mm(double metres) { return fixed(1e3 * metres, 2) + " mm"; }
+
+// Relative spread (max - min) / mean across curves at each x, for curves on the same x.
+std::vector<double> spreads(const std::vector<Curve>& curves) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < curves.front().x.size(); ++i) {
+    std::vector<double> at;
+    for (const Curve& c : curves) at.push_back(c.y[i]);
+    const auto [low, high] = std::minmax_element(at.begin(), at.end());
+    out.push_back((*high - *low) / mean(at));
+  }
+  return out;
+}
+
+bool ordered(const std::vector<double>& v, bool increasing, bool strict) {
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    const double step = increasing ? v[i] - v[i - 1] : v[i - 1] - v[i];
+    if (strict ? !(step > 0.0) : !(step >= 0.0)) return false;
+  }
+  return true;
+}
+
+ClaimCheck claim(int number, const char* figures, const char* statement) {
+  ClaimCheck c;
+  c.number = number;
+  c.figures = figures;
+  c.statement = statement;
+  return c;
+}
+
+const json* study(const ReproductionData& data, const std::string& name) {
+  const auto it = data.studies.find(name);
+  return it == data.studies.end() ? nullptr : &it->second;
+}
+
+std::string list(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : "; ") + p;
+  return out;
+}
+
+ClaimCheck dampingLowersPeak(const ReproductionData& data) {
+  ClaimCheck c = claim(1, "3, 5", "granular damping lowers the peak response compared with no damper");
+  std::vector<std::string> evidence;
+  bool any = false, all = true;
+  for (const char* name : {"fig3a", "fig3b", "fig5a", "fig5b"}) {
+    const json* report = study(data, name);
+    if (!report) continue;
+    const std::vector<Curve> curves = curvesOf(*report);
+    const auto bare = std::find_if(curves.begin(), curves.end(), [](const Curve& k) { return k.bare; });
+    if (bare == curves.end()) continue;
+    any = true;
+    const double reference = bare->y[argMax(bare->y)];
+    std::string line = std::string(name) + ": no damper " + mm(reference);
+    for (const Curve& k : curves) {
+      if (k.bare) continue;
+      const double peak = k.y[argMax(k.y)];
+      all = all && peak < reference;
+      line += ", " + k.label + " " + mm(peak) + " (" +
+              fixed(100.0 * (peak / reference - 1.0), 0) + "%)";
+    }
+    evidence.push_back(line);
+  }
+  if (any) c.verdict = all ? ClaimVerdict::Pass : ClaimVerdict::Fail;
+  c.evidence = any ? "peak r.m.s. over f: " + list(evidence) : "needs fig3a, fig3b, fig5a or fig5b";
+  return c;
+}
+
+// Curves sorted by one swept parameter (mass ratio, radius).
+std::vector<Curve> sortedBy(std::vector<Curve> curves, const std::string& key) {
+  std::stable_sort(curves.begin(), curves.end(), [&key](const Curve& a, const Curve& b) {
+    return a.parameters.value(key, 0.0) < b.parameters.value(key, 0.0);
+  });
+  return curves;
+}
+
+ClaimCheck responseFallsWithMassRatio(const ReproductionData& data) {
+  ClaimCheck c = claim(2, "7", "the response decreases as the mass ratio increases");
+  const json* report = study(data, "fig7");
+  if (!report) {
+    c.evidence = "needs fig7";
+    return c;
+  }
+  const std::vector<Curve> curves = sortedBy(curvesOf(*report), "particles.mass_ratio");
+  std::vector<double> means;
+  std::vector<std::string> parts;
+  for (const Curve& k : curves) {
+    means.push_back(mean(k.y));
+    parts.push_back(k.label + ": " + mm(means.back()));
+  }
+  c.verdict = ordered(means, false, true) ? ClaimVerdict::Pass : ClaimVerdict::Fail;
+  c.evidence = "peak r.m.s. averaged over the cavity lengths: " + list(parts);
+  return c;
+}
+
+// The cavity length of the smallest peak response of each curve, in curve order.
+std::vector<double> optima(const std::vector<Curve>& curves, std::vector<std::string>& parts) {
+  std::vector<double> out;
+  for (const Curve& k : curves) {
+    const std::size_t i = argMin(k.y);
+    out.push_back(k.x[i]);
+    parts.push_back(k.label + ": L = " + fixed(1e3 * k.x[i], 0) + " mm (" + mm(k.y[i]) + ")");
+  }
+  return out;
+}
+
+ClaimCheck optimumRisesWithMassRatio(const ReproductionData& data) {
+  ClaimCheck c = claim(3, "7", "a higher mass ratio moves the optimum cavity length up");
+  const json* report = study(data, "fig7");
+  if (!report) {
+    c.evidence = "needs fig7";
+    return c;
+  }
+  std::vector<std::string> parts;
+  const std::vector<double> best =
+      optima(sortedBy(curvesOf(*report), "particles.mass_ratio"), parts);
+  c.verdict = ordered(best, true, false) && best.back() > best.front() ? ClaimVerdict::Pass
+                                                                         : ClaimVerdict::Fail;
+  c.evidence = "optimum (smallest peak r.m.s.): " + list(parts);
+  return c;
+}
+
+ClaimCheck radiusMovesOptimumAndMattersWhenShort(const ReproductionData& data) {
+  ClaimCheck c = claim(4, "8", "a larger particle radius moves the optimum cavity length up, and matters most "
+               "at small cavity lengths");
+  const json* report = study(data, "fig8");
+  if (!report) {
+    c.evidence = "needs fig8";
+    return c;
+  }
+  const std::vector<Curve> curves = sortedBy(curvesOf(*report), "particles.radius");
+  std::vector<std::string> parts;
+  const std::vector<double> best = optima(curves, parts);
+  const std::vector<double> spread = spreads(curves);
+  const bool rises = ordered(best, true, false) && best.back() > best.front();
+  const bool shortMatters = spread.front() > spread.back();
+  c.verdict = rises && shortMatters ? ClaimVerdict::Pass : ClaimVerdict::Fail;
+  c.evidence = "optimum: " + list(parts) + "; spread across radii " +
+               fixed(100.0 * spread.front(), 0) + "% at L = " +
+               fixed(1e3 * curves.front().x.front(), 0) + " mm against " +
+               fixed(100.0 * spread.back(), 0) + "% at L = " +
+               fixed(1e3 * curves.front().x.back(), 0) + " mm";
+  return c;
+}
+
+ClaimCheck heightAndWidthMatterLittle(const ReproductionData& data) {
+  ClaimCheck c = claim(5, "9", "cavity height and width have little influence");
+  std::vector<std::string> parts;
+  bool any = false, all = true;
+  for (const char* name : {"fig9a", "fig9b"}) {
+    const json* report = study(data, name);
+    if (!report) continue;
+    any = true;
+    const std::vector<double> spread = spreads(curvesOf(*report));
+    const double typical = mean(spread);
+    all = all && typical <= kLittleInfluence;
+    parts.push_back(std::string(name) + ": spread across the three curves " +
+                    fixed(100.0 * typical, 1) + "% on average over L, at most " +
+                    fixed(100.0 * *std::max_element(spread.begin(), spread.end()), 1) + "%");
+  }
+  if (any) c.verdict = all ? ClaimVerdict::Pass : ClaimVerdict::Fail;
+  c.evidence = any ? list(parts) + " (little: at most " +
+                         fixed(100.0 * kLittleInfluence, 0) + "% on average)"
+                   : "needs fig9a or fig9b";
+  return c;
+}
+
+ClaimCheck acrylicPeaksLowest(const ReproductionData& data) {
+  ClaimCheck c = claim(6, "3", "acrylic particles give the peak at the lowest frequency of the four materials");
+  std::vector<std::string> parts;
+  bool any = false, all = true;
+  for (const char* name : {"fig3a", "fig3b"}) {
+    const json* report = study(data, name);
+    if (!report) continue;
+    std::optional<double> acrylic;
+    double others = std::numeric_limits<double>::infinity();
+    std::string line = std::string(name) + ":";
+    for (const Curve& k : curvesOf(*report)) {
+      if (k.bare) continue;
+      const double f = k.x[argMax(k.y)];
+      line += " " + k.label + " " + fixed(f, 2) + " Hz";
+      std::string lower = k.label;
+      std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+      if (lower.find("acrylic") != std::string::npos) {
+        acrylic = f;
+      } else {
+        others = std::min(others, f);
+      }
+    }
+    if (!acrylic) continue;
+    any = true;
+    all = all && *acrylic < others;
+    parts.push_back(line);
+  }
+  if (any) c.verdict = all ? ClaimVerdict::Pass : ClaimVerdict::Fail;
+  c.evidence = any ? "frequency of the largest r.m.s.: " + list(parts) : "needs fig3a or fig3b";
+  return c;
+}
+
+ClaimCheck floorContactsGrowWithLength(const ReproductionData& data) {
+  ClaimCheck c = claim(7, "6", "more particles touch the cavity floor as the cavity gets longer");
+  const auto a = data.floorContacts.find("fig6a"), b = data.floorContacts.find("fig6b");
+  if (a == data.floorContacts.end() || b == data.floorContacts.end()) {
+    c.evidence = "needs fig6a and fig6b";
+    return c;
+  }
+  c.verdict = a->second > b->second ? ClaimVerdict::Pass : ClaimVerdict::Fail;
+  c.evidence = "particles on the floor, mean over the recorded frames: L = 78 mm (6a) " +
+               fixed(a->second, 1) + ", L = 58 mm (6b) " + fixed(b->second, 1);
+  return c;
+}
+
+}  // namespace
+
+const char* verdictName(ClaimVerdict v) {
+  switch (v) {
+    case ClaimVerdict::Pass: return "PASS";
+    case ClaimVerdict::Fail: return "FAIL";
+    case ClaimVerdict::NotRun: return "not run";
+  }
+  return "";
+}
+
+std::vector<ClaimCheck> checkClaims(const ReproductionData& data) {
+  return {dampingLowersPeak(data),          responseFallsWithMassRatio(data),
+          optimumRisesWithMassRatio(data),  radiusMovesOptimumAndMattersWhenShort(data),
+          heightAndWidthMatterLittle(data), acrylicPeaksLowest(data),
+          floorContactsGrowWithLength(data)};
+}
+
+}  // namespace granudamp

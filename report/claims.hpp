@@ -1,0 +1,35 @@
+#pragma once
+// The paper's qualitative findings, each checked against our numbers: PASS or FAIL with the
+// numbers behind it, or "not run" when the figures it needs are missing. Each check reads
+// report.json documents (and Figure 6's floor counts), so synthetic reports test it.
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace granudamp {
+
+enum class ClaimVerdict { Pass, Fail, NotRun };
+
+struct ClaimCheck {
+  int number = 0;              // 1-7, as listed in docs/reproduce.md
+  std::string figures;         // e.g. "3, 5"
+  std::string statement;       // the paper's finding
+  ClaimVerdict verdict = ClaimVerdict::NotRun;
+  std::string evidence;        // the numbers behind the verdict
+};
+
+struct ReproductionData {
+  std::map<std::string, nlohmann::json> studies;  // figure name ("fig7") -> report.json
+  std::map<std::string, double> floorContacts;    // "fig6a" -> mean particles on the floor
+};
+
+// Thresholds a finding is judged by (docs/reproduce.md gives the reasons).
+constexpr double kLittleInfluence = 0.10;  // claim 5: curves within 10% of their mean
+
+std::vector<ClaimCheck> checkClaims(const ReproductionData& data);
+
+const char* verdictName(ClaimVerdict v);  // "PASS", "FAIL", "not run"
+
+}  // namespace granudamp

@@ -1,0 +1,190 @@
+#include "plot.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "result_json.hpp"
+
+extern char** environ;
+
+namespace granudamp {
+
+namespace {
+
+// The plot area in screen fractions (gnuplot's "at screen"): fixed, so pixels are known.
+constexpr double kLeft = 0.10, kRight = 0.74, kBottom = 0.12, kTop = 0.88;
+
+// Distinct in grey too: colour, marker and dash differ from curve to curve.
+const char* const kColours[] = {"#000000", "#d62728", "#1f77b4", "#2ca02c",
+                                "#9467bd", "#ff7f0e", "#8c564b", "#17becf"};
+const int kPointTypes[] = {7, 9, 5, 13, 11, 15, 3, 2};  // filled circle, triangle, square, ...
+const int kDashTypes[] = {1, 2, 4, 5, 3, 1, 2, 4};
+
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string number(double v) {
+  std::ostringstream out;
+  out.precision(10);
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+void fitRanges(PlotSpec& spec, double clipFactor) {
+  double xMin = INFINITY, xMax = -INFINITY, markers = 0.0, all = 0.0;
+  for (const PlotSeries& s : spec.series) {
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (!std::isfinite(s.y[i])) continue;
+      xMin = std::min(xMin, s.x[i]);
+      xMax = std::max(xMax, s.x[i]);
+      all = std::max(all, s.y[i]);
+      if (!s.lineOnly) markers = std::max(markers, s.y[i]);
+    }
+  }
+  if (!(xMax > xMin)) {  // one x or none: a unit range around it
+    xMin = std::isfinite(xMin) ? xMin - 0.5 : 0.0;
+    xMax = xMin + 1.0;
+  }
+  spec.xMin = xMin;
+  spec.xMax = xMax;
+  spec.yMin = 0.0;
+  const double top = markers > 0.0 && all > clipFactor * markers ? clipFactor * markers : all;
+  spec.yMax = top > 0.0 ? 1.1 * top : 1.0;
+  if (all > spec.yMax) {
+    // The unit is the y label's, in brackets.
+    const std::size_t open = spec.yLabel.rfind('['), close = spec.yLabel.rfind(']');
+    spec.note = "off scale: the line peaks at " + number(std::round(all * 10.0) / 10.0);
+    if (open != std::string::npos && close > open) {
+      spec.note.append(" ").append(spec.yLabel, open + 1, close - open - 1);
+    }
+  }
+}
+
+Pixel plotPixel(const PlotSpec& spec, double x, double y) {
+  const double fx = (x - spec.xMin) / (spec.xMax - spec.xMin);
+  const double fy = (y - spec.yMin) / (spec.yMax - spec.yMin);
+  return {(kLeft + fx * (kRight - kLeft)) * spec.width,
+          (1.0 - (kBottom + fy * (kTop - kBottom))) * spec.height};
+}
+
+std::string gnuplotScript(const PlotSpec& spec, const std::string& pngName) {
+  std::ostringstream gp;
+  gp << "# Written by granudamp; edit and run `gnuplot " << pngName.substr(0, pngName.rfind('.'))
+     << ".gp` to restyle. The data are inline below.\n";
+  gp << "set terminal pngcairo size " << spec.width << "," << spec.height
+     << " enhanced font \"DejaVu Sans,12\" linewidth 1.5\n";
+  gp << "set output " << quoted(pngName) << "\n";
+  gp << "set encoding utf8\n";
+  gp << "set lmargin at screen " << kLeft << "\nset rmargin at screen " << kRight
+     << "\nset bmargin at screen " << kBottom << "\nset tmargin at screen " << kTop << "\n";
+  gp << "set title " << quoted(spec.title + (spec.note.empty() ? "" : "\n(" + spec.note + ")"))
+     << " noenhanced\n";
+  gp << "set xlabel " << quoted(spec.xLabel) << "\nset ylabel " << quoted(spec.yLabel) << "\n";
+  gp << "set xrange [" << number(spec.xMin) << ":" << number(spec.xMax) << "]\n";
+  gp << "set yrange [" << number(spec.yMin) << ":" << number(spec.yMax) << "]\n";
+  gp << "set grid lc rgb \"#dddddd\"\nset border lw 1\nset tics out nomirror\n";
+  gp << "set key outside right top vertical Left reverse noenhanced samplen 3 spacing 1.3\n";
+  gp << "set datafile missing \"NaN\"\n";
+  bool anyUnsteady = false;
+  for (std::size_t k = 0; k < spec.series.size(); ++k) {
+    const PlotSeries& s = spec.series[k];
+    gp << "$curve" << k << " << EOD\n";
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      const bool steady = s.converged.empty() || s.converged[i];
+      anyUnsteady = anyUnsteady || !steady;
+      gp << number(s.x[i]) << " " << (std::isfinite(s.y[i]) ? number(s.y[i]) : "NaN") << " "
+         << (steady ? 1 : 0) << "\n";
+    }
+    gp << "EOD\n";
+  }
+  gp << "plot ";
+  for (std::size_t k = 0; k < spec.series.size(); ++k) {
+    const PlotSeries& s = spec.series[k];
+    const std::size_t style = k % 8;
+    if (k > 0) gp << ", \\\n     ";
+    gp << "$curve" << k << " using 1:2 title " << quoted(s.label);
+    if (s.lineOnly) {
+      gp << " with lines lw 1 lc rgb \"#777777\" dt 1";
+    } else {
+      gp << " with linespoints lc rgb \"" << kColours[style] << "\" pt " << kPointTypes[style]
+         << " ps 1.1 dt " << kDashTypes[style];
+    }
+  }
+  if (anyUnsteady) {  // open rings around the points whose response never settled
+    bool titled = false;
+    for (std::size_t k = 0; k < spec.series.size(); ++k) {
+      const std::vector<bool>& steady = spec.series[k].converged;
+      if (std::find(steady.begin(), steady.end(), false) == steady.end()) continue;
+      gp << ", \\\n     $curve" << k << " using 1:($3 == 0 ? $2 : NaN) "
+         << (titled ? "notitle" : "title \"not steady by max_time\"")
+         << " with points pt 6 ps 2.2 lc rgb \"#000000\"";
+      titled = true;
+    }
+  }
+  gp << "\n";
+  return gp.str();
+}
+
+void renderPlot(const PlotSpec& spec, const std::string& dir, const std::string& stem) {
+  namespace fs = std::filesystem;
+  const std::string script = (fs::path(dir) / (stem + ".gp")).string();
+  writeFileAtomically(script, gnuplotScript(spec, stem + ".png"));
+  const std::string log = (fs::path(dir) / (stem + ".gnuplot.log")).string();
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  std::string name = stem + ".gp";
+  char program[] = "gnuplot";
+  char* argv[] = {program, name.data(), nullptr};
+  pid_t child = 0;
+  const int spawned = posix_spawnp(&child, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) {
+    throw PlotError(spawned == ENOENT
+                        ? "gnuplot not found: install gnuplot-nox (scripts/install-deps.sh)"
+                        : std::string("cannot start gnuplot: ") + std::strerror(spawned));
+  }
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  std::ifstream in(log);
+  std::stringstream messages;
+  messages << in.rdbuf();
+  std::error_code ignored;
+  const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  if (!ok) {
+    throw PlotError(script + ": gnuplot " +
+                    (WIFEXITED(status) ? "exited with status " + std::to_string(WEXITSTATUS(status))
+                                       : std::string("was killed")) +
+                    (messages.str().empty() ? "" : ": " + messages.str()));
+  }
+  fs::remove(log, ignored);
+}
+
+}  // namespace granudamp

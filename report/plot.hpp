@@ -1,0 +1,50 @@
+#pragma once
+// Response curves as PNG through gnuplot (pngcairo), run as a child process. Each plot is a
+// self-contained script with its data inline (STEM.gp beside STEM.png), so a user can restyle
+// a figure by editing the script and running `gnuplot STEM.gp`. Margins and ranges are fixed
+// in the script, so a data point's pixel follows from plotPixel().
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace granudamp {
+
+class PlotError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PlotSeries {
+  std::string label;
+  std::vector<double> x, y;      // in plot units (e.g. Hz, mm); NaN: no value (failed point)
+  std::vector<bool> converged;   // empty: all; false points get an open ring
+  bool lineOnly = false;         // a closed-form curve: a thin line, no markers
+};
+
+struct PlotSpec {
+  std::string title, xLabel, yLabel;
+  std::vector<PlotSeries> series;
+  double xMin = 0.0, xMax = 1.0, yMin = 0.0, yMax = 1.0;  // the axes' ranges
+  int width = 960, height = 640;                         // pixels
+  std::string note;  // a line under the title (e.g. what is off scale)
+};
+
+// Axis ranges from the data: x over the data, y from 0 to the largest value with 10%
+// headroom, but at most `clipFactor` times the largest value of the marker series when a
+// line-only curve rises far above them (a bare resonance would flatten everything else).
+void fitRanges(PlotSpec& spec, double clipFactor = 2.5);
+
+// The gnuplot script that draws `spec` into `pngName` (relative to the script's folder).
+std::string gnuplotScript(const PlotSpec& spec, const std::string& pngName);
+
+// Writes DIR/STEM.gp and runs gnuplot in DIR to make DIR/STEM.png. Throws PlotError when
+// gnuplot is missing or fails (its messages included).
+void renderPlot(const PlotSpec& spec, const std::string& dir, const std::string& stem);
+
+// The pixel (column, row from the top) of a data point in the PNG of `spec`.
+struct Pixel {
+  double column, row;
+};
+Pixel plotPixel(const PlotSpec& spec, double x, double y);
+
+}  // namespace granudamp

@@ -1,0 +1,254 @@
+#include "reproduction_page.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "case_loader.hpp"
+#include "result_json.hpp"
+#include "trajectory_file.hpp"
+
+namespace granudamp {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+const std::vector<PaperFigure>& paperFigures() {
+  static const std::vector<PaperFigure> figures = {
+      {"fig3a", "Figure 3(a). Influence of the particle material on the frequency response of the "
+                "primary system (a = 1.0 mm), lambda = 0.092: no damper, lead, SUS304, steel, "
+                "acrylic resin.", true},
+      {"fig3b", "Figure 3(b). Influence of the particle material on the frequency response of the "
+                "primary system (a = 1.0 mm), lambda = 0.138: no damper, lead, SUS304, steel, "
+                "acrylic resin.", true},
+      {"fig5a", "Figure 5(a). Comparison between experimental and calculated results (L = 58 mm, "
+                "W = H = 38 mm, r = 3.0 mm), a = 0.5 mm: no damper, lambda = 0.092, lambda = "
+                "0.115.", true},
+      {"fig5b", "Figure 5(b). Comparison between experimental and calculated results (L = 58 mm, "
+                "W = H = 38 mm, r = 3.0 mm), a = 1.0 mm: no damper, lambda = 0.092, lambda = "
+                "0.115.", true},
+      {"fig6a", "Figure 6(a). Behavior of granular materials (a = 1.0 mm, f = 11.2 Hz): L = 78 mm, "
+                "W = H = 38 mm, N = 200, r = 3.0 mm.", false},
+      {"fig6b", "Figure 6(b). Behavior of granular materials (a = 1.0 mm, f = 11.2 Hz): L = 58 mm, "
+                "W = H = 38 mm, N = 200, r = 3.0 mm.", false},
+      {"fig6c", "Figure 6(c). Behavior of granular materials (a = 1.0 mm, f = 11.2 Hz): L = 78 mm, "
+                "W = H = 38 mm, N = 20, r = 6.5 mm.", false},
+      {"fig7", "Figure 7. Influence of the mass ratio on the damping efficiency (W = H = 38 mm, "
+               "r = 3.0 mm, a = 1.0 mm): lambda = 0.092, 0.115, 0.138.", true},
+      {"fig8", "Figure 8. Influence of the particle radius on the damping efficiency (W = H = "
+               "38 mm, lambda = 0.092, a = 1.0 mm): r = 3.0, 5.0, 6.5 mm.", true},
+      {"fig9a", "Figure 9(a). Influence of the cavity dimensions on the damping efficiency "
+                "(lambda = 0.092, a = 1.0 mm): effect of the cavity height (W = 38 mm), H = 33, "
+                "38, 48 mm.", true},
+      {"fig9b", "Figure 9(b). Influence of the cavity dimensions on the damping efficiency "
+                "(lambda = 0.092, a = 1.0 mm): effect of the cavity width (H = 38 mm), W = 33, "
+                "38, 48 mm.", true},
+  };
+  return figures;
+}
+
+const PaperFigure* findPaperFigure(const std::string& name) {
+  for (const PaperFigure& f : paperFigures()) {
+    if (name == f.name) return &f;
+  }
+  return nullptr;
+}
+
+ReproductionData readReproduction(const std::string& dir) {
+  ReproductionData data;
+  for (const PaperFigure& f : paperFigures()) {
+    const fs::path folder = fs::path(dir) / f.name;
+    if (f.study) {
+      if (fs::exists(folder / "report.json")) {
+        data.studies[f.name] = readJsonFile((folder / "report.json").string());
+      }
+    } else if (fs::exists(folder / "trajectory.json")) {
+      const Trajectory t = readTrajectory(folder.string(), false);
+      double sum = 0.0;
+      for (const TrajectoryFrame& frame : t.frames) sum += frame.floorContacts;
+      if (!t.frames.empty()) data.floorContacts[f.name] = sum / static_cast<double>(t.frames.size());
+    }
+  }
+  return data;
+}
+
+namespace {
+
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string seconds(double s) {
+  std::ostringstream out;
+  out.precision(s < 100.0 ? 3 : 4);
+  out << s << " s";
+  return out.str();
+}
+
+std::string value(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+
+// The parameters a reader wants to see: the base case's main keys and what the study varies.
+std::string studyParameters(const json& report) {
+  const json& study = report.at("study");
+  const json& base = study.at("base_case");
+  std::ostringstream out;
+  out << "<table class=\"parameters\">";
+  const auto row = [&out](const std::string& key, const std::string& text) {
+    out << "<tr><th>" << escaped(key) << "</th><td>" << escaped(text) << "</td></tr>";
+  };
+  row("fidelity", value(study.at("fidelity")));
+  const json& x = study.at("x");
+  const json& xs = x.at("values");
+  row("x: " + value(x.at("key")), value(xs.front()) + " to " + value(xs.back()) + " (" +
+                                      std::to_string(xs.size()) + " values)");
+  if (study.contains("frequency")) {
+    const json& f = study["frequency"];
+    row("frequency search", value(f["values"].front()) + " to " + value(f["values"].back()) +
+                                " Hz, " + std::to_string(f["values"].size()) +
+                                " coarse points, refined to " + value(f["tolerance"]) + " Hz");
+  }
+  std::string curves;
+  for (const json& c : study.at("curves")) {
+    curves += (curves.empty() ? "" : "; ") + c["label"].get<std::string>() + " " + c["set"].dump();
+  }
+  row("curves", curves);
+  for (const char* section : {"primary", "excitation", "cavity", "particles", "contact", "time"}) {
+    if (base.contains(section)) row(section, base[section].dump());
+  }
+  row("steady state", study.at("steady_state").dump());
+  out << "</table>";
+  return out.str();
+}
+
+std::string runParameters(const json& result) {
+  const json& c = result.at("case");
+  std::ostringstream out;
+  out << "<table class=\"parameters\">";
+  for (const char* section : {"primary", "excitation", "cavity", "particles", "contact", "time"}) {
+    if (c.contains(section)) {
+      out << "<tr><th>" << section << "</th><td>" << escaped(c[section].dump()) << "</td></tr>";
+    }
+  }
+  out << "</table>";
+  return out.str();
+}
+
+std::string image(const std::string& path, const std::string& alt) {
+  return "<figure><img src=\"" + escaped(path) + "\" alt=\"" + escaped(alt) + "\"></figure>";
+}
+
+const char* const kStyle = R"(
+body { font-family: "DejaVu Sans", sans-serif; max-width: 1100px; margin: 0 auto; padding: 1em;
+       color: #222; }
+h1 { font-size: 1.6em; } h2 { font-size: 1.25em; margin-top: 2em; border-bottom: 1px solid #ccc; }
+.caption { font-style: italic; }
+table { border-collapse: collapse; margin: 0.5em 0; table-layout: fixed; width: 100%; }
+th, td { border: 1px solid #ddd; padding: 0.25em 0.5em; text-align: left; vertical-align: top;
+         overflow-wrap: anywhere; font-size: 0.85em; }
+th { background: #f4f4f4; width: 22%; }
+img { max-width: 100%; height: auto; border: 1px solid #eee; }
+figure { margin: 0.5em 0; }
+.PASS { color: #fff; background: #2a7f2a; padding: 0 0.4em; font-weight: bold; }
+.FAIL { color: #fff; background: #b22222; padding: 0 0.4em; font-weight: bold; }
+.notrun { color: #555; background: #e4e4e4; padding: 0 0.4em; }
+)";
+
+// Records for tests whether every image decoded and whether the page is wider than the view.
+const char* const kSelfCheck = R"(
+window.addEventListener("load", function () {
+  var images = document.images, loaded = 0;
+  for (var i = 0; i < images.length; ++i) if (images[i].complete && images[i].naturalWidth > 0) ++loaded;
+  document.body.setAttribute("data-images-loaded", loaded + "/" + images.length);
+  var wide = document.documentElement.scrollWidth > document.documentElement.clientWidth;
+  document.body.setAttribute("data-overflow", wide ? "yes" : "no");
+});
+)";
+
+}  // namespace
+
+std::string writeReproductionPage(const std::string& dir) {
+  const ReproductionData data = readReproduction(dir);
+  const std::vector<ClaimCheck> claims = checkClaims(data);
+  std::ostringstream html;
+  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+       << "<title>granudamp: reproduction of Saeki (2002)</title>\n<style>" << kStyle
+       << "</style>\n<script>" << kSelfCheck << "</script>\n</head>\n<body>\n";
+  html << "<h1>Impact damping with granular materials: reproduction of Saeki (2002)</h1>\n";
+  html << "<p>Made by granudamp. Each figure below is our simulation of the paper's; the "
+          "findings the paper states are checked against our numbers at the end.</p>\n";
+
+  html << "<h2>Findings</h2>\n<table class=\"claims\">\n";
+  for (const ClaimCheck& c : claims) {
+    const char* css = c.verdict == ClaimVerdict::NotRun ? "notrun" : verdictName(c.verdict);
+    html << "<tr><th>" << c.number << ". " << escaped(c.statement) << " (Fig. " << c.figures
+         << ")</th><td><span class=\"" << css << "\">" << verdictName(c.verdict) << "</span> "
+         << escaped(c.evidence) << "</td></tr>\n";
+  }
+  html << "</table>\n";
+
+  for (const PaperFigure& f : paperFigures()) {
+    const fs::path folder = fs::path(dir) / f.name;
+    if (f.study) {
+      const auto it = data.studies.find(f.name);
+      if (it == data.studies.end()) continue;
+      const json& report = it->second;
+      html << "<h2 id=\"" << f.name << "\">" << escaped(report.value("title", f.name))
+           << "</h2>\n<p class=\"caption\">" << escaped(f.caption) << "</p>\n";
+      double simulated = 0.0;
+      int converged = 0;
+      for (const json& p : report["points"]) {
+        simulated += p.value("wall_seconds", 0.0);
+        converged += p.value("converged", false);
+      }
+      const json& summary = report["summary"];
+      html << "<p>" << report["points"].size() << " points (" << converged
+           << " steady), fidelity <b>" << escaped(report.value("fidelity", "")) << "</b>; "
+           << "simulation time of the points " << seconds(simulated)
+           << ", wall time of the last invocation " << seconds(summary.value("wall_seconds", 0.0))
+           << " (" << summary.value("ran", 0) << " points run, " << summary.value("reused", 0)
+           << " reused). <a href=\"" << f.name << "/report.json\">report.json</a>, <a href=\""
+           << f.name << "/points.csv\">points.csv</a>.</p>\n";
+      for (const char* key : {"png", "peak_frequency_png"}) {
+        const json& curve = report["curves"].front();
+        if (curve.contains(key) && curve[key].is_string() && !curve[key].get<std::string>().empty()) {
+          html << image(std::string(f.name) + "/" + curve[key].get<std::string>(), f.caption) << "\n";
+        }
+      }
+      html << studyParameters(report) << "\n";
+    } else {
+      if (!fs::exists(folder / "result.json")) continue;
+      const json result = readJsonFile((folder / "result.json").string());
+      html << "<h2 id=\"" << f.name << "\">Figure 6(" << f.name[4]
+           << "): behaviour of the granular materials</h2>\n"
+           << "<p class=\"caption\">" << escaped(f.caption) << "</p>\n";
+      const auto floor = data.floorContacts.find(f.name);
+      html << "<p>r.m.s. displacement "
+           << std::round(result.value("rms_displacement", 0.0) * 1e5) / 100.0 << " mm; wall time " << seconds(result.value("wall_seconds", 0.0));
+      if (floor != data.floorContacts.end()) {
+        html << "; on average " << std::round(floor->second * 10.0) / 10.0
+             << " particles on the floor over the recorded frames";
+      }
+      html << ". One period, 0 to 315 degrees of the excitation phase:</p>\n";
+      if (fs::exists(folder / "frames" / "contact_sheet.png")) {
+        html << image(std::string(f.name) + "/frames/contact_sheet.png", f.caption) << "\n";
+      }
+      html << runParameters(result) << "\n";
+    }
+  }
+  html << "</body>\n</html>\n";
+  const std::string path = (fs::path(dir) / "index.html").string();
+  writeFileAtomically(path, html.str());
+  return path;
+}
+
+}  // namespace granudamp

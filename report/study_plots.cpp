@@ -1,0 +1,156 @@
+#include "study_plots.hpp"
+
+#include <cmath>
+#include <complex>
+#include <limits>
+
+#include "case_loader.hpp"
+#include "case_schema.hpp"
+
+namespace granudamp {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Axis {
+  std::string label;
+  double scale;  // SI value times scale = plotted value
+};
+
+// Axis titles with units, in millimetres for lengths.
+Axis axisFor(const std::string& key) {
+  static const struct {
+    const char* key;
+    const char* label;
+  } names[] = {
+      {"excitation.frequency", "f [Hz]"},
+      {"cavity.length", "cavity length L [mm]"},
+      {"cavity.height", "cavity height H [mm]"},
+      {"cavity.width", "cavity width W [mm]"},
+      {"particles.radius", "particle radius r [mm]"},
+      {"excitation.amplitude", "amplitude a [mm]"},
+      {"particles.mass_ratio", "mass ratio lambda"},
+  };
+  const KeySpec* spec = findKey(key);
+  const bool metres = spec && spec->unit == "m";
+  for (const auto& n : names) {
+    if (key == n.key) return {n.label, metres ? 1e3 : 1.0};
+  }
+  const std::string unit = spec ? (metres ? "mm" : spec->unit) : "";
+  return {key + (unit.empty() || unit == "-" ? "" : " [" + unit + "]"), metres ? 1e3 : 1.0};
+}
+
+double value(const json& v) { return v.is_number() ? v.get<double>() : kNaN; }
+
+// The closed-form r.m.s. of the bare primary system (eq. (1) without particles) over f.
+PlotSeries bareResponse(const StudyPlan& plan, const StudyCurve& curve, double fMin,
+                        double fMax) {
+  const LoadedCase loaded = resolveCase(pointCase(plan, curve, fMin, fMin), plan.source);
+  const PrimarySystem& p = loaded.scene.primary;
+  const double a = loaded.scene.excitation.amplitude;
+  PlotSeries s;
+  s.label = curve.label + ", closed form";
+  s.lineOnly = true;
+  constexpr int kSamples = 2001;  // fine enough for the bare resonance's 0.03 Hz half-width
+  for (int i = 0; i < kSamples; ++i) {
+    const double f = fMin + (fMax - fMin) * i / (kSamples - 1);
+    const double w = 2.0 * M_PI * f;
+    const double x = a * std::abs(std::complex<double>(p.stiffness, p.damping * w) /
+                                  std::complex<double>(p.stiffness - p.mass * w * w,
+                                                       p.damping * w));
+    s.x.push_back(f);
+    s.y.push_back(1e3 * x / std::sqrt(2.0));
+  }
+  return s;
+}
+
+}  // namespace
+
+std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const StudyOutcome& outcome) {
+  const Axis xAxis = axisFor(plan.xKey);
+  const std::string title = plan.title.empty() ? plan.source : plan.title;
+  const bool peak = plan.kind == StudyKind::PeakOverFrequency;
+  PlotSpec response;
+  response.title = title;
+  response.xLabel = xAxis.label;
+  response.yLabel = peak ? "peak r.m.s. amplitude [mm]" : "r.m.s. amplitude [mm]";
+  PlotSpec frequency = response;
+  frequency.yLabel = "peak frequency [Hz]";
+  std::vector<PlotSeries> bare;
+  for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
+    for (const SweepDirection d : plan.directions) {
+      PlotSeries s, f;
+      s.label = plan.curves[c].label;
+      if (plan.directions.size() > 1) s.label += std::string(" (") + directionName(d) + ")";
+      f.label = s.label;
+      if (!peak) {
+        std::vector<const StudyPointRecord*> points;
+        for (const StudyPointRecord& r : outcome.points) {
+          if (r.curve == c && r.direction == d) points.push_back(&r);
+        }
+        std::sort(points.begin(), points.end(),
+                  [](const auto* a, const auto* b) { return a->x < b->x; });
+        for (const StudyPointRecord* r : points) {
+          s.x.push_back(r->x * xAxis.scale);
+          s.y.push_back(1e3 * value(r->outcome.value("rms_displacement", json(nullptr))));
+          s.converged.push_back(r->outcome.value("converged", false));
+        }
+        if (!points.empty() && points.front()->outcome.value("particle_count", -1) == 0 &&
+            d == plan.directions.front()) {
+          bare.push_back(bareResponse(plan, plan.curves[c], plan.xValues.front(),
+                                      plan.xValues.back()));
+        }
+      } else {
+        for (const StudyPeak& p : outcome.peaks) {
+          if (p.curve != c || p.direction != d) continue;
+          s.x.push_back(p.x * xAxis.scale);
+          s.y.push_back(p.found ? 1e3 * p.rms : kNaN);
+          s.converged.push_back(p.found && p.converged);
+          f.x.push_back(p.x * xAxis.scale);
+          f.y.push_back(p.found ? p.frequency : kNaN);
+          f.converged.push_back(p.found && p.converged);
+        }
+      }
+      response.series.push_back(s);
+      frequency.series.push_back(f);
+    }
+  }
+  for (PlotSeries& s : bare) response.series.push_back(std::move(s));
+  fitRanges(response);
+  std::vector<PlotSpec> specs{response};
+  if (peak) {
+    fitRanges(frequency);
+    // Frequencies sit far from zero: frame them with a margin instead.
+    double low = INFINITY, high = -INFINITY;
+    for (const PlotSeries& s : frequency.series) {
+      for (const double y : s.y) {
+        if (std::isfinite(y)) low = std::min(low, y), high = std::max(high, y);
+      }
+    }
+    if (std::isfinite(low)) {
+      const double margin = std::max(0.1, 0.15 * (high - low));
+      frequency.yMin = low - margin;
+      frequency.yMax = high + margin;
+    }
+    specs.push_back(frequency);
+  }
+  return specs;
+}
+
+StudyPlots renderStudyPlots(const StudyPlan& plan, const StudyOutcome& outcome,
+                            const std::string& dir, const std::string& stem) {
+  const std::vector<PlotSpec> specs = studyPlotSpecs(plan, outcome);
+  StudyPlots plots;
+  renderPlot(specs[0], dir, stem);
+  plots.curves = stem + ".png";
+  if (specs.size() > 1) {
+    renderPlot(specs[1], dir, stem + "_peak_frequency");
+    plots.peakFrequency = stem + "_peak_frequency.png";
+  }
+  return plots;
+}
+
+}  // namespace granudamp

@@ -1,0 +1,26 @@
+#pragma once
+// The PNG curves of a study, drawn the way the paper draws them: r.m.s. amplitude against
+// frequency (Figures 3, 5), or the peak r.m.s. against the swept key (Figures 7-9) with a
+// second plot of the peak frequency.
+#include <string>
+#include <vector>
+
+#include "plot.hpp"
+#include "study_plan.hpp"
+#include "study_runner.hpp"
+
+namespace granudamp {
+
+struct StudyPlots {
+  std::string curves;         // STEM.png: every curve
+  std::string peakFrequency;  // STEM_peak_frequency.png (peak studies), else empty
+};
+
+// The plot specifications (for tests and for renderStudyPlots).
+std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const StudyOutcome& outcome);
+
+// Draws them into DIR as STEM.png (and STEM_peak_frequency.png) with their scripts.
+StudyPlots renderStudyPlots(const StudyPlan& plan, const StudyOutcome& outcome,
+                            const std::string& dir, const std::string& stem);
+
+}  // namespace granudamp

@@ -1,0 +1,52 @@
+// The reproduction page in a real headless browser (Debian's chromium): every image loads and
+// nothing overflows the page. Skips when chromium is absent (CI installs it).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+
+#include "cli_fixture.hpp"
+#include "png_io.hpp"
+
+namespace {
+
+using namespace granudamp_test;
+
+bool haveChromium() { return std::system("command -v chromium >/dev/null 2>&1") == 0; }
+
+TEST_F(Cli, ReproductionPageLoadsEveryImageAndFits) {
+  if (!haveChromium()) GTEST_SKIP() << "chromium is not installed";
+  const fs::path page = fs::path(GRANUDAMP_REPRODUCTION) / "index.html";
+  ASSERT_TRUE(fs::exists(page)) << "run the reproduce_fig5a test first";
+  const std::string browser =
+      "chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1280,1024 "
+      "--virtual-time-budget=10000 ";
+  const std::string dom = (dir_ / "dom.html").string();
+  ASSERT_EQ(std::system((browser + "--dump-dom file://" + page.string() + " >" + dom +
+                         " 2>/dev/null").c_str()), 0);
+  const std::string text = slurp(dom);
+  std::smatch loaded, overflow;
+  ASSERT_TRUE(std::regex_search(text, loaded, std::regex("data-images-loaded=\"(\\d+)/(\\d+)\"")))
+      << text.substr(0, 400);
+  EXPECT_GT(std::stoi(loaded[2]), 0);
+  EXPECT_EQ(loaded[1], loaded[2]) << "images that did not load";
+  ASSERT_TRUE(std::regex_search(text, overflow, std::regex("data-overflow=\"(\\w+)\"")));
+  EXPECT_EQ(overflow[1], "no");
+
+  const fs::path shot = dir_ / "page.png";
+  ASSERT_EQ(std::system((browser + "--screenshot=" + shot.string() + " file://" + page.string() +
+                         " >/dev/null 2>&1").c_str()), 0);
+  const granudamp::Image image = granudamp::readPng(shot.string());
+  EXPECT_EQ(image.width, 1280);
+  int distinct = 0;
+  const std::uint8_t* first = image.pixel(0, 0);
+  for (int r = 0; r < image.height; r += 7) {
+    for (int c = 0; c < image.width; c += 7) distinct += image.pixel(c, r)[0] != first[0];
+  }
+  EXPECT_GT(distinct, 500);  // the page drew something, not a blank screen
+}
+
+}  // namespace

@@ -1,0 +1,201 @@
+// The report pieces of a study: a plot from known data (its pixels where the data say), and
+// the paper's findings checked on synthetic studies built to pass and to fail each one.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "claims.hpp"
+#include "plot.hpp"
+#include "png_io.hpp"
+
+namespace granudamp {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+bool dark(const Image& image, int column, int row) {
+  const std::uint8_t* p = image.pixel(column, row);
+  return p[0] < 90 && p[1] < 90 && p[2] < 90;
+}
+
+// Any dark pixel within `reach` of (column, row).
+bool darkNear(const Image& image, Pixel at, int reach) {
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const int c = static_cast<int>(std::lround(at.column)) + dx;
+      const int r = static_cast<int>(std::lround(at.row)) + dy;
+      if (c >= 0 && r >= 0 && c < image.width && r < image.height && dark(image, c, r)) return true;
+    }
+  }
+  return false;
+}
+
+TEST(Plot, CurvePixelsSitWhereTheDataSay) {
+  const fs::path dir = fs::temp_directory_path() / ("granudamp-plot-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  PlotSpec spec;
+  spec.title = "known data";
+  spec.xLabel = "x [-]";
+  spec.yLabel = "y [-]";
+  PlotSeries s;
+  s.label = "y = x^2";
+  s.x = {1.0, 2.0, 3.0, 4.0};
+  s.y = {1.0, 4.0, 9.0, 16.0};
+  spec.series = {s};
+  fitRanges(spec);
+  EXPECT_EQ(spec.xMin, 1.0);
+  EXPECT_EQ(spec.xMax, 4.0);
+  EXPECT_NEAR(spec.yMax, 17.6, 1e-12);
+  renderPlot(spec, dir.string(), "known");
+  ASSERT_TRUE(fs::exists(dir / "known.gp"));  // the script with its data stays beside
+  const Image image = readPng((dir / "known.png").string());
+  EXPECT_EQ(image.width, 960);
+  EXPECT_EQ(image.height, 640);
+  long darkPixels = 0;
+  for (int r = 0; r < image.height; ++r) {
+    for (int c = 0; c < image.width; ++c) darkPixels += dark(image, c, r);
+  }
+  EXPECT_GT(darkPixels, 2000);  // not blank: axes, text, the curve
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    EXPECT_TRUE(darkNear(image, plotPixel(spec, s.x[i], s.y[i]), 3)) << "point " << i;
+  }
+  // Inside the axes but far from the curve: background.
+  EXPECT_FALSE(darkNear(image, plotPixel(spec, 1.3, 14.0), 3));
+  EXPECT_FALSE(darkNear(image, plotPixel(spec, 3.8, 2.0), 3));
+  fs::remove_all(dir);
+}
+
+TEST(Plot, MissingGnuplotIsAClearError) {
+  const std::string path = std::getenv("PATH");
+  setenv("PATH", "/nonexistent", 1);
+  PlotSpec spec;
+  try {
+    renderPlot(spec, fs::temp_directory_path().string(), "granudamp-no-gnuplot");
+    ADD_FAILURE() << "no error";
+  } catch (const PlotError& e) {
+    EXPECT_NE(std::string(e.what()).find("gnuplot not found"), std::string::npos) << e.what();
+  }
+  setenv("PATH", path.c_str(), 1);
+  fs::remove(fs::temp_directory_path() / "granudamp-no-gnuplot.gp");
+}
+
+// A minimal report.json: curves of (x, y) in SI, each with its swept parameters.
+struct SyntheticCurve {
+  std::string label;
+  json parameters;  // e.g. {"particles.mass_ratio": 0.092}
+  std::vector<double> x, y;
+  int particles = 200;
+};
+
+json report(const std::vector<SyntheticCurve>& curves) {
+  json r = {{"points", json::array()}, {"curves", json::array()}};
+  for (const SyntheticCurve& c : curves) {
+    json point = c.parameters;
+    point["curve"] = c.label;
+    point["direction"] = "up";
+    point["particle_count"] = c.particles;
+    r["points"].push_back(point);
+    r["curves"].push_back({{"label", c.label}, {"curve", c.label}, {"direction", "up"},
+                           {"x", c.x}, {"y", c.y}});
+  }
+  return r;
+}
+
+ClaimVerdict verdict(const ReproductionData& data, int number) {
+  for (const ClaimCheck& c : checkClaims(data)) {
+    if (c.number == number) return c.verdict;
+  }
+  return ClaimVerdict::NotRun;
+}
+
+const std::vector<double> kFrequencies = {10.0, 11.0, 12.0};
+const std::vector<double> kLengths = {0.05, 0.07, 0.09};
+
+TEST(Claims, NothingRunIsNotRun) {
+  for (const ClaimCheck& c : checkClaims({})) {
+    EXPECT_EQ(c.verdict, ClaimVerdict::NotRun) << c.number;
+    EXPECT_NE(c.evidence.find("needs"), std::string::npos);
+  }
+}
+
+TEST(Claims, DampingLowersThePeak) {
+  ReproductionData data;
+  data.studies["fig5a"] = report({{"no damper", {}, kFrequencies, {1e-3, 50e-3, 2e-3}, 0},
+                                  {"lambda = 0.092", {}, kFrequencies, {1e-3, 5e-3, 2e-3}}});
+  EXPECT_EQ(verdict(data, 1), ClaimVerdict::Pass);
+  data.studies["fig3a"] = report({{"no damper", {}, kFrequencies, {1e-3, 5e-3, 2e-3}, 0},
+                                  {"lead", {}, kFrequencies, {1e-3, 6e-3, 2e-3}}});
+  EXPECT_EQ(verdict(data, 1), ClaimVerdict::Fail);  // one figure against it is enough
+}
+
+TEST(Claims, ResponseAndOptimumAgainstMassRatio) {
+  ReproductionData data;
+  const auto curve = [](double lambda, std::vector<double> y) {
+    return SyntheticCurve{"lambda", {{"particles.mass_ratio", lambda}}, kLengths, std::move(y)};
+  };
+  // Listed out of order on purpose: the checks sort by the mass ratio.
+  auto a = curve(0.138, {5e-3, 4e-3, 3e-3});
+  auto b = curve(0.092, {7e-3, 6e-3, 7e-3});
+  auto c = curve(0.115, {6e-3, 5e-3, 5.5e-3});
+  a.label = "a", b.label = "b", c.label = "c";
+  data.studies["fig7"] = report({a, b, c});
+  EXPECT_EQ(verdict(data, 2), ClaimVerdict::Pass);  // means 4, 5.5, 6.7 mm fall with lambda
+  EXPECT_EQ(verdict(data, 3), ClaimVerdict::Pass);  // optima at 70, 70, 90 mm
+  a.y = {8e-3, 4e-3, 9e-3};  // a larger mean than lambda = 0.115's, its optimum at 70 mm
+  data.studies["fig7"] = report({a, b, c});
+  EXPECT_EQ(verdict(data, 2), ClaimVerdict::Fail);
+  EXPECT_EQ(verdict(data, 3), ClaimVerdict::Fail);  // optima 70, 70, 70: not up
+}
+
+TEST(Claims, RadiusMovesTheOptimumAndMattersWhenShort) {
+  ReproductionData data;
+  const auto curve = [](const char* label, double r, std::vector<double> y) {
+    return SyntheticCurve{label, {{"particles.radius", r}}, kLengths, std::move(y)};
+  };
+  data.studies["fig8"] = report({curve("r = 3", 0.003, {4e-3, 3e-3, 4e-3}),
+                                 curve("r = 6.5", 0.0065, {9e-3, 5e-3, 4e-3})});
+  EXPECT_EQ(verdict(data, 4), ClaimVerdict::Pass);
+  // The optimum moves up, but the radius matters as much at the longest cavity.
+  data.studies["fig8"] = report({curve("r = 3", 0.003, {4e-3, 3e-3, 4e-3}),
+                                 curve("r = 6.5", 0.0065, {5e-3, 4e-3, 2e-3})});
+  EXPECT_EQ(verdict(data, 4), ClaimVerdict::Fail);
+}
+
+TEST(Claims, HeightAndWidthMatterLittle) {
+  ReproductionData data;
+  data.studies["fig9a"] = report({{"H = 33", {}, kLengths, {5.0e-3, 4.0e-3, 4.5e-3}},
+                                  {"H = 38", {}, kLengths, {5.2e-3, 4.1e-3, 4.4e-3}},
+                                  {"H = 48", {}, kLengths, {4.9e-3, 4.2e-3, 4.6e-3}}});
+  EXPECT_EQ(verdict(data, 5), ClaimVerdict::Pass);  // spreads 6%, 5%, 4.4%
+  data.studies["fig9b"] = report({{"W = 33", {}, kLengths, {5e-3, 4e-3, 4.5e-3}},
+                                  {"W = 48", {}, kLengths, {7e-3, 5e-3, 5.5e-3}}});
+  EXPECT_EQ(verdict(data, 5), ClaimVerdict::Fail);  // 33%, 22%, 20%
+}
+
+TEST(Claims, AcrylicPeaksAtTheLowestFrequency) {
+  ReproductionData data;
+  data.studies["fig3a"] = report({{"no damper", {}, kFrequencies, {1e-3, 9e-3, 1e-3}, 0},
+                                  {"lead", {}, kFrequencies, {1e-3, 3e-3, 1e-3}},
+                                  {"acrylic resin", {}, kFrequencies, {3e-3, 2e-3, 1e-3}}});
+  EXPECT_EQ(verdict(data, 6), ClaimVerdict::Pass);
+  data.studies["fig3a"] = report({{"lead", {}, kFrequencies, {3e-3, 1e-3, 1e-3}},
+                                  {"acrylic resin", {}, kFrequencies, {3e-3, 2e-3, 1e-3}}});
+  EXPECT_EQ(verdict(data, 6), ClaimVerdict::Fail);  // a tie is not lower
+}
+
+TEST(Claims, FloorContactsGrowWithTheLength) {
+  ReproductionData data;
+  data.floorContacts = {{"fig6a", 37.0}, {"fig6b", 31.9}};
+  EXPECT_EQ(verdict(data, 7), ClaimVerdict::Pass);
+  data.floorContacts = {{"fig6a", 30.0}, {"fig6b", 31.9}};
+  EXPECT_EQ(verdict(data, 7), ClaimVerdict::Fail);
+  data.floorContacts = {{"fig6a", 30.0}};
+  EXPECT_EQ(verdict(data, 7), ClaimVerdict::NotRun);
+}
+
+}  // namespace
+}  // namespace granudamp
