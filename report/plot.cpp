@@ -53,14 +53,14 @@ std::string number(double v) {
 }  // namespace
 
 void fitRanges(PlotSpec& spec, double clipFactor) {
-  double xMin = INFINITY, xMax = -INFINITY, markers = 0.0, all = 0.0;
+  double xMin = INFINITY, xMax = -INFINITY, damped = 0.0, all = 0.0;
   for (const PlotSeries& s : spec.series) {
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (!std::isfinite(s.y[i])) continue;
       xMin = std::min(xMin, s.x[i]);
       xMax = std::max(xMax, s.x[i]);
       all = std::max(all, s.y[i]);
-      if (!s.lineOnly) markers = std::max(markers, s.y[i]);
+      if (!s.bare) damped = std::max(damped, s.y[i]);
     }
   }
   if (!(xMax > xMin)) {  // one x or none: a unit range around it
@@ -70,12 +70,13 @@ void fitRanges(PlotSpec& spec, double clipFactor) {
   spec.xMin = xMin;
   spec.xMax = xMax;
   spec.yMin = 0.0;
-  const double top = markers > 0.0 && all > clipFactor * markers ? clipFactor * markers : all;
+  const double top = damped > 0.0 && all > clipFactor * damped ? clipFactor * damped : all;
   spec.yMax = top > 0.0 ? 1.1 * top : 1.0;
   if (all > spec.yMax) {
     // The unit is the y label's, in brackets.
     const std::size_t open = spec.yLabel.rfind('['), close = spec.yLabel.rfind(']');
-    spec.note = "off scale: the line peaks at " + number(std::round(all * 10.0) / 10.0);
+    spec.note = "off scale: without damper the response peaks at " +
+                number(std::round(all * 10.0) / 10.0);
     if (open != std::string::npos && close > open) {
       spec.note.append(" ").append(spec.yLabel, open + 1, close - open - 1);
     }
@@ -151,7 +152,8 @@ void renderPlot(const PlotSpec& spec, const std::string& dir, const std::string&
   namespace fs = std::filesystem;
   const std::string script = (fs::path(dir) / (stem + ".gp")).string();
   writeFileAtomically(script, gnuplotScript(spec, stem + ".png"));
-  const std::string log = (fs::path(dir) / (stem + ".gnuplot.log")).string();
+  // Absolute: the child changes into dir before it opens the log.
+  const std::string log = fs::absolute(fs::path(dir) / (stem + ".gnuplot.log")).string();
 
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);

@@ -19,6 +19,7 @@ struct PlotSeries {
   std::vector<double> x, y;      // in plot units (e.g. Hz, mm); NaN: no value (failed point)
   std::vector<bool> converged;   // empty: all; false points get an open ring
   bool lineOnly = false;         // a closed-form curve: a thin line, no markers
+  bool bare = false;             // the system without damper: may run off the top
 };
 
 struct PlotSpec {
@@ -30,8 +31,8 @@ struct PlotSpec {
 };
 
 // Axis ranges from the data: x over the data, y from 0 to the largest value with 10%
-// headroom, but at most `clipFactor` times the largest value of the marker series when a
-// line-only curve rises far above them (a bare resonance would flatten everything else).
+// headroom, but at most `clipFactor` times the largest value of the damped series when a
+// bare one rises far above them (its resonance would flatten everything else).
 void fitRanges(PlotSpec& spec, double clipFactor = 2.5);
 
 // The gnuplot script that draws `spec` into `pngName` (relative to the script's folder).

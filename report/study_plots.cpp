@@ -54,6 +54,7 @@ PlotSeries bareResponse(const StudyPlan& plan, const StudyCurve& curve, double f
   PlotSeries s;
   s.label = curve.label + ", closed form";
   s.lineOnly = true;
+  s.bare = true;
   constexpr int kSamples = 2001;  // fine enough for the bare resonance's 0.03 Hz half-width
   for (int i = 0; i < kSamples; ++i) {
     const double f = fMin + (fMax - fMin) * i / (kSamples - 1);
@@ -98,8 +99,8 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const StudyOutcome& 
           s.y.push_back(1e3 * value(r->outcome.value("rms_displacement", json(nullptr))));
           s.converged.push_back(r->outcome.value("converged", false));
         }
-        if (!points.empty() && points.front()->outcome.value("particle_count", -1) == 0 &&
-            d == plan.directions.front()) {
+        s.bare = !points.empty() && points.front()->outcome.value("particle_count", -1) == 0;
+        if (s.bare && d == plan.directions.front()) {
           bare.push_back(bareResponse(plan, plan.curves[c], plan.xValues.front(),
                                       plan.xValues.back()));
         }

@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# The main job on a fresh machine: install, build, run the paper's Table-1 case.
+# The main job on a fresh machine: install, build, and reproduce the paper's Figure 6(b)
+# (frames of the grains sloshing) and Figure 5(a) (frequency responses, preview fidelity),
+# ending in out/reproduce/index.html with the paper's findings checked.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
-"$root/build/granudamp" run "$root/cases/table1.json" --out "$root/out/table1" "$@"
-echo "demo: result in $root/out/table1/result.json"
+for figure in fig6b fig5a; do
+  "$root/build/granudamp" reproduce "$figure" --out "$root/out/reproduce" "$@"
+done
+echo "demo: open $root/out/reproduce/index.html"

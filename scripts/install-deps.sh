@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the build and tests need; installs only what is missing,
 # so running it again is cheap. Needs root (or sudo) only when something is missing.
+# --tests adds what only the tests use (a headless browser for the report page).
 set -euo pipefail
 packages=(
   build-essential cmake
@@ -16,6 +17,9 @@ packages=(
   libgtest-dev          # tests
   libbenchmark-dev      # bench
 )
+if [ "${1:-}" = "--tests" ]; then
+  packages+=(chromium)  # tests: index.html in a real browser (headless)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

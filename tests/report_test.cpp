@@ -69,6 +69,17 @@ TEST(Plot, CurvePixelsSitWhereTheDataSay) {
   fs::remove_all(dir);
 }
 
+TEST(Plot, RelativeFolderWorks) {
+  const std::string dir = "granudamp-plot-relative-" + std::to_string(::getpid());
+  fs::create_directories(dir);
+  PlotSpec spec;
+  spec.series = {PlotSeries{"a line", {0.0, 1.0}, {0.0, 1.0}, {}, false, false}};
+  fitRanges(spec);
+  renderPlot(spec, dir, "relative");
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "relative.png"));
+  fs::remove_all(dir);
+}
+
 TEST(Plot, MissingGnuplotIsAClearError) {
   const std::string path = std::getenv("PATH");
   setenv("PATH", "/nonexistent", 1);
