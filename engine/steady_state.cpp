@@ -162,9 +162,15 @@ SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings
   r.timeStep = scene.time.step;
   const bool linear = r.particleCount == 0 && scene.excitation.mode == ExcitationMode::Base;
   if (start || linear) {
-    const auto [x0, v0] = start ? std::pair{start->cavityPosition, start->cavityVelocity}
-                                : bareSteadyStateStart(scene);
-    world.setDrive(excitedDrive(scene), x0, v0);
+    if (scene.excitation.mode == ExcitationMode::Base) {
+      const auto [x0, v0] = start ? std::pair{start->cavityPosition, start->cavityVelocity}
+                                  : bareSteadyStateStart(scene);
+      world.setDrive(CavityDrive::Coupled, x0, v0);
+    } else {
+      // A prescribed cavity starts at X = 0 on its own motion; a chain ends on whole
+      // periods, where the particles last saw it there.
+      world.setDrive(CavityDrive::Harmonic);
+    }
     r.initialEnergy = world.energyState();
   } else {
     r.initialEnergy = world.energyState();

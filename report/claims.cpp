@@ -19,9 +19,12 @@ struct Curve {
   bool bare = false;         // a curve without particles
 };
 
+// The curves of the study's first sweep direction (a study may also run the other).
 std::vector<Curve> curvesOf(const json& report) {
   std::vector<Curve> out;
-  for (const json& c : report.at("curves")) {
+  const json& all = report.at("curves");
+  for (const json& c : all) {
+    if (c.value("direction", "up") != all.front().value("direction", "up")) continue;
     Curve curve;
     curve.label = c.at("label");
     for (std::size_t i = 0; i < c.at("x").size(); ++i) {
@@ -38,6 +41,16 @@ std::vector<Curve> curvesOf(const json& report) {
     out.push_back(curve);
   }
   return out;
+}
+
+// Failed points leave gaps (NaN) that no finding can be judged on.
+int failedPoints(const std::vector<Curve>& curves) {
+  int failed = 0;
+  for (const Curve& c : curves) {
+    failed += static_cast<int>(std::count_if(c.y.begin(), c.y.end(),
+                                             [](double y) { return std::isnan(y); }));
+  }
+  return failed;
 }
 
 std::size_t argMax(const std::vector<double>& v) {
@@ -77,7 +90,8 @@ std::vector<double> spreads(const std::vector<Curve>& curves) {
     std::vector<double> at;
     for (const Curve& c : curves) at.push_back(c.y[i]);
     const auto [low, high] = std::minmax_element(at.begin(), at.end());
-    out.push_back((*high - *low) / mean(at));
+    const double m = mean(at);
+    out.push_back(m > 0.0 ? (*high - *low) / m : 0.0);
   }
   return out;
 }
@@ -98,9 +112,11 @@ ClaimCheck claim(int number, const char* figures, const char* statement) {
   return c;
 }
 
+// A study is judged only when all its points succeeded.
 const json* study(const ReproductionData& data, const std::string& name) {
   const auto it = data.studies.find(name);
-  return it == data.studies.end() ? nullptr : &it->second;
+  if (it == data.studies.end() || failedPoints(curvesOf(it->second)) > 0) return nullptr;
+  return &it->second;
 }
 
 std::string list(const std::vector<std::string>& parts) {
@@ -132,7 +148,7 @@ ClaimCheck dampingLowersPeak(const ReproductionData& data) {
     evidence.push_back(line);
   }
   if (any) c.verdict = all ? ClaimVerdict::Pass : ClaimVerdict::Fail;
-  c.evidence = any ? "peak r.m.s. over f: " + list(evidence) : "needs fig3a, fig3b, fig5a or fig5b";
+  c.evidence = any ? "peak r.m.s. over f: " + list(evidence) : "needs fig3a, fig3b, fig5a or fig5b, every point done";
   return c;
 }
 
@@ -148,7 +164,7 @@ ClaimCheck responseFallsWithMassRatio(const ReproductionData& data) {
   ClaimCheck c = claim(2, "7", "the response decreases as the mass ratio increases");
   const json* report = study(data, "fig7");
   if (!report) {
-    c.evidence = "needs fig7";
+    c.evidence = "needs fig7, every point done";
     return c;
   }
   const std::vector<Curve> curves = sortedBy(curvesOf(*report), "particles.mass_ratio");
@@ -178,7 +194,7 @@ ClaimCheck optimumRisesWithMassRatio(const ReproductionData& data) {
   ClaimCheck c = claim(3, "7", "a higher mass ratio moves the optimum cavity length up");
   const json* report = study(data, "fig7");
   if (!report) {
-    c.evidence = "needs fig7";
+    c.evidence = "needs fig7, every point done";
     return c;
   }
   std::vector<std::string> parts;
@@ -195,7 +211,7 @@ ClaimCheck radiusMovesOptimumAndMattersWhenShort(const ReproductionData& data) {
                "at small cavity lengths");
   const json* report = study(data, "fig8");
   if (!report) {
-    c.evidence = "needs fig8";
+    c.evidence = "needs fig8, every point done";
     return c;
   }
   const std::vector<Curve> curves = sortedBy(curvesOf(*report), "particles.radius");
@@ -231,7 +247,7 @@ ClaimCheck heightAndWidthMatterLittle(const ReproductionData& data) {
   if (any) c.verdict = all ? ClaimVerdict::Pass : ClaimVerdict::Fail;
   c.evidence = any ? list(parts) + " (little: at most " +
                          fixed(100.0 * kLittleInfluence, 0) + "% on average)"
-                   : "needs fig9a or fig9b";
+                   : "needs fig9a or fig9b, every point done";
   return c;
 }
 
@@ -263,7 +279,7 @@ ClaimCheck acrylicPeaksLowest(const ReproductionData& data) {
     parts.push_back(line);
   }
   if (any) c.verdict = all ? ClaimVerdict::Pass : ClaimVerdict::Fail;
-  c.evidence = any ? "frequency of the largest r.m.s.: " + list(parts) : "needs fig3a or fig3b";
+  c.evidence = any ? "frequency of the largest r.m.s.: " + list(parts) : "needs fig3a or fig3b, every point done";
   return c;
 }
 

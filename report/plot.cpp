@@ -102,7 +102,8 @@ std::string gnuplotScript(const PlotSpec& spec, const std::string& pngName) {
      << "\nset bmargin at screen " << kBottom << "\nset tmargin at screen " << kTop << "\n";
   gp << "set title " << quoted(spec.title + (spec.note.empty() ? "" : "\n(" + spec.note + ")"))
      << " noenhanced\n";
-  gp << "set xlabel " << quoted(spec.xLabel) << "\nset ylabel " << quoted(spec.yLabel) << "\n";
+  gp << "set xlabel " << quoted(spec.xLabel) << " noenhanced\nset ylabel "
+     << quoted(spec.yLabel) << " noenhanced\n";
   gp << "set xrange [" << number(spec.xMin) << ":" << number(spec.xMax) << "]\n";
   gp << "set yrange [" << number(spec.yMin) << ":" << number(spec.yMax) << "]\n";
   gp << "set grid lc rgb \"#dddddd\"\nset border lw 1\nset tics out nomirror\n";
@@ -173,8 +174,10 @@ void renderPlot(const PlotSpec& spec, const std::string& dir, const std::string&
                         : std::string("cannot start gnuplot: ") + std::strerror(spawned));
   }
   int status = 0;
-  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  pid_t waited;
+  while ((waited = waitpid(child, &status, 0)) < 0 && errno == EINTR) {
   }
+  if (waited < 0) throw PlotError(std::string("waiting for gnuplot: ") + std::strerror(errno));
   std::ifstream in(log);
   std::stringstream messages;
   messages << in.rdbuf();

@@ -206,20 +206,23 @@ std::string writeReproductionPage(const std::string& dir) {
            << "</h2>\n<p class=\"caption\">" << escaped(f.caption) << "</p>\n";
       double simulated = 0.0;
       int converged = 0;
-      for (const json& p : report["points"]) {
+      const json points = report.value("points", json::array());
+      for (const json& p : points) {
         simulated += p.value("wall_seconds", 0.0);
         converged += p.value("converged", false);
       }
-      const json& summary = report["summary"];
-      html << "<p>" << report["points"].size() << " points (" << converged
+      const json summary = report.value("summary", json::object());
+      html << "<p>" << points.size() << " points (" << converged
            << " steady), fidelity <b>" << escaped(report.value("fidelity", "")) << "</b>; "
            << "simulation time of the points " << seconds(simulated)
            << ", wall time of the last invocation " << seconds(summary.value("wall_seconds", 0.0))
            << " (" << summary.value("ran", 0) << " points run, " << summary.value("reused", 0)
            << " reused). <a href=\"" << f.name << "/report.json\">report.json</a>, <a href=\""
            << f.name << "/points.csv\">points.csv</a>.</p>\n";
+      const json curves = report.value("curves", json::array());
       for (const char* key : {"png", "peak_frequency_png"}) {
-        const json& curve = report["curves"].front();
+        if (curves.empty()) break;
+        const json& curve = curves.front();
         if (curve.contains(key) && curve[key].is_string() && !curve[key].get<std::string>().empty()) {
           html << image(std::string(f.name) + "/" + curve[key].get<std::string>(), f.caption) << "\n";
         }

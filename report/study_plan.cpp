@@ -258,7 +258,7 @@ StudyPlan resolveStudy(const json& input, const std::string& source,
     throw CaseError(v.problems());
   }
   json document = input;
-  std::vector<std::string> caseOverrides;  // "--set" paths that are case keys
+  json caseOverrides = json::object();  // "--set" case keys: the last layer on the base
   for (const std::string& assignment : overrides) {
     const std::string where = source + ": --set " + assignment + ": ";
     auto [path, value] = parseAssignment(assignment, where);
@@ -292,8 +292,7 @@ StudyPlan resolveStudy(const json& input, const std::string& source,
       }
       *at = value;
     } else if (findKey(path)) {
-      document["set"][path] = value;
-      caseOverrides.push_back(path);
+      caseOverrides[path] = value;
     } else {
       throw CaseError({where + "'" + path + "' is neither a study key (" + kStudyKeys.front() +
                        ", kind, ...) nor a case key"});
@@ -361,7 +360,7 @@ StudyPlan resolveStudy(const json& input, const std::string& source,
   json studySettings = json::object();
   if (const json* set = member(document, "set")) studySettings = v.settings(*set, "set");
   if (base.is_object()) {
-    for (const json& layer : {preset->caseSettings, studySettings}) {
+    for (const json& layer : {preset->caseSettings, studySettings, caseOverrides}) {
       for (const auto& [key, value] : layer.items()) {
         try {
           setCaseValue(base, key, value, source + ": /set: ");
@@ -409,8 +408,8 @@ StudyPlan resolveStudy(const json& input, const std::string& source,
     } else {
       json range = *frequency;
       if (range.contains("tolerance")) {
-        if (!range["tolerance"].is_number() || range["tolerance"].get<double>() <= 0.0) {
-          v.fail("frequency.tolerance", "must be a positive number (Hz)", &range["tolerance"]);
+        if (!range["tolerance"].is_number() || range["tolerance"].get<double>() < 1e-4) {
+          v.fail("frequency.tolerance", "must be at least 1e-4 (Hz)", &range["tolerance"]);
         } else {
           plan.frequency.tolerance = range["tolerance"];
         }
@@ -475,12 +474,34 @@ StudyPlan resolveStudy(const json& input, const std::string& source,
     if (!labels.insert(c.label).second) v.fail("curves", "two curves are labelled '" + c.label + "'");
   }
 
-  // Swept keys belong to the sweep: a --set on one of them would be silently lost.
-  for (const std::string& path : caseOverrides) {
-    bool swept = path == plan.xKey || path == "excitation.frequency";
-    for (const StudyCurve& c : plan.curves) swept = swept || c.settings.contains(path);
+  // Swept keys belong to the sweep: a --set on one of them, or on its alternative (count
+  // and mass_ratio, alpha and restitution), would be silently lost. Curves must not set the
+  // keys the sweep sets itself.
+  const auto sameKey = [](const std::string& a, const std::string& b) {
+    const auto family = [](const std::string& k) -> std::string {
+      if (k == "particles.count" || k == "particles.mass_ratio") return "particles.count";
+      if (k == "contact.alpha" || k == "contact.restitution") return "contact.alpha";
+      for (const char* m : {"cavity.material", "particles.material"}) {
+        if (k.rfind(m, 0) == 0) return m;
+      }
+      return k;
+    };
+    return family(a) == family(b);
+  };
+  for (const auto& [path, value] : caseOverrides.items()) {
+    bool swept = sameKey(path, plan.xKey) || sameKey(path, "excitation.frequency");
+    for (const StudyCurve& c : plan.curves) {
+      for (const auto& [key, setting] : c.settings.items()) swept = swept || sameKey(path, key);
+    }
     if (swept) {
       v.fail("set." + memberKey(path), "--set " + path + ": the study varies this key");
+    }
+  }
+  for (const StudyCurve& c : plan.curves) {
+    for (const auto& [key, setting] : c.settings.items()) {
+      if (sameKey(key, plan.xKey) || key == "excitation.frequency") {
+        v.fail("curves", "curve '" + c.label + "' sets " + key + ", which the sweep sets");
+      }
     }
   }
 
@@ -512,6 +533,8 @@ StudyPlan resolveStudy(const json& input, const std::string& source,
       }
     }
   }
+  // Without continuation a point does not depend on the sweep's direction: one suffices.
+  if (!plan.continuation) plan.directions = {SweepDirection::Up};
   if (const json* s = member(document, "steady_state")) {
     if (!s->is_object()) v.fail("steady_state", "must be an object", s);
     const json& entries = s->is_object() ? *s : json::object();

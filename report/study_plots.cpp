@@ -3,6 +3,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <optional>
 
 #include "case_loader.hpp"
 #include "case_schema.hpp"
@@ -45,10 +46,12 @@ Axis axisFor(const std::string& key) {
 
 double value(const json& v) { return v.is_number() ? v.get<double>() : kNaN; }
 
-// The closed-form r.m.s. of the bare primary system (eq. (1) without particles) over f.
-PlotSeries bareResponse(const StudyPlan& plan, const StudyCurve& curve, double fMin,
-                        double fMax) {
+// The closed-form r.m.s. of the bare primary system (eq. (1) without particles) over f;
+// none for a prescribed cavity, whose motion is given.
+std::optional<PlotSeries> bareResponse(const StudyPlan& plan, const StudyCurve& curve,
+                                       double fMin, double fMax) {
   const LoadedCase loaded = resolveCase(pointCase(plan, curve, fMin, fMin), plan.source);
+  if (loaded.scene.excitation.mode != ExcitationMode::Base) return std::nullopt;
   const PrimarySystem& p = loaded.scene.primary;
   const double a = loaded.scene.excitation.amplitude;
   PlotSeries s;
@@ -101,12 +104,13 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const StudyOutcome& 
         }
         s.bare = !points.empty() && points.front()->outcome.value("particle_count", -1) == 0;
         if (s.bare && d == plan.directions.front()) {
-          bare.push_back(bareResponse(plan, plan.curves[c], plan.xValues.front(),
-                                      plan.xValues.back()));
+          if (auto line = bareResponse(plan, plan.curves[c], plan.xValues.front(),
+                                       plan.xValues.back())) {
+            bare.push_back(std::move(*line));
+          }
         }
       } else {
-        for (const StudyPeak& p : outcome.peaks) {
-          if (p.curve != c || p.direction != d) continue;
+        for (const StudyPeak& p : sortedPeaks(outcome, c, d)) {
           s.x.push_back(p.x * xAxis.scale);
           s.y.push_back(p.found ? 1e3 * p.rms : kNaN);
           s.converged.push_back(p.found && p.converged);

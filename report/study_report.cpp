@@ -70,8 +70,7 @@ json curvesJson(const StudyPlan& plan, const StudyOutcome& outcome, const StudyP
         }
       } else {
         json frequency = json::array(), bracketed = json::array();
-        for (const StudyPeak& p : outcome.peaks) {
-          if (p.curve != c || p.direction != d) continue;
+        for (const StudyPeak& p : sortedPeaks(outcome, c, d)) {
           x.push_back(p.x);
           y.push_back(p.found ? json(p.rms) : json(nullptr));
           frequency.push_back(p.found ? json(p.frequency) : json(nullptr));

@@ -158,17 +158,27 @@ class StudyExecution {
     const fs::path stateFile = pointsDir_ / (key + ".state");
     if (fs::exists(pointFile) && fs::exists(stateFile)) {
       try {
-        record.outcome = readJsonFile(pointFile.string());
-        record.reused = true;
-        ++reused_;
-        progress_.pointDone(describe(record), true);
-        return ChainLink{key, std::nullopt};
+        json cached = readJsonFile(pointFile.string());
+        if (cached.contains("rms_displacement") && cached.contains("converged") &&
+            cached.contains("excited_time") && cached.contains("wall_seconds")) {
+          record.outcome = std::move(cached);
+          record.reused = true;
+          ++reused_;
+          progress_.pointDone(describe(record), true);
+          return ChainLink{key, std::nullopt};
+        }
       } catch (const CaseError&) {
-        // An unreadable point file is run again (and rewritten).
       }
+      // An unreadable or foreign point file is run again (and rewritten).
     }
     if (!start.key.empty() && !start.state) {
-      start.state = ContinuationState::fromBytes(readBytes(pointsDir_ / (start.key + ".state")));
+      const fs::path file = pointsDir_ / (start.key + ".state");
+      try {
+        start.state = ContinuationState::fromBytes(readBytes(file));
+      } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(file.string() + ": " + e.what() +
+                                 "; delete it and its .json to run that point again");
+      }
     }
     json outcome;
     ChainLink next;
@@ -286,6 +296,17 @@ int expectedPoints(const StudyPlan& plan) {
 }
 
 }  // namespace
+
+std::vector<StudyPeak> sortedPeaks(const StudyOutcome& outcome, int curve,
+                                   SweepDirection direction) {
+  std::vector<StudyPeak> peaks;
+  for (const StudyPeak& p : outcome.peaks) {
+    if (p.curve == curve && p.direction == direction) peaks.push_back(p);
+  }
+  std::sort(peaks.begin(), peaks.end(),
+            [](const StudyPeak& a, const StudyPeak& b) { return a.x < b.x; });
+  return peaks;
+}
 
 StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options) {
   const auto begin = std::chrono::steady_clock::now();

@@ -168,6 +168,20 @@ TEST_F(Cli, BadStudyIsRefusedBeforeAnythingRuns) {
   const Outcome swept = granudamp("study " + study + " --set excitation.frequency=3 --out " + out);
   EXPECT_EQ(swept.exitCode, 2);
   EXPECT_NE(swept.err.find("the study varies this key"), std::string::npos) << swept.err;
+  // The count and the mass ratio are one quantity: setting one where curves vary the other
+  // would be lost.
+  const std::string ratios = write(
+      "study.json", smallStudy(R"(, "curves": [ { "label": "a", "set": { "particles.mass_ratio": 0.02 } } ])"));
+  const Outcome alternative = granudamp("study " + ratios + " --set particles.count=5 --out " + out);
+  EXPECT_EQ(alternative.exitCode, 2);
+  EXPECT_NE(alternative.err.find("--set particles.count: the study varies this key"),
+            std::string::npos) << alternative.err;
+  const std::string clash = write(
+      "study.json", smallStudy(R"(, "curves": [ { "label": "b", "set": { "excitation.frequency": 9 } } ])"));
+  const Outcome sweptByCurve = granudamp("study " + clash + " --out " + out);
+  EXPECT_EQ(sweptByCurve.exitCode, 2);
+  EXPECT_NE(sweptByCurve.err.find("curve 'b' sets excitation.frequency, which the sweep sets"),
+            std::string::npos) << sweptByCurve.err;
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -154,6 +154,27 @@ TEST(SteadyStateRun, ContinuingFromASteadyStateNeedsNoTransient) {
   EXPECT_LT(continued.run.balance.relativeError, 1e-3);
 }
 
+TEST(SteadyStateRun, PrescribedCavityContinuesToo) {
+  // The cavity's motion is given: a continued point starts it at X = 0 again, where the
+  // chain's previous point ended (whole periods), with the particles as they were.
+  Scene scene = testing::table1Scene(40);
+  scene.excitation.mode = ExcitationMode::Prescribed;
+  scene.time.step = 5.0e-6;
+  scene.time.settle = 0.2;
+  SteadyStateSettings settings;
+  settings.blockPeriods = 3;
+  settings.blocks = 2;
+  settings.maxTime = 2.0;
+  const SteadyRun first = runSteadyState(scene, settings);
+  scene.excitation.frequency = 11.5;
+  const SteadyRun next = runSteadyState(scene, settings, &first.end);
+  EXPECT_EQ(next.run.settleSteps, 0);
+  // The prescribed cavity's r.m.s. is a / sqrt(2), whatever the particles do.
+  EXPECT_NEAR(next.run.rmsDisplacement / (scene.excitation.amplitude / std::sqrt(2.0)), 1.0, 1e-3);
+  EXPECT_EQ(next.run.particlesOutside, 0);
+  EXPECT_LT(next.run.balance.relativeError, 1e-3);
+}
+
 TEST(ContinuationState, BytesRoundTripExactlyAndRejectDamage) {
   ContinuationState s;
   s.position = {1.0, 2.0, 3.0};
