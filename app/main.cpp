@@ -200,6 +200,7 @@ int reproduceCommand(const std::string& figure, const std::string& outDir,
                                 : executeRun(runs[nextRun++], dir);
     status = std::max(status, result);
   }
+  writeReproductionReport(outDir);
   const std::string page = writeReproductionPage(outDir);
   for (const ClaimCheck& c : checkClaims(readReproduction(outDir))) {
     std::printf("%-7s %d. %s (Fig. %s): %s\n", verdictName(c.verdict), c.number,

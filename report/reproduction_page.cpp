@@ -254,4 +254,41 @@ std::string writeReproductionPage(const std::string& dir) {
   return path;
 }
 
+std::string writeReproductionReport(const std::string& dir) {
+  const ReproductionData data = readReproduction(dir);
+  json points = json::array(), curves = json::array(), figures = json::object();
+  for (const auto& [name, report] : data.studies) {
+    for (json p : report.value("points", json::array())) {
+      p["figure"] = name;
+      points.push_back(std::move(p));
+    }
+    for (json c : report.value("curves", json::array())) {
+      c["figure"] = name;
+      for (const char* key : {"png", "peak_frequency_png"}) {
+        if (c.contains(key) && c[key].is_string() && !c[key].get<std::string>().empty()) {
+          c[key] = name + "/" + c[key].get<std::string>();
+        }
+      }
+      curves.push_back(std::move(c));
+    }
+    figures[name] = report;
+  }
+  json findings = json::array();
+  for (const ClaimCheck& c : checkClaims(data)) {
+    findings.push_back({{"number", c.number},
+                        {"figures", c.figures},
+                        {"statement", c.statement},
+                        {"verdict", verdictName(c.verdict)},
+                        {"evidence", c.evidence}});
+  }
+  json floor = json::object();
+  for (const auto& [name, mean] : data.floorContacts) floor[name] = mean;
+  const json report = {{"points", points},      {"curves", curves},
+                       {"findings", findings},  {"floor_contacts", floor},
+                       {"figures", figures}};
+  const std::string path = (fs::path(dir) / "report.json").string();
+  writeFileAtomically(path, report.dump(1) + "\n");
+  return path;
+}
+
 }  // namespace granudamp

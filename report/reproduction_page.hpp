@@ -27,4 +27,8 @@ ReproductionData readReproduction(const std::string& dir);
 // Writes DIR/index.html from what DIR holds; returns its path.
 std::string writeReproductionPage(const std::string& dir);
 
+// Writes DIR/report.json: the points and curves of every study DIR holds, each with its
+// `figure` and PNG paths relative to DIR, the findings, and each figure's own report.
+std::string writeReproductionReport(const std::string& dir);
+
 }  // namespace granudamp

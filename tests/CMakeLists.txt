@@ -61,7 +61,8 @@ set_tests_properties(reproduce_fig5a PROPERTIES LABELS reproduce FIXTURES_SETUP 
                                                TIMEOUT 900)
 # One ctest entry (not discovered per case) so that it can wait for the reproduction.
 add_executable(browser_test browser_test.cpp)
-target_link_libraries(browser_test PRIVATE granudamp_render GTest::gtest_main)
+target_link_libraries(browser_test PRIVATE granudamp_render GTest::gtest_main
+                                           nlohmann_json::nlohmann_json)
 target_include_directories(browser_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(browser_test PRIVATE
                            GRANUDAMP_EXE="$<TARGET_FILE:granudamp>"

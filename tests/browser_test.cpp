@@ -1,5 +1,6 @@
-// The reproduction page in a real headless browser (Debian's chromium): every image loads and
-// nothing overflows the page. Skips when chromium is absent (CI installs it).
+// What `reproduce fig5a` left (the reproduce_fig5a test): report.json in the contract's shape,
+// and the page in a real headless browser (Debian's chromium): every image loads and nothing
+// overflows. The browser part skips when chromium is absent (CI installs it).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -7,6 +8,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
+
+#include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
 #include "png_io.hpp"
@@ -16,6 +19,18 @@ namespace {
 using namespace granudamp_test;
 
 bool haveChromium() { return std::system("command -v chromium >/dev/null 2>&1") == 0; }
+
+TEST_F(Cli, ReproductionReportHasTheFiguresPointsAndFindings) {
+  std::ifstream in(fs::path(GRANUDAMP_REPRODUCTION) / "report.json");
+  ASSERT_TRUE(in) << "run the reproduce_fig5a test first";
+  const nlohmann::json report = nlohmann::json::parse(in);
+  EXPECT_EQ(report["points"].size(), 63u);  // 3 curves x 21 frequencies
+  ASSERT_EQ(report["curves"].size(), 3u);
+  for (const auto& c : report["curves"]) {
+    EXPECT_TRUE(fs::exists(fs::path(GRANUDAMP_REPRODUCTION) / c["png"].get<std::string>()));
+  }
+  EXPECT_EQ(report["findings"][0]["verdict"], "PASS") << report["findings"][0]["evidence"];
+}
 
 TEST_F(Cli, ReproductionPageLoadsEveryImageAndFits) {
   if (!haveChromium()) GTEST_SKIP() << "chromium is not installed";
