@@ -1,6 +1,8 @@
 #include "claims.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <initializer_list>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -125,30 +127,54 @@ std::string list(const std::vector<std::string>& parts) {
   return out;
 }
 
-ClaimCheck dampingLowersPeak(const ReproductionData& data) {
-  ClaimCheck c = claim(1, "3, 5", "granular damping lowers the peak response compared with no damper");
-  std::vector<std::string> evidence;
-  bool any = false, all = true;
-  for (const char* name : {"fig3a", "fig3b", "fig5a", "fig5b"}) {
+// A finding judged figure by figure: it holds when it holds on every figure that was run;
+// `judge` returns nothing for a figure it cannot judge.
+struct FigureVerdict {
+  bool holds;
+  std::string evidence;
+};
+using FigureJudge = std::function<std::optional<FigureVerdict>(const std::vector<Curve>&)>;
+
+void judgeEach(ClaimCheck& c, const ReproductionData& data,
+               std::initializer_list<const char*> names, const FigureJudge& judge,
+               const std::string& preface, const std::string& needs) {
+  std::vector<std::string> parts;
+  bool all = true;
+  for (const char* name : names) {
     const json* report = study(data, name);
     if (!report) continue;
-    const std::vector<Curve> curves = curvesOf(*report);
-    const auto bare = std::find_if(curves.begin(), curves.end(), [](const Curve& k) { return k.bare; });
-    if (bare == curves.end()) continue;
-    any = true;
-    const double reference = bare->y[argMax(bare->y)];
-    std::string line = std::string(name) + ": no damper " + mm(reference);
-    for (const Curve& k : curves) {
-      if (k.bare) continue;
-      const double peak = k.y[argMax(k.y)];
-      all = all && peak < reference;
-      line += ", " + k.label + " " + mm(peak) + " (" +
-              fixed(100.0 * (peak / reference - 1.0), 0) + "%)";
-    }
-    evidence.push_back(line);
+    const std::optional<FigureVerdict> v = judge(curvesOf(*report));
+    if (!v) continue;
+    all = all && v->holds;
+    parts.push_back(std::string(name) + ": " + v->evidence);
   }
-  if (any) c.verdict = all ? ClaimVerdict::Pass : ClaimVerdict::Fail;
-  c.evidence = any ? "peak r.m.s. over f: " + list(evidence) : "needs fig3a, fig3b, fig5a or fig5b, every point done";
+  if (parts.empty()) {
+    c.evidence = needs + ", every point done";
+    return;
+  }
+  c.verdict = all ? ClaimVerdict::Pass : ClaimVerdict::Fail;
+  c.evidence = preface + list(parts);
+}
+
+ClaimCheck dampingLowersPeak(const ReproductionData& data) {
+  ClaimCheck c = claim(1, "3, 5", "granular damping lowers the peak response compared with no damper");
+  judgeEach(c, data, {"fig3a", "fig3b", "fig5a", "fig5b"},
+            [](const std::vector<Curve>& curves) -> std::optional<FigureVerdict> {
+              const auto bare = std::find_if(curves.begin(), curves.end(),
+                                             [](const Curve& k) { return k.bare; });
+              if (bare == curves.end()) return std::nullopt;
+              const double reference = bare->y[argMax(bare->y)];
+              FigureVerdict v{true, "no damper " + mm(reference)};
+              for (const Curve& k : curves) {
+                if (k.bare) continue;
+                const double peak = k.y[argMax(k.y)];
+                v.holds = v.holds && peak < reference;
+                v.evidence += ", " + k.label + " " + mm(peak) + " (" +
+                              fixed(100.0 * (peak / reference - 1.0), 0) + "%)";
+              }
+              return v;
+            },
+            "peak r.m.s. over f: ", "needs fig3a, fig3b, fig5a or fig5b");
   return c;
 }
 
@@ -162,20 +188,17 @@ std::vector<Curve> sortedBy(std::vector<Curve> curves, const std::string& key) {
 
 ClaimCheck responseFallsWithMassRatio(const ReproductionData& data) {
   ClaimCheck c = claim(2, "7", "the response decreases as the mass ratio increases");
-  const json* report = study(data, "fig7");
-  if (!report) {
-    c.evidence = "needs fig7, every point done";
-    return c;
-  }
-  const std::vector<Curve> curves = sortedBy(curvesOf(*report), "particles.mass_ratio");
-  std::vector<double> means;
-  std::vector<std::string> parts;
-  for (const Curve& k : curves) {
-    means.push_back(mean(k.y));
-    parts.push_back(k.label + ": " + mm(means.back()));
-  }
-  c.verdict = ordered(means, false, true) ? ClaimVerdict::Pass : ClaimVerdict::Fail;
-  c.evidence = "peak r.m.s. averaged over the cavity lengths: " + list(parts);
+  judgeEach(c, data, {"fig7"},
+            [](const std::vector<Curve>& curves) -> std::optional<FigureVerdict> {
+              std::vector<double> means;
+              std::vector<std::string> parts;
+              for (const Curve& k : sortedBy(curves, "particles.mass_ratio")) {
+                means.push_back(mean(k.y));
+                parts.push_back(k.label + " " + mm(means.back()));
+              }
+              return FigureVerdict{ordered(means, false, true), list(parts)};
+            },
+            "peak r.m.s. averaged over the cavity lengths: ", "needs fig7");
   return c;
 }
 
@@ -190,96 +213,86 @@ std::vector<double> optima(const std::vector<Curve>& curves, std::vector<std::st
   return out;
 }
 
+bool risesOverall(const std::vector<double>& v) {
+  return ordered(v, true, false) && v.back() > v.front();
+}
+
 ClaimCheck optimumRisesWithMassRatio(const ReproductionData& data) {
   ClaimCheck c = claim(3, "7", "a higher mass ratio moves the optimum cavity length up");
-  const json* report = study(data, "fig7");
-  if (!report) {
-    c.evidence = "needs fig7, every point done";
-    return c;
-  }
-  std::vector<std::string> parts;
-  const std::vector<double> best =
-      optima(sortedBy(curvesOf(*report), "particles.mass_ratio"), parts);
-  c.verdict = ordered(best, true, false) && best.back() > best.front() ? ClaimVerdict::Pass
-                                                                         : ClaimVerdict::Fail;
-  c.evidence = "optimum (smallest peak r.m.s.): " + list(parts);
+  judgeEach(c, data, {"fig7"},
+            [](const std::vector<Curve>& curves) -> std::optional<FigureVerdict> {
+              std::vector<std::string> parts;
+              const std::vector<double> best =
+                  optima(sortedBy(curves, "particles.mass_ratio"), parts);
+              return FigureVerdict{risesOverall(best), list(parts)};
+            },
+            "optimum (smallest peak r.m.s.): ", "needs fig7");
   return c;
 }
 
 ClaimCheck radiusMovesOptimumAndMattersWhenShort(const ReproductionData& data) {
-  ClaimCheck c = claim(4, "8", "a larger particle radius moves the optimum cavity length up, and matters most "
-               "at small cavity lengths");
-  const json* report = study(data, "fig8");
-  if (!report) {
-    c.evidence = "needs fig8, every point done";
-    return c;
-  }
-  const std::vector<Curve> curves = sortedBy(curvesOf(*report), "particles.radius");
-  std::vector<std::string> parts;
-  const std::vector<double> best = optima(curves, parts);
-  const std::vector<double> spread = spreads(curves);
-  const bool rises = ordered(best, true, false) && best.back() > best.front();
-  const bool shortMatters = spread.front() > spread.back();
-  c.verdict = rises && shortMatters ? ClaimVerdict::Pass : ClaimVerdict::Fail;
-  c.evidence = "optimum: " + list(parts) + "; spread across radii " +
-               fixed(100.0 * spread.front(), 0) + "% at L = " +
-               fixed(1e3 * curves.front().x.front(), 0) + " mm against " +
-               fixed(100.0 * spread.back(), 0) + "% at L = " +
-               fixed(1e3 * curves.front().x.back(), 0) + " mm";
+  ClaimCheck c = claim(4, "8",
+                       "a larger particle radius moves the optimum cavity length up, and matters "
+                       "most at small cavity lengths");
+  judgeEach(c, data, {"fig8"},
+            [](const std::vector<Curve>& all) -> std::optional<FigureVerdict> {
+              const std::vector<Curve> curves = sortedBy(all, "particles.radius");
+              std::vector<std::string> parts;
+              const std::vector<double> best = optima(curves, parts);
+              const std::vector<double> spread = spreads(curves);
+              return FigureVerdict{
+                  risesOverall(best) && spread.front() > spread.back(),
+                  "optimum " + list(parts) + "; spread across radii " +
+                      fixed(100.0 * spread.front(), 0) + "% at L = " +
+                      fixed(1e3 * curves.front().x.front(), 0) + " mm against " +
+                      fixed(100.0 * spread.back(), 0) + "% at L = " +
+                      fixed(1e3 * curves.front().x.back(), 0) + " mm"};
+            },
+            "", "needs fig8");
   return c;
 }
 
 ClaimCheck heightAndWidthMatterLittle(const ReproductionData& data) {
   ClaimCheck c = claim(5, "9", "cavity height and width have little influence");
-  std::vector<std::string> parts;
-  bool any = false, all = true;
-  for (const char* name : {"fig9a", "fig9b"}) {
-    const json* report = study(data, name);
-    if (!report) continue;
-    any = true;
-    const std::vector<double> spread = spreads(curvesOf(*report));
-    const double typical = mean(spread);
-    all = all && typical <= kLittleInfluence;
-    parts.push_back(std::string(name) + ": spread across the three curves " +
-                    fixed(100.0 * typical, 1) + "% on average over L, at most " +
-                    fixed(100.0 * *std::max_element(spread.begin(), spread.end()), 1) + "%");
-  }
-  if (any) c.verdict = all ? ClaimVerdict::Pass : ClaimVerdict::Fail;
-  c.evidence = any ? list(parts) + " (little: at most " +
-                         fixed(100.0 * kLittleInfluence, 0) + "% on average)"
-                   : "needs fig9a or fig9b, every point done";
+  judgeEach(c, data, {"fig9a", "fig9b"},
+            [](const std::vector<Curve>& curves) -> std::optional<FigureVerdict> {
+              const std::vector<double> spread = spreads(curves);
+              const double typical = mean(spread);
+              return FigureVerdict{
+                  typical <= kLittleInfluence,
+                  "spread across the curves " + fixed(100.0 * typical, 1) +
+                      "% on average over L, at most " +
+                      fixed(100.0 * *std::max_element(spread.begin(), spread.end()), 1) + "%"};
+            },
+            "(little: at most " + fixed(100.0 * kLittleInfluence, 0) + "% on average) ",
+            "needs fig9a or fig9b");
   return c;
 }
 
 ClaimCheck acrylicPeaksLowest(const ReproductionData& data) {
-  ClaimCheck c = claim(6, "3", "acrylic particles give the peak at the lowest frequency of the four materials");
-  std::vector<std::string> parts;
-  bool any = false, all = true;
-  for (const char* name : {"fig3a", "fig3b"}) {
-    const json* report = study(data, name);
-    if (!report) continue;
-    std::optional<double> acrylic;
-    double others = std::numeric_limits<double>::infinity();
-    std::string line = std::string(name) + ":";
-    for (const Curve& k : curvesOf(*report)) {
-      if (k.bare) continue;
-      const double f = k.x[argMax(k.y)];
-      line += " " + k.label + " " + fixed(f, 2) + " Hz";
-      std::string lower = k.label;
-      std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
-      if (lower.find("acrylic") != std::string::npos) {
-        acrylic = f;
-      } else {
-        others = std::min(others, f);
-      }
-    }
-    if (!acrylic) continue;
-    any = true;
-    all = all && *acrylic < others;
-    parts.push_back(line);
-  }
-  if (any) c.verdict = all ? ClaimVerdict::Pass : ClaimVerdict::Fail;
-  c.evidence = any ? "frequency of the largest r.m.s.: " + list(parts) : "needs fig3a or fig3b, every point done";
+  ClaimCheck c = claim(6, "3",
+                       "acrylic particles give the peak at the lowest frequency of the four materials");
+  judgeEach(c, data, {"fig3a", "fig3b"},
+            [](const std::vector<Curve>& curves) -> std::optional<FigureVerdict> {
+              std::optional<double> acrylic;
+              double others = std::numeric_limits<double>::infinity();
+              std::string evidence;
+              for (const Curve& k : curves) {
+                if (k.bare) continue;
+                const double f = k.x[argMax(k.y)];
+                evidence += (evidence.empty() ? "" : ", ") + k.label + " " + fixed(f, 2) + " Hz";
+                std::string lower = k.label;
+                std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+                if (lower.find("acrylic") != std::string::npos) {
+                  acrylic = f;
+                } else {
+                  others = std::min(others, f);
+                }
+              }
+              if (!acrylic) return std::nullopt;
+              return FigureVerdict{*acrylic < others, evidence};
+            },
+            "frequency of the largest r.m.s.: ", "needs fig3a or fig3b");
   return c;
 }
 

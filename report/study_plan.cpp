@@ -65,7 +65,7 @@ std::string pointer(const std::string& dotted) {
 }
 
 // The symbols the paper uses in its legends, for labels of grid curves.
-std::string curveLabel(const std::string& key, const json& value) {
+std::string gridLabel(const std::string& key, const json& value) {
   struct Symbol {
     const char* key;
     const char* symbol;
@@ -238,6 +238,12 @@ bool isStudyKey(const std::string& path) {
 }
 
 const char* directionName(SweepDirection d) { return d == SweepDirection::Up ? "up" : "down"; }
+
+std::string curveLabel(const StudyPlan& plan, int curve, SweepDirection d) {
+  std::string label = plan.curves[curve].label;
+  if (plan.directions.size() > 1) label += std::string(" (") + directionName(d) + ")";
+  return label;
+}
 
 json pointCase(const StudyPlan& plan, const StudyCurve& curve, double x, double frequency) {
   json document = plan.baseCase;
@@ -458,7 +464,7 @@ StudyPlan resolveStudy(const json& input, const std::string& source,
         for (const StudyCurve& prefix : combos) {
           for (const json& value : v.values(values, "grid." + memberKey(key), false)) {
             StudyCurve c = prefix;
-            c.label += (c.label.empty() ? "" : ", ") + curveLabel(key, value);
+            c.label += (c.label.empty() ? "" : ", ") + gridLabel(key, value);
             c.settings[key] = value;
             next.push_back(c);
           }

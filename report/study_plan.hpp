@@ -60,5 +60,7 @@ nlohmann::json pointCase(const StudyPlan& plan, const StudyCurve& curve, double 
                          double frequency);
 
 const char* directionName(SweepDirection d);
+// A curve's label, with " (up)" or " (down)" when the study sweeps both ways.
+std::string curveLabel(const StudyPlan& plan, int curve, SweepDirection d);
 
 }  // namespace granudamp

@@ -87,16 +87,9 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const StudyOutcome& 
   for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
     for (const SweepDirection d : plan.directions) {
       PlotSeries s, f;
-      s.label = plan.curves[c].label;
-      if (plan.directions.size() > 1) s.label += std::string(" (") + directionName(d) + ")";
-      f.label = s.label;
+      s.label = f.label = curveLabel(plan, c, d);
       if (!peak) {
-        std::vector<const StudyPointRecord*> points;
-        for (const StudyPointRecord& r : outcome.points) {
-          if (r.curve == c && r.direction == d) points.push_back(&r);
-        }
-        std::sort(points.begin(), points.end(),
-                  [](const auto* a, const auto* b) { return a->x < b->x; });
+        const std::vector<const StudyPointRecord*> points = sortedPoints(outcome, c, d);
         for (const StudyPointRecord* r : points) {
           s.x.push_back(r->x * xAxis.scale);
           s.y.push_back(1e3 * value(r->outcome.value("rms_displacement", json(nullptr))));

@@ -28,12 +28,6 @@ std::vector<std::string> sweptKeys(const StudyPlan& plan) {
   return keys;
 }
 
-std::string curveLabel(const StudyPlan& plan, int curve, SweepDirection d) {
-  std::string label = plan.curves[curve].label;
-  if (plan.directions.size() > 1) label += std::string(" (") + directionName(d) + ")";
-  return label;
-}
-
 json pointJson(const StudyPlan& plan, const StudyPointRecord& r) {
   json p = {{"curve", plan.curves[r.curve].label},
             {"direction", directionName(r.direction)},
@@ -57,12 +51,7 @@ json curvesJson(const StudyPlan& plan, const StudyOutcome& outcome, const StudyP
                     {"y_key", "rms_displacement"},
                     {"png", plots.curves}};
       if (plan.kind == StudyKind::FrequencyResponse) {
-        std::vector<const StudyPointRecord*> points;
-        for (const StudyPointRecord& r : outcome.points) {
-          if (r.curve == c && r.direction == d) points.push_back(&r);
-        }
-        std::sort(points.begin(), points.end(),
-                  [](const auto* a, const auto* b) { return a->x < b->x; });
+        const std::vector<const StudyPointRecord*> points = sortedPoints(outcome, c, d);
         for (const StudyPointRecord* r : points) {
           x.push_back(r->x);
           y.push_back(r->outcome.value("rms_displacement", json(nullptr)));

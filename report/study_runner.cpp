@@ -297,6 +297,17 @@ int expectedPoints(const StudyPlan& plan) {
 
 }  // namespace
 
+std::vector<const StudyPointRecord*> sortedPoints(const StudyOutcome& outcome, int curve,
+                                                  SweepDirection direction) {
+  std::vector<const StudyPointRecord*> points;
+  for (const StudyPointRecord& r : outcome.points) {
+    if (r.curve == curve && r.direction == direction) points.push_back(&r);
+  }
+  std::sort(points.begin(), points.end(),
+            [](const auto* a, const auto* b) { return a->x < b->x; });
+  return points;
+}
+
 std::vector<StudyPeak> sortedPeaks(const StudyOutcome& outcome, int curve,
                                    SweepDirection direction) {
   std::vector<StudyPeak> peaks;

@@ -53,6 +53,9 @@ std::string pointKey(const nlohmann::json& resolvedCase, const SteadyStateSettin
 
 StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options);
 
+// The points of one curve and direction of a frequency response, in increasing x.
+std::vector<const StudyPointRecord*> sortedPoints(const StudyOutcome& outcome, int curve,
+                                                  SweepDirection direction);
 // The peaks of one curve and direction in increasing x (a downward sweep finds them in
 // decreasing x).
 std::vector<StudyPeak> sortedPeaks(const StudyOutcome& outcome, int curve,

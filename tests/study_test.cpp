@@ -140,49 +140,31 @@ TEST_F(Cli, PeakStudyRefinesAroundTheCoarseMaximum) {
 
 TEST_F(Cli, BadStudyIsRefusedBeforeAnythingRuns) {
   const std::string out = (dir_ / "never").string();
-  const struct {
-    const char* extra;
-    const char* message;
-  } cases[] = {
-      {R"(, "grid": { "particles.colour": ["red"] })",
-       "study.json: /grid/particles.colour: not a case key, got \"particles.colour\""},
-      {R"(, "curves": [ { "label": "crowded", "set": { "particles.count": 5000 } } ])",
-       "study.json (curve 'crowded', excitation.frequency = 10.5): /particles/count: 5000 "
-       "particles of radius 0.003 m do not fit: the placement lattice holds 393"},
-      {R"(, "curves": [ { "label": "odd", "set": { "contact.friction": -1 } } ])",
-       "study.json (curve 'odd', excitation.frequency = 10.5): /contact/friction: must be >= 0 "
-       "and <= 100, got -1"},
-  };
-  for (const auto& c : cases) {
-    const std::string study = write("study.json", smallStudy(c.extra));
-    const Outcome o = granudamp("study " + study + " --out " + out);
-    EXPECT_EQ(o.exitCode, 2) << c.extra;
-    EXPECT_NE(o.err.find(c.message), std::string::npos) << o.err;
+  const auto refused = [&](const std::string& extra, const std::string& options,
+                           const std::string& message) {
+    const std::string study = write("study.json", smallStudy(extra));
+    const Outcome o = granudamp("study " + study + " " + options + " --out " + out);
+    EXPECT_EQ(o.exitCode, 2) << extra << options;
+    EXPECT_NE(o.err.find(message), std::string::npos) << o.err;
     EXPECT_FALSE(fs::exists(out));
-  }
-  const std::string study = write("study.json", smallStudy());
-  const Outcome empty = granudamp("study " + study + " --set 'x={\"key\":\"excitation.frequency\",\"from\":12,\"to\":11,\"step\":0.5}' --out " + out);
-  EXPECT_EQ(empty.exitCode, 2);
-  EXPECT_NE(empty.err.find("study.json: /x: empty range: to (11) is below from (12)"),
-            std::string::npos) << empty.err;
-  const Outcome swept = granudamp("study " + study + " --set excitation.frequency=3 --out " + out);
-  EXPECT_EQ(swept.exitCode, 2);
-  EXPECT_NE(swept.err.find("the study varies this key"), std::string::npos) << swept.err;
+  };
+  refused(R"(, "grid": { "particles.colour": ["red"] })", "",
+          "study.json: /grid/particles.colour: not a case key, got \"particles.colour\"");
+  refused(R"(, "curves": [ { "label": "crowded", "set": { "particles.count": 5000 } } ])", "",
+          "study.json (curve 'crowded', excitation.frequency = 10.5): /particles/count: 5000 "
+          "particles of radius 0.003 m do not fit: the placement lattice holds 393");
+  refused(R"(, "curves": [ { "label": "odd", "set": { "contact.friction": -1 } } ])", "",
+          "study.json (curve 'odd', excitation.frequency = 10.5): /contact/friction: must be >= 0 "
+          "and <= 100, got -1");
+  refused("", "--set 'x={\"key\":\"excitation.frequency\",\"from\":12,\"to\":11,\"step\":0.5}'",
+          "study.json: /x: empty range: to (11) is below from (12)");
+  refused("", "--set excitation.frequency=3", "the study varies this key");
   // The count and the mass ratio are one quantity: setting one where curves vary the other
   // would be lost.
-  const std::string ratios = write(
-      "study.json", smallStudy(R"(, "curves": [ { "label": "a", "set": { "particles.mass_ratio": 0.02 } } ])"));
-  const Outcome alternative = granudamp("study " + ratios + " --set particles.count=5 --out " + out);
-  EXPECT_EQ(alternative.exitCode, 2);
-  EXPECT_NE(alternative.err.find("--set particles.count: the study varies this key"),
-            std::string::npos) << alternative.err;
-  const std::string clash = write(
-      "study.json", smallStudy(R"(, "curves": [ { "label": "b", "set": { "excitation.frequency": 9 } } ])"));
-  const Outcome sweptByCurve = granudamp("study " + clash + " --out " + out);
-  EXPECT_EQ(sweptByCurve.exitCode, 2);
-  EXPECT_NE(sweptByCurve.err.find("curve 'b' sets excitation.frequency, which the sweep sets"),
-            std::string::npos) << sweptByCurve.err;
-  EXPECT_FALSE(fs::exists(out));
+  refused(R"(, "curves": [ { "label": "a", "set": { "particles.mass_ratio": 0.02 } } ])",
+          "--set particles.count=5", "--set particles.count: the study varies this key");
+  refused(R"(, "curves": [ { "label": "b", "set": { "excitation.frequency": 9 } } ])", "",
+          "curve 'b' sets excitation.frequency, which the sweep sets");
 }
 
 }  // namespace
