@@ -121,6 +121,12 @@ const json* study(const ReproductionData& data, const std::string& name) {
   return &it->second;
 }
 
+std::string join(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : ", ") + p;
+  return out;
+}
+
 std::string list(const std::vector<std::string>& parts) {
   std::string out;
   for (const std::string& p : parts) out += (out.empty() ? "" : "; ") + p;
@@ -189,16 +195,25 @@ std::vector<Curve> sortedBy(std::vector<Curve> curves, const std::string& key) {
 ClaimCheck responseFallsWithMassRatio(const ReproductionData& data) {
   ClaimCheck c = claim(2, "7", "the response decreases as the mass ratio increases");
   judgeEach(c, data, {"fig7"},
-            [](const std::vector<Curve>& curves) -> std::optional<FigureVerdict> {
-              std::vector<double> means;
-              std::vector<std::string> parts;
-              for (const Curve& k : sortedBy(curves, "particles.mass_ratio")) {
-                means.push_back(mean(k.y));
-                parts.push_back(k.label + " " + mm(means.back()));
+            [](const std::vector<Curve>& all) -> std::optional<FigureVerdict> {
+              const std::vector<Curve> curves = sortedBy(all, "particles.mass_ratio");
+              std::vector<std::string> holds, fails;
+              for (std::size_t i = 0; i < curves.front().x.size(); ++i) {
+                std::vector<double> at;
+                for (const Curve& k : curves) at.push_back(k.y[i]);
+                (ordered(at, false, true) ? holds : fails)
+                    .push_back(fixed(1e3 * curves.front().x[i], 0));
               }
-              return FigureVerdict{ordered(means, false, true), list(parts)};
+              const double share = static_cast<double>(holds.size()) /
+                                   static_cast<double>(holds.size() + fails.size());
+              return FigureVerdict{share >= kMostLengths,
+                                   "peak r.m.s. falls with lambda at " +
+                                       std::to_string(holds.size()) + " of " +
+                                       std::to_string(holds.size() + fails.size()) +
+                                       " cavity lengths" +
+                                       (fails.empty() ? "" : " (not at L = " + join(fails) + " mm)")};
             },
-            "peak r.m.s. averaged over the cavity lengths: ", "needs fig7");
+            "", "needs fig7");
   return c;
 }
 

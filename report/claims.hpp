@@ -27,6 +27,7 @@ struct ReproductionData {
 
 // Thresholds a finding is judged by (docs/reproduce.md gives the reasons).
 constexpr double kLittleInfluence = 0.10;  // claim 5: curves within 10% of their mean
+constexpr double kMostLengths = 0.7;       // claim 2: ordered at 70% of the cavity lengths
 
 std::vector<ClaimCheck> checkClaims(const ReproductionData& data);
 

@@ -154,9 +154,9 @@ TEST(Claims, ResponseAndOptimumAgainstMassRatio) {
   auto c = curve(0.115, {6e-3, 5e-3, 5.5e-3});
   a.label = "a", b.label = "b", c.label = "c";
   data.studies["fig7"] = report({a, b, c});
-  EXPECT_EQ(verdict(data, 2), ClaimVerdict::Pass);  // means 4, 5.5, 6.7 mm fall with lambda
+  EXPECT_EQ(verdict(data, 2), ClaimVerdict::Pass);  // ordered at every length
   EXPECT_EQ(verdict(data, 3), ClaimVerdict::Pass);  // optima at 70, 70, 90 mm
-  a.y = {8e-3, 4e-3, 9e-3};  // a larger mean than lambda = 0.115's, its optimum at 70 mm
+  a.y = {8e-3, 4e-3, 9e-3};  // above lambda = 0.115 at 50 and 90 mm, its optimum at 70 mm
   data.studies["fig7"] = report({a, b, c});
   EXPECT_EQ(verdict(data, 2), ClaimVerdict::Fail);
   EXPECT_EQ(verdict(data, 3), ClaimVerdict::Fail);  // optima 70, 70, 70: not up
