@@ -1,7 +1,11 @@
 // Whole-step throughput for the Table-1 scene (base mode, L = 58 mm, a = 1 mm, f = 11.2 Hz):
-// particle-steps per second, reported by Google Benchmark as items_per_second.
+// particle-steps per second, reported by Google Benchmark as items_per_second. The scaling
+// benchmark keeps the bed's depth: N spheres in a cavity as high as Table 1's, its length and
+// width sqrt(N / 200) times Table 1's, on a primary N / 200 times as heavy and stiff, so the
+// cost per particle-step should not change with N (small boxes have more wall contacts).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <map>
 #include <memory>
 
@@ -37,6 +41,28 @@ void runSteps(benchmark::State& state, double frictionScale) {
   state.counters["rebuilds"] = static_cast<double>(world.neighborRebuilds());
 }
 
+// A bed of N in the Table-1 cavity scaled in plan, placed, dropped for 0.04 s and shaken for
+// 0.04 s: short enough to set up 20,000 particles, long enough that most contacts are formed.
+void BM_ScaledTroughStep(benchmark::State& state) {
+  const int count = static_cast<int>(state.range(0));
+  const double scale = count / 200.0;
+  Scene scene = granudamp::testing::table1Scene(count);
+  scene.cavity.length *= std::sqrt(scale);
+  scene.cavity.width *= std::sqrt(scale);
+  scene.primary.mass *= scale;
+  scene.primary.stiffness *= scale;
+  scene.primary.damping *= scale;
+  World world(scene, placeParticles(scene));
+  world.setDrive(CavityDrive::Held);
+  for (int s = 0; s < 20'000; ++s) world.step();
+  world.setDrive(CavityDrive::Coupled);
+  for (int s = 0; s < 20'000; ++s) world.step();
+  for (auto _ : state) {
+    world.step();
+  }
+  state.SetItemsProcessed(state.iterations() * count);
+}
+
 void BM_Table1Step(benchmark::State& state) { runSteps(state, 1.0); }
 void BM_Table1StepFrictionless(benchmark::State& state) { runSteps(state, 0.0); }
 
@@ -44,4 +70,6 @@ void BM_Table1StepFrictionless(benchmark::State& state) { runSteps(state, 0.0); 
 
 BENCHMARK(BM_Table1Step)->Arg(200)->Arg(300)->MinTime(2.0);
 BENCHMARK(BM_Table1StepFrictionless)->Arg(200)->MinTime(2.0);
+BENCHMARK(BM_ScaledTroughStep)->Arg(20)->Arg(200)->Arg(2000)->Arg(20000)->MinTime(2.0)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
