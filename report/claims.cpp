@@ -275,11 +275,11 @@ ClaimCheck heightAndWidthMatterLittle(const ReproductionData& data) {
               const double typical = mean(spread);
               return FigureVerdict{
                   typical <= kLittleInfluence,
-                  "spread across the curves " + fixed(100.0 * typical, 1) +
-                      "% on average over L, at most " +
-                      fixed(100.0 * *std::max_element(spread.begin(), spread.end()), 1) + "%"};
+                  fixed(100.0 * typical, 1) + "% (at most " +
+                      fixed(100.0 * *std::max_element(spread.begin(), spread.end()), 1) + "%)"};
             },
-            "(little: at most " + fixed(100.0 * kLittleInfluence, 0) + "% on average) ",
+            "spread across the curves, mean over the lengths (little: at most " +
+                fixed(100.0 * kLittleInfluence, 0) + "%): ",
             "needs fig9a or fig9b");
   return c;
 }
