@@ -200,9 +200,11 @@ int reproduceCommand(const std::string& figure, const std::string& outDir,
                                 : executeRun(runs[nextRun++], dir);
     status = std::max(status, result);
   }
-  writeReproductionReport(outDir);
-  const std::string page = writeReproductionPage(outDir);
-  for (const ClaimCheck& c : checkClaims(readReproduction(outDir))) {
+  const ReproductionData data = readReproduction(outDir);
+  const std::vector<ClaimCheck> claims = checkClaims(data);
+  writeReproductionReport(outDir, data, claims);
+  const std::string page = writeReproductionPage(outDir, data, claims);
+  for (const ClaimCheck& c : claims) {
     std::printf("%-7s %d. %s (Fig. %s): %s\n", verdictName(c.verdict), c.number,
                 c.statement.c_str(), c.figures.c_str(), c.evidence.c_str());
   }
@@ -211,8 +213,9 @@ int reproduceCommand(const std::string& figure, const std::string& outDir,
 }
 
 int validateCommand(const std::string& casePath, const std::vector<std::string>& overrides) {
-  if (isStudyDocument(readJsonFile(casePath))) {
-    const StudyPlan plan = loadStudy(casePath, overrides);
+  if (const nlohmann::json document = readJsonFile(casePath); isStudyDocument(document)) {
+    const StudyPlan plan = resolveStudy(document, casePath,
+                                        fs::path(casePath).parent_path().string(), overrides);
     std::cout << plan.resolved.dump(2) << "\n";
     std::cerr << casePath << ": valid study of " << plan.curves.size() << " curves\n";
     return 0;

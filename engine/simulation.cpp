@@ -37,21 +37,26 @@ EnergyBalance energyBalance(ExcitationMode mode, const EnergyLedger& ledger,
   return b;
 }
 
-std::uint64_t stateHash(const World& world) {
-  std::uint64_t hash = 1469598103934665603ULL;
-  const auto mix = [&hash](const double* data, long count) {
-    const auto* bytes = reinterpret_cast<const unsigned char*>(data);
-    for (long k = 0; k < count * static_cast<long>(sizeof(double)); ++k) {
-      hash = (hash ^ bytes[k]) * 1099511628211ULL;
-    }
-  };
-  const ParticleStore& p = world.particles();
-  mix(p.position.data(), p.position.size());
-  mix(p.velocity.data(), p.velocity.size());
-  mix(p.angularVelocity.data(), p.angularVelocity.size());
-  const double cavity[2] = {world.cavityPosition(), world.cavityVelocity()};
-  mix(cavity, 2);
+std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t hash) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t k = 0; k < size; ++k) hash = (hash ^ bytes[k]) * 1099511628211ULL;
   return hash;
+}
+
+std::uint64_t stateHash(const World& world) {
+  const ParticleStore& p = world.particles();
+  std::uint64_t hash = kFnvOffset;
+  for (const Matrix3X* m : {&p.position, &p.velocity, &p.angularVelocity}) {
+    hash = fnv1a(m->data(), sizeof(double) * static_cast<std::size_t>(m->size()), hash);
+  }
+  const double cavity[2] = {world.cavityPosition(), world.cavityVelocity()};
+  return fnv1a(cavity, sizeof cavity, hash);
+}
+
+void settle(const Scene& scene, World& world, RunResult& r) {
+  world.setDrive(CavityDrive::Held);
+  r.settleSteps = std::lround(scene.time.settle / scene.time.step);
+  for (long s = 0; s < r.settleSteps; ++s) world.step();
 }
 
 CavityDrive excitedDrive(const Scene& scene) {
@@ -103,9 +108,7 @@ RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder) {
   r.timeStep = scene.time.step;
   r.initialEnergy = world.energyState();
 
-  world.setDrive(CavityDrive::Held);
-  r.settleSteps = std::lround(scene.time.settle / scene.time.step);
-  for (long s = 0; s < r.settleSteps; ++s) world.step();
+  settle(scene, world, r);
 
   const Clock::time_point excitedStart = Clock::now();
   world.setDrive(excitedDrive(scene));

@@ -1,5 +1,6 @@
 #pragma once
 // One run of the paper's procedure: settle under gravity, excite, measure.
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -63,8 +64,15 @@ struct FrameRecorder {
 // the span included, its start not).
 std::vector<long> frameSteps(const Scene& scene, double interval, double span);
 
+// FNV-1a over bytes, continuing from `hash` (start with kFnvOffset).
+inline constexpr std::uint64_t kFnvOffset = 1469598103934665603ULL;
+std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t hash = kFnvOffset);
+
 // FNV-1a over the bytes of the particle and cavity state: equal hashes, equal states.
 std::uint64_t stateHash(const World& world);
+
+// Settles the particles under gravity for time.settle with the cavity held; records the steps.
+void settle(const Scene& scene, World& world, RunResult& r);
 
 // The cavity's drive while the scene is excited.
 CavityDrive excitedDrive(const Scene& scene);

@@ -93,14 +93,22 @@ ContinuationState capture(const World& world) {
 
 }  // namespace
 
+std::complex<double> bareResponse(const PrimarySystem& p, double frequency) {
+  const double w = 2.0 * M_PI * frequency;
+  return std::complex<double>(p.stiffness, p.damping * w) /
+         std::complex<double>(p.stiffness - p.mass * w * w, p.damping * w);
+}
+
+bool startsOnClosedForm(const Scene& scene) {
+  int particles = 0;
+  for (const Species& s : scene.species) particles += s.count;
+  return particles == 0 && scene.excitation.mode == ExcitationMode::Base;
+}
+
 std::pair<double, double> bareSteadyStateStart(const Scene& scene) {
-  // x = Im(X e^{iwt}) with X = a (k + i c w) / (k - M w^2 + i c w), eq. (1) without F.
-  const PrimarySystem& p = scene.primary;
-  const double w = 2.0 * M_PI * scene.excitation.frequency;
   const std::complex<double> amplitude =
-      scene.excitation.amplitude * std::complex<double>(p.stiffness, p.damping * w) /
-      std::complex<double>(p.stiffness - p.mass * w * w, p.damping * w);
-  return {amplitude.imag(), w * amplitude.real()};
+      scene.excitation.amplitude * bareResponse(scene.primary, scene.excitation.frequency);
+  return {amplitude.imag(), 2.0 * M_PI * scene.excitation.frequency * amplitude.real()};
 }
 
 std::vector<unsigned char> ContinuationState::toBytes() const {
@@ -160,23 +168,19 @@ SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings
   RunResult& r = out.run;
   r.particleCount = world.particles().size();
   r.timeStep = scene.time.step;
-  const bool linear = r.particleCount == 0 && scene.excitation.mode == ExcitationMode::Base;
-  if (start || linear) {
-    if (scene.excitation.mode == ExcitationMode::Base) {
-      const auto [x0, v0] = start ? std::pair{start->cavityPosition, start->cavityVelocity}
-                                  : bareSteadyStateStart(scene);
-      world.setDrive(CavityDrive::Coupled, x0, v0);
-    } else {
-      // A prescribed cavity starts at X = 0 on its own motion; a chain ends on whole
-      // periods, where the particles last saw it there.
-      world.setDrive(CavityDrive::Harmonic);
-    }
-    r.initialEnergy = world.energyState();
-  } else {
-    r.initialEnergy = world.energyState();
-    world.setDrive(CavityDrive::Held);
-    r.settleSteps = std::lround(scene.time.settle / scene.time.step);
-    for (long s = 0; s < r.settleSteps; ++s) world.step();
+  if (startsOnClosedForm(scene)) {
+    const auto [x0, v0] = bareSteadyStateStart(scene);
+    world.setDrive(CavityDrive::Coupled, x0, v0);
+  } else if (start && scene.excitation.mode == ExcitationMode::Base) {
+    world.setDrive(CavityDrive::Coupled, start->cavityPosition, start->cavityVelocity);
+  } else if (start) {
+    // A prescribed cavity starts at X = 0 on its own motion; a chain ends on whole
+    // periods, where the particles last saw it there.
+    world.setDrive(CavityDrive::Harmonic);
+  }
+  r.initialEnergy = world.energyState();
+  if (!start && !startsOnClosedForm(scene)) {
+    settle(scene, world, r);
     world.setDrive(excitedDrive(scene));
   }
   const Clock::time_point excitedStart = Clock::now();

@@ -2,7 +2,7 @@
 // Runs a point of a study until its response is periodic. The r.m.s. of x is taken over
 // blocks of whole excitation periods; the response counts as steady when the last blocks
 // agree with each other and with the blocks before them.
-#include <cstdint>
+#include <complex>
 #include <span>
 #include <utility>
 #include <vector>
@@ -46,15 +46,19 @@ struct SteadyRun {
   ContinuationState end;
 };
 
-// The displacement and velocity at t = 0 of the bare primary system's steady response to
-// u = a sin(wt) (eq. (1) without particles).
+// X / a of the bare primary system (eq. (1) without particles) driven at f: x = Im(X e^{iwt})
+// for u = a sin(wt).
+std::complex<double> bareResponse(const PrimarySystem& primary, double frequency);
+// A base-mode scene without particles is linear: it starts on its closed-form steady state.
+bool startsOnClosedForm(const Scene& scene);
+// The displacement and velocity at t = 0 of that steady state.
 std::pair<double, double> bareSteadyStateStart(const Scene& scene);
 
-// Without `start`: place, settle for time.settle, then excite. With `start` (a chain
+// A scene that startsOnClosedForm starts there, instead of waiting some 5 decay times 2M/c
+// (25 s for Table 1) for its free vibration to die out; it takes no `start`. Otherwise,
+// without `start`: place, settle for time.settle, then excite; with `start` (a chain
 // neighbour's end state, same particles): no settling, excite from that state; tangential
-// springs start unloaded, which costs one contact time of friction history. A base-mode
-// scene without particles is linear: it starts on its closed-form steady state instead of
-// waiting some 5 decay times 2M/c (25 s for Table 1) for its free vibration to die out.
+// springs start unloaded, which costs one contact time of friction history.
 // Throws SimulationError when the run becomes unstable.
 SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings,
                          const ContinuationState* start = nullptr);

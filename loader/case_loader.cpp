@@ -184,7 +184,9 @@ class Validator {
   std::vector<std::string> problems_;
 };
 
-json* locate(json& document, const std::string& dotted, bool create) {
+}  // namespace
+
+json* locateKey(json& document, const std::string& dotted, bool create) {
   json* node = &document;
   std::size_t start = 0;
   while (true) {
@@ -203,8 +205,10 @@ json* locate(json& document, const std::string& dotted, bool create) {
   }
 }
 
+namespace {
+
 const json* find(const json& document, const std::string& dotted) {
-  return locate(const_cast<json&>(document), dotted, false);
+  return locateKey(const_cast<json&>(document), dotted, false);
 }
 
 Material materialFrom(const json& v) {
@@ -252,6 +256,29 @@ json readJsonFile(const std::string& path) {
   }
 }
 
+const char* alternativeKey(const std::string& path) {
+  static const std::pair<const char*, const char*> pairs[] = {
+      {"particles.count", "particles.mass_ratio"}, {"contact.alpha", "contact.restitution"}};
+  for (const auto& [a, b] : pairs) {
+    if (path == a) return b;
+    if (path == b) return a;
+  }
+  return nullptr;
+}
+
+namespace {
+
+void eraseKey(json& document, const std::string& path) {
+  const std::size_t dot = path.rfind('.');
+  json* parent =
+      dot == std::string::npos ? &document : locateKey(document, path.substr(0, dot), false);
+  if (parent && parent->is_object()) {
+    parent->erase(dot == std::string::npos ? path : path.substr(dot + 1));
+  }
+}
+
+}  // namespace
+
 void setCaseValue(json& document, const std::string& path, const json& value,
                   const std::string& where) {
   if (!findKey(path)) {
@@ -265,33 +292,22 @@ void setCaseValue(json& document, const std::string& path, const json& value,
   // A material sub-key on a named (or default) material starts from the library entry.
   for (const std::string base : {"cavity.material", "particles.material"}) {
     if (path.rfind(base + ".", 0) != 0) continue;
-    json* current = locate(document, base, false);
+    json* current = locateKey(document, base, false);
     const json name = current ? *current : findKey(base)->fallback;
     if (!name.is_string()) continue;
     if (const auto m = findMaterial(name.get<std::string>())) {
-      *locate(document, base, true) = json{{"density", m->density},
+      *locateKey(document, base, true) = json{{"density", m->density},
                                            {"youngs_modulus", m->youngsModulus},
                                            {"poisson_ratio", m->poissonRatio}};
     }
   }
   // Setting one of a pair of alternatives replaces the other.
-  const std::pair<const char*, const char*> alternatives[] = {
-      {"particles.count", "particles.mass_ratio"}, {"contact.alpha", "contact.restitution"}};
-  for (const auto& [a, b] : alternatives) {
-    const std::string other = path == a ? b : (path == b ? a : "");
-    if (other.empty()) continue;
-    const std::size_t dot = other.find('.');
-    if (json* section = locate(document, other.substr(0, dot), false)) {
-      if (section->is_object()) section->erase(other.substr(dot + 1));
-    }
-  }
+  if (const char* other = alternativeKey(path)) eraseKey(document, other);
   if (value.is_null()) {  // null: back to the default
-    const std::size_t dot = path.rfind('.');
-    json* parent = dot == std::string::npos ? &document : locate(document, path.substr(0, dot), false);
-    if (parent && parent->is_object()) parent->erase(path.substr(dot == std::string::npos ? 0 : dot + 1));
+    eraseKey(document, path);
     return;
   }
-  *locate(document, path, true) = value;
+  *locateKey(document, path, true) = value;
 }
 
 std::pair<std::string, json> parseAssignment(const std::string& assignment,
@@ -336,19 +352,19 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
   json resolved = document;
   for (const KeySpec& k : caseSchema()) {
     if (k.fallback.is_null() || k.path.find(".material.") != std::string::npos) continue;
-    if (!find(resolved, k.path)) *locate(resolved, k.path, true) = k.fallback;
+    if (!find(resolved, k.path)) *locateKey(resolved, k.path, true) = k.fallback;
   }
   const auto get = [&](const std::string& path) { return *find(resolved, path); };
   const auto number = [&](const std::string& path) { return get(path).get<double>(); };
   const auto has = [&](const std::string& path) { return find(resolved, path) != nullptr; };
 
   if (!has("particles.count") && !has("particles.mass_ratio")) {
-    *locate(resolved, "particles.count", true) = 200;
+    *locateKey(resolved, "particles.count", true) = 200;
   }
   if (!has("contact.alpha") && !has("contact.restitution")) {
-    *locate(resolved, "contact.alpha", true) = 0.077;
+    *locateKey(resolved, "contact.alpha", true) = 0.077;
   }
-  if (!has("time.window")) *locate(resolved, "time.window", true) = number("time.duration") / 2.0;
+  if (!has("time.window")) *locateKey(resolved, "time.window", true) = number("time.duration") / 2.0;
 
   LoadedCase out;
   out.source = source;
@@ -539,9 +555,9 @@ std::string shownValue(const json& value) {
   return s.size() > 60 ? s.substr(0, 57) + "..." : s;
 }
 
-std::string formatValue(double v) {
+std::string formatValue(double v, int digits) {
   std::ostringstream out;
-  out.precision(6);
+  out.precision(digits);
   out << v;
   return out.str();
 }

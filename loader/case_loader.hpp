@@ -51,6 +51,12 @@ nlohmann::json readJsonFile(const std::string& path);
 // null removes the key, so that its default applies.
 void setCaseValue(nlohmann::json& document, const std::string& path,
                   const nlohmann::json& value, const std::string& where);
+// The other key of a pair of alternatives (count and mass_ratio, alpha and restitution), or
+// nullptr.
+const char* alternativeKey(const std::string& path);
+// The member at a dotted path of a JSON document; with `create`, made (with the objects on
+// the way) when missing; otherwise nullptr when missing.
+nlohmann::json* locateKey(nlohmann::json& document, const std::string& dotted, bool create);
 // Splits "PATH=VALUE" (VALUE parsed as JSON, else taken as a string).
 std::pair<std::string, nlohmann::json> parseAssignment(const std::string& assignment,
                                                        const std::string& where);
@@ -68,6 +74,6 @@ nlohmann::json derivedToJson(const DerivedValues& d);
 // Pieces of error messages, shared by the case and study loaders.
 std::string jsonPointer(const std::string& dotted);  // "a.b" -> "/a/b"
 std::string shownValue(const nlohmann::json& value); // compact JSON, cut at 60 characters
-std::string formatValue(double v);                   // 6 significant digits
+std::string formatValue(double v, int digits = 6);   // significant digits
 
 }  // namespace granudamp

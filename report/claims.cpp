@@ -1,11 +1,12 @@
 #include "claims.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <initializer_list>
-#include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 namespace granudamp {
@@ -121,15 +122,9 @@ const json* study(const ReproductionData& data, const std::string& name) {
   return &it->second;
 }
 
-std::string join(const std::vector<std::string>& parts) {
+std::string list(const std::vector<std::string>& parts, const char* separator = "; ") {
   std::string out;
-  for (const std::string& p : parts) out += (out.empty() ? "" : ", ") + p;
-  return out;
-}
-
-std::string list(const std::vector<std::string>& parts) {
-  std::string out;
-  for (const std::string& p : parts) out += (out.empty() ? "" : "; ") + p;
+  for (const std::string& p : parts) out += (out.empty() ? "" : separator) + p;
   return out;
 }
 
@@ -211,7 +206,7 @@ ClaimCheck responseFallsWithMassRatio(const ReproductionData& data) {
                                        std::to_string(holds.size()) + " of " +
                                        std::to_string(holds.size() + fails.size()) +
                                        " cavity lengths" +
-                                       (fails.empty() ? "" : " (not at L = " + join(fails) + " mm)")};
+                                       (fails.empty() ? "" : " (not at L = " + list(fails, ", ") + " mm)")};
             },
             "", "needs fig7");
   return c;

@@ -4,7 +4,6 @@
 // report.json documents (and Figure 6's floor counts), so synthetic reports test it.
 #include <map>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
 #include <vector>
 

@@ -4,7 +4,6 @@
 // always a simulated point.
 #include <functional>
 #include <span>
-#include <vector>
 
 namespace granudamp {
 

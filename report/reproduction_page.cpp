@@ -47,13 +47,6 @@ const std::vector<PaperFigure>& paperFigures() {
   return figures;
 }
 
-const PaperFigure* findPaperFigure(const std::string& name) {
-  for (const PaperFigure& f : paperFigures()) {
-    if (name == f.name) return &f;
-  }
-  return nullptr;
-}
-
 ReproductionData readReproduction(const std::string& dir) {
   ReproductionData data;
   for (const PaperFigure& f : paperFigures()) {
@@ -176,9 +169,8 @@ window.addEventListener("load", function () {
 
 }  // namespace
 
-std::string writeReproductionPage(const std::string& dir) {
-  const ReproductionData data = readReproduction(dir);
-  const std::vector<ClaimCheck> claims = checkClaims(data);
+std::string writeReproductionPage(const std::string& dir, const ReproductionData& data,
+                                  const std::vector<ClaimCheck>& claims) {
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
        << "<title>granudamp: reproduction of Saeki (2002)</title>\n<style>" << kStyle
@@ -254,8 +246,8 @@ std::string writeReproductionPage(const std::string& dir) {
   return path;
 }
 
-std::string writeReproductionReport(const std::string& dir) {
-  const ReproductionData data = readReproduction(dir);
+std::string writeReproductionReport(const std::string& dir, const ReproductionData& data,
+                                    const std::vector<ClaimCheck>& claims) {
   json points = json::array(), curves = json::array(), figures = json::object();
   for (const auto& [name, report] : data.studies) {
     for (json p : report.value("points", json::array())) {
@@ -274,7 +266,7 @@ std::string writeReproductionReport(const std::string& dir) {
     figures[name] = report;
   }
   json findings = json::array();
-  for (const ClaimCheck& c : checkClaims(data)) {
+  for (const ClaimCheck& c : claims) {
     findings.push_back({{"number", c.number},
                         {"figures", c.figures},
                         {"statement", c.statement},

@@ -18,17 +18,19 @@ struct PaperFigure {
   bool study;           // a parameter study (else a run with frames: Figure 6)
 };
 const std::vector<PaperFigure>& paperFigures();
-const PaperFigure* findPaperFigure(const std::string& name);
 
 // What DIR holds: DIR/NAME/report.json (studies), DIR/NAME/result.json and
 // DIR/NAME/trajectory.json (Figure 6). Missing figures are skipped.
 ReproductionData readReproduction(const std::string& dir);
 
-// Writes DIR/index.html from what DIR holds; returns its path.
-std::string writeReproductionPage(const std::string& dir);
+// Writes DIR/index.html from what DIR holds (`data`, read from DIR) and the findings;
+// returns its path.
+std::string writeReproductionPage(const std::string& dir, const ReproductionData& data,
+                                  const std::vector<ClaimCheck>& claims);
 
 // Writes DIR/report.json: the points and curves of every study DIR holds, each with its
 // `figure` and PNG paths relative to DIR, the findings, and each figure's own report.
-std::string writeReproductionReport(const std::string& dir);
+std::string writeReproductionReport(const std::string& dir, const ReproductionData& data,
+                                    const std::vector<ClaimCheck>& claims);
 
 }  // namespace granudamp

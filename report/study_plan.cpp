@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <set>
-#include <sstream>
 
 #include "case_loader.hpp"
 #include "case_schema.hpp"
@@ -270,8 +270,6 @@ StudyPlan resolveStudy(const json& input, const std::string& source,
     auto [path, value] = parseAssignment(assignment, where);
     const std::string head = path.substr(0, path.find('.'));
     if (isStudyKey(path)) {
-      json* at = &document;
-      std::size_t begin = 0;
       if ((head == "set" || head == "grid") && path.size() > head.size()) {
         // Their members are case keys, dotted themselves.
         if (!document[head].is_object()) document[head] = json::object();
@@ -288,15 +286,7 @@ StudyPlan resolveStudy(const json& input, const std::string& source,
           document[axis].erase("values");
         }
       }
-      for (;;) {
-        const std::size_t dot = path.find('.', begin);
-        const std::string part = path.substr(begin, dot - begin);
-        if (!at->is_object()) *at = json::object();
-        at = &(*at)[part];
-        if (dot == std::string::npos) break;
-        begin = dot + 1;
-      }
-      *at = value;
+      *locateKey(document, path, true) = value;
     } else if (findKey(path)) {
       caseOverrides[path] = value;
     } else {
@@ -485,8 +475,7 @@ StudyPlan resolveStudy(const json& input, const std::string& source,
   // keys the sweep sets itself.
   const auto sameKey = [](const std::string& a, const std::string& b) {
     const auto family = [](const std::string& k) -> std::string {
-      if (k == "particles.count" || k == "particles.mass_ratio") return "particles.count";
-      if (k == "contact.alpha" || k == "contact.restitution") return "contact.alpha";
+      if (const char* other = alternativeKey(k)) return std::min(k, std::string(other));
       for (const char* m : {"cavity.material", "particles.material"}) {
         if (k.rfind(m, 0) == 0) return m;
       }

@@ -1,12 +1,12 @@
 #include "study_plots.hpp"
 
 #include <cmath>
-#include <complex>
 #include <limits>
 #include <optional>
 
 #include "case_loader.hpp"
 #include "case_schema.hpp"
+#include "steady_state.hpp"
 
 namespace granudamp {
 
@@ -48,7 +48,7 @@ double value(const json& v) { return v.is_number() ? v.get<double>() : kNaN; }
 
 // The closed-form r.m.s. of the bare primary system (eq. (1) without particles) over f;
 // none for a prescribed cavity, whose motion is given.
-std::optional<PlotSeries> bareResponse(const StudyPlan& plan, const StudyCurve& curve,
+std::optional<PlotSeries> bareCurve(const StudyPlan& plan, const StudyCurve& curve,
                                        double fMin, double fMax) {
   const LoadedCase loaded = resolveCase(pointCase(plan, curve, fMin, fMin), plan.source);
   if (loaded.scene.excitation.mode != ExcitationMode::Base) return std::nullopt;
@@ -61,18 +61,13 @@ std::optional<PlotSeries> bareResponse(const StudyPlan& plan, const StudyCurve& 
   constexpr int kSamples = 2001;  // fine enough for the bare resonance's 0.03 Hz half-width
   for (int i = 0; i < kSamples; ++i) {
     const double f = fMin + (fMax - fMin) * i / (kSamples - 1);
-    const double w = 2.0 * M_PI * f;
-    const double x = a * std::abs(std::complex<double>(p.stiffness, p.damping * w) /
-                                  std::complex<double>(p.stiffness - p.mass * w * w,
-                                                       p.damping * w));
     s.x.push_back(f);
-    s.y.push_back(1e3 * x / std::sqrt(2.0));
+    s.y.push_back(1e3 * a * std::abs(granudamp::bareResponse(p, f)) / std::sqrt(2.0));
   }
   return s;
 }
 
-}  // namespace
-
+// The response plot and, for a peak study, the peak-frequency plot.
 std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const StudyOutcome& outcome) {
   const Axis xAxis = axisFor(plan.xKey);
   const std::string title = plan.title.empty() ? plan.source : plan.title;
@@ -97,7 +92,7 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const StudyOutcome& 
         }
         s.bare = !points.empty() && points.front()->outcome.value("particle_count", -1) == 0;
         if (s.bare && d == plan.directions.front()) {
-          if (auto line = bareResponse(plan, plan.curves[c], plan.xValues.front(),
+          if (auto line = bareCurve(plan, plan.curves[c], plan.xValues.front(),
                                        plan.xValues.back())) {
             bare.push_back(std::move(*line));
           }
@@ -137,6 +132,8 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const StudyOutcome& 
   }
   return specs;
 }
+
+}  // namespace
 
 StudyPlots renderStudyPlots(const StudyPlan& plan, const StudyOutcome& outcome,
                             const std::string& dir, const std::string& stem) {

@@ -16,9 +16,6 @@ struct StudyPlots {
   std::string peakFrequency;  // STEM_peak_frequency.png (peak studies), else empty
 };
 
-// The plot specifications (for tests and for renderStudyPlots).
-std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const StudyOutcome& outcome);
-
 // Draws them into DIR as STEM.png (and STEM_peak_frequency.png) with their scripts.
 StudyPlots renderStudyPlots(const StudyPlan& plan, const StudyOutcome& outcome,
                             const std::string& dir, const std::string& stem);

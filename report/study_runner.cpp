@@ -37,13 +37,11 @@ std::string pointKey(const json& resolvedCase, const SteadyStateSettings& s,
       {"start", startKey},
       {"code", GRANUDAMP_CODE_VERSION},
   };
-  std::uint64_t hash = 1469598103934665603ULL;
-  for (const char c : identity.dump()) {
-    hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
-  }
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
-  return text;
+  const std::string text = identity.dump();
+  const std::uint64_t hash = fnv1a(text.data(), text.size());
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
 }
 
 namespace {
@@ -61,13 +59,6 @@ struct Job {
   std::vector<double> xs;  // frequency response: frequencies in run order; peak: one x
   double cost = 0.0;       // for scheduling only: particles times points
 };
-
-std::string formatNumber(double v, int precision = 4) {
-  std::ostringstream out;
-  out.precision(precision);
-  out << v;
-  return out.str();
-}
 
 std::vector<unsigned char> readBytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -152,7 +143,7 @@ class StudyExecution {
     const LoadedCase loaded = resolveCase(pointCase(plan_, curve, record.x, record.frequency),
                                           plan_.source + " (curve '" + curve.label + "')");
     // Without particles the closed-form steady state is a better start than any neighbour.
-    if (loaded.derived.particleCount == 0) start = ChainLink{};
+    if (startsOnClosedForm(loaded.scene)) start = ChainLink{};
     const std::string key = pointKey(loaded.resolved, plan_.steadyState, start.key);
     const fs::path pointFile = pointsDir_ / (key + ".json");
     const fs::path stateFile = pointsDir_ / (key + ".state");
@@ -237,15 +228,15 @@ class StudyExecution {
     std::string text = "'" + plan_.curves[r.curve].label + "'";
     if (plan_.directions.size() > 1) text += std::string(" ") + directionName(r.direction);
     if (plan_.kind == StudyKind::PeakOverFrequency) {
-      text += ", " + plan_.xKey + " = " + formatNumber(r.x);
+      text += ", " + plan_.xKey + " = " + formatValue(r.x, 4);
     }
-    text += ", f = " + formatNumber(r.frequency, 5) + " Hz: ";
+    text += ", f = " + formatValue(r.frequency, 5) + " Hz: ";
     const json& o = r.outcome;
     if (o.contains("error")) return text + "FAILED: " + o["error"].get<std::string>();
-    text += "rms " + formatNumber(1e3 * o["rms_displacement"].get<double>()) + " mm, " +
+    text += "rms " + formatValue(1e3 * o["rms_displacement"].get<double>(), 4) + " mm, " +
             (o["converged"].get<bool>() ? "steady after " : "NOT steady after ") +
-            formatNumber(o["excited_time"].get<double>(), 3) + " s (" +
-            formatNumber(o["wall_seconds"].get<double>(), 3) + " s wall)";
+            formatValue(o["excited_time"].get<double>(), 3) + " s (" +
+            formatValue(o["wall_seconds"].get<double>(), 3) + " s wall)";
     return text;
   }
 
@@ -361,8 +352,8 @@ StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options) {
     for (StudyPointRecord& r : records[j]) {
       if (r.outcome.contains("error")) {
         outcome.failures.push_back("curve '" + plan.curves[r.curve].label + "', " +
-                                   plan.xKey + " = " + formatNumber(r.x, 6) + ", f = " +
-                                   formatNumber(r.frequency, 6) + " Hz: " +
+                                   plan.xKey + " = " + formatValue(r.x) + ", f = " +
+                                   formatValue(r.frequency) + " Hz: " +
                                    r.outcome["error"].get<std::string>());
       }
       outcome.points.push_back(std::move(r));

@@ -2,8 +2,6 @@
 // and the page in a real headless browser (Debian's chromium): every image loads and nothing
 // overflows. The browser part skips when chromium is absent (CI installs it).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
