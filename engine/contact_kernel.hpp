@@ -33,8 +33,10 @@ struct ContactForce {
 
 // n: unit vector from i to j (or to the wall); delta > 0: overlap, eqs. (4), (5);
 // vRel: velocity of i's contact point relative to j's (half-step velocities); dt: step.
+// Always inlined: as a call it returned 48 bytes through memory and kept the pair loop from
+// holding its values in registers (a third of a step's time sat in the call itself).
 template <class Model>
-inline ContactForce evaluateContact(const PairCoefficients& c, double slipVelocity,
+[[gnu::always_inline]] inline ContactForce evaluateContact(const PairCoefficients& c, double slipVelocity,
                                     const Vec3& n, double delta, const Vec3& vRel, double dt,
                                     ContactHistory& h, EnergyLedger& ledger) {
   const double rootDelta = std::sqrt(delta);
