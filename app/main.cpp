@@ -235,12 +235,15 @@ int main(int argc, char** argv) {
 
   std::string casePath, outDir;
   std::vector<std::string> overrides;
-  const auto addCaseOptions = [&](CLI::App* verb) {
-    verb->add_option("CASE", casePath, "case file (JSON)")->required();
+  const auto addOverrides = [&](CLI::App* verb) {
     verb->add_option("--set", overrides, "override one key: PATH=VALUE (VALUE is JSON)")
         ->type_name("PATH=VALUE")
         ->take_all()
         ->allow_extra_args(false);
+  };
+  const auto addCaseOptions = [&](CLI::App* verb) {
+    verb->add_option("CASE", casePath, "case or study file (JSON)")->required();
+    addOverrides(verb);
   };
   CLI::App* run = app.add_subcommand("run", "one simulation; writes DIR/result.json");
   addCaseOptions(run);
@@ -263,10 +266,7 @@ int main(int argc, char** argv) {
       ->required();
   reproduce->add_option("--jobs", jobs, "points run at once (default: all cores)")
       ->check(CLI::Range(1, 1024));
-  reproduce->add_option("--set", overrides, "override a study or case key: PATH=VALUE")
-      ->type_name("PATH=VALUE")
-      ->take_all()
-      ->allow_extra_args(false);
+  addOverrides(reproduce);
 
   std::string runDir, view = "perspective", colour = "speed";
   RenderSettings rendering;
