@@ -19,11 +19,14 @@ struct ContactHistory {
 };
 
 // Compile-time model: which terms a scene uses (specialized at setup, no per-contact branch).
-template <bool Damping, TangentialModel Tangential>
+// Rotation needs a tangential force to drive it; without rotation the tangential force still
+// acts on the centres (a cheaper, rougher model, for the speed-against-error ladder).
+template <bool Damping, TangentialModel Tangential, bool Rotation = Tangential != TangentialModel::None>
 struct ContactModel {
+  static_assert(!Rotation || Tangential != TangentialModel::None, "rotation needs friction");
   static constexpr bool kDamping = Damping;
   static constexpr TangentialModel kTangential = Tangential;
-  static constexpr bool kRotation = Tangential != TangentialModel::None;
+  static constexpr bool kRotation = Rotation;
 };
 
 struct ContactForce {

@@ -53,6 +53,7 @@ struct ContactSettings {
   std::optional<double> stiffnessParticle;  // N/m^1.5; absent: eq. (6) from the materials
   std::optional<double> stiffnessWall;      // N/m^1.5; absent: eq. (7)
   TangentialModel tangential = TangentialModel::Mindlin;
+  bool rotation = true;  // false: friction acts on the centres only, spins stay zero
   double slipVelocity = 1.0e-3;  // m/s, regularization speed of the Sliding model
 };
 

@@ -71,19 +71,18 @@ World::World(const Scene& scene, ParticleStore particles)
   const TangentialModel tangential =
       scene_.contact.friction > 0.0 ? scene_.contact.tangential : TangentialModel::None;
   const bool damping = scene_.contact.alpha > 0.0;
-  rotation_ = tangential != TangentialModel::None;
+  rotation_ = tangential != TangentialModel::None && scene_.contact.rotation;
   switch (tangential) {
     case TangentialModel::None:
-      model_ = damping ? AnyModel{ContactModel<true, TangentialModel::None>{}}
-                       : AnyModel{ContactModel<false, TangentialModel::None>{}};
+      model_ = selectModel<TangentialModel::None, false>(damping);
       break;
     case TangentialModel::Mindlin:
-      model_ = damping ? AnyModel{ContactModel<true, TangentialModel::Mindlin>{}}
-                       : AnyModel{ContactModel<false, TangentialModel::Mindlin>{}};
+      model_ = rotation_ ? selectModel<TangentialModel::Mindlin, true>(damping)
+                         : selectModel<TangentialModel::Mindlin, false>(damping);
       break;
     case TangentialModel::Sliding:
-      model_ = damping ? AnyModel{ContactModel<true, TangentialModel::Sliding>{}}
-                       : AnyModel{ContactModel<false, TangentialModel::Sliding>{}};
+      model_ = rotation_ ? selectModel<TangentialModel::Sliding, true>(damping)
+                         : selectModel<TangentialModel::Sliding, false>(damping);
       break;
   }
 
@@ -93,6 +92,11 @@ World::World(const Scene& scene, ParticleStore particles)
   outside_.assign(static_cast<std::size_t>(n), 0);
   if (n > 0) neighbors_.configure(scene_.cavity, maxRadius, scene_.skinRatio * maxRadius);
   refreshForces();
+}
+
+template <TangentialModel T, bool R>
+World::AnyModel World::selectModel(bool damping) {
+  return damping ? AnyModel{ContactModel<true, T, R>{}} : AnyModel{ContactModel<false, T, R>{}};
 }
 
 void World::refreshForces() {
@@ -111,7 +115,7 @@ ActiveTerms World::activeTerms() const {
   t.particleContacts = n > 1;
   t.wallContacts = n > 0;
   t.normalDamping = n > 0 && scene_.contact.alpha > 0.0;
-  t.friction = n > 0 && rotation_;
+  t.friction = n > 0 && scene_.contact.friction > 0.0;
   t.rotation = n > 0 && rotation_;
   t.gravity = n > 0 && scene_.gravity.squaredNorm() > 0.0;
   t.primary = scene_.excitation.mode == ExcitationMode::Base;

@@ -71,7 +71,12 @@ class World {
                                 ContactModel<false, TangentialModel::Mindlin>,
                                 ContactModel<true, TangentialModel::Mindlin>,
                                 ContactModel<false, TangentialModel::Sliding>,
-                                ContactModel<true, TangentialModel::Sliding>>;
+                                ContactModel<true, TangentialModel::Sliding>,
+                                ContactModel<false, TangentialModel::Mindlin, false>,
+                                ContactModel<true, TangentialModel::Mindlin, false>,
+                                ContactModel<false, TangentialModel::Sliding, false>,
+                                ContactModel<true, TangentialModel::Sliding, false>>;
+  template <TangentialModel T, bool R> static AnyModel selectModel(bool damping);
 
   void kick();
   void moveCavity();

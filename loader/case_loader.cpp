@@ -419,6 +419,7 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
   s.contact.tangential =
       get("contact.tangential") == "mindlin" ? TangentialModel::Mindlin : TangentialModel::Sliding;
   s.contact.slipVelocity = number("contact.slip_velocity");
+  s.contact.rotation = get("contact.rotation").get<bool>();
   s.gravity = Vec3(0.0, -number("gravity"), 0.0);
   s.skinRatio = number("neighbor.skin_ratio");
   s.limits.maxOverlapRatio = number("limits.max_overlap_ratio");

@@ -85,6 +85,25 @@ TEST(Friction, SlidesUnderTheCoulombForceAboveTheLimit) {
   EXPECT_LT(world.particles().position(0, 0), x0);
 }
 
+// With rotation switched off (contact.rotation = false) the sphere cannot roll: below
+// a_f = mu g the contact sticks and it moves with the floor; above, it slides with ground-frame
+// acceleration mu g. Spins stay exactly zero either way.
+TEST(Friction, WithoutRotationStickBelowMuGAndSlideAbove) {
+  FloatingPointTraps traps;
+  const double mu = 0.52;
+  for (const double floorAcceleration : {0.8 * mu * kG, 1.5 * mu * kG}) {
+    Scene scene = floorScene(floorAcceleration, mu, TangentialModel::Mindlin);
+    scene.contact.rotation = false;
+    World world = restingSphere(scene, 1.1);
+    const Motion m = measure(world, 0.05, 0.15);
+    const double expected = floorAcceleration < mu * kG ? 0.0 : mu * kG - floorAcceleration;
+    EXPECT_NEAR(m.acceleration, expected, 2e-3 * floorAcceleration) << floorAcceleration;
+    EXPECT_EQ(world.particles().angularVelocity.col(0).norm(), 0.0);
+    EXPECT_FALSE(world.activeTerms().rotation);
+    EXPECT_TRUE(world.activeTerms().friction);
+  }
+}
+
 // On a still, level floor a resting sphere stays put: the walls and the integrator create no
 // spurious tangential force (no creep, no chatter).
 TEST(Friction, RestingSphereNeitherCreepsNorChatters) {
