@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench.hpp"
 #include "case_loader.hpp"
 #include "offscreen_context.hpp"
 #include "result_json.hpp"
@@ -212,6 +213,24 @@ int reproduceCommand(const std::string& figure, const std::string& outDir,
   return status;
 }
 
+int benchCommand(BenchOptions options, int jobs) {
+  if (options.sceneCase.empty()) options.sceneCase = (fs::path(casesDirectory()) / "bench_scene.json").string();
+  if (options.responseStudy.empty()) {
+    options.responseStudy = (fs::path(casesDirectory()) / "bench_response.json").string();
+  }
+  for (const std::string& o : options.overrides) {
+    if (isStudyKey(o.substr(0, o.find('=')))) {
+      throw BadInput("bench: --set " + o + ": only case keys; the ladders set the study keys");
+    }
+  }
+  // Checked before anything is written: the scene case and the response study with --set.
+  loadCase(options.sceneCase, options.overrides);
+  loadStudy(options.responseStudy, options.overrides);
+  prepareOutputDirectory(options.outDir);
+  options.jobs = defaultJobs(jobs);
+  return runBench(options);
+}
+
 int validateCommand(const std::string& casePath, const std::vector<std::string>& overrides) {
   if (const nlohmann::json document = readJsonFile(casePath); isStudyDocument(document)) {
     const StudyPlan plan = resolveStudy(document, casePath,
@@ -268,6 +287,16 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   addOverrides(reproduce);
 
+  BenchOptions benchOptions;
+  CLI::App* bench = app.add_subcommand("bench", "the speed-against-error report; writes DIR/bench.json");
+  bench->add_option("--out", outDir, "output directory (finished runs there are reused)")->required();
+  bench->add_option("--scene", benchOptions.sceneCase, "case of the scene ladder (default: cases/bench_scene.json)");
+  bench->add_option("--response", benchOptions.responseStudy,
+                    "study of the response ladder (default: cases/bench_response.json)");
+  bench->add_flag("--quick", benchOptions.quick, "short runs on two seeds (a check, not a measurement)");
+  bench->add_option("--jobs", jobs, "runs at once (default: all cores)")->check(CLI::Range(1, 1024));
+  addOverrides(bench);
+
   std::string runDir, view = "perspective", colour = "speed";
   RenderSettings rendering;
   bool noContactSheet = false, noMarks = false;
@@ -302,6 +331,11 @@ int main(int argc, char** argv) {
     if (validate->parsed()) return validateCommand(casePath, overrides);
     if (study->parsed()) return studyCommand(casePath, outDir, overrides, jobs);
     if (reproduce->parsed()) return reproduceCommand(figure, outDir, overrides, jobs);
+    if (bench->parsed()) {
+      benchOptions.outDir = outDir;
+      benchOptions.overrides = overrides;
+      return benchCommand(benchOptions, jobs);
+    }
     if (render->parsed()) {
       rendering.view = view == "side" ? ViewChoice::Side
                        : view == "top" ? ViewChoice::Top : ViewChoice::Perspective;

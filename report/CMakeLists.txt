@@ -1,5 +1,6 @@
 # Reports: result.json of a run, trajectories, and parameter studies (plan, runner, report).
 add_library(granudamp_report STATIC
+  bench.cpp
   claims.cpp
   peak_search.cpp
   plot.cpp

@@ -83,9 +83,15 @@ void fitRanges(PlotSpec& spec, double clipFactor) {
   }
 }
 
+namespace {
+double axisFraction(double v, double lo, double hi, bool logarithmic) {
+  return logarithmic ? std::log(v / lo) / std::log(hi / lo) : (v - lo) / (hi - lo);
+}
+}  // namespace
+
 Pixel plotPixel(const PlotSpec& spec, double x, double y) {
-  const double fx = (x - spec.xMin) / (spec.xMax - spec.xMin);
-  const double fy = (y - spec.yMin) / (spec.yMax - spec.yMin);
+  const double fx = axisFraction(x, spec.xMin, spec.xMax, spec.xLog);
+  const double fy = axisFraction(y, spec.yMin, spec.yMax, spec.yLog);
   return {(kLeft + fx * (kRight - kLeft)) * spec.width,
           (1.0 - (kBottom + fy * (kTop - kBottom))) * spec.height};
 }
@@ -106,6 +112,25 @@ std::string gnuplotScript(const PlotSpec& spec, const std::string& pngName) {
      << quoted(spec.yLabel) << " noenhanced\n";
   gp << "set xrange [" << number(spec.xMin) << ":" << number(spec.xMax) << "]\n";
   gp << "set yrange [" << number(spec.yMin) << ":" << number(spec.yMax) << "]\n";
+  // Log axes get ticks at 1, 2 and 5 of each decade: one label a decade is too few.
+  const auto logTics = [&](const char* axis, double lo, double hi) {
+    gp << "set logscale " << axis << "\nset " << axis << "tics (";
+    const char* separator = "";
+    for (double decade = std::pow(10.0, std::floor(std::log10(lo))); decade <= hi; decade *= 10.0) {
+      for (const double m : {1.0, 2.0, 5.0}) {
+        if (m * decade < lo || m * decade > hi) continue;
+        gp << separator << number(m * decade);
+        separator = ", ";
+      }
+    }
+    gp << ")\n";
+  };
+  if (spec.xLog) logTics("x", spec.xMin, spec.xMax);
+  if (spec.yLog) logTics("y", spec.yMin, spec.yMax);
+  for (const PlotLabel& l : spec.labels) {
+    gp << "set label " << quoted(l.text) << " at " << number(l.x) << "," << number(l.y)
+       << " offset 0.8,0.8 noenhanced front\n";
+  }
   gp << "set grid lc rgb \"#dddddd\"\nset border lw 1\nset tics out nomirror\n";
   gp << "set key outside right top vertical Left reverse noenhanced samplen 3 spacing 1.3\n";
   gp << "set datafile missing \"NaN\"\n";
@@ -128,7 +153,10 @@ std::string gnuplotScript(const PlotSpec& spec, const std::string& pngName) {
     if (k > 0) gp << ", \\\n     ";
     gp << "$curve" << k << " using 1:2 title " << quoted(s.label);
     if (s.lineOnly) {
-      gp << " with lines lw 1 lc rgb \"#777777\" dt 1";
+      gp << " with lines lw 1 lc rgb \"#777777\" dt " << (s.dashed ? 2 : 1);
+    } else if (s.pointsOnly) {
+      gp << " with points lc rgb \"" << kColours[style] << "\" pt " << kPointTypes[style]
+         << " ps 1.3";
     } else {
       gp << " with linespoints lc rgb \"" << kColours[style] << "\" pt " << kPointTypes[style]
          << " ps 1.1 dt " << kDashTypes[style];

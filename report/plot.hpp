@@ -19,13 +19,22 @@ struct PlotSeries {
   std::vector<double> x, y;      // in plot units (e.g. Hz, mm); NaN: no value (failed point)
   std::vector<bool> converged;   // empty: all; false points get an open ring
   bool lineOnly = false;         // a closed-form curve: a thin line, no markers
+  bool pointsOnly = false;       // a scatter: markers, no line
+  bool dashed = false;           // with lineOnly: a dashed line (a level, not a curve)
   bool bare = false;             // the system without damper: may run off the top
+};
+
+struct PlotLabel {  // text next to a data point
+  double x, y;
+  std::string text;
 };
 
 struct PlotSpec {
   std::string title, xLabel, yLabel;
   std::vector<PlotSeries> series;
+  std::vector<PlotLabel> labels;
   double xMin = 0.0, xMax = 1.0, yMin = 0.0, yMax = 1.0;  // the axes' ranges
+  bool xLog = false, yLog = false;                       // logarithmic axes
   int width = 960, height = 640;                         // pixels
   std::string note;  // a line under the title (e.g. what is off scale)
 };

@@ -28,20 +28,19 @@ namespace granudamp {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-std::string pointKey(const json& resolvedCase, const SteadyStateSettings& s,
-                     const std::string& startKey) {
-  const json identity = {
-      {"case", resolvedCase},
-      {"steady_state",
-       {s.blockPeriods, s.blocks, s.tolerance, s.maxTime}},
-      {"start", startKey},
-      {"code", GRANUDAMP_CODE_VERSION},
-  };
-  const std::string text = identity.dump();
+std::string contentKey(const json& identity) {
+  const std::string text = json{{"identity", identity}, {"code", GRANUDAMP_CODE_VERSION}}.dump();
   const std::uint64_t hash = fnv1a(text.data(), text.size());
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
   return hex;
+}
+
+std::string pointKey(const json& resolvedCase, const SteadyStateSettings& s,
+                     const std::string& startKey) {
+  return contentKey({{"case", resolvedCase},
+                     {"steady_state", {s.blockPeriods, s.blocks, s.tolerance, s.maxTime}},
+                     {"start", startKey}});
 }
 
 namespace {

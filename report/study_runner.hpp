@@ -47,6 +47,8 @@ struct StudyOutcome {
   double wallSeconds = 0.0;
 };
 
+// A 16-hex-digit FNV-1a hash of a JSON value with the code version added (cache file names).
+std::string contentKey(const nlohmann::json& identity);
 // A 16-hex-digit FNV-1a hash of everything a point's result depends on.
 std::string pointKey(const nlohmann::json& resolvedCase, const SteadyStateSettings& settings,
                      const std::string& startKey);

@@ -1,0 +1,79 @@
+#pragma once
+// The speed-against-error report (`granudamp bench`): two ladders of fidelity options, each
+// rung run on several seeds and compared with the finest rung (the reference).
+//  - scene: fixed-time runs of one case (cases/bench_scene.json: Table 1 near resonance), so
+//    that rungs differ only in integration and model (time step, stiffness, tangential law,
+//    rotation, neighbour skin); the error is that of the measured r.m.s.
+//  - response: one frequency response (cases/bench_response.json: Fig. 5(a), lambda = 0.092,
+//    around the peak) run as a study, so that the steady-state criterion and continuation
+//    count too; the error is the larger of the curve's mean error and the peak's.
+// Finished runs are cached under DIR (a killed bench resumes); DIR/bench.json holds the table,
+// DIR/bench_scene.png and DIR/bench_response.png the time-against-error plots.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace granudamp {
+
+struct BenchOptions {
+  std::string outDir;
+  std::string sceneCase;               // case file of the scene ladder
+  std::string responseStudy;           // study file of the response ladder
+  std::vector<std::string> overrides;  // case keys (PATH=VALUE) for both
+  int jobs = 1;
+  bool quick = false;  // short runs on two seeds: every rung in about a minute (tests, CI)
+};
+
+struct BenchRung {
+  std::string group, label;
+  nlohmann::json set;   // dotted key -> value, over the ladder's file
+  std::string preset;   // "preview" or "paper" when this rung is that preset's setting
+  bool reference = false;
+};
+
+// The rungs of each ladder, reference first.
+const std::vector<BenchRung>& sceneRungs();
+const std::vector<BenchRung>& responseRungs();
+
+struct BenchSample {  // one seed of one rung
+  int seed = 0;
+  std::vector<double> values;  // scene: {r.m.s.}; response: the curve's r.m.s. at each x
+  double seconds = 0.0;        // simulation time on one core (response: sum over its points)
+  double particleSteps = 0.0;
+  bool converged = true;       // response: every point steady
+  std::string failure;         // non-empty: the run failed (instability), with the diagnosis
+};
+
+struct BenchResult {
+  BenchRung rung;
+  std::vector<BenchSample> samples;
+  std::vector<double> mean;     // per value, over seeds
+  double spread = 0.0;          // relative standard error of the mean (mean over values)
+  double error = 0.0;           // relative, against the reference (see the file comment)
+  double uncertainty = 0.0;     // relative, from both spreads: error +- this
+  double curveError = 0.0, peakError = 0.0, peakFrequencyError = 0.0;  // response only (Hz)
+  double peakFrequency = 0.0;   // response: where the mean curve peaks
+  double seconds = 0.0;         // mean over seeds
+  double particleStepsPerSecond = 0.0;
+  bool pareto = false;          // no other rung is both faster and more accurate
+  bool failed = false;
+};
+
+struct BenchLadder {
+  std::string name;  // "scene" or "response"
+  std::vector<double> x;  // response: the frequencies
+  std::vector<BenchResult> results;  // reference first
+};
+
+// Fills error, uncertainty, pareto from samples (reference = results[0]).
+void judgeLadder(BenchLadder& ladder);
+// The fastest rung whose error bound (error + uncertainty) is within `tolerance`; -1: none.
+int cheapestWithin(const BenchLadder& ladder, double tolerance);
+
+// Runs both ladders (reusing what DIR holds), writes bench.json and the PNGs; returns the
+// exit status (0, or 1 when a run or a plot failed).
+int runBench(const BenchOptions& options);
+
+nlohmann::json ladderJson(const BenchLadder& ladder);
+
+}  // namespace granudamp
