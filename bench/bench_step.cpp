@@ -43,6 +43,7 @@ void runSteps(benchmark::State& state, double frictionScale) {
 
 // A bed of N in the Table-1 cavity scaled in plan, placed, dropped for 0.04 s and shaken for
 // 0.04 s: short enough to set up 20,000 particles, long enough that most contacts are formed.
+// Second argument: scene.sortInterval (0: particles stay in placement order).
 void BM_ScaledTroughStep(benchmark::State& state) {
   const int count = static_cast<int>(state.range(0));
   const double scale = count / 200.0;
@@ -52,6 +53,7 @@ void BM_ScaledTroughStep(benchmark::State& state) {
   scene.primary.mass *= scale;
   scene.primary.stiffness *= scale;
   scene.primary.damping *= scale;
+  scene.sortInterval = static_cast<int>(state.range(1));
   World world(scene, placeParticles(scene));
   world.setDrive(CavityDrive::Held);
   for (int s = 0; s < 20'000; ++s) world.step();
@@ -70,6 +72,9 @@ void BM_Table1StepFrictionless(benchmark::State& state) { runSteps(state, 0.0); 
 
 BENCHMARK(BM_Table1Step)->Arg(200)->Arg(300)->MinTime(2.0);
 BENCHMARK(BM_Table1StepFrictionless)->Arg(200)->MinTime(2.0);
-BENCHMARK(BM_ScaledTroughStep)->Arg(20)->Arg(200)->Arg(2000)->Arg(20000)->MinTime(2.0)
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ScaledTroughStep)
+    ->ArgNames({"N", "sort"})
+    ->Args({20, 10})->Args({200, 10})->Args({2000, 0})->Args({2000, 10})
+    ->Args({20000, 0})->Args({20000, 10})
+    ->MinTime(2.0)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -36,11 +36,9 @@ int NeighborList::cellIndex(const Vec3& p) const {
   return (c[2] * cells_[1] + c[1]) * cells_[0] + c[0];
 }
 
-void NeighborList::rebuild(const ParticleStore& particles, double cavityX) {
+void NeighborList::binParticles(const ParticleStore& particles, double cavityX) {
   const int n = particles.size();
   const int cellCount = cells_[0] * cells_[1] * cells_[2];
-
-  // Counting sort of particles into cells.
   cellOfParticle_.resize(n);
   cellStart_.assign(cellCount + 1, 0);
   const Vec3 origin(cavityX, 0.0, 0.0);
@@ -50,11 +48,50 @@ void NeighborList::rebuild(const ParticleStore& particles, double cavityX) {
   }
   for (int c = 0; c < cellCount; ++c) cellStart_[c + 1] += cellStart_[c];
   particlesByCell_.resize(n);
-  {
-    std::vector<int>& fill = oldOffsets_;  // reused as a cursor before it holds old offsets
-    fill.assign(cellStart_.begin(), cellStart_.end() - 1);
-    for (int i = 0; i < n; ++i) particlesByCell_[fill[cellOfParticle_[i]]++] = i;
+  std::vector<int>& fill = oldOffsets_;  // a cursor here; rebuild() refills it
+  fill.assign(cellStart_.begin(), cellStart_.end() - 1);
+  for (int i = 0; i < n; ++i) particlesByCell_[fill[cellOfParticle_[i]]++] = i;
+}
+
+const std::vector<int>& NeighborList::cellOrder(const ParticleStore& particles, double cavityX) {
+  binParticles(particles, cavityX);
+  return particlesByCell_;
+}
+
+void NeighborList::renumber(const std::vector<int>& newIndexOf) {
+  kept_.clear();
+  const int n = static_cast<int>(offsets.size()) - 1;
+  for (int i = 0; i < n; ++i) {
+    for (int k = offsets[i]; k < offsets[i + 1]; ++k) {
+      if (!touching[k]) continue;
+      KeptContact c{newIndexOf[i], newIndexOf[neighbors[k]], history[k]};
+      if (c.i > c.j) {  // the pair's first particle is the other one now: flip i's view
+        std::swap(c.i, c.j);
+        c.history.spring = -c.history.spring;
+        c.history.tangentialForce = -c.history.tangentialForce;
+      }
+      kept_.push_back(c);
+    }
   }
+  std::sort(kept_.begin(), kept_.end(), [](const KeptContact& a, const KeptContact& b) {
+    return a.i != b.i ? a.i < b.i : a.j < b.j;
+  });
+  std::fill(offsets.begin(), offsets.end(), 0);
+  neighbors.clear();
+  history.clear();
+  touching.clear();
+  for (const KeptContact& c : kept_) {
+    ++offsets[c.i + 1];
+    neighbors.push_back(c.j);
+    history.push_back(c.history);
+    touching.push_back(1);
+  }
+  for (int i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
+}
+
+void NeighborList::rebuild(const ParticleStore& particles, double cavityX) {
+  const int n = particles.size();
+  binParticles(particles, cavityX);
 
   std::swap(oldOffsets_, offsets);
   std::swap(oldNeighbors_, neighbors);

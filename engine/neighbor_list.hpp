@@ -20,6 +20,13 @@ class NeighborList {
   bool needsRebuild(const Matrix3X& position, double cavityX) const;
   // cavityX: the cavity's x offset in the lab frame (the grid moves with it).
   void rebuild(const ParticleStore& particles, double cavityX);
+  // The particles in cell order (cells x fastest, then y, z; by index within a cell):
+  // order[new index] = old index.
+  const std::vector<int>& cellOrder(const ParticleStore& particles, double cavityX);
+  // After the particles were renumbered (newIndexOf[old] = new): keeps the pairs in contact
+  // with their history (a pair whose ends swap roles has its tangential state negated), so
+  // that the next rebuild carries it over. Entries out of contact are dropped.
+  void renumber(const std::vector<int>& newIndexOf);
 
   // Half list in compressed rows: the neighbours j > i of particle i are
   // neighbors[offsets[i] .. offsets[i+1]), sorted, each with its contact history.
@@ -31,6 +38,8 @@ class NeighborList {
 
  private:
   int cellIndex(const Vec3& positionInCavity) const;
+  // Counting sort into cells: fills cellOfParticle_, cellStart_, particlesByCell_.
+  void binParticles(const ParticleStore& particles, double cavityX);
 
   CavityGeometry cavity_;
   double skin_ = 0.0;
@@ -43,6 +52,11 @@ class NeighborList {
   std::vector<int> oldOffsets_, oldNeighbors_;
   std::vector<ContactHistory> oldHistory_;
   std::vector<unsigned char> oldTouching_;
+  struct KeptContact {
+    int i, j;
+    ContactHistory history;
+  };
+  std::vector<KeptContact> kept_;
 };
 
 }  // namespace granudamp

@@ -78,6 +78,9 @@ struct Scene {
   Vec3 gravity{0.0, -9.81, 0.0};  // m/s^2
   TimeSettings time;
   double skinRatio = 0.2;  // Verlet skin as a fraction of the largest radius
+  // Every this many neighbour rebuilds, beds of kSortMinimum particles or more are renumbered
+  // in cell order, so that neighbours sit close in memory (0: never).
+  int sortInterval = 10;
   Limits limits;
   std::uint64_t seed = 1;  // initial placement
 };

@@ -119,6 +119,7 @@ ActiveTerms World::activeTerms() const {
   t.rotation = n > 0 && rotation_;
   t.gravity = n > 0 && scene_.gravity.squaredNorm() > 0.0;
   t.primary = scene_.excitation.mode == ExcitationMode::Base;
+  t.wallsTouched = wallsTouched_;
   return t;
 }
 
@@ -163,7 +164,7 @@ void World::step() {
   times_.drift += secondsSince(mark);
 
   if (particles_.size() > 0 && neighbors_.needsRebuild(particles_.position, cavityX_)) {
-    neighbors_.rebuild(particles_, cavityX_);
+    rebuildNeighbors();
   }
   times_.neighbor += secondsSince(mark);
 
@@ -174,6 +175,56 @@ void World::step() {
   times_.kick += secondsSince(mark);
   checkState("contact forces");
   times_.checks += secondsSince(mark);
+}
+
+void World::rebuildNeighbors() {
+  const int interval = scene_.sortInterval;
+  if (interval > 0 && particles_.size() >= kSortMinimum &&
+      neighbors_.rebuildCount % interval == 0) {
+    sortByCell();
+  }
+  neighbors_.rebuild(particles_, cavityX_);
+}
+
+namespace {
+
+// a = a[order] column by column (or element by element), through a scratch of the same shape.
+template <class Columns>
+void permuteColumns(Columns& a, const std::vector<int>& order) {
+  Columns scratch(a.rows(), a.cols());
+  for (std::size_t k = 0; k < order.size(); ++k) scratch.col(k) = a.col(order[k]);
+  a.swap(scratch);
+}
+template <class Elements>
+void permuteElements(Elements& a, const std::vector<int>& order, int stride = 1) {
+  Elements scratch(a.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    for (int s = 0; s < stride; ++s) scratch[stride * k + s] = a[stride * order[k] + s];
+  }
+  std::swap(a, scratch);
+}
+
+}  // namespace
+
+void World::sortByCell() {
+  const std::vector<int>& order = neighbors_.cellOrder(particles_, cavityX_);
+  const int n = particles_.size();
+  newIndexOf_.resize(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) newIndexOf_[order[k]] = k;
+  ParticleStore& p = particles_;
+  for (Matrix3X* m : {&p.position, &p.velocity, &p.angularVelocity, &p.force, &p.torque}) {
+    permuteColumns(*m, order);
+  }
+  permuteColumns(p.orientation, order);
+  for (Eigen::VectorXd* v : {&p.radius, &p.mass, &p.invMass, &p.invInertia}) {
+    permuteElements(*v, order);
+  }
+  permuteElements(p.species, order);
+  permuteElements(p.id, order);
+  permuteElements(wallHistory_, order, 6);
+  permuteElements(wallTouching_, order);
+  permuteElements(outside_, order);
+  neighbors_.renumber(newIndexOf_);
 }
 
 void World::kick() {
@@ -346,6 +397,7 @@ void World::wallForces(double dt) {
     particles_.force.col(i) += f;
     if constexpr (Model::kRotation) particles_.torque.col(i) += tq;
     wallForceX += f.x();
+    wallsTouched_ |= touching;
   }
   // The walls move only along x, so only the x force does work on the particles.
   if (dt > 0.0) ledger_.wallWork += 0.5 * (wallForceX_ + wallForceX) * (cavityX_ - previousCavityX_);

@@ -30,7 +30,11 @@ struct StageTimes {  // s, accumulated
 struct ActiveTerms {
   bool particleContacts = false, wallContacts = false, normalDamping = false, friction = false,
        rotation = false, gravity = false, primary = false;
+  unsigned wallsTouched = 0;  // bit w: wall w (-x, +x, -y, +y, -z, +z) was touched in the run
 };
+
+// Below this many particles the whole state sits in the L2 cache and renumbering buys nothing.
+inline constexpr int kSortMinimum = 512;
 
 class World {
  public:
@@ -43,6 +47,9 @@ class World {
   void step();
   // Recomputes the forces of a state set by hand (tests), without advancing anything.
   void refreshForces();
+  // Renumbers the particles in cell order now (step() does it every scene.sortInterval
+  // rebuilds for large beds); contacts and their history follow. Allocates: not per step.
+  void sortByCell();
   // Orientations are integrated only when asked (they feed trajectories, not the dynamics).
   void trackOrientation(bool on) { trackOrientation_ = on; }
 
@@ -79,6 +86,7 @@ class World {
   template <TangentialModel T, bool R> static AnyModel selectModel(bool damping);
 
   void kick();
+  void rebuildNeighbors();
   void moveCavity();
   void rotateOrientations(double angleStep);
   void computeForces(double dt);  // dt = 0: evaluate only, no spring advance, no work booked
@@ -98,6 +106,8 @@ class World {
   std::vector<PairCoefficients> pairCoeff_;   // [si * species + sj]
   std::vector<PairCoefficients> wallCoeff_;   // [s]
   std::vector<char> outside_;                 // ever left the cavity
+  unsigned wallsTouched_ = 0;                 // ActiveTerms::wallsTouched
+  std::vector<int> newIndexOf_;               // scratch of sortByCell
   AnyModel model_;
   bool rotation_ = false;
   bool trackOrientation_ = false;

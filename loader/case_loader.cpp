@@ -422,6 +422,7 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
   s.contact.rotation = get("contact.rotation").get<bool>();
   s.gravity = Vec3(0.0, -number("gravity"), 0.0);
   s.skinRatio = number("neighbor.skin_ratio");
+  s.sortInterval = get("neighbor.sort_interval").get<int>();
   s.limits.maxOverlapRatio = number("limits.max_overlap_ratio");
   s.time.settle = number("time.settle");
   s.time.duration = number("time.duration");

@@ -127,6 +127,9 @@ std::vector<KeySpec> buildSchema() {
               1.0e6, false),
 
       number("neighbor.skin_ratio", 0.2, "-", "Verlet skin / largest radius", 0.0, true),
+      integer("neighbor.sort_interval", 10,
+              "renumber beds of 512+ particles in cell order every this many rebuilds (0: never)",
+              0, 1000000),
       KeySpec{"output.trajectory.enabled", KeyType::Boolean, false, "",
               "record a trajectory (DIR/trajectory.json + .bin)"},
       number("output.trajectory.frames_per_period", 24.0, "-",

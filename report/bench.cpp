@@ -85,8 +85,8 @@ const std::vector<BenchRung>& responseRungs() {
        {{"fidelity", "paper"}, {"time.steps_per_contact", 12}}),
       rung("steady state", "preview criterion, 50 steps/contact",
        {{"fidelity", "preview"}, {"time.steps_per_contact", 50}}),
-      rung("steady state", "preview, tolerance 1%",
-       {{"fidelity", "preview"}, {"steady_state.tolerance", 0.01}}),
+      rung("steady state", "preview, tolerance 3% (the preset before this bench)",
+       {{"fidelity", "preview"}, {"steady_state.tolerance", 0.03}}),
       rung("preset", "preview", {{"fidelity", "preview"}}, "preview"),
       rung("continuation", "preview, no continuation",
        {{"fidelity", "preview"}, {"continuation.enabled", false}}),
@@ -346,7 +346,7 @@ json ladderJson(const BenchLadder& ladder) {
 namespace {
 
 void plotLadder(const BenchLadder& ladder, const std::string& title, const std::string& dir) {
-  constexpr double kFloor = 1e-4;  // errors below 0.01% sit on the axis
+  constexpr double kFloor = 5e-4;  // errors below 0.05% sit on the axis (far below the spread)
   PlotSpec spec;
   spec.title = title;
   spec.xLabel = ladder.x.empty() ? "simulation time per run [s, one core]"
@@ -404,20 +404,20 @@ void plotLadder(const BenchLadder& ladder, const std::string& title, const std::
   spec.series.push_back(std::move(noise));
   spec.yMin = 100.0 * kFloor / 2.0;
   spec.yMax = std::max(percent(eMax), percent(ref.spread)) * 2.0;
-  spec.note = "reference: " + ref.rung.label + "; errors below 0.01% drawn at 0.01%";
+  spec.note = "reference: " + ref.rung.label + "; errors below 0.05% drawn at 0.05%";
   renderPlot(spec, dir, "bench_" + ladder.name);
 }
 
 void printLadder(const BenchLadder& ladder) {
   std::printf("\n%s ladder (%zu values, error against '%s'):\n", ladder.name.c_str(),
               ladder.results.front().mean.size(), ladder.results.front().rung.label.c_str());
-  std::printf("  %-40s %10s %12s %9s %9s %s\n", "rung", "seconds", "p-steps/s", "error%", "+-%", "");
+  std::printf("  %-52s %10s %12s %9s %9s %s\n", "rung", "seconds", "p-steps/s", "error%", "+-%", "");
   for (const BenchResult& r : ladder.results) {
     if (r.failed) {
-      std::printf("  %-40s failed\n", r.rung.label.c_str());
+      std::printf("  %-52s failed\n", r.rung.label.c_str());
       continue;
     }
-    std::printf("  %-40s %10.2f %12.3g %9.2f %9.2f %s%s\n", r.rung.label.c_str(), r.seconds,
+    std::printf("  %-52s %10.2f %12.3g %9.2f %9.2f %s%s\n", r.rung.label.c_str(), r.seconds,
                 r.particleStepsPerSecond, 100.0 * r.error, 100.0 * r.uncertainty,
                 r.pareto ? "pareto " : "", r.rung.preset.empty() ? "" : ("[" + r.rung.preset + "]").c_str());
   }

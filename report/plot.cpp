@@ -109,7 +109,8 @@ std::string gnuplotScript(const PlotSpec& spec, const std::string& pngName) {
   gp << "set title " << quoted(spec.title + (spec.note.empty() ? "" : "\n(" + spec.note + ")"))
      << " noenhanced\n";
   gp << "set xlabel " << quoted(spec.xLabel) << " noenhanced\nset ylabel "
-     << quoted(spec.yLabel) << " noenhanced\n";
+     << quoted(spec.yLabel) << (spec.yLog ? " offset 1.5,0" : "")  // log tick labels are wider
+     << " noenhanced\n";
   gp << "set xrange [" << number(spec.xMin) << ":" << number(spec.xMax) << "]\n";
   gp << "set yrange [" << number(spec.yMin) << ":" << number(spec.yMax) << "]\n";
   // Log axes get ticks at 1, 2 and 5 of each decade: one label a decade is too few.

@@ -25,6 +25,16 @@ json energyStateToJson(const EnergyState& e) {
               {"total", e.total()}};
 }
 
+// The walls a run touched, by the names of docs/case_reference.md's frame.
+json wallsTouched(unsigned bits) {
+  static const char* const kNames[6] = {"x=0", "x=L", "y=0 (floor)", "y=H (ceiling)", "z=0", "z=W"};
+  json names = json::array();
+  for (int w = 0; w < 6; ++w) {
+    if (bits & (1u << w)) names.push_back(kNames[w]);
+  }
+  return names;
+}
+
 }  // namespace
 
 json runResultToJson(const RunResult& r, const LoadedCase& loaded) {
@@ -62,7 +72,8 @@ json runResultToJson(const RunResult& r, const LoadedCase& loaded) {
         {"friction", a.friction},
         {"rotation", a.rotation},
         {"gravity", a.gravity},
-        {"primary_system", a.primary}}},
+        {"primary_system", a.primary},
+        {"walls_touched", wallsTouched(a.wallsTouched)}}},
       {"energy",
        {{"work_in", r.balance.workIn},
         {"stored_change", r.balance.storedChange},

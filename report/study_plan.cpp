@@ -28,7 +28,7 @@ const std::vector<FidelityPreset>& presets() {
   static const std::vector<FidelityPreset> table = {
       {"preview",
        {{"time.step", "auto"}, {"time.steps_per_contact", 12}, {"time.settle", 0.2}},
-       {3, 2, 0.03, 3.0},
+       {3, 2, 0.01, 3.0},  // tolerance 1%, not 3%: from `granudamp bench` (docs/benchmarks.md)
        0.2},
       {"paper",
        {{"time.step", "auto"}, {"time.steps_per_contact", 50}, {"time.settle", 0.5}},

@@ -32,8 +32,9 @@ void TrajectoryWriter::append(const World& world) {
   const ParticleStore& p = world.particles();
   const int n = p.size();
   buffer_.resize(static_cast<std::size_t>(n) * kFloatsPerParticle);
+  // In placement order: the engine may renumber particles (cell order), the file does not.
   for (int i = 0; i < n; ++i) {
-    float* r = &buffer_[static_cast<std::size_t>(i) * kFloatsPerParticle];
+    float* r = &buffer_[static_cast<std::size_t>(p.id[i]) * kFloatsPerParticle];
     for (int a = 0; a < 3; ++a) r[a] = static_cast<float>(p.position(a, i));
     for (int a = 0; a < 4; ++a) r[3 + a] = static_cast<float>(p.orientation(a, i));
     for (int a = 0; a < 3; ++a) r[7 + a] = static_cast<float>(p.velocity(a, i));
@@ -42,7 +43,8 @@ void TrajectoryWriter::append(const World& world) {
                 static_cast<std::streamsize>(buffer_.size() * sizeof(float)));
   if (!binary_) throw std::runtime_error(dir_ + "/trajectory.bin: write failed");
   if (radii_.empty()) {
-    for (int i = 0; i < n; ++i) radii_.push_back(static_cast<float>(p.radius[i]));
+    radii_.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) radii_[p.id[i]] = static_cast<float>(p.radius[i]);
   }
   TrajectoryFrame f;
   f.time = world.driveTime();

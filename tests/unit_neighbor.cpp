@@ -93,3 +93,49 @@ TEST(Placement, NoOverlapInsideTheCavityAndSeeded) {
 
 }  // namespace
 }  // namespace granudamp
+
+namespace granudamp {
+namespace {
+
+// Renumbering in cell order keeps every contact and its history: the forces and torques of
+// each particle (by placement id) agree with the unsorted world to rounding, and so do the
+// motions that follow. A tangential spring kept with the wrong orientation would change the
+// friction forces at first order.
+TEST(NeighborList, SortingByCellKeepsContactsAndTheirHistory) {
+  Scene scene = testing::table1Scene(600);
+  scene.cavity.length = 0.12;
+  scene.cavity.width = 0.06;
+  scene.sortInterval = 0;
+  World unsorted(scene, placeParticles(scene));
+  for (int s = 0; s < 15'000; ++s) unsorted.step();  // 30 ms: the bottom layers land
+  ASSERT_GT(unsorted.energyState().tangentialElastic, 0.0);
+  World sorted = unsorted;
+  sorted.sortByCell();
+  const ParticleStore& a = unsorted.particles();
+  const ParticleStore& b = sorted.particles();
+  ASSERT_NE(a.id, b.id);  // the order changed
+  const auto compareById = [&](double forceTolerance, double positionTolerance) {
+    std::vector<int> slot(a.size());
+    for (int k = 0; k < b.size(); ++k) slot[b.id[k]] = k;
+    for (int i = 0; i < a.size(); ++i) {
+      const int k = slot[a.id[i]];
+      ASSERT_LT((a.force.col(i) - b.force.col(k)).norm(), forceTolerance) << "particle " << a.id[i];
+      ASSERT_LT((a.torque.col(i) - b.torque.col(k)).norm(), forceTolerance * 3e-3);
+      ASSERT_LE((a.position.col(i) - b.position.col(k)).norm(), positionTolerance);
+    }
+  };
+  const double weight = a.mass[0] * 9.81;
+  unsorted.refreshForces();
+  sorted.refreshForces();
+  compareById(1e-9 * weight, 0.0);
+  EXPECT_NEAR(sorted.energyState().tangentialElastic, unsorted.energyState().tangentialElastic,
+              1e-12 * unsorted.energyState().tangentialElastic);
+  for (int s = 0; s < 1000; ++s) {
+    unsorted.step();
+    sorted.step();
+  }
+  compareById(1e-6 * weight, 1e-12);
+}
+
+}  // namespace
+}  // namespace granudamp

@@ -101,6 +101,7 @@ TEST(Friction, WithoutRotationStickBelowMuGAndSlideAbove) {
     EXPECT_EQ(world.particles().angularVelocity.col(0).norm(), 0.0);
     EXPECT_FALSE(world.activeTerms().rotation);
     EXPECT_TRUE(world.activeTerms().friction);
+    EXPECT_EQ(world.activeTerms().wallsTouched, 1u << 2);  // the floor only
   }
 }
 

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# The same prescribed-motion scene in LAMMPS (Debian's lammps package) and in granudamp, one
+# core each, run at the same time (pinned to cores 0 and 1) for each seed; prints both
+# throughputs, their ratio, and both mean input powers with their spread over the seeds.
+# Not run in CI. Usage: bench/peers/lammps_side_by_side.sh [OUTDIR]
+# Environment: SEEDS ("1 2 3"), SETTLE (0.3 s), SHAKE (3.0 s), PERIODS (22, the window).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+out=${1:-$root/out/peers}
+seeds=${SEEDS:-1 2 3}
+settle=${SETTLE:-0.3}
+shake=${SHAKE:-3.0}
+periods=${PERIODS:-22}
+frequency=11.2
+window=$(python3 -c "print($periods / $frequency)")
+
+if ! command -v lmp > /dev/null; then
+  if [ "$(id -u)" -ne 0 ]; then echo "lammps_side_by_side.sh: install lammps (apt-get install lammps) or run as root" >&2; exit 2; fi
+  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends lammps > /dev/null
+fi
+[ -x "$root/build/granudamp" ] || "$root/scripts/build.sh"
+mkdir -p "$out"
+cores=$(nproc)
+lammps_core=0
+granudamp_core=$((cores > 1 ? 1 : 0))
+
+for seed in $seeds; do
+  python3 "$here/place_spheres.py" "$seed" 200 0.003 0.058 0.038 0.038 > "$out/atoms_$seed.lmp"
+  (cd "$out" && OMP_NUM_THREADS=1 taskset -c $lammps_core lmp -in "$here/shaken_bed.lmp" \
+     -var seed "$seed" -var atoms "atoms_$seed.lmp" -var settle "$settle" -var shake "$shake" \
+     -var window "$window" -log "lammps_$seed.log" -screen none) &
+  lammps=$!
+  taskset -c $granudamp_core "$root/build/granudamp" run "$root/cases/bench_scene.json" \
+    --out "$out/granudamp_$seed" --set excitation.mode='"prescribed"' --set time.step=2e-6 \
+    --set time.settle="$settle" --set time.duration="$shake" --set time.window="$window" \
+    --set particles.seed="$seed" > /dev/null
+  wait $lammps
+done
+
+python3 - "$out" "$seeds" "$window" <<'PY'
+import json, re, statistics, sys
+out, seeds, window = sys.argv[1], sys.argv[2].split(), float(sys.argv[3])
+rows = []
+for seed in seeds:
+    log = open(f"{out}/lammps_{seed}.log").read()
+    loops = re.findall(r"Loop time of ([0-9.eE+-]+) on 1 procs for (\d+) steps with (\d+) atoms", log)
+    seconds, steps, atoms = float(loops[-1][0]), int(loops[-1][1]), int(loops[-1][2])
+    value = lambda key: float(re.search(key + r" ([0-9.eE+-]+)", log).group(1))
+    start = [l.split() for l in open(f"{out}/boundary_{seed}.txt") if not l.startswith("#")][0]
+    power = (value("END_VWPX") - float(start[1])) / value("WINDOW_SECONDS") - value("MEAN_PXAW")
+    g = json.load(open(f"{out}/granudamp_{seed}/result.json"))
+    rows.append((seed, atoms * steps / seconds, g["particle_steps_per_second"], power, g["power_input"]))
+
+def spread(values):
+    return statistics.stdev(values) if len(values) > 1 else 0.0
+
+print(f"{'seed':>4} {'LAMMPS p-steps/s':>17} {'granudamp p-steps/s':>20} {'ratio':>6} {'LAMMPS P [mW]':>14} {'granudamp P [mW]':>17}")
+for seed, lps, gps, lp, gp in rows:
+    print(f"{seed:>4} {lps:17.3e} {gps:20.3e} {gps / lps:6.2f} {1e3 * lp:14.3f} {1e3 * gp:17.3f}")
+lps = [r[1] for r in rows]; gps = [r[2] for r in rows]; lp = [r[3] for r in rows]; gp = [r[4] for r in rows]
+print(f"mean {statistics.mean(lps):17.3e} {statistics.mean(gps):20.3e} {statistics.mean(gps) / statistics.mean(lps):6.2f} "
+      f"{1e3 * statistics.mean(lp):8.3f} +- {1e3 * spread(lp):.3f} {1e3 * statistics.mean(gp):9.3f} +- {1e3 * spread(gp):.3f}")
+summary = {"seeds": seeds, "window_seconds": window,
+           "lammps_particle_steps_per_second": lps, "granudamp_particle_steps_per_second": gps,
+           "lammps_power_input": lp, "granudamp_power_input": gp}
+json.dump(summary, open(f"{out}/side_by_side.json", "w"), indent=1)
+PY
