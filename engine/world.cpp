@@ -188,16 +188,19 @@ void World::rebuildNeighbors() {
 
 namespace {
 
-// a = a[order] column by column (or element by element), through a scratch of the same shape.
+// a = a[order], column by column (Eigen) or in runs of `stride` elements (std::vector),
+// through a scratch of the same shape that keeps a's old buffer: after the first sort,
+// sorting allocates nothing.
 template <class Columns>
-void permuteColumns(Columns& a, const std::vector<int>& order) {
-  Columns scratch(a.rows(), a.cols());
+void permuteColumns(Columns& a, const std::vector<int>& order, Columns& scratch) {
+  scratch.resize(a.rows(), a.cols());
   for (std::size_t k = 0; k < order.size(); ++k) scratch.col(k) = a.col(order[k]);
   a.swap(scratch);
 }
 template <class Elements>
-void permuteElements(Elements& a, const std::vector<int>& order, int stride = 1) {
-  Elements scratch(a.size());
+void permuteElements(Elements& a, const std::vector<int>& order, Elements& scratch,
+                     int stride = 1) {
+  scratch.resize(a.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
     for (int s = 0; s < stride; ++s) scratch[stride * k + s] = a[stride * order[k] + s];
   }
@@ -212,18 +215,19 @@ void World::sortByCell() {
   newIndexOf_.resize(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) newIndexOf_[order[k]] = k;
   ParticleStore& p = particles_;
+  SortScratch& t = sortScratch_;
   for (Matrix3X* m : {&p.position, &p.velocity, &p.angularVelocity, &p.force, &p.torque}) {
-    permuteColumns(*m, order);
+    permuteColumns(*m, order, t.columns3);
   }
-  permuteColumns(p.orientation, order);
+  permuteColumns(p.orientation, order, t.columns4);
   for (Eigen::VectorXd* v : {&p.radius, &p.mass, &p.invMass, &p.invInertia}) {
-    permuteElements(*v, order);
+    permuteElements(*v, order, t.numbers);
   }
-  permuteElements(p.species, order);
-  permuteElements(p.id, order);
-  permuteElements(wallHistory_, order, 6);
-  permuteElements(wallTouching_, order);
-  permuteElements(outside_, order);
+  permuteElements(p.species, order, t.integers);
+  permuteElements(p.id, order, t.integers);
+  permuteElements(wallHistory_, order, t.wallHistory, 6);
+  permuteElements(wallTouching_, order, t.wallTouching);
+  permuteElements(outside_, order, t.outside);
   neighbors_.renumber(newIndexOf_);
 }
 

@@ -48,7 +48,7 @@ class World {
   // Recomputes the forces of a state set by hand (tests), without advancing anything.
   void refreshForces();
   // Renumbers the particles in cell order now (step() does it every scene.sortInterval
-  // rebuilds for large beds); contacts and their history follow. Allocates: not per step.
+  // rebuilds for large beds); contacts and their history follow.
   void sortByCell();
   // Orientations are integrated only when asked (they feed trajectories, not the dynamics).
   void trackOrientation(bool on) { trackOrientation_ = on; }
@@ -107,7 +107,17 @@ class World {
   std::vector<PairCoefficients> wallCoeff_;   // [s]
   std::vector<char> outside_;                 // ever left the cavity
   unsigned wallsTouched_ = 0;                 // ActiveTerms::wallsTouched
-  std::vector<int> newIndexOf_;               // scratch of sortByCell
+  struct SortScratch {  // buffers of sortByCell, kept so that sorting does not allocate
+    Matrix3X columns3;
+    Eigen::Matrix4Xd columns4;
+    Eigen::VectorXd numbers;
+    std::vector<int> integers;
+    std::vector<ContactHistory> wallHistory;
+    std::vector<unsigned char> wallTouching;
+    std::vector<char> outside;
+  };
+  std::vector<int> newIndexOf_;
+  SortScratch sortScratch_;
   AnyModel model_;
   bool rotation_ = false;
   bool trackOrientation_ = false;

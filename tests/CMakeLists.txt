@@ -36,6 +36,7 @@ granudamp_cli_test(study_test study study_test.cpp)
 
 granudamp_test(unit_contact unit unit_contact.cpp)
 granudamp_test(unit_neighbor unit unit_neighbor.cpp)
+granudamp_test(unit_allocation unit unit_allocation.cpp)
 
 granudamp_library_test(unit_schema unit granudamp_loader unit_schema.cpp)
 target_compile_definitions(unit_schema PRIVATE GRANUDAMP_DOCS="${PROJECT_SOURCE_DIR}/docs")
