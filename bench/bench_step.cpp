@@ -59,10 +59,24 @@ void BM_ScaledTroughStep(benchmark::State& state) {
   for (int s = 0; s < 20'000; ++s) world.step();
   world.setDrive(CavityDrive::Coupled);
   for (int s = 0; s < 20'000; ++s) world.step();
+  const long rebuildsBefore = world.neighborRebuilds();
+  const StageTimes before = world.stageTimes();
   for (auto _ : state) {
     world.step();
   }
   state.SetItemsProcessed(state.iterations() * count);
+  // Where the time went: steps between neighbour rebuilds, and the rebuilds' share.
+  const StageTimes& after = world.stageTimes();
+  const double total = (after.kick - before.kick) + (after.drift - before.drift) +
+                       (after.neighbor - before.neighbor) +
+                       (after.pairContacts - before.pairContacts) +
+                       (after.wallContacts - before.wallContacts) +
+                       (after.primary - before.primary) + (after.checks - before.checks);
+  const long rebuilds = world.neighborRebuilds() - rebuildsBefore;
+  state.counters["steps_per_rebuild"] =
+      rebuilds > 0 ? static_cast<double>(state.iterations()) / static_cast<double>(rebuilds) : 0.0;
+  state.counters["neighbor_share"] = (after.neighbor - before.neighbor) / total;
+  state.counters["pair_share"] = (after.pairContacts - before.pairContacts) / total;
 }
 
 void BM_Table1Step(benchmark::State& state) { runSteps(state, 1.0); }

@@ -58,12 +58,13 @@ template <class Model>
   ContactForce out{-normal * n, Vec3::Zero()};
   if constexpr (Model::kTangential == TangentialModel::Mindlin) {
     const Vec3 vt = vRel - deltaDot * n;
-    // Carry the spring into the current tangent plane, keeping its length (LAMMPS).
+    // Carry the spring into the current tangent plane, keeping its length (LAMMPS): one
+    // square root of the squared-length ratio instead of two norms.
     Vec3 xi = h.spring;
-    const double length = xi.norm();
+    const double length2 = xi.squaredNorm();
     xi -= xi.dot(n) * n;
-    const double projected = xi.norm();
-    if (projected > 0.0) xi *= length / projected;
+    const double projected2 = xi.squaredNorm();
+    if (projected2 > 0.0) xi *= std::sqrt(length2 / projected2);
     xi += vt * dt;
     const double kt = c.kt * rootDelta;  // Mindlin no-slip stiffness 8 G* sqrt(R* delta)
     Vec3 ft = -kt * xi;
@@ -73,6 +74,8 @@ template <class Model>
     if (ft2 > cap * cap) {  // slip: Coulomb force, the spring holds exactly the limit
       ft *= cap / std::sqrt(ft2);
       xi = -ft / kt;
+      // LAMMPS's rule (slipDashpot = 1): spring and dashpot together hold the limit.
+      if constexpr (Model::kDamping) xi -= (c.slipDashpot * c.dampT * quarterDelta / kt) * vt;
     }
     const double springEnergy = 0.5 * kt * xi.squaredNorm();
     // Tangential work on the pair not stored in the spring is dissipated (slip, dashpot,

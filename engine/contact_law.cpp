@@ -33,6 +33,7 @@ PairCoefficients makePairCoefficients(double radiusI, double massI, const Materi
   c.dampN = settings.alpha * std::sqrt(c.effMass * c.kn);  // eq. (8) with m_eff
   c.dampT = settings.alpha * std::sqrt(c.effMass * c.kt);
   c.mu = settings.friction;
+  c.slipDashpot = settings.slipSpringLessDashpot ? 1.0 : 0.0;
   return c;
 }
 

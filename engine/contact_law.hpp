@@ -15,6 +15,7 @@ struct PairCoefficients {
   double kt = 0.0;     // N/m^1.5, Mindlin tangential stiffness k_t = kt sqrt(delta)
   double dampT = 0.0;  // tangential dashpot eta_t = dampT delta^0.25 (Tsuji et al. 1992)
   double mu = 0.0;     // Coulomb friction coefficient, eq. (9)
+  double slipDashpot = 0.0;  // 1: in slip the spring also leaves out the dashpot's force
   double effMass = 0.0;    // kg, m_i m_j / (m_i + m_j); m_i for a wall
   double effRadius = 0.0;  // m, r_i r_j / (r_i + r_j); r_i for a wall
 };

@@ -54,6 +54,9 @@ struct ContactSettings {
   std::optional<double> stiffnessWall;      // N/m^1.5; absent: eq. (7)
   TangentialModel tangential = TangentialModel::Mindlin;
   bool rotation = true;  // false: friction acts on the centres only, spins stay zero
+  // While a Mindlin contact slips, the spring holds the Coulomb force (false), or the
+  // Coulomb force less the tangential dashpot's part (true: LAMMPS's granular, Luding 2008).
+  bool slipSpringLessDashpot = false;
   double slipVelocity = 1.0e-3;  // m/s, regularization speed of the Sliding model
 };
 

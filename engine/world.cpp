@@ -335,9 +335,9 @@ void World::pairForces(double dt) {
         ti += ri * arm;
         torque.col(j) += rj * arm;
       }
-      const double ratio = delta / std::min(ri, rj);
-      if (ratio > stepMaxOverlap_) {
-        stepMaxOverlap_ = ratio;
+      const double smaller = std::min(ri, rj);
+      if (delta > stepMaxOverlap_ * smaller) {  // a division only for a new worst contact
+        stepMaxOverlap_ = delta / smaller;
         worstI_ = i;
         worstJ_ = j;
       }
@@ -392,7 +392,7 @@ void World::wallForces(double dt) {
           evaluateContact<Model>(coeff, slip, normal, delta, vRel, dt, h, ledger_);
       f += cf.force;
       if constexpr (Model::kRotation) tq += r * normal.cross(cf.tangential);
-      if (delta / r > stepMaxOverlap_) {
+      if (delta > stepMaxOverlap_ * r) {
         stepMaxOverlap_ = delta / r;
         worstI_ = i;
         worstJ_ = -(wall + 1);

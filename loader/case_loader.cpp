@@ -420,6 +420,7 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
       get("contact.tangential") == "mindlin" ? TangentialModel::Mindlin : TangentialModel::Sliding;
   s.contact.slipVelocity = number("contact.slip_velocity");
   s.contact.rotation = get("contact.rotation").get<bool>();
+  s.contact.slipSpringLessDashpot = get("contact.slip_spring") == "coulomb_less_dashpot";
   s.gravity = Vec3(0.0, -number("gravity"), 0.0);
   s.skinRatio = number("neighbor.skin_ratio");
   s.sortInterval = get("neighbor.sort_interval").get<int>();

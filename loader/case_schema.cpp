@@ -104,6 +104,9 @@ std::vector<KeySpec> buildSchema() {
                      "kN particle-wall; absent: eq. (7) from the materials", 0.0, true),
       choice("contact.tangential", "mindlin", {"mindlin", "sliding"},
              "mindlin: history spring capped by Coulomb; sliding: eq. (9) regularized"),
+      choice("contact.slip_spring", "coulomb", {"coulomb", "coulomb_less_dashpot"},
+             "Mindlin in slip: the spring holds the Coulomb force, or that less the dashpot's "
+             "force (LAMMPS)"),
       KeySpec{"contact.rotation", KeyType::Boolean, true, "",
               "integrate the spins (eq. 11); false: friction acts on the centres only"},
       number("contact.slip_velocity", 1.0e-3, "m/s",

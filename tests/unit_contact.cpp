@@ -95,6 +95,32 @@ TEST(ContactKernel, TangentialForceOpposesSlipAndIsCappedAtCoulomb) {
   EXPECT_LT(stick.tangential.norm(), mu * (-stick.force.dot(n)));
 }
 
+// In slip the spring is reset to hold the Coulomb force (`coulomb`), or the Coulomb force
+// less the dashpot's (`coulomb_less_dashpot`, LAMMPS): then spring and dashpot together give
+// exactly the capped force at that step.
+TEST(ContactKernel, SlipResetsTheSpringByTheChosenRule) {
+  const double mu = 0.3, delta = 2e-5, dt = 1e-6;
+  const Vec3 n(0, -1, 0), slide(0.5, 0, 0);
+  for (const bool lessDashpot : {false, true}) {
+    ContactSettings s;
+    s.friction = mu;
+    s.slipSpringLessDashpot = lessDashpot;
+    Probe p{makePairCoefficients(0.003, 1e-4, kSteel, 0.003, 1e-4, kSteel, s, 1e7), {}, {}};
+    ContactForce f{};
+    for (int step = 0; step < 2000; ++step) {  // loads the spring until it slips
+      f = evaluateContact<Damped>(p.c, 1e-3, n, delta, slide, dt, p.h, p.ledger);
+    }
+    const double normal = -f.force.dot(n);
+    ASSERT_NEAR(f.tangential.norm(), mu * normal, 1e-9 * normal);  // it slips
+    const double kt = p.c.kt * std::sqrt(delta);
+    const Vec3 dashpot = -p.c.dampT * std::pow(delta, 0.25) * slide;
+    const Vec3 springForce = -kt * p.h.spring;
+    const Vec3 expected = lessDashpot ? Vec3(f.tangential - dashpot) : f.tangential;
+    EXPECT_NEAR((springForce - expected).norm(), 0.0, 1e-12 * normal) << lessDashpot;
+    EXPECT_GT(dashpot.norm(), 0.01 * normal);  // the two rules differ by a visible amount
+  }
+}
+
 // A stuck spring whose contact normal turns is carried into the new tangent plane with its
 // length kept (LAMMPS), so a rolling pair neither gains nor loses tangential load.
 TEST(ContactKernel, SpringFollowsARotatingNormalKeepingItsLength) {

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The same prescribed-motion scene in LAMMPS (Debian's lammps package) and in granudamp, one
-# core each, run at the same time (pinned to cores 0 and 1) for each seed; prints both
-# throughputs, their ratio, and both mean input powers with their spread over the seeds.
+# core each, run at the same time (pinned to cores 0 and 1) for each seed, from the same
+# initial spheres; prints both throughputs, their ratio, and both mean input powers with their
+# spread over the seeds. granudamp runs twice: with LAMMPS's slip rule
+# (contact.slip_spring = coulomb_less_dashpot, the matched model) and with its default.
 # Not run in CI. Usage: bench/peers/lammps_side_by_side.sh [OUTDIR]
 # Environment: SEEDS ("1 2 3"), SETTLE (0.3 s), SHAKE (3.0 s), PERIODS (22, the window).
 set -euo pipefail
@@ -26,15 +28,18 @@ lammps_core=0
 granudamp_core=$((cores > 1 ? 1 : 0))
 
 for seed in $seeds; do
-  python3 "$here/place_spheres.py" "$seed" 200 0.003 0.058 0.038 0.038 > "$out/atoms_$seed.lmp"
+  python3 "$here/export_placement.py" "$root/build/granudamp" "$root/cases/bench_scene.json" \
+    "$seed" "$out/placement_$seed" > "$out/atoms_$seed.lmp"
   (cd "$out" && OMP_NUM_THREADS=1 taskset -c $lammps_core lmp -in "$here/shaken_bed.lmp" \
      -var seed "$seed" -var atoms "atoms_$seed.lmp" -var settle "$settle" -var shake "$shake" \
      -var window "$window" -log "lammps_$seed.log" -screen none) &
   lammps=$!
-  taskset -c $granudamp_core "$root/build/granudamp" run "$root/cases/bench_scene.json" \
-    --out "$out/granudamp_$seed" --set excitation.mode='"prescribed"' --set time.step=2e-6 \
-    --set time.settle="$settle" --set time.duration="$shake" --set time.window="$window" \
-    --set particles.seed="$seed" > /dev/null
+  for rule in coulomb_less_dashpot coulomb; do
+    taskset -c $granudamp_core "$root/build/granudamp" run "$root/cases/bench_scene.json" \
+      --out "$out/granudamp_${rule}_$seed" --set excitation.mode='"prescribed"' --set time.step=2e-6 \
+      --set time.settle="$settle" --set time.duration="$shake" --set time.window="$window" \
+      --set particles.seed="$seed" --set contact.slip_spring="\"$rule\"" > /dev/null
+  done
   wait $lammps
 done
 
@@ -49,20 +54,28 @@ for seed in seeds:
     value = lambda key: float(re.search(key + r" ([0-9.eE+-]+)", log).group(1))
     start = [l.split() for l in open(f"{out}/boundary_{seed}.txt") if not l.startswith("#")][0]
     power = (value("END_VWPX") - float(start[1])) / value("WINDOW_SECONDS") - value("MEAN_PXAW")
-    g = json.load(open(f"{out}/granudamp_{seed}/result.json"))
-    rows.append((seed, atoms * steps / seconds, g["particle_steps_per_second"], power, g["power_input"]))
+    g = json.load(open(f"{out}/granudamp_coulomb_less_dashpot_{seed}/result.json"))
+    d = json.load(open(f"{out}/granudamp_coulomb_{seed}/result.json"))
+    rows.append((seed, atoms * steps / seconds, g["particle_steps_per_second"], power,
+                 g["power_input"], d["power_input"], d["particle_steps_per_second"]))
 
 def spread(values):
     return statistics.stdev(values) if len(values) > 1 else 0.0
 
-print(f"{'seed':>4} {'LAMMPS p-steps/s':>17} {'granudamp p-steps/s':>20} {'ratio':>6} {'LAMMPS P [mW]':>14} {'granudamp P [mW]':>17}")
-for seed, lps, gps, lp, gp in rows:
-    print(f"{seed:>4} {lps:17.3e} {gps:20.3e} {gps / lps:6.2f} {1e3 * lp:14.3f} {1e3 * gp:17.3f}")
-lps = [r[1] for r in rows]; gps = [r[2] for r in rows]; lp = [r[3] for r in rows]; gp = [r[4] for r in rows]
-print(f"mean {statistics.mean(lps):17.3e} {statistics.mean(gps):20.3e} {statistics.mean(gps) / statistics.mean(lps):6.2f} "
-      f"{1e3 * statistics.mean(lp):8.3f} +- {1e3 * spread(lp):.3f} {1e3 * statistics.mean(gp):9.3f} +- {1e3 * spread(gp):.3f}")
+print(f"{'seed':>4} {'LAMMPS p-steps/s':>17} {'granudamp p-steps/s':>20} {'ratio':>6} "
+      f"{'LAMMPS P [mW]':>14} {'granudamp P [mW]':>17} {'default rule P [mW]':>20}")
+for seed, lps, gps, lp, gp, dp, dps in rows:
+    print(f"{seed:>4} {lps:17.3e} {gps:20.3e} {gps / lps:6.2f} {1e3 * lp:14.3f} {1e3 * gp:17.3f} {1e3 * dp:20.3f}")
+column = lambda k: [r[k] for r in rows]
+lps, gps, lp, gp, dp, dps = column(1), column(2), column(3), column(4), column(5), column(6)
+mw = lambda v: f"{1e3 * statistics.mean(v):.3f} +- {1e3 * spread(v):.3f}"
+print(f"mean {statistics.mean(lps):17.3e} {statistics.mean(gps):20.3e} "
+      f"{statistics.mean(gps) / statistics.mean(lps):6.2f}   LAMMPS {mw(lp)}  granudamp {mw(gp)}  "
+      f"default rule {mw(dp)} (standard deviations over {len(rows)} seeds)")
 summary = {"seeds": seeds, "window_seconds": window,
            "lammps_particle_steps_per_second": lps, "granudamp_particle_steps_per_second": gps,
-           "lammps_power_input": lp, "granudamp_power_input": gp}
+           "lammps_power_input": lp, "granudamp_power_input": gp,
+           "granudamp_default_slip_rule_power_input": dp,
+           "granudamp_default_slip_rule_particle_steps_per_second": dps}
 json.dump(summary, open(f"{out}/side_by_side.json", "w"), indent=1)
 PY
