@@ -165,6 +165,7 @@ BenchSample runSceneSample(const BenchOptions& options, const LoadedCase& loaded
                 {"energy_balance_error", r.balance.relativeError},
                 {"max_overlap_ratio", r.maxOverlapRatio}};
       writeFileAtomically(file.string(), record.dump(1) + "\n");
+      s.simulated = 1;
     } catch (const SimulationError& e) {
       s.failure = e.what();
       return s;
@@ -198,6 +199,7 @@ BenchSample runResponseSample(const BenchOptions& options, const json& study,
     s.failure = outcome.failures.front();
     return s;
   }
+  s.simulated = outcome.ran;
   x.clear();
   for (const StudyPointRecord* p : sortedPoints(outcome, 0, SweepDirection::Up)) {
     x.push_back(p->x);
@@ -496,6 +498,15 @@ int runBench(const BenchOptions& options) {
 
   judgeLadder(scene);
   judgeLadder(response);
+  int simulated = 0, samples = 0;
+  for (const BenchLadder* l : {&scene, &response}) {
+    for (const BenchResult& r : l->results) {
+      for (const BenchSample& sample : r.samples) {
+        simulated += sample.simulated;
+        ++samples;
+      }
+    }
+  }
   printLadder(scene);
   printLadder(response);
 
@@ -535,7 +546,8 @@ int runBench(const BenchOptions& options) {
   report["scene"]["png"] = scenePng;
   report["response"]["png"] = responsePng;
   writeFileAtomically((fs::path(options.outDir) / "bench.json").string(), report.dump(1) + "\n");
-  std::printf("wrote %s\n", (fs::path(options.outDir) / "bench.json").c_str());
+  std::printf("%d rung-seeds, %d runs or points simulated (the rest reused); wrote %s\n",
+              samples, simulated, (fs::path(options.outDir) / "bench.json").c_str());
   return status;
 }
 

@@ -42,6 +42,7 @@ struct BenchSample {  // one seed of one rung
   double particleSteps = 0.0;
   bool converged = true;       // response: every point steady
   std::string failure;         // non-empty: the run failed (instability), with the diagnosis
+  int simulated = 0;           // runs (scene) or points (response) computed now, not reused
 };
 
 struct BenchResult {

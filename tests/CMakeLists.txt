@@ -33,6 +33,7 @@ granudamp_test(verify_bed verification verify_bed.cpp)
 
 granudamp_cli_test(cli_test cli cli_test.cpp)
 granudamp_cli_test(study_test study study_test.cpp)
+granudamp_cli_test(bench_test study bench_test.cpp)
 
 granudamp_test(unit_contact unit unit_contact.cpp)
 granudamp_test(unit_neighbor unit unit_neighbor.cpp)

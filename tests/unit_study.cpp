@@ -7,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "bench.hpp"
 #include "peak_search.hpp"
 #include "scene_builders.hpp"
 #include "steady_state.hpp"
@@ -237,6 +238,83 @@ TEST(PeakSearch, MaximumAtTheEndOfTheRangeIsReportedUnbracketed) {
   EXPECT_FALSE(r.bracketed);
   EXPECT_EQ(r.frequency, 9.5);
   EXPECT_EQ(r.evaluations, 4);
+}
+
+}  // namespace
+}  // namespace granudamp
+
+namespace granudamp {
+namespace {
+
+BenchResult rung(const std::string& label, std::vector<std::vector<double>> seedValues,
+                 double seconds) {
+  BenchResult r;
+  r.rung.label = label;
+  r.rung.reference = label == "reference";
+  int seed = 1;
+  for (std::vector<double>& v : seedValues) {
+    BenchSample s;
+    s.seed = seed++;
+    s.values = std::move(v);
+    s.seconds = seconds;
+    s.particleSteps = 1e6 * seconds;
+    r.samples.push_back(std::move(s));
+  }
+  return r;
+}
+
+// The ladder's arithmetic on made-up samples: means, relative standard errors, errors
+// against the reference, the Pareto front, the cheapest rung within a tolerance.
+TEST(BenchLadder, ErrorsSpreadsAndParetoFront) {
+  BenchLadder l;
+  l.name = "scene";
+  l.results.push_back(rung("reference", {{1.00}, {1.02}}, 10.0));  // mean 1.01, se 0.01
+  l.results.push_back(rung("close", {{1.03}, {1.03}}, 5.0));       // 2% off, no spread
+  l.results.push_back(rung("far", {{1.21}, {1.21}}, 1.0));         // 19.8% off, cheapest
+  l.results.push_back(rung("dominated", {{1.11}, {1.11}}, 6.0));   // slower and worse than close
+  judgeLadder(l);
+  EXPECT_NEAR(l.results[0].spread, 0.01 / 1.01, 1e-12);
+  EXPECT_NEAR(l.results[1].error, 0.02 / 1.01, 1e-12);
+  EXPECT_NEAR(l.results[1].uncertainty, 0.01 / 1.01, 1e-12);  // hypot(0, reference spread)
+  EXPECT_NEAR(l.results[2].error, 0.20 / 1.01, 1e-12);
+  EXPECT_TRUE(l.results[0].pareto);
+  EXPECT_TRUE(l.results[1].pareto);
+  EXPECT_TRUE(l.results[2].pareto);
+  EXPECT_FALSE(l.results[3].pareto);
+  EXPECT_EQ(cheapestWithin(l, 0.05), 1);   // 1.98% + 0.99% <= 5%
+  EXPECT_EQ(cheapestWithin(l, 0.025), 0);  // only the reference (0 + 0.99%)
+  EXPECT_EQ(cheapestWithin(l, 0.005), -1);
+  EXPECT_DOUBLE_EQ(l.results[1].particleStepsPerSecond, 1e6);
+}
+
+// A response: the error is the larger of the curve's mean deviation and the peak's, and the
+// peak frequency moves with the mean curve's maximum.
+TEST(BenchLadder, ResponseCountsThePeak) {
+  BenchLadder l;
+  l.name = "response";
+  l.x = {11.0, 11.5, 12.0};
+  l.results.push_back(rung("reference", {{1.0, 2.0, 1.0}}, 10.0));
+  l.results.push_back(rung("shifted", {{1.0, 1.0, 2.4}}, 1.0));
+  judgeLadder(l);
+  const BenchResult& r = l.results[1];
+  EXPECT_NEAR(r.curveError, (0.0 + 0.5 + 1.4) / 3.0, 1e-12);
+  EXPECT_NEAR(r.peakError, 0.2, 1e-12);
+  EXPECT_NEAR(r.error, r.curveError, 1e-12);
+  EXPECT_DOUBLE_EQ(r.peakFrequency, 12.0);
+  EXPECT_DOUBLE_EQ(r.peakFrequencyError, 0.5);
+}
+
+// A rung with a failed seed is failed: never on the front, never chosen.
+TEST(BenchLadder, FailedRungsAreNeitherOnTheFrontNorChosen) {
+  BenchLadder l;
+  l.name = "scene";
+  l.results.push_back(rung("reference", {{1.0}, {1.0}}, 10.0));
+  l.results.push_back(rung("unstable", {{1.0}, {1.0}}, 0.5));
+  l.results[1].samples[1].failure = "unstable simulation: ...";
+  judgeLadder(l);
+  EXPECT_TRUE(l.results[1].failed);
+  EXPECT_FALSE(l.results[1].pareto);
+  EXPECT_EQ(cheapestWithin(l, 0.5), 0);
 }
 
 }  // namespace

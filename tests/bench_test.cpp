@@ -1,0 +1,71 @@
+// `granudamp bench --quick` end to end: both ladders, bench.json's table, the plots, reuse of
+// finished runs, and refused input. The ladder's numbers are not judged here (quick runs are
+// too short to mean anything); judgeLadder's arithmetic is tested in unit_study.
+#include <nlohmann/json.hpp>
+
+#include "cli_fixture.hpp"
+
+namespace granudamp_test {
+namespace {
+
+using nlohmann::json;
+
+TEST_F(Cli, QuickBenchWritesBothLaddersAndPlots) {
+  const Outcome r = granudamp("bench --quick --jobs 2 --out " + (dir_ / "b").string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const json bench = json::parse(slurp(dir_ / "b" / "bench.json"));
+  for (const char* ladder : {"scene", "response"}) {
+    const json& l = bench[ladder];
+    ASSERT_GE(l["rungs"].size(), 8u) << ladder;
+    const json& reference = l["rungs"][0];
+    EXPECT_TRUE(reference["reference"].get<bool>());
+    EXPECT_EQ(reference["error"].get<double>(), 0.0);
+    bool paper = false, preview = false, pareto = false;
+    for (const json& rung : l["rungs"]) {
+      EXPECT_FALSE(rung["failed"].get<bool>()) << rung["label"];
+      EXPECT_EQ(rung["samples"].size(), 2u);
+      EXPECT_GT(rung["seconds"].get<double>(), 0.0);
+      EXPECT_GT(rung["particle_steps_per_second"].get<double>(), 0.0);
+      EXPECT_GE(rung["error"].get<double>(), 0.0);
+      paper = paper || rung["preset"] == "paper";
+      preview = preview || rung["preset"] == "preview";
+      pareto = pareto || rung["pareto"].get<bool>();
+    }
+    EXPECT_TRUE(paper && preview && pareto) << ladder;
+    EXPECT_TRUE(fs::exists(dir_ / "b" / l["png"].get<std::string>())) << ladder;
+  }
+  EXPECT_NE(r.out.find("cheapest within 5%"), std::string::npos);
+  // A rerun reuses every run: the same values and errors. (Times may differ where two rungs
+  // share a point, the first of a sweep: both ran it, and the cache keeps one of the times.)
+  const Outcome again = granudamp("bench --quick --jobs 2 --out " + (dir_ / "b").string());
+  ASSERT_EQ(again.exitCode, 0) << again.err;
+  EXPECT_NE(again.out.find(", 0 runs or points simulated"), std::string::npos) << again.out;
+  const json second = json::parse(slurp(dir_ / "b" / "bench.json"));
+  for (const char* ladder : {"scene", "response"}) {
+    ASSERT_EQ(second[ladder]["rungs"].size(), bench[ladder]["rungs"].size());
+    for (std::size_t k = 0; k < bench[ladder]["rungs"].size(); ++k) {
+      const json& a = bench[ladder]["rungs"][k];
+      const json& b = second[ladder]["rungs"][k];
+      EXPECT_EQ(a["label"], b["label"]);
+      EXPECT_EQ(a["rms_displacement"], b["rms_displacement"]) << a["label"];
+      EXPECT_EQ(a["error"], b["error"]) << a["label"];
+    }
+  }
+}
+
+TEST_F(Cli, BenchRefusesBadInputAndWritesNothing) {
+  const std::string out = (dir_ / "b").string();
+  Outcome r = granudamp("bench --quick --out " + out + " --set contact.frictoin=0.3");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("contact.frictoin"), std::string::npos) << r.err;
+  r = granudamp("bench --quick --out " + out + " --set fidelity=paper");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("fidelity"), std::string::npos) << r.err;
+  r = granudamp("bench --quick --out " + out + " --scene " + (dir_ / "missing.json").string());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace granudamp_test
