@@ -218,17 +218,10 @@ int benchCommand(BenchOptions options, int jobs) {
   if (options.responseStudy.empty()) {
     options.responseStudy = (fs::path(casesDirectory()) / "bench_response.json").string();
   }
-  for (const std::string& o : options.overrides) {
-    if (isStudyKey(o.substr(0, o.find('=')))) {
-      throw BadInput("bench: --set " + o + ": only case keys; the ladders set the study keys");
-    }
-  }
-  // Checked before anything is written: the scene case and the response study with --set.
-  loadCase(options.sceneCase, options.overrides);
-  loadStudy(options.responseStudy, options.overrides);
-  prepareOutputDirectory(options.outDir);
   options.jobs = defaultJobs(jobs);
-  return runBench(options);
+  const BenchPlan plan = planBench(options);  // every rung checked before anything is written
+  prepareOutputDirectory(options.outDir);
+  return runBench(plan);
 }
 
 int validateCommand(const std::string& casePath, const std::vector<std::string>& overrides) {

@@ -77,6 +77,11 @@ void BM_ScaledTroughStep(benchmark::State& state) {
       rebuilds > 0 ? static_cast<double>(state.iterations()) / static_cast<double>(rebuilds) : 0.0;
   state.counters["neighbor_share"] = (after.neighbor - before.neighbor) / total;
   state.counters["pair_share"] = (after.pairContacts - before.pairContacts) / total;
+  // Contacts per particle at the end, and the time per contact evaluation (all stages).
+  const double contacts = static_cast<double>(world.contactCount());
+  state.counters["contacts_per_particle"] = contacts / count;
+  state.counters["ns_per_contact"] =
+      1e9 * total / static_cast<double>(state.iterations()) / std::max(contacts, 1.0);
 }
 
 void BM_Table1Step(benchmark::State& state) { runSteps(state, 1.0); }

@@ -71,7 +71,7 @@ template <class Model>
     if constexpr (Model::kDamping) ft -= (c.dampT * quarterDelta) * vt;
     const double cap = c.mu * normal;
     const double ft2 = ft.squaredNorm();
-    if (ft2 > cap * cap) {  // slip: Coulomb force, the spring holds exactly the limit
+    if (ft2 > cap * cap) {  // slip: Coulomb force; the spring is reset to hold the limit
       ft *= cap / std::sqrt(ft2);
       xi = -ft / kt;
       // LAMMPS's rule (slipDashpot = 1): spring and dashpot together hold the limit.

@@ -17,7 +17,7 @@ void NeighborList::configure(const CavityGeometry& cavity, double maxRadius, dou
 }
 
 bool NeighborList::needsRebuild(const Matrix3X& position, double cavityX) const {
-  if (position.cols() != positionAtBuild_.cols()) return true;
+  if (stale_ || position.cols() != positionAtBuild_.cols()) return true;
   const double limit = 0.25 * skin_ * skin_;  // (skin / 2)^2
   const Vec3 shift(cavityX - cavityXAtBuild_, 0.0, 0.0);
   return (((position - positionAtBuild_).colwise() - shift).colwise().squaredNorm().array() >
@@ -87,6 +87,7 @@ void NeighborList::renumber(const std::vector<int>& newIndexOf) {
     touching.push_back(1);
   }
   for (int i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
+  stale_ = true;  // the pairs out of contact are gone: rebuild before use
 }
 
 void NeighborList::rebuild(const ParticleStore& particles, double cavityX) {
@@ -152,6 +153,7 @@ void NeighborList::rebuild(const ParticleStore& particles, double cavityX) {
   }
   positionAtBuild_ = particles.position;
   cavityXAtBuild_ = cavityX;
+  stale_ = false;
   ++rebuildCount;
 }
 

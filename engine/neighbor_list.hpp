@@ -25,7 +25,8 @@ class NeighborList {
   const std::vector<int>& cellOrder(const ParticleStore& particles, double cavityX);
   // After the particles were renumbered (newIndexOf[old] = new): keeps the pairs in contact
   // with their history (a pair whose ends swap roles has its tangential state negated), so
-  // that the next rebuild carries it over. Entries out of contact are dropped.
+  // that the next rebuild carries it over. Entries out of contact are dropped, so the list
+  // needs that rebuild (needsRebuild says so) before forces are computed from it.
   void renumber(const std::vector<int>& newIndexOf);
 
   // Half list in compressed rows: the neighbours j > i of particle i are
@@ -47,6 +48,7 @@ class NeighborList {
   int cells_[3] = {1, 1, 1};
   Matrix3X positionAtBuild_;
   double cavityXAtBuild_ = 0.0;
+  bool stale_ = false;  // renumbered since the last build
   // Scratch kept between rebuilds so that steady state does not allocate.
   std::vector<int> cellStart_, cellOfParticle_, particlesByCell_;
   std::vector<int> oldOffsets_, oldNeighbors_;

@@ -496,6 +496,12 @@ std::string World::phaseStage(const char* stage) const {
   return std::string(drive_ == CavityDrive::Held ? "settling" : "excitation") + ", " + stage;
 }
 
+long World::contactCount() const {
+  long count = std::count(neighbors_.touching.begin(), neighbors_.touching.end(), 1);
+  for (const unsigned char bits : wallTouching_) count += __builtin_popcount(bits);
+  return count;
+}
+
 int World::particlesOutside() const {
   return static_cast<int>(std::count(outside_.begin(), outside_.end(), 1));
 }

@@ -71,6 +71,8 @@ class World {
   double maxOverlapRatio() const { return maxOverlapRatio_; }
   int particlesOutside() const;
   long neighborRebuilds() const { return neighbors_.rebuildCount; }
+  // Contacts now: touching pairs plus particle-wall contacts (benchmarks: cost per contact).
+  long contactCount() const;
 
  private:
   using AnyModel = std::variant<ContactModel<false, TangentialModel::None>,

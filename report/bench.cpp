@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <exception>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -37,8 +38,9 @@ BenchRung rung(std::string group, std::string label, json set, std::string prese
 }  // namespace
 
 const std::vector<BenchRung>& sceneRungs() {
-  // Every rung changes one thing from the paper preset's step (50 steps per contact), except
-  // the time-step ladder itself; the reference halves that step again.
+  // The reference resolves each contact with 100 steps. The time-step rungs change the step;
+  // the softer-contact rungs the stiffness and the step (the point of softer springs); the
+  // others one thing from the paper preset's 50 steps per contact.
   static const std::vector<BenchRung> rungs = [] {
     std::vector<BenchRung> r;
     r.push_back(rung("reference", "100 steps/contact", {{"time.steps_per_contact", 100}}, "", true));
@@ -107,17 +109,30 @@ std::vector<std::string> assignments(const json& set) {
   return out;
 }
 
-// Runs task(k) for k in [0, count) on `jobs` threads, in order of k as threads free up.
+// Runs task(k) for k in [0, count) on `jobs` threads, in order of k as threads free up. The
+// first exception stops the handing out of tasks and is rethrown once all threads are done
+// (what finished before is cached).
 template <class Task>
 void parallelFor(int count, int jobs, const Task& task) {
   std::atomic<int> next{0};
+  std::exception_ptr failure;
+  std::mutex failureLock;
   std::vector<std::thread> pool;
   for (int t = 0; t < std::min(jobs, count); ++t) {
     pool.emplace_back([&] {
-      for (int k; (k = next.fetch_add(1)) < count;) task(k);
+      for (int k; (k = next.fetch_add(1)) < count;) {
+        try {
+          task(k);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(failureLock);
+          if (!failure) failure = std::current_exception();
+          next = count;
+        }
+      }
     });
   }
   for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
 }
 
 // The case overrides of one scene run: the user's, the quick times, the rung, the seed.
@@ -141,6 +156,9 @@ std::vector<std::string> sceneOverrides(const BenchOptions& options, const Bench
   return o;
 }
 
+const std::vector<const char*> kSceneRecordKeys = {"rms_displacement", "wall_seconds",
+                                                   "particle_steps"};
+
 BenchSample runSceneSample(const BenchOptions& options, const LoadedCase& loaded, int seed) {
   BenchSample s;
   s.seed = seed;
@@ -154,7 +172,10 @@ BenchSample runSceneSample(const BenchOptions& options, const LoadedCase& loaded
       record = json();  // damaged: run it again
     }
   }
-  if (!record.contains("rms_displacement")) {
+  const bool complete = std::all_of(
+      kSceneRecordKeys.begin(), kSceneRecordKeys.end(),
+      [&](const char* key) { return record.contains(key) && record[key].is_number(); });
+  if (!complete) {
     try {
       const RunResult r = runSimulation(loaded.scene);
       record = {{"rms_displacement", r.rmsDisplacement},
@@ -177,8 +198,9 @@ BenchSample runSceneSample(const BenchOptions& options, const LoadedCase& loaded
   return s;
 }
 
-BenchSample runResponseSample(const BenchOptions& options, const json& study,
-                              const BenchRung& rung, int seed, std::vector<double>& x) {
+// The study overrides of one response run: the user's, the quick settings, the rung, the seed.
+std::vector<std::string> responseOverrides(const BenchOptions& options, const BenchRung& rung,
+                                           int seed) {
   std::vector<std::string> o = options.overrides;
   if (options.quick) {
     for (const char* q : {"x.values=[11.25]", "steady_state.max_time=0.3", "time.settle=0.02"}) {
@@ -187,8 +209,11 @@ BenchSample runResponseSample(const BenchOptions& options, const json& study,
   }
   for (std::string& a : assignments(rung.set)) o.push_back(std::move(a));
   o.push_back("particles.seed=" + std::to_string(seed));
-  const StudyPlan plan = resolveStudy(study, options.responseStudy,
-                                      fs::path(options.responseStudy).parent_path().string(), o);
+  return o;
+}
+
+BenchSample runResponseSample(const BenchOptions& options, const StudyPlan& plan, int seed,
+                              std::vector<double>& x) {
   StudyOptions so;
   so.outDir = (fs::path(options.outDir) / "response").string();
   so.jobs = 1;
@@ -205,9 +230,8 @@ BenchSample runResponseSample(const BenchOptions& options, const json& study,
     x.push_back(p->x);
     const json& r = p->outcome;
     s.values.push_back(r["rms_displacement"].get<double>());
-    const double wall = r["wall_seconds"].get<double>();
-    s.seconds += wall;
-    s.particleSteps += r.value("particle_steps_per_second", 0.0) * wall;
+    s.seconds += r["wall_seconds"].get<double>();
+    s.particleSteps += r["particle_count"].get<double>() * r["steps"].get<double>();
     s.converged = s.converged && r["converged"].get<bool>();
   }
   return s;
@@ -225,9 +249,12 @@ void summarize(BenchResult& r) {
   for (const BenchSample& s : r.samples) {
     if (s.failure.empty()) ok.push_back(&s);
   }
-  r.failed = ok.empty() || ok.size() < r.samples.size();
-  if (ok.empty()) return;
-  const std::size_t values = ok.front()->values.size();
+  const std::size_t values = ok.empty() ? 0 : ok.front()->values.size();
+  const bool sameLength = std::all_of(ok.begin(), ok.end(), [&](const BenchSample* sample) {
+    return sample->values.size() == values;
+  });
+  r.failed = ok.empty() || ok.size() < r.samples.size() || !sameLength || values == 0;
+  if (r.failed) return;
   r.mean.assign(values, 0.0);
   std::vector<double> spreads;
   for (std::size_t v = 0; v < values; ++v) {
@@ -260,7 +287,9 @@ void judgeLadder(BenchLadder& ladder) {
   for (BenchResult& r : ladder.results) summarize(r);
   const BenchResult& ref = ladder.results.front();
   for (BenchResult& r : ladder.results) {
-    if (r.failed || ref.failed || r.mean.size() != ref.mean.size() || ref.mean.empty()) continue;
+    r.judged = !r.failed && !ref.failed && r.mean.size() == ref.mean.size() &&
+               (ladder.x.empty() || ladder.x.size() == ref.mean.size());
+    if (!r.judged) continue;
     std::vector<double> deviations;
     for (std::size_t v = 0; v < r.mean.size(); ++v) {
       deviations.push_back(std::abs(r.mean[v] - ref.mean[v]) / ref.mean[v]);
@@ -277,9 +306,9 @@ void judgeLadder(BenchLadder& ladder) {
     r.uncertainty = &r == &ref ? r.spread : std::hypot(r.spread, ref.spread);
   }
   for (BenchResult& r : ladder.results) {
-    if (r.failed) continue;
+    if (!r.judged) continue;
     r.pareto = std::none_of(ladder.results.begin(), ladder.results.end(), [&](const BenchResult& o) {
-      return !o.failed && &o != &r && o.seconds <= r.seconds && o.error <= r.error &&
+      return o.judged && &o != &r && o.seconds <= r.seconds && o.error <= r.error &&
              (o.seconds < r.seconds || o.error < r.error);
     });
   }
@@ -289,7 +318,7 @@ int cheapestWithin(const BenchLadder& ladder, double tolerance) {
   int best = -1;
   for (std::size_t k = 0; k < ladder.results.size(); ++k) {
     const BenchResult& r = ladder.results[k];
-    if (r.failed || r.error + r.uncertainty > tolerance) continue;
+    if (!r.judged || r.error + r.uncertainty > tolerance) continue;
     if (best < 0 || r.seconds < ladder.results[best].seconds) best = static_cast<int>(k);
   }
   return best;
@@ -319,8 +348,9 @@ json ladderJson(const BenchLadder& ladder) {
               {"failed", r.failed},
               {"seconds", r.seconds},
               {"particle_steps_per_second", r.particleStepsPerSecond},
-              {"error", r.error},
-              {"uncertainty", r.uncertainty},
+              {"judged", r.judged},
+              {"error", r.judged ? json(r.error) : json()},
+              {"uncertainty", r.judged ? json(r.uncertainty) : json()},
               {"spread", r.spread},
               {"pareto", r.pareto},
               {"samples", samples}};
@@ -358,7 +388,7 @@ void plotLadder(const BenchLadder& ladder, const std::string& title, const std::
   std::vector<std::string> groups;
   double tMin = INFINITY, tMax = 0.0, eMax = 0.0;
   for (const BenchResult& r : ladder.results) {
-    if (r.failed) continue;
+    if (!r.judged) continue;
     if (std::find(groups.begin(), groups.end(), r.rung.group) == groups.end()) {
       groups.push_back(r.rung.group);
     }
@@ -370,10 +400,10 @@ void plotLadder(const BenchLadder& ladder, const std::string& title, const std::
   const auto percent = [&](double e) { return 100.0 * std::max(e, kFloor); };
   for (const std::string& g : groups) {
     PlotSeries s;
-    s.label = g == "reference" ? "reference (error 0, on the axis)" : g;
+    s.label = g == "reference" ? "reference (error 0)" : g;
     s.pointsOnly = true;
     for (const BenchResult& r : ladder.results) {
-      if (r.failed || r.rung.group != g) continue;
+      if (!r.judged || r.rung.group != g) continue;
       s.x.push_back(r.seconds);
       s.y.push_back(percent(r.error));
       if (!r.rung.preset.empty()) spec.labels.push_back({r.seconds, percent(r.error), r.rung.preset + " preset"});
@@ -398,7 +428,7 @@ void plotLadder(const BenchLadder& ladder, const std::string& title, const std::
   spec.xMin = tMin / 1.5;
   spec.xMax = tMax * 1.5;
   PlotSeries noise;
-  noise.label = "seed spread of the reference";
+  noise.label = "reference spread";
   noise.lineOnly = true;
   noise.dashed = true;
   noise.x = {spec.xMin, spec.xMax};
@@ -415,8 +445,9 @@ void printLadder(const BenchLadder& ladder) {
               ladder.results.front().mean.size(), ladder.results.front().rung.label.c_str());
   std::printf("  %-52s %10s %12s %9s %9s %s\n", "rung", "seconds", "p-steps/s", "error%", "+-%", "");
   for (const BenchResult& r : ladder.results) {
-    if (r.failed) {
-      std::printf("  %-52s failed\n", r.rung.label.c_str());
+    if (!r.judged) {
+      std::printf("  %-52s %s\n", r.rung.label.c_str(),
+                  r.failed ? "failed" : "not judged (the reference failed)");
       continue;
     }
     std::printf("  %-52s %10.2f %12.3g %9.2f %9.2f %s%s\n", r.rung.label.c_str(), r.seconds,
@@ -432,68 +463,90 @@ void printLadder(const BenchLadder& ladder) {
 
 }  // namespace
 
-int runBench(const BenchOptions& options) {
-  // Everything is loaded (and so checked) before anything runs.
-  const LoadedCase referenceScene = loadCase(options.sceneCase, options.overrides);
+BenchPlan planBench(const BenchOptions& options) {
+  // Keys every rung sets (a --set of one would never apply) or that would make rungs equal
+  // (a fixed time.step voids the steps-per-contact ladder). Keys that some rungs set (friction,
+  // alpha, the tangential law, ...) apply to all the others, the reference included.
+  const std::vector<std::string> ladderKeys = {"particles.seed", "time.step",
+                                               "time.steps_per_contact"};
+  for (const std::string& o : options.overrides) {
+    const std::string key = o.substr(0, o.find('='));
+    if (std::find(ladderKeys.begin(), ladderKeys.end(), key) != ladderKeys.end() ||
+        isStudyKey(key)) {
+      throw CaseError({"bench: --set " + o + ": the ladders set '" + key + "' themselves"});
+    }
+  }
+  BenchPlan plan{options, loadCase(options.sceneCase, options.overrides), {}, {}};
+  for (std::size_t k = 0; k < sceneRungs().size(); ++k) {
+    const std::vector<int> s = seeds(options.quick, "scene");
+    for (std::size_t slot = 0; slot < s.size(); ++slot) {
+      plan.sceneRuns.push_back(
+          {static_cast<int>(k), static_cast<int>(slot), s[slot],
+           loadCase(options.sceneCase, sceneOverrides(options, sceneRungs()[k], s[slot],
+                                                      plan.referenceScene.derived))});
+    }
+  }
   const json study = readJsonFile(options.responseStudy);
+  const std::string directory = fs::path(options.responseStudy).parent_path().string();
+  for (std::size_t k = 0; k < responseRungs().size(); ++k) {
+    const std::vector<int> s = seeds(options.quick, "response");
+    for (std::size_t slot = 0; slot < s.size(); ++slot) {
+      plan.responseRuns.push_back(
+          {static_cast<int>(k), static_cast<int>(slot), s[slot],
+           resolveStudy(study, options.responseStudy, directory,
+                        responseOverrides(options, responseRungs()[k], s[slot]))});
+    }
+  }
+  return plan;
+}
+
+int runBench(const BenchPlan& plan) {
+  const BenchOptions& options = plan.options;
   BenchLadder scene, response;
   scene.name = "scene";
   response.name = "response";
-  std::vector<LoadedCase> sceneCases;
-  std::vector<std::pair<int, int>> sceneTasks;  // (rung, seed)
-  for (std::size_t k = 0; k < sceneRungs().size(); ++k) {
-    scene.results.emplace_back().rung = sceneRungs()[k];
-    for (const int seed : seeds(options.quick, "scene")) {
-      sceneCases.push_back(loadCase(options.sceneCase, sceneOverrides(options, sceneRungs()[k],
-                                                                      seed, referenceScene.derived)));
-      sceneTasks.emplace_back(static_cast<int>(k), seed);
-      scene.results.back().samples.push_back({});
-    }
-  }
-  std::vector<std::pair<int, int>> responseTasks;
-  for (std::size_t k = 0; k < responseRungs().size(); ++k) {
-    response.results.emplace_back().rung = responseRungs()[k];
-    for (const int seed : seeds(options.quick, "response")) {
-      responseTasks.emplace_back(static_cast<int>(k), seed);
-      response.results.back().samples.push_back({});
-    }
-  }
+  for (const BenchRung& r : sceneRungs()) scene.results.emplace_back().rung = r;
+  for (const BenchRung& r : responseRungs()) response.results.emplace_back().rung = r;
+  for (const auto& run : plan.sceneRuns) scene.results[run.rung].samples.emplace_back();
+  for (const auto& run : plan.responseRuns) response.results[run.rung].samples.emplace_back();
   fs::create_directories(fs::path(options.outDir) / "scene");
 
-  // Costliest first, so that the pool does not end on one long run.
-  std::vector<int> order(sceneTasks.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return sceneCases[a].scene.time.step < sceneCases[b].scene.time.step;
-  });
   std::mutex print;
-  std::atomic<int> done{0};
-  parallelFor(static_cast<int>(order.size()), options.jobs, [&](int k) {
-    const int task = order[k];
-    const auto [rung, seed] = sceneTasks[task];
-    const std::size_t slot = static_cast<std::size_t>(task % seeds(options.quick, "scene").size());
-    BenchSample s = runSceneSample(options, sceneCases[task], seed);
+  int done = 0;
+  // Stores a finished sample and logs it (under the lock: several threads finish at once).
+  const auto record = [&](BenchLadder& ladder, int rung, int slot, int seed, std::size_t total,
+                          BenchSample s) {
     std::lock_guard<std::mutex> lock(print);
-    std::fprintf(stderr, "bench scene %d/%zu: %s, seed %d: %s\n", ++done, order.size(),
-                 sceneRungs()[rung].label.c_str(), seed,
+    std::fprintf(stderr, "bench %s %d/%zu: %s, seed %d: %s\n", ladder.name.c_str(), ++done,
+                 total, ladder.results[rung].rung.label.c_str(), seed,
                  s.failure.empty() ? (std::to_string(s.seconds) + " s").c_str() : s.failure.c_str());
-    scene.results[rung].samples[slot] = std::move(s);
+    ladder.results[rung].samples[slot] = std::move(s);
+  };
+  // Costliest first, so that the pool does not end on one long run.
+  std::vector<const BenchPlan::SceneRun*> order;
+  for (const auto& run : plan.sceneRuns) order.push_back(&run);
+  std::stable_sort(order.begin(), order.end(), [](const auto* a, const auto* b) {
+    return a->loaded.scene.time.step < b->loaded.scene.time.step;
+  });
+  parallelFor(static_cast<int>(order.size()), options.jobs, [&](int k) {
+    const BenchPlan::SceneRun& run = *order[k];
+    record(scene, run.rung, run.slot, run.seed, order.size(),
+           runSceneSample(options, run.loaded, run.seed));
   });
 
   done = 0;
-  std::vector<std::vector<double>> xs(responseTasks.size());
-  parallelFor(static_cast<int>(responseTasks.size()), options.jobs, [&](int task) {
-    const auto [rung, seed] = responseTasks[task];
-    const std::size_t slot = static_cast<std::size_t>(task % seeds(options.quick, "response").size());
-    BenchSample s = runResponseSample(options, study, responseRungs()[rung], seed, xs[task]);
-    std::lock_guard<std::mutex> lock(print);
-    std::fprintf(stderr, "bench response %d/%zu: %s, seed %d: %s\n", ++done, responseTasks.size(),
-                 responseRungs()[rung].label.c_str(), seed,
-                 s.failure.empty() ? (std::to_string(s.seconds) + " s").c_str() : s.failure.c_str());
-    response.results[rung].samples[slot] = std::move(s);
+  std::vector<std::vector<double>> xs(plan.responseRuns.size());
+  parallelFor(static_cast<int>(plan.responseRuns.size()), options.jobs, [&](int k) {
+    const BenchPlan::ResponseRun& run = plan.responseRuns[k];
+    record(response, run.rung, run.slot, run.seed, plan.responseRuns.size(),
+           runResponseSample(options, run.plan, run.seed, xs[k]));
   });
+  // Every rung sweeps the same x values (the study's); the first that ran gives them.
   for (const std::vector<double>& x : xs) {
-    if (!x.empty()) response.x = x;
+    if (!x.empty()) {
+      response.x = x;
+      break;
+    }
   }
 
   judgeLadder(scene);
@@ -542,7 +595,7 @@ int runBench(const BenchOptions& options) {
        "double only: a single-precision position loses the per-step motion of slow particles "
        "(float resolves 3e-9 m at 5 cm; v dt is 2e-9 m at 1 mm/s and dt = 2 us)"},
   };
-  report["scene"]["case"] = referenceScene.resolved;
+  report["scene"]["case"] = plan.referenceScene.resolved;
   report["scene"]["png"] = scenePng;
   report["response"]["png"] = responsePng;
   writeFileAtomically((fs::path(options.outDir) / "bench.json").string(), report.dump(1) + "\n");

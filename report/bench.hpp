@@ -13,6 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "case_loader.hpp"
+#include "study_plan.hpp"
+
 namespace granudamp {
 
 struct BenchOptions {
@@ -58,6 +61,7 @@ struct BenchResult {
   double particleStepsPerSecond = 0.0;
   bool pareto = false;          // no other rung is both faster and more accurate
   bool failed = false;
+  bool judged = false;          // compared with the reference (false: it or the reference failed)
 };
 
 struct BenchLadder {
@@ -71,9 +75,29 @@ void judgeLadder(BenchLadder& ladder);
 // The fastest rung whose error bound (error + uncertainty) is within `tolerance`; -1: none.
 int cheapestWithin(const BenchLadder& ladder, double tolerance);
 
+// Every run of a bench, loaded and checked.
+struct BenchPlan {
+  BenchOptions options;
+  LoadedCase referenceScene;  // the scene ladder's case with --set
+  struct SceneRun {
+    int rung, slot, seed;
+    LoadedCase loaded;
+  };
+  struct ResponseRun {
+    int rung, slot, seed;
+    StudyPlan plan;
+  };
+  std::vector<SceneRun> sceneRuns;
+  std::vector<ResponseRun> responseRuns;
+};
+
+// Loads every rung's case and study before anything is written; throws CaseError (exit 2)
+// on bad input, including --set of a key that a ladder sets itself.
+BenchPlan planBench(const BenchOptions& options);
+
 // Runs both ladders (reusing what DIR holds), writes bench.json and the PNGs; returns the
 // exit status (0, or 1 when a run or a plot failed).
-int runBench(const BenchOptions& options);
+int runBench(const BenchPlan& plan);
 
 nlohmann::json ladderJson(const BenchLadder& ladder);
 

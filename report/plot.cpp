@@ -115,6 +115,9 @@ std::string gnuplotScript(const PlotSpec& spec, const std::string& pngName) {
   gp << "set yrange [" << number(spec.yMin) << ":" << number(spec.yMax) << "]\n";
   // Log axes get ticks at 1, 2 and 5 of each decade: one label a decade is too few.
   const auto logTics = [&](const char* axis, double lo, double hi) {
+    if (!(lo > 0.0 && hi > lo)) {
+      throw PlotError(std::string("a logarithmic ") + axis + " axis needs 0 < min < max");
+    }
     gp << "set logscale " << axis << "\nset " << axis << "tics (";
     const char* separator = "";
     for (double decade = std::pow(10.0, std::floor(std::log10(lo))); decade <= hi; decade *= 10.0) {

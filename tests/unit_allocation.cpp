@@ -1,25 +1,39 @@
-// The step allocates nothing once the neighbour list has grown to its working size: a global
-// operator new that counts calls while a flag is up.
+// The step allocates nothing once the neighbour list has grown to its working size. malloc
+// itself is replaced here (glibc allows it), so both operator new and Eigen's allocations
+// (which call malloc) are counted while a flag is up.
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <cstdlib>
-#include <new>
+#include <cstddef>
 
 #include "scene_builders.hpp"
+
+extern "C" void* __libc_malloc(std::size_t);
+extern "C" void* __libc_calloc(std::size_t, std::size_t);
+extern "C" void* __libc_realloc(void*, std::size_t);
+extern "C" void __libc_free(void*);
 
 namespace {
 std::atomic<bool> counting{false};
 std::atomic<long> allocations{0};
+void count() {
+  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1);
+}
 }  // namespace
 
-void* operator new(std::size_t size) {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
+extern "C" void* malloc(std::size_t size) {
+  count();
+  return __libc_malloc(size);
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+extern "C" void* calloc(std::size_t n, std::size_t size) {
+  count();
+  return __libc_calloc(n, size);
+}
+extern "C" void* realloc(void* p, std::size_t size) {
+  count();
+  return __libc_realloc(p, size);
+}
+extern "C" void free(void* p) { __libc_free(p); }
 
 namespace granudamp {
 namespace {
@@ -34,8 +48,10 @@ void expectNoAllocationOnceSettled(const Scene& scene) {
   const long rebuildsBefore = world.neighborRebuilds();
   allocations = 0;
   counting = true;
-  ::operator delete(::operator new(16));  // the hook counts (a direct call is never elided)
-  ASSERT_EQ(allocations.exchange(0), 1);
+  ::operator delete(::operator new(16));  // the hooks count (a direct call is never elided)
+  Eigen::VectorXd* temporary = new Eigen::VectorXd(8);  // operator new + Eigen's malloc
+  delete temporary;
+  ASSERT_EQ(allocations.exchange(0), 3);
   for (int s = 0; s < 20'000; ++s) world.step();
   counting = false;
   EXPECT_GT(world.neighborRebuilds(), rebuildsBefore);  // the rebuild path was exercised

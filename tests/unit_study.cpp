@@ -136,7 +136,9 @@ TEST(SteadyStateRun, ContinuingFromASteadyStateNeedsNoTransient) {
   Scene scene = testing::table1Scene(60);
   scene.time.step = 5.0e-6;
   scene.time.settle = 0.2;
-  scene.excitation.frequency = 12.5;  // off resonance: a quiet, periodic response
+  // Below resonance the response is quiet and periodic; at 12.5 Hz this bed's blocks scatter
+  // by 5% (chaotic), and whether 2% is reached in 6 s turns on rounding.
+  scene.excitation.frequency = 9.0;
   SteadyStateSettings settings;
   settings.blockPeriods = 4;
   settings.tolerance = 0.02;

@@ -7,6 +7,7 @@
 # Not run in CI. Usage: bench/peers/lammps_side_by_side.sh [OUTDIR]
 # Environment: SEEDS ("1 2 3"), SETTLE (0.3 s), SHAKE (3.0 s), PERIODS (22, the window).
 set -euo pipefail
+trap 'jobs -p | xargs -r kill 2>/dev/null' EXIT
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 out=${1:-$root/out/peers}
@@ -19,11 +20,13 @@ window=$(python3 -c "print($periods / $frequency)")
 
 if ! command -v lmp > /dev/null; then
   if [ "$(id -u)" -ne 0 ]; then echo "lammps_side_by_side.sh: install lammps (apt-get install lammps) or run as root" >&2; exit 2; fi
+  apt-get update > /dev/null
   DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends lammps > /dev/null
 fi
 [ -x "$root/build/granudamp" ] || "$root/scripts/build.sh"
 mkdir -p "$out"
 cores=$(nproc)
+[ "$cores" -gt 1 ] || echo "lammps_side_by_side.sh: one core: both programs share it, the ratio means little" >&2
 lammps_core=0
 granudamp_core=$((cores > 1 ? 1 : 0))
 
@@ -52,7 +55,10 @@ for seed in seeds:
     loops = re.findall(r"Loop time of ([0-9.eE+-]+) on 1 procs for (\d+) steps with (\d+) atoms", log)
     seconds, steps, atoms = float(loops[-1][0]), int(loops[-1][1]), int(loops[-1][2])
     value = lambda key: float(re.search(key + r" ([0-9.eE+-]+)", log).group(1))
-    start = [l.split() for l in open(f"{out}/boundary_{seed}.txt") if not l.startswith("#")][0]
+    # fix ave/time also writes a row at step 0: the window starts at the row of step nstart.
+    nstart = int(value("WINDOW_START_STEP"))
+    start = [l.split() for l in open(f"{out}/boundary_{seed}.txt")
+             if not l.startswith("#") and int(l.split()[0]) == nstart][0]
     power = (value("END_VWPX") - float(start[1])) / value("WINDOW_SECONDS") - value("MEAN_PXAW")
     g = json.load(open(f"{out}/granudamp_coulomb_less_dashpot_{seed}/result.json"))
     d = json.load(open(f"{out}/granudamp_coulomb_{seed}/result.json"))
