@@ -1,17 +1,15 @@
 #include "bench.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
-#include <thread>
 
 #include "case_loader.hpp"
 #include "code_version.hpp"
+#include "parallel_for.hpp"
 #include "plot.hpp"
 #include "result_json.hpp"
 #include "simulation.hpp"
@@ -109,41 +107,19 @@ std::vector<std::string> assignments(const json& set) {
   return out;
 }
 
-// Runs task(k) for k in [0, count) on `jobs` threads, in order of k as threads free up. The
-// first exception stops the handing out of tasks and is rethrown once all threads are done
-// (what finished before is cached).
-template <class Task>
-void parallelFor(int count, int jobs, const Task& task) {
-  std::atomic<int> next{0};
-  std::exception_ptr failure;
-  std::mutex failureLock;
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::min(jobs, count); ++t) {
-    pool.emplace_back([&] {
-      for (int k; (k = next.fetch_add(1)) < count;) {
-        try {
-          task(k);
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(failureLock);
-          if (!failure) failure = std::current_exception();
-          next = count;
-        }
-      }
-    });
-  }
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+// The overrides of one run: the user's, the quick settings (with --quick), the rung's, the seed.
+std::vector<std::string> runOverrides(const BenchOptions& options,
+                                      const std::vector<const char*>& quickSettings,
+                                      const json& set, int seed) {
+  std::vector<std::string> o = options.overrides;
+  if (options.quick) o.insert(o.end(), quickSettings.begin(), quickSettings.end());
+  for (std::string& a : assignments(set)) o.push_back(std::move(a));
+  o.push_back("particles.seed=" + std::to_string(seed));
+  return o;
 }
 
-// The case overrides of one scene run: the user's, the quick times, the rung, the seed.
-std::vector<std::string> sceneOverrides(const BenchOptions& options, const BenchRung& rung,
-                                        int seed, const DerivedValues& reference) {
-  std::vector<std::string> o = options.overrides;
-  if (options.quick) {
-    for (const char* q : {"time.settle=0.02", "time.duration=0.2", "time.window=0.18"}) {
-      o.push_back(q);
-    }
-  }
+// A scene rung's case keys, with the stiffness scale turned into the scaled stiffnesses.
+json sceneSettings(const BenchRung& rung, const DerivedValues& reference) {
   json set = rung.set;
   if (set.contains(kStiffnessScale)) {
     const double scale = set[kStiffnessScale].get<double>();
@@ -151,10 +127,13 @@ std::vector<std::string> sceneOverrides(const BenchOptions& options, const Bench
     set["contact.stiffness_particle"] = scale * reference.stiffnessParticle;
     set["contact.stiffness_wall"] = scale * reference.stiffnessWall;
   }
-  for (std::string& a : assignments(set)) o.push_back(std::move(a));
-  o.push_back("particles.seed=" + std::to_string(seed));
-  return o;
+  return set;
 }
+
+const std::vector<const char*> kQuickScene = {"time.settle=0.02", "time.duration=0.2",
+                                              "time.window=0.18"};
+const std::vector<const char*> kQuickResponse = {"x.values=[11.25]", "steady_state.max_time=0.3",
+                                                 "time.settle=0.02"};
 
 const std::vector<const char*> kSceneRecordKeys = {"rms_displacement", "wall_seconds",
                                                    "particle_steps"};
@@ -196,20 +175,6 @@ BenchSample runSceneSample(const BenchOptions& options, const LoadedCase& loaded
   s.seconds = record["wall_seconds"].get<double>();
   s.particleSteps = record["particle_steps"].get<double>();
   return s;
-}
-
-// The study overrides of one response run: the user's, the quick settings, the rung, the seed.
-std::vector<std::string> responseOverrides(const BenchOptions& options, const BenchRung& rung,
-                                           int seed) {
-  std::vector<std::string> o = options.overrides;
-  if (options.quick) {
-    for (const char* q : {"x.values=[11.25]", "steady_state.max_time=0.3", "time.settle=0.02"}) {
-      o.push_back(q);
-    }
-  }
-  for (std::string& a : assignments(rung.set)) o.push_back(std::move(a));
-  o.push_back("particles.seed=" + std::to_string(seed));
-  return o;
 }
 
 BenchSample runResponseSample(const BenchOptions& options, const StudyPlan& plan, int seed,
@@ -482,8 +447,10 @@ BenchPlan planBench(const BenchOptions& options) {
     for (std::size_t slot = 0; slot < s.size(); ++slot) {
       plan.sceneRuns.push_back(
           {static_cast<int>(k), static_cast<int>(slot), s[slot],
-           loadCase(options.sceneCase, sceneOverrides(options, sceneRungs()[k], s[slot],
-                                                      plan.referenceScene.derived))});
+           loadCase(options.sceneCase,
+                    runOverrides(options, kQuickScene,
+                                 sceneSettings(sceneRungs()[k], plan.referenceScene.derived),
+                                 s[slot]))});
     }
   }
   const json study = readJsonFile(options.responseStudy);
@@ -494,7 +461,7 @@ BenchPlan planBench(const BenchOptions& options) {
       plan.responseRuns.push_back(
           {static_cast<int>(k), static_cast<int>(slot), s[slot],
            resolveStudy(study, options.responseStudy, directory,
-                        responseOverrides(options, responseRungs()[k], s[slot]))});
+                        runOverrides(options, kQuickResponse, responseRungs()[k].set, s[slot]))});
     }
   }
   return plan;

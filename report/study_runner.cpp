@@ -6,18 +6,16 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <mutex>
 #include <numeric>
 #include <optional>
 #include <sstream>
-#include <thread>
 
 #include "case_loader.hpp"
 #include "code_version.hpp"
+#include "parallel_for.hpp"
 #include "peak_search.hpp"
 #include "progress.hpp"
 #include "result_json.hpp"
@@ -322,29 +320,16 @@ StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options) {
                    [&](std::size_t a, std::size_t b) { return jobs[a].cost > jobs[b].cost; });
   std::vector<std::vector<StudyPointRecord>> records(jobs.size());
   std::vector<std::vector<StudyPeak>> peaks(jobs.size());
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex errorMutex;
-  const auto worker = [&] {
-    for (;;) {
-      const std::size_t slot = next++;
-      if (slot >= order.size()) return;
+  try {
+    parallelFor(static_cast<int>(order.size()), options.jobs, [&](int slot) {
       const std::size_t j = order[slot];
-      try {
-        records[j] = execution.runJob(jobs[j], peaks[j]);
-      } catch (...) {
-        const std::lock_guard lock(errorMutex);
-        if (!error) error = std::current_exception();
-        next = order.size();  // start nothing new
-      }
-    }
-  };
-  const int threads = std::clamp(options.jobs, 1, std::max(1, static_cast<int>(jobs.size())));
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
+      records[j] = execution.runJob(jobs[j], peaks[j]);
+    });
+  } catch (...) {
+    progress.finish();
+    throw;
+  }
   progress.finish();
-  if (error) std::rethrow_exception(error);
 
   StudyOutcome outcome;
   for (std::size_t j = 0; j < jobs.size(); ++j) {
