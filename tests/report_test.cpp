@@ -69,6 +69,39 @@ TEST(Plot, CurvePixelsSitWhereTheDataSay) {
   fs::remove_all(dir);
 }
 
+// Log-log axes (the bench's plots): markers where the log transform puts them, background
+// between them; a log axis that reaches zero is refused instead of drawn.
+TEST(Plot, LogAxesPutPointsWhereTheDataSay) {
+  const fs::path dir = fs::temp_directory_path() / ("granudamp-logplot-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  PlotSpec spec;
+  spec.xLabel = "t [s]";
+  spec.yLabel = "error [%]";
+  spec.xLog = spec.yLog = true;
+  PlotSeries s;
+  s.label = "rungs";
+  s.pointsOnly = true;
+  s.x = {2.0, 20.0, 200.0};
+  s.y = {50.0, 5.0, 0.5};
+  spec.series = {s};
+  spec.xMin = 1.0;
+  spec.xMax = 1000.0;
+  spec.yMin = 0.1;
+  spec.yMax = 100.0;
+  // A decade is a third of each axis: 20 s sits 0.433 of the way along x.
+  const Pixel middle = plotPixel(spec, 20.0, 5.0);
+  EXPECT_NEAR(middle.column, (0.10 + std::log10(20.0) / 3.0 * 0.64) * 960, 1e-9);
+  renderPlot(spec, dir.string(), "log");
+  const Image image = readPng((dir / "log.png").string());
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    EXPECT_TRUE(darkNear(image, plotPixel(spec, s.x[i], s.y[i]), 3)) << "point " << i;
+  }
+  EXPECT_FALSE(darkNear(image, plotPixel(spec, 6.3, 15.8), 3));  // between markers
+  spec.yMin = 0.0;
+  EXPECT_THROW(renderPlot(spec, dir.string(), "zero"), PlotError);
+  fs::remove_all(dir);
+}
+
 TEST(Plot, RelativeFolderWorks) {
   const std::string dir = "granudamp-plot-relative-" + std::to_string(::getpid());
   fs::create_directories(dir);
