@@ -10,6 +10,9 @@ endif()
 
 option(GRANUDAMP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRANUDAMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Studies over MPI ranks (mpirun, srun). AUTO: when an MPI library is installed.
+set(GRANUDAMP_MPI AUTO CACHE STRING "Build with MPI: AUTO, ON or OFF")
+set_property(CACHE GRANUDAMP_MPI PROPERTY STRINGS AUTO ON OFF)
 
 # Our code builds without warnings; third-party headers are included as SYSTEM.
 set(GRANUDAMP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -18,6 +21,18 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 find_package(Threads REQUIRED)
+# The C API from C++: the C++ bindings were removed in MPI 3.
+set(MPI_CXX_SKIP_MPICXX ON)
+if(GRANUDAMP_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS CXX)
+elseif(GRANUDAMP_MPI STREQUAL "AUTO")
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  message(STATUS "granudamp: studies over MPI ranks (MPI ${MPI_CXX_VERSION})")
+else()
+  message(STATUS "granudamp: no MPI; studies run on threads (GRANUDAMP_MPI=${GRANUDAMP_MPI})")
+endif()
 
 # Data flow, one way: engine <- loader <- report <- app.
 add_subdirectory(engine)

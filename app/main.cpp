@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "reproduction_page.hpp"
 #include "simulation_error.hpp"
 #include "study_plan.hpp"
+#include "study_ranks.hpp"
 #include "study_report.hpp"
 #include "study_runner.hpp"
 #include "trajectory_file.hpp"
@@ -112,13 +114,11 @@ int renderCommand(const std::string& runDir, const std::string& outDir,
   return 0;
 }
 
-int defaultJobs(int jobs) {
-  return jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
+const Ranks* processRanks = nullptr;  // set once in main
 
-// A loaded study into outDir (already prepared): points, plots, report.json, points.csv.
-int executeStudy(const StudyPlan& plan, const std::string& outDir, const std::string& stem,
-                 int jobs) {
+int defaultJobs(int jobs) { return jobs > 0 ? jobs : processRanks->defaultThreads(); }
+
+StudyOptions studyOptions(const std::string& outDir, int jobs) {
   StudyOptions options;
   options.outDir = outDir;
   options.jobs = defaultJobs(jobs);
@@ -126,9 +126,18 @@ int executeStudy(const StudyPlan& plan, const std::string& outDir, const std::st
   if (const char* stop = std::getenv("GRANUDAMP_TEST_STOP_AFTER_RUNS")) {
     options.stopAfterRuns = std::atol(stop);
   }
+  return options;
+}
+
+// A loaded study into outDir (already prepared): points, plots, report.json, points.csv.
+// With options.ranks, this is rank 0 of an MPI job whose other ranks run runStudyWorker.
+int executeStudy(const StudyPlan& plan, const std::string& stem, const StudyOptions& options) {
+  const std::string& outDir = options.outDir;
   std::cerr << "granudamp study " << stem << ": " << plan.curves.size() << " curves, "
             << plan.xValues.size() << " values of " << plan.xKey << ", fidelity "
-            << plan.fidelity << ", " << options.jobs << " jobs\n";
+            << plan.fidelity << ", ";
+  if (options.ranks) std::cerr << options.ranks->size() << " ranks x ";
+  std::cerr << options.jobs << " jobs\n";
   const StudyOutcome outcome = runStudy(plan, options);
   const fs::path dir(outDir);
   // The report is written even when plotting fails: the points are what took the time.
@@ -152,11 +161,63 @@ int executeStudy(const StudyPlan& plan, const std::string& outDir, const std::st
   return outcome.failures.empty() && plotProblem.empty() ? 0 : kFailure;
 }
 
+// A study over the ranks of an MPI job. Every rank reads the study, only rank 0 writes, and
+// all agree that every rank is ready before any of them waits on another.
+int studyOverRanks(const Ranks& ranks, const std::string& studyPath,
+                   const std::vector<std::string>& overrides, const StudyOptions& options) {
+  std::optional<StudyPlan> plan;
+  std::exception_ptr problem;
+  int code = 0;
+  try {
+    plan.emplace(loadStudy(studyPath, overrides));
+    if (ranks.primary()) prepareOutputDirectory(options.outDir);
+  } catch (const CaseError&) {
+    problem = std::current_exception();
+    code = kBadInput;
+  } catch (const BadInput&) {
+    problem = std::current_exception();
+    code = kBadInput;
+  } catch (const std::exception&) {
+    problem = std::current_exception();
+    code = kFailure;
+  }
+  const StartAgreement start = ranks.agreeToStart(code, plan ? studyFingerprint(*plan) : "");
+  if (start.code != 0) {
+    // Rank 0 says what is wrong; another rank only when the problem is its own.
+    if (problem && (ranks.primary() || !start.primaryFailed)) {
+      if (!ranks.primary()) std::cerr << "granudamp rank " << ranks.rank() << ":\n";
+      std::rethrow_exception(problem);
+    }
+    return start.code;
+  }
+  if (!ranks.primary()) {
+    try {
+      runStudyWorker(*plan, options);
+    } catch (const std::exception& e) {
+      std::cerr << "granudamp rank " << ranks.rank() << ": " << e.what() << "\n";
+      ranks.abortAll(kFailure);
+    }
+    return ranks.shareExitCode(0);
+  }
+  StudyOptions primary = options;
+  primary.ranks = &ranks;
+  int result = kFailure;
+  try {
+    result = executeStudy(*plan, fs::path(studyPath).stem().string(), primary);
+  } catch (...) {
+    ranks.shareExitCode(kFailure);
+    throw;
+  }
+  return ranks.shareExitCode(result);
+}
+
 int studyCommand(const std::string& studyPath, const std::string& outDir,
                  const std::vector<std::string>& overrides, int jobs) {
+  const StudyOptions options = studyOptions(outDir, jobs);
+  if (processRanks->size() > 1) return studyOverRanks(*processRanks, studyPath, overrides, options);
   const StudyPlan plan = loadStudy(studyPath, overrides);
   prepareOutputDirectory(outDir);
-  return executeStudy(plan, outDir, fs::path(studyPath).stem().string(), jobs);
+  return executeStudy(plan, fs::path(studyPath).stem().string(), options);
 }
 
 std::string casesDirectory() {
@@ -197,7 +258,7 @@ int reproduceCommand(const std::string& figure, const std::string& outDir,
   for (const PaperFigure* f : figures) {
     const std::string dir = (fs::path(outDir) / f->name).string();
     prepareOutputDirectory(dir);
-    const int result = f->study ? executeStudy(plans[nextPlan++], dir, f->name, jobs)
+    const int result = f->study ? executeStudy(plans[nextPlan++], f->name, studyOptions(dir, jobs))
                                 : executeRun(runs[nextRun++], dir);
     status = std::max(status, result);
   }
@@ -241,6 +302,14 @@ int validateCommand(const std::string& casePath, const std::vector<std::string>&
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::optional<Ranks> ranks;
+  try {
+    ranks.emplace(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "granudamp: " << e.what() << "\n";
+    return kFailure;
+  }
+  processRanks = &*ranks;
   CLI::App app{"granudamp: DEM simulator of granular impact dampers (Saeki 2002)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", GRANUDAMP_VERSION);
@@ -319,6 +388,13 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
 
+  if (ranks->size() > 1 && !study->parsed()) {
+    if (ranks->primary()) {
+      std::cerr << "granudamp: only 'study' runs over MPI ranks; start '"
+                << app.get_subcommands().front()->get_name() << "' without mpirun or srun\n";
+    }
+    return kBadInput;
+  }
   try {
     if (run->parsed()) return runCommand(casePath, outDir, overrides);
     if (validate->parsed()) return validateCommand(casePath, overrides);

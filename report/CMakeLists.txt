@@ -10,6 +10,7 @@ add_library(granudamp_report STATIC
   study_plan.cpp
   study_plots.cpp
   study_report.cpp
+  study_ranks.cpp
   study_runner.cpp
   trajectory_file.cpp
 )
@@ -26,3 +27,9 @@ target_include_directories(granudamp_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(granudamp_report PUBLIC granudamp_loader Threads::Threads)
 target_compile_definitions(granudamp_report PRIVATE GRANUDAMP_VERSION="${PROJECT_VERSION}")
 target_compile_options(granudamp_report PRIVATE ${GRANUDAMP_WARNINGS})
+if(MPI_CXX_FOUND)
+  target_link_libraries(granudamp_report PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(granudamp_report PUBLIC GRANUDAMP_HAVE_MPI=1)
+else()
+  target_compile_definitions(granudamp_report PUBLIC GRANUDAMP_HAVE_MPI=0)
+endif()

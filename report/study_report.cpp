@@ -117,6 +117,19 @@ json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
     points.push_back(pointJson(plan, r));
     if (r.outcome.value("converged", false)) ++converged;
   }
+  // The load balance: each rank's time in jobs over its threads' time in the study.
+  json ranks = json::array();
+  for (const RankLoad& r : outcome.ranks) {
+    ranks.push_back({{"rank", r.rank},
+                     {"host", r.host},
+                     {"threads", r.threads},
+                     {"jobs", r.jobs},
+                     {"points", r.points},
+                     {"busy_seconds", r.busySeconds},
+                     {"busy_fraction", outcome.wallSeconds > 0.0
+                                           ? r.busySeconds / (r.threads * outcome.wallSeconds)
+                                           : 0.0}});
+  }
   return {
       {"granudamp_version", GRANUDAMP_CODE_VERSION},
       {"study_file", plan.source},
@@ -132,7 +145,8 @@ json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
         {"failed", outcome.failures.size()},
         {"ran", outcome.ran},
         {"reused", outcome.reused},
-        {"wall_seconds", outcome.wallSeconds}}},
+        {"wall_seconds", outcome.wallSeconds},
+        {"ranks", ranks}}},
       {"points", points},
       {"curves", curvesJson(plan, outcome, plots)},
   };

@@ -12,6 +12,7 @@
 #include <numeric>
 #include <optional>
 #include <sstream>
+#include <unistd.h>
 
 #include "case_loader.hpp"
 #include "code_version.hpp"
@@ -20,6 +21,8 @@
 #include "progress.hpp"
 #include "result_json.hpp"
 #include "simulation_error.hpp"
+#include "study_jobs.hpp"
+#include "study_ranks.hpp"
 
 namespace granudamp {
 
@@ -41,208 +44,220 @@ std::string pointKey(const json& resolvedCase, const SteadyStateSettings& s,
                      {"start", startKey}});
 }
 
-namespace {
-
-// Where a point starts: fresh (empty key) or from a finished point's end state, read from
-// its file only when a point that continues from it actually runs.
-struct ChainLink {
+// Where a point starts: fresh (empty key) or from a finished point's end state, read only
+// when a point that continues from it actually runs.
+struct StudyExecution::ChainLink {
   std::string key;
   std::optional<ContinuationState> state;
 };
 
-struct Job {
-  int curve = 0;
-  SweepDirection direction = SweepDirection::Up;
-  std::vector<double> xs;  // frequency response: frequencies in run order; peak: one x
-  double cost = 0.0;       // for scheduling only: particles times points
-};
+namespace {
 
 std::vector<unsigned char> readBytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-class StudyExecution {
- public:
-  StudyExecution(const StudyPlan& plan, const StudyOptions& options, Progress& progress)
-      : plan_(plan), options_(options), progress_(progress),
-        pointsDir_(fs::path(options.outDir) / "points") {
-    fs::create_directories(pointsDir_);
-  }
+json outcomeJson(const SteadyRun& s, const LoadedCase& loaded) {
+  const RunResult& r = s.run;
+  return {
+      {"rms_displacement", r.rmsDisplacement},
+      {"max_displacement", r.maxDisplacement},
+      {"converged", s.converged},
+      {"excited_time", s.excitedTime},
+      {"settle_time", static_cast<double>(r.settleSteps) * r.timeStep},
+      {"measurement_window", {r.window.start, r.window.end}},
+      {"block_rms", s.blockRms},
+      {"power_input", r.powerInput},
+      {"energy_balance_error", r.balance.relativeError},
+      {"max_overlap_ratio", r.maxOverlapRatio},
+      {"particles_outside", r.particlesOutside},
+      {"particle_count", r.particleCount},
+      {"mass_ratio", loaded.derived.massRatio},
+      {"time_step", r.timeStep},
+      {"steps", r.settleSteps + r.excitedSteps},
+      {"wall_seconds", r.wallSeconds},
+      {"particle_steps_per_second", r.particleStepsPerSecond},
+  };
+}
 
-  std::vector<StudyPointRecord> runJob(const Job& job, std::vector<StudyPeak>& peaks) {
-    std::vector<StudyPointRecord> records;
-    if (plan_.kind == StudyKind::FrequencyResponse) {
-      ChainLink link;
-      for (const double f : job.xs) {
-        StudyPointRecord& r = records.emplace_back();
-        r.curve = job.curve;
-        r.direction = job.direction;
-        r.role = "sweep";
-        r.x = r.frequency = f;
-        link = evaluate(r, plan_.continuation ? link : ChainLink{});
-      }
-      return records;
+}  // namespace
+
+DirectoryStore::DirectoryStore(const std::string& outDir, Progress& progress)
+    : pointsDir_((fs::path(outDir) / "points").string()), progress_(progress) {
+  fs::create_directories(pointsDir_);
+}
+
+std::optional<json> DirectoryStore::finished(const std::string& key) {
+  const fs::path pointFile = fs::path(pointsDir_) / (key + ".json");
+  if (!fs::exists(pointFile) || !fs::exists(fs::path(pointsDir_) / (key + ".state"))) {
+    return std::nullopt;
+  }
+  try {
+    json cached = readJsonFile(pointFile.string());
+    if (cached.contains("rms_displacement") && cached.contains("converged") &&
+        cached.contains("excited_time") && cached.contains("wall_seconds")) {
+      return cached;
     }
-    std::vector<double> coarse = plan_.frequency.coarse;
-    if (job.direction == SweepDirection::Down) std::reverse(coarse.begin(), coarse.end());
-    std::vector<std::pair<double, ChainLink>> evaluated;  // frequency, its end state
-    bool failed = false;
-    const auto response = [&](double f) {
-      if (failed) return 0.0;  // the search is already void; run nothing more
+  } catch (const CaseError&) {
+  }
+  return std::nullopt;  // an unreadable or foreign point file is run again (and rewritten)
+}
+
+std::vector<unsigned char> DirectoryStore::endState(const std::string& key) {
+  const fs::path file = fs::path(pointsDir_) / (key + ".state");
+  std::vector<unsigned char> bytes = readBytes(file);
+  try {
+    (void)ContinuationState::fromBytes(bytes);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(file.string() + ": " + e.what() +
+                             "; delete it and its .json to run that point again");
+  }
+  return bytes;
+}
+
+void DirectoryStore::done(const std::string& key, const json& outcome,
+                          const std::vector<unsigned char>* endState,
+                          const std::string& description, bool reused) {
+  if (!reused && !outcome.contains("error")) {
+    // The state first: a point file promises that its state is there.
+    if (endState) {
+      writeFileAtomically((fs::path(pointsDir_) / (key + ".state")).string(),
+                          std::string(endState->begin(), endState->end()));
+    }
+    writeFileAtomically((fs::path(pointsDir_) / (key + ".json")).string(),
+                        outcome.dump(1) + "\n");
+  }
+  ++(reused ? reused_ : ran_);
+  progress_.pointDone(description, reused);
+}
+
+StudyExecution::StudyExecution(const StudyPlan& plan, PointStore& store, long stopAfterRuns)
+    : plan_(plan), store_(store), stopAfterRuns_(stopAfterRuns) {}
+
+JobResult StudyExecution::runJob(const Job& job) {
+  const auto begin = std::chrono::steady_clock::now();
+  JobResult result;
+  std::vector<StudyPointRecord>& records = result.points;
+  const auto finish = [&] {
+    result.busySeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    return std::move(result);
+  };
+  if (plan_.kind == StudyKind::FrequencyResponse) {
+    ChainLink link;
+    for (const double f : job.xs) {
       StudyPointRecord& r = records.emplace_back();
       r.curve = job.curve;
       r.direction = job.direction;
-      r.role = evaluated.size() < coarse.size() ? "coarse" : "refine";
-      r.x = job.xs.front();
-      r.frequency = f;
-      // Continue from the nearest frequency done so far (the previous one in the sweep).
-      ChainLink start;
-      if (plan_.continuation && !evaluated.empty()) {
-        const auto nearest = std::min_element(
-            evaluated.begin(), evaluated.end(), [f](const auto& a, const auto& b) {
-              return std::abs(a.first - f) < std::abs(b.first - f);
-            });
-        start = nearest->second;
-      }
-      ChainLink end = evaluate(r, start);
-      if (r.outcome.contains("error")) {
-        failed = true;
-        return 0.0;
-      }
-      evaluated.emplace_back(f, std::move(end));
-      return r.outcome.at("rms_displacement").get<double>();
-    };
-    const PeakSearchResult found = findPeak(coarse, plan_.frequency.tolerance, response);
-    StudyPeak peak;
-    peak.curve = job.curve;
-    peak.direction = job.direction;
-    peak.x = job.xs.front();
-    peak.found = !failed;
-    peak.frequency = found.frequency;
-    peak.rms = found.value;
-    peak.bracketed = found.bracketed;
-    peak.evaluations = found.evaluations;
-    for (const StudyPointRecord& r : records) {
-      if (!failed && r.frequency == found.frequency) peak.converged = r.outcome.at("converged");
+      r.role = "sweep";
+      r.x = r.frequency = f;
+      link = evaluate(r, plan_.continuation ? link : ChainLink{});
     }
-    peaks.push_back(peak);
-    return records;
+    return finish();
   }
-
-  int ran() const { return ran_; }
-  int reused() const { return reused_; }
-
- private:
-  // Runs one point (or reuses its file) and returns where the next point may start.
-  ChainLink evaluate(StudyPointRecord& record, ChainLink start) {
-    const StudyCurve& curve = plan_.curves[record.curve];
-    const LoadedCase loaded = resolveCase(pointCase(plan_, curve, record.x, record.frequency),
-                                          plan_.source + " (curve '" + curve.label + "')");
-    // Without particles the closed-form steady state is a better start than any neighbour.
-    if (startsOnClosedForm(loaded.scene)) start = ChainLink{};
-    const std::string key = pointKey(loaded.resolved, plan_.steadyState, start.key);
-    const fs::path pointFile = pointsDir_ / (key + ".json");
-    const fs::path stateFile = pointsDir_ / (key + ".state");
-    if (fs::exists(pointFile) && fs::exists(stateFile)) {
-      try {
-        json cached = readJsonFile(pointFile.string());
-        if (cached.contains("rms_displacement") && cached.contains("converged") &&
-            cached.contains("excited_time") && cached.contains("wall_seconds")) {
-          record.outcome = std::move(cached);
-          record.reused = true;
-          ++reused_;
-          progress_.pointDone(describe(record), true);
-          return ChainLink{key, std::nullopt};
-        }
-      } catch (const CaseError&) {
-      }
-      // An unreadable or foreign point file is run again (and rewritten).
+  std::vector<double> coarse = plan_.frequency.coarse;
+  if (job.direction == SweepDirection::Down) std::reverse(coarse.begin(), coarse.end());
+  std::vector<std::pair<double, ChainLink>> evaluated;  // frequency, its end state
+  bool failed = false;
+  const auto response = [&](double f) {
+    if (failed) return 0.0;  // the search is already void; run nothing more
+    StudyPointRecord& r = records.emplace_back();
+    r.curve = job.curve;
+    r.direction = job.direction;
+    r.role = evaluated.size() < coarse.size() ? "coarse" : "refine";
+    r.x = job.xs.front();
+    r.frequency = f;
+    // Continue from the nearest frequency done so far (the previous one in the sweep).
+    ChainLink start;
+    if (plan_.continuation && !evaluated.empty()) {
+      const auto nearest = std::min_element(
+          evaluated.begin(), evaluated.end(), [f](const auto& a, const auto& b) {
+            return std::abs(a.first - f) < std::abs(b.first - f);
+          });
+      start = nearest->second;
     }
-    if (!start.key.empty() && !start.state) {
-      const fs::path file = pointsDir_ / (start.key + ".state");
-      try {
-        start.state = ContinuationState::fromBytes(readBytes(file));
-      } catch (const std::invalid_argument& e) {
-        throw std::runtime_error(file.string() + ": " + e.what() +
-                                 "; delete it and its .json to run that point again");
-      }
+    ChainLink end = evaluate(r, start);
+    if (r.outcome.contains("error")) {
+      failed = true;
+      return 0.0;
     }
-    json outcome;
-    ChainLink next;
-    try {
-      const SteadyRun run = runSteadyState(loaded.scene, plan_.steadyState,
-                                           start.state ? &*start.state : nullptr);
-      outcome = outcomeJson(run, loaded);
-      const std::vector<unsigned char> bytes = run.end.toBytes();
-      // The state first: a point file promises that its state is there.
-      writeFileAtomically(stateFile.string(), std::string(bytes.begin(), bytes.end()));
-      next = ChainLink{key, run.end};
-    } catch (const SimulationError& e) {
-      outcome = {{"error", e.what()}, {"converged", false}};
-    } catch (const std::invalid_argument& e) {  // e.g. placement: the particles do not fit
-      outcome = {{"error", e.what()}, {"converged", false}};
-    }
-    outcome["key"] = key;
-    outcome["continued_from"] = start.key.empty() ? json(nullptr) : json(start.key);
-    if (!outcome.contains("error")) {
-      writeFileAtomically(pointFile.string(), outcome.dump(1) + "\n");
-    }
-    record.outcome = outcome;
-    ++ran_;
-    progress_.pointDone(describe(record), false);
-    if (options_.stopAfterRuns > 0 && ran_ >= options_.stopAfterRuns) {
-      std::fflush(stderr);
-      std::_Exit(3);  // the test hook: as abrupt as a kill
-    }
-    return next;
+    evaluated.emplace_back(f, std::move(end));
+    return r.outcome.at("rms_displacement").get<double>();
+  };
+  const PeakSearchResult found = findPeak(coarse, plan_.frequency.tolerance, response);
+  StudyPeak& peak = result.peaks.emplace_back();
+  peak.curve = job.curve;
+  peak.direction = job.direction;
+  peak.x = job.xs.front();
+  peak.found = !failed;
+  peak.frequency = found.frequency;
+  peak.rms = found.value;
+  peak.bracketed = found.bracketed;
+  peak.evaluations = found.evaluations;
+  for (const StudyPointRecord& r : records) {
+    if (!failed && r.frequency == found.frequency) peak.converged = r.outcome.at("converged");
   }
+  return finish();
+}
 
-  static json outcomeJson(const SteadyRun& s, const LoadedCase& loaded) {
-    const RunResult& r = s.run;
-    return {
-        {"rms_displacement", r.rmsDisplacement},
-        {"max_displacement", r.maxDisplacement},
-        {"converged", s.converged},
-        {"excited_time", s.excitedTime},
-        {"settle_time", static_cast<double>(r.settleSteps) * r.timeStep},
-        {"measurement_window", {r.window.start, r.window.end}},
-        {"block_rms", s.blockRms},
-        {"power_input", r.powerInput},
-        {"energy_balance_error", r.balance.relativeError},
-        {"max_overlap_ratio", r.maxOverlapRatio},
-        {"particles_outside", r.particlesOutside},
-        {"particle_count", r.particleCount},
-        {"mass_ratio", loaded.derived.massRatio},
-        {"time_step", r.timeStep},
-        {"steps", r.settleSteps + r.excitedSteps},
-        {"wall_seconds", r.wallSeconds},
-        {"particle_steps_per_second", r.particleStepsPerSecond},
-    };
+// Runs one point (or reuses its file) and returns where the next point may start.
+StudyExecution::ChainLink StudyExecution::evaluate(StudyPointRecord& record, ChainLink start) {
+  const StudyCurve& curve = plan_.curves[record.curve];
+  const LoadedCase loaded = resolveCase(pointCase(plan_, curve, record.x, record.frequency),
+                                        plan_.source + " (curve '" + curve.label + "')");
+  // Without particles the closed-form steady state is a better start than any neighbour.
+  if (startsOnClosedForm(loaded.scene)) start = ChainLink{};
+  const std::string key = pointKey(loaded.resolved, plan_.steadyState, start.key);
+  if (std::optional<json> cached = store_.finished(key)) {
+    record.outcome = std::move(*cached);
+    record.reused = true;
+    store_.done(key, record.outcome, nullptr, describe(record), true);
+    return ChainLink{key, std::nullopt};
   }
-
-  std::string describe(const StudyPointRecord& r) const {
-    std::string text = "'" + plan_.curves[r.curve].label + "'";
-    if (plan_.directions.size() > 1) text += std::string(" ") + directionName(r.direction);
-    if (plan_.kind == StudyKind::PeakOverFrequency) {
-      text += ", " + plan_.xKey + " = " + formatValue(r.x, 4);
-    }
-    text += ", f = " + formatValue(r.frequency, 5) + " Hz: ";
-    const json& o = r.outcome;
-    if (o.contains("error")) return text + "FAILED: " + o["error"].get<std::string>();
-    text += "rms " + formatValue(1e3 * o["rms_displacement"].get<double>(), 4) + " mm, " +
-            (o["converged"].get<bool>() ? "steady after " : "NOT steady after ") +
-            formatValue(o["excited_time"].get<double>(), 3) + " s (" +
-            formatValue(o["wall_seconds"].get<double>(), 3) + " s wall)";
-    return text;
+  if (!start.key.empty() && !start.state) {
+    start.state = ContinuationState::fromBytes(store_.endState(start.key));
   }
+  json outcome;
+  ChainLink next;
+  std::vector<unsigned char> endBytes;
+  try {
+    const SteadyRun run = runSteadyState(loaded.scene, plan_.steadyState,
+                                         start.state ? &*start.state : nullptr);
+    outcome = outcomeJson(run, loaded);
+    endBytes = run.end.toBytes();
+    next = ChainLink{key, run.end};
+  } catch (const SimulationError& e) {
+    outcome = {{"error", e.what()}, {"converged", false}};
+  } catch (const std::invalid_argument& e) {  // e.g. placement: the particles do not fit
+    outcome = {{"error", e.what()}, {"converged", false}};
+  }
+  outcome["key"] = key;
+  outcome["continued_from"] = start.key.empty() ? json(nullptr) : json(start.key);
+  record.outcome = outcome;
+  store_.done(key, outcome, endBytes.empty() ? nullptr : &endBytes, describe(record), false);
+  if (stopAfterRuns_ > 0 && ++ranHere_ >= stopAfterRuns_) {
+    std::fflush(stderr);
+    std::_Exit(3);  // the test hook: as abrupt as a kill
+  }
+  return next;
+}
 
-  const StudyPlan& plan_;
-  const StudyOptions& options_;
-  Progress& progress_;
-  fs::path pointsDir_;
-  std::atomic<int> ran_{0}, reused_{0};
-};
+std::string StudyExecution::describe(const StudyPointRecord& r) const {
+  std::string text = "'" + plan_.curves[r.curve].label + "'";
+  if (plan_.directions.size() > 1) text += std::string(" ") + directionName(r.direction);
+  if (plan_.kind == StudyKind::PeakOverFrequency) {
+    text += ", " + plan_.xKey + " = " + formatValue(r.x, 4);
+  }
+  text += ", f = " + formatValue(r.frequency, 5) + " Hz: ";
+  const json& o = r.outcome;
+  if (o.contains("error")) return text + "FAILED: " + o["error"].get<std::string>();
+  text += "rms " + formatValue(1e3 * o["rms_displacement"].get<double>(), 4) + " mm, " +
+          (o["converged"].get<bool>() ? "steady after " : "NOT steady after ") +
+          formatValue(o["excited_time"].get<double>(), 3) + " s (" +
+          formatValue(o["wall_seconds"].get<double>(), 3) + " s wall)";
+  return text;
+}
 
 std::vector<Job> planJobs(const StudyPlan& plan) {
   std::vector<Job> jobs;
@@ -283,7 +298,36 @@ int expectedPoints(const StudyPlan& plan) {
   return perCurve * static_cast<int>(plan.curves.size() * plan.directions.size());
 }
 
-}  // namespace
+std::vector<int> jobOrder(const std::vector<Job>& jobs) {
+  std::vector<int> order(jobs.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return jobs[a].cost > jobs[b].cost; });
+  return order;
+}
+
+StudyOutcome assembleOutcome(const StudyPlan& plan, std::vector<JobResult> results) {
+  StudyOutcome outcome;
+  for (JobResult& job : results) {
+    for (StudyPointRecord& r : job.points) {
+      if (r.outcome.contains("error")) {
+        outcome.failures.push_back("curve '" + plan.curves[r.curve].label + "', " +
+                                   plan.xKey + " = " + formatValue(r.x) + ", f = " +
+                                   formatValue(r.frequency) + " Hz: " +
+                                   r.outcome["error"].get<std::string>());
+      }
+      outcome.points.push_back(std::move(r));
+    }
+    for (const StudyPeak& p : job.peaks) outcome.peaks.push_back(p);
+  }
+  return outcome;
+}
+
+std::string hostName() {
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  return host;
+}
 
 std::vector<const StudyPointRecord*> sortedPoints(const StudyOutcome& outcome, int curve,
                                                   SweepDirection direction) {
@@ -308,22 +352,17 @@ std::vector<StudyPeak> sortedPeaks(const StudyOutcome& outcome, int curve,
 }
 
 StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options) {
+  if (options.ranks && options.ranks->size() > 1) return runStudyOverRanks(plan, options);
   const auto begin = std::chrono::steady_clock::now();
   const std::vector<Job> jobs = planJobs(plan);
   Progress progress(expectedPoints(plan), options.progressBar);
-  StudyExecution execution(plan, options, progress);
-
-  // The costliest jobs first, so that the last ones to finish are short.
-  std::vector<std::size_t> order(jobs.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return jobs[a].cost > jobs[b].cost; });
-  std::vector<std::vector<StudyPointRecord>> records(jobs.size());
-  std::vector<std::vector<StudyPeak>> peaks(jobs.size());
+  DirectoryStore store(options.outDir, progress);
+  StudyExecution execution(plan, store, options.stopAfterRuns);
+  const std::vector<int> order = jobOrder(jobs);
+  std::vector<JobResult> results(jobs.size());
   try {
     parallelFor(static_cast<int>(order.size()), options.jobs, [&](int slot) {
-      const std::size_t j = order[slot];
-      records[j] = execution.runJob(jobs[j], peaks[j]);
+      results[order[slot]] = execution.runJob(jobs[order[slot]]);
     });
   } catch (...) {
     progress.finish();
@@ -331,21 +370,15 @@ StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options) {
   }
   progress.finish();
 
-  StudyOutcome outcome;
-  for (std::size_t j = 0; j < jobs.size(); ++j) {
-    for (StudyPointRecord& r : records[j]) {
-      if (r.outcome.contains("error")) {
-        outcome.failures.push_back("curve '" + plan.curves[r.curve].label + "', " +
-                                   plan.xKey + " = " + formatValue(r.x) + ", f = " +
-                                   formatValue(r.frequency) + " Hz: " +
-                                   r.outcome["error"].get<std::string>());
-      }
-      outcome.points.push_back(std::move(r));
-    }
-    for (const StudyPeak& p : peaks[j]) outcome.peaks.push_back(p);
+  RankLoad load{0, hostName(), options.jobs, static_cast<int>(jobs.size()), 0, 0.0};
+  for (const JobResult& r : results) {
+    load.points += static_cast<int>(r.points.size());
+    load.busySeconds += r.busySeconds;
   }
-  outcome.ran = execution.ran();
-  outcome.reused = execution.reused();
+  StudyOutcome outcome = assembleOutcome(plan, std::move(results));
+  outcome.ran = store.ran();
+  outcome.reused = store.reused();
+  outcome.ranks = {load};
   outcome.wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return outcome;

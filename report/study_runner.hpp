@@ -1,10 +1,10 @@
 #pragma once
-// Runs a study's points on a pool of threads. Work is split into jobs that run in order
-// inside: a continuation chain (a curve swept up or down), a peak search (coarse pass and
-// refinement at one x), or a single point. Every finished point is written at once to
-// DIR/points/KEY.json (and KEY.state, its end state for continuation), keyed by a hash of
-// its resolved case, the steady-state settings, the point it continues from and the code
-// version; a rerun reuses what is there and runs the rest.
+// Runs a study's points on a pool of threads, or over the ranks of an MPI job. Work is split
+// into jobs that run in order inside: a continuation chain (a curve swept up or down), a peak
+// search (coarse pass and refinement at one x), or a single point. Every finished point is
+// written at once to DIR/points/KEY.json (and KEY.state, its end state for continuation),
+// keyed by a hash of its resolved case, the steady-state settings, the point it continues
+// from and the code version; a rerun reuses what is there and runs the rest.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -13,9 +13,12 @@
 
 namespace granudamp {
 
+class Ranks;
+
 struct StudyOptions {
   std::string outDir;
-  int jobs = 1;
+  int jobs = 1;                  // threads (in each rank)
+  const Ranks* ranks = nullptr;  // an MPI job of more than one rank: rank 0 runs the study
   bool progressBar = false;  // a terminal: redraw a bar; otherwise log one line per point
   long stopAfterRuns = 0;    // test hook: exit at once (like a kill) after this many runs
 };
@@ -39,12 +42,20 @@ struct StudyPeak {  // peak studies: one per curve, direction and x
   int evaluations = 0;
 };
 
+struct RankLoad {  // what one process did, for the load balance
+  int rank = 0;
+  std::string host;
+  int threads = 1, jobs = 0, points = 0;
+  double busySeconds = 0.0;  // summed over its threads, time spent in jobs
+};
+
 struct StudyOutcome {
   std::vector<StudyPointRecord> points;  // in the plan's order, whatever the job count
   std::vector<StudyPeak> peaks;
   std::vector<std::string> failures;     // one line per failed point
   int ran = 0, reused = 0;
   double wallSeconds = 0.0;
+  std::vector<RankLoad> ranks;           // by rank; one entry without MPI
 };
 
 // A 16-hex-digit FNV-1a hash of a JSON value with the code version added (cache file names).
@@ -53,6 +64,7 @@ std::string contentKey(const nlohmann::json& identity);
 std::string pointKey(const nlohmann::json& resolvedCase, const SteadyStateSettings& settings,
                      const std::string& startKey);
 
+// On rank 0 of an MPI job (options.ranks), the other ranks must be in runStudyWorker.
 StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options);
 
 // The points of one curve and direction of a frequency response, in increasing x.

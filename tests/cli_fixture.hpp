@@ -46,11 +46,13 @@ class Cli : public ::testing::Test {
     return p.string();
   }
 
-  // `environment`: assignments put before the command, e.g. "NAME=value".
-  Outcome granudamp(const std::string& args, const std::string& environment = "") {
+  // `environment`: assignments put before the command, e.g. "NAME=value"; `launcher`: what
+  // starts the executable, e.g. "mpirun -np 3".
+  Outcome granudamp(const std::string& args, const std::string& environment = "",
+                    const std::string& launcher = "") {
     const std::string out = (dir_ / "stdout.txt").string(), err = (dir_ / "stderr.txt").string();
-    const std::string command = environment + " " + std::string(GRANUDAMP_EXE) + " " + args +
-                                " >" + out + " 2>" + err;
+    const std::string command = environment + " " + launcher + " " + std::string(GRANUDAMP_EXE) +
+                                " " + args + " >" + out + " 2>" + err;
     const int status = std::system(command.c_str());
     return Outcome{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
   }

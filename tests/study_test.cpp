@@ -2,37 +2,12 @@
 // the job count, resuming after a kill, and bad studies refused before anything runs.
 #include <nlohmann/json.hpp>
 
-#include "cli_fixture.hpp"
+#include "study_fixture.hpp"
 
 namespace {
 
 using namespace granudamp_test;
 using nlohmann::json;
-
-// A 3-point frequency response of a small bed at preview fidelity, a few seconds in all.
-std::string smallStudy(const std::string& extra = "") {
-  return std::string(R"({
-  "kind": "frequency_response",
-  "base": ")") + GRANUDAMP_CASES + R"(/table1.json",
-  "set": { "particles.count": 30, "time.settle": 0.1 },
-  "x": { "key": "excitation.frequency", "values": [10.5, 11.0, 11.5] },
-  "steady_state": { "block_periods": 2, "max_time": 1.5 })" +
-         extra + "\n}\n";
-}
-
-json readJson(const fs::path& path) {
-  std::ifstream in(path);
-  return json::parse(in);
-}
-
-// The points without what depends on the machine's speed.
-json comparable(json points) {
-  for (json& p : points) {
-    p.erase("wall_seconds");
-    p.erase("particle_steps_per_second");
-  }
-  return points;
-}
 
 TEST_F(Cli, StudyWritesReportWithContractKeys) {
   const std::string study = write("study.json", smallStudy());

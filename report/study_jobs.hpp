@@ -1,0 +1,91 @@
+#pragma once
+// The parts of a study run shared by the threads of one process (study_runner.cpp) and the
+// ranks of an MPI job (study_ranks.cpp): the jobs, where finished points are kept, and the
+// outcome put together in the plan's order whoever ran what.
+#include <atomic>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "progress.hpp"
+#include "study_runner.hpp"
+
+namespace granudamp {
+
+// Points that run in order: a continuation chain (a curve swept up or down), a peak search
+// (coarse pass and refinement at one x), or a single point.
+struct Job {
+  int curve = 0;
+  SweepDirection direction = SweepDirection::Up;
+  std::vector<double> xs;  // frequency response: frequencies in run order; peak: one x
+  double cost = 0.0;       // for scheduling only: particles times points
+};
+
+struct JobResult {
+  std::vector<StudyPointRecord> points;
+  std::vector<StudyPeak> peaks;  // a peak search's one peak
+  double busySeconds = 0.0;
+};
+
+// Where finished points are kept, and who hears of each point: DIR/points here, or rank 0
+// for the other ranks of an MPI job. Thread-safe.
+class PointStore {
+ public:
+  virtual ~PointStore() = default;
+  // A finished point's file, when it and its end state are there and complete.
+  virtual std::optional<nlohmann::json> finished(const std::string& key) = 0;
+  // A finished point's end state; throws std::runtime_error when it is missing or unreadable.
+  virtual std::vector<unsigned char> endState(const std::string& key) = 0;
+  // A point is done (run or reused): a new successful point is kept, and logged.
+  virtual void done(const std::string& key, const nlohmann::json& outcome,
+                    const std::vector<unsigned char>* endState, const std::string& description,
+                    bool reused) = 0;
+};
+
+// DIR/points/KEY.json and KEY.state, and the progress log.
+class DirectoryStore final : public PointStore {
+ public:
+  DirectoryStore(const std::string& outDir, Progress& progress);
+  std::optional<nlohmann::json> finished(const std::string& key) override;
+  std::vector<unsigned char> endState(const std::string& key) override;
+  void done(const std::string& key, const nlohmann::json& outcome,
+            const std::vector<unsigned char>* endState, const std::string& description,
+            bool reused) override;
+  int ran() const { return ran_; }
+  int reused() const { return reused_; }
+
+ private:
+  std::string pointsDir_;
+  Progress& progress_;
+  std::atomic<int> ran_{0}, reused_{0};
+};
+
+// Runs jobs' points through a store; one per process, shared by its threads.
+class StudyExecution {
+ public:
+  // stopAfterRuns > 0: the test hook, ending the process abruptly after that many runs here.
+  StudyExecution(const StudyPlan& plan, PointStore& store, long stopAfterRuns);
+  JobResult runJob(const Job& job);
+
+ private:
+  struct ChainLink;
+  ChainLink evaluate(StudyPointRecord& record, ChainLink start);
+  std::string describe(const StudyPointRecord& r) const;
+
+  const StudyPlan& plan_;
+  PointStore& store_;
+  long stopAfterRuns_;
+  std::atomic<long> ranHere_{0};
+};
+
+std::vector<Job> planJobs(const StudyPlan& plan);
+// Job indices, costliest first, so that the last jobs to finish are short ones.
+std::vector<int> jobOrder(const std::vector<Job>& jobs);
+// Points expected (peak searches may take a few more or fewer), for the progress log.
+int expectedPoints(const StudyPlan& plan);
+// The jobs' results in job order, which is the plan's order; failed points listed.
+StudyOutcome assembleOutcome(const StudyPlan& plan, std::vector<JobResult> results);
+std::string hostName();
+
+}  // namespace granudamp

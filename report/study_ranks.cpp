@@ -1,0 +1,517 @@
+#include "study_ranks.hpp"
+
+#include <sched.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "case_loader.hpp"
+#include "study_jobs.hpp"
+
+#if GRANUDAMP_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace granudamp {
+
+using nlohmann::json;
+
+namespace {
+
+// The ranks an MPI launcher announced in the environment: OpenMPI's mpirun, MPICH's Hydra and
+// Slurm's srun (PMI or PMIx) each set one of these. 0 without a launcher.
+int announcedRanks() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
+    if (const char* value = std::getenv(name)) return std::max(1, std::atoi(value));
+  }
+  if (std::getenv("PMIX_RANK") || std::getenv("PMI_RANK")) {
+    const char* tasks = std::getenv("SLURM_STEP_NUM_TASKS");
+    return tasks ? std::max(1, std::atoi(tasks)) : 1;
+  }
+  return 0;
+}
+
+int usableCores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+}  // namespace
+
+std::string studyFingerprint(const StudyPlan& plan) {
+  return contentKey({{"study", plan.resolved}, {"base", plan.baseCase}});
+}
+
+int Ranks::defaultThreads() const {
+  const int cores = usableCores();
+  const bool bound = cores < static_cast<int>(std::thread::hardware_concurrency());
+  return bound ? cores : std::max(1, cores / nodeRanks_);
+}
+
+#if !GRANUDAMP_HAVE_MPI
+
+Ranks::Ranks(int&, char**&) {
+  if (announcedRanks() > 1) {
+    throw std::runtime_error(
+        "this granudamp was built without MPI, but an MPI launcher started it on " +
+        std::to_string(announcedRanks()) +
+        " ranks; install libopenmpi-dev and rebuild (cmake -DGRANUDAMP_MPI=ON), or run it "
+        "without mpirun/srun (it runs the points on threads)");
+  }
+}
+Ranks::~Ranks() = default;
+StartAgreement Ranks::agreeToStart(int code, const std::string&) const {
+  return {code, code != 0};
+}
+int Ranks::shareExitCode(int code) const { return code; }
+void Ranks::abortAll(int code) const { std::exit(code); }
+
+StudyOutcome runStudyOverRanks(const StudyPlan&, const StudyOptions&) {
+  throw std::logic_error("runStudyOverRanks: this build has no MPI");
+}
+void runStudyWorker(const StudyPlan&, const StudyOptions&) {
+  throw std::logic_error("runStudyWorker: this build has no MPI");
+}
+
+#else
+
+namespace {
+
+// MPI_THREAD_SERIALIZED: one thread of a rank in MPI at a time. Waits poll with a short sleep
+// instead of blocking, because a blocked OpenMPI call spins a core the simulations need.
+std::mutex mpiLock;
+constexpr auto kPollInterval = std::chrono::milliseconds(2);
+constexpr int kRequestTag = 1;  // to rank 0
+constexpr int kReplyTag = 100;  // + the asking thread's index, to a rank's thread
+
+void waitFor(MPI_Request& request) {
+  for (;;) {
+    int done = 0;
+    {
+      const std::lock_guard lock(mpiLock);
+      MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    }
+    if (done) return;
+    std::this_thread::sleep_for(kPollInterval);
+  }
+}
+
+void send(const json& message, int destination, int tag) {
+  const std::vector<std::uint8_t> bytes = json::to_cbor(message);
+  MPI_Request request;
+  {
+    const std::lock_guard lock(mpiLock);
+    MPI_Isend(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, destination, tag,
+              MPI_COMM_WORLD, &request);
+  }
+  waitFor(request);
+}
+
+struct Message {
+  int source = 0;
+  json body;
+};
+
+std::optional<Message> tryReceive(int source, int tag) {
+  const std::lock_guard lock(mpiLock);
+  int arrived = 0;
+  MPI_Message handle;
+  MPI_Status status;
+  MPI_Improbe(source, tag, MPI_COMM_WORLD, &arrived, &handle, &status);
+  if (!arrived) return std::nullopt;
+  int count = 0;
+  MPI_Get_count(&status, MPI_BYTE, &count);
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(count));
+  MPI_Mrecv(bytes.data(), count, MPI_BYTE, &handle, MPI_STATUS_IGNORE);
+  return Message{status.MPI_SOURCE, json::from_cbor(bytes)};
+}
+
+Message receive(int source, int tag) {
+  for (;;) {
+    if (std::optional<Message> m = tryReceive(source, tag)) return std::move(*m);
+    std::this_thread::sleep_for(kPollInterval);
+  }
+}
+
+json recordJson(const StudyPointRecord& r) {
+  return {{"curve", r.curve},       {"down", r.direction == SweepDirection::Down},
+          {"role", r.role},         {"x", r.x},
+          {"frequency", r.frequency}, {"outcome", r.outcome},
+          {"reused", r.reused}};
+}
+
+StudyPointRecord recordFrom(const json& j) {
+  StudyPointRecord r;
+  r.curve = j.at("curve");
+  r.direction = j.at("down").get<bool>() ? SweepDirection::Down : SweepDirection::Up;
+  r.role = j.at("role");
+  r.x = j.at("x");
+  r.frequency = j.at("frequency");
+  r.outcome = j.at("outcome");
+  r.reused = j.at("reused");
+  return r;
+}
+
+json peakJson(const StudyPeak& p) {
+  return {{"curve", p.curve}, {"down", p.direction == SweepDirection::Down},
+          {"x", p.x},         {"found", p.found},
+          {"frequency", p.frequency}, {"rms", p.rms},
+          {"bracketed", p.bracketed}, {"converged", p.converged},
+          {"evaluations", p.evaluations}};
+}
+
+StudyPeak peakFrom(const json& j) {
+  StudyPeak p;
+  p.curve = j.at("curve");
+  p.direction = j.at("down").get<bool>() ? SweepDirection::Down : SweepDirection::Up;
+  p.x = j.at("x");
+  p.found = j.at("found");
+  p.frequency = j.at("frequency");
+  p.rms = j.at("rms");
+  p.bracketed = j.at("bracketed");
+  p.converged = j.at("converged");
+  p.evaluations = j.at("evaluations");
+  return p;
+}
+
+// CBOR carries doubles as their 8 bytes: the points reach rank 0 bit for bit.
+json resultJson(const JobResult& result) {
+  json points = json::array(), peaks = json::array();
+  for (const StudyPointRecord& r : result.points) points.push_back(recordJson(r));
+  for (const StudyPeak& p : result.peaks) peaks.push_back(peakJson(p));
+  return {{"points", points}, {"peaks", peaks}, {"busy_seconds", result.busySeconds}};
+}
+
+JobResult resultFrom(const json& j) {
+  JobResult result;
+  for (const json& r : j.at("points")) result.points.push_back(recordFrom(r));
+  for (const json& p : j.at("peaks")) result.peaks.push_back(peakFrom(p));
+  result.busySeconds = j.at("busy_seconds");
+  return result;
+}
+
+json bytesJson(const std::vector<unsigned char>& bytes) {
+  return json::binary(std::vector<std::uint8_t>(bytes.begin(), bytes.end()));
+}
+
+// The index of this thread among its rank's, which picks the tag its replies come with.
+thread_local int threadIndex = 0;
+
+json callPrimary(json request) {
+  request["thread"] = threadIndex;
+  send(request, 0, kRequestTag);
+  return receive(0, kReplyTag + threadIndex).body;
+}
+
+// A worker rank's view of rank 0's DIR/points.
+class PrimaryStore final : public PointStore {
+ public:
+  std::optional<json> finished(const std::string& key) override {
+    json reply = callPrimary({{"op", "finished"}, {"key", key}});
+    if (reply.at("point").is_null()) return std::nullopt;
+    return std::move(reply.at("point"));
+  }
+  std::vector<unsigned char> endState(const std::string& key) override {
+    const json reply = callPrimary({{"op", "state"}, {"key", key}});
+    if (reply.contains("error")) throw std::runtime_error(reply["error"].get<std::string>());
+    const auto& bytes = reply.at("state").get_binary();
+    return {bytes.begin(), bytes.end()};
+  }
+  void done(const std::string& key, const json& outcome,
+            const std::vector<unsigned char>* endState, const std::string& description,
+            bool reused) override {
+    const json reply = callPrimary({{"op", "done"},
+                                    {"key", key},
+                                    {"outcome", outcome},
+                                    {"state", endState ? bytesJson(*endState) : json(nullptr)},
+                                    {"description", description},
+                                    {"reused", reused}});
+    if (reply.contains("error")) throw std::runtime_error(reply["error"].get<std::string>());
+  }
+};
+
+volatile std::sig_atomic_t stopSignal = 0;
+extern "C" void noteStopSignal(int signal) { stopSignal = signal; }
+
+// Rank 0's record of the jobs: which are handed out to whom, their results, the first failure.
+class Dispatcher {
+ public:
+  Dispatcher(const StudyPlan& plan, const std::vector<Job>& jobs, int ranks)
+      : plan_(plan), jobs_(jobs), order_(jobOrder(jobs)), results_(jobs.size()),
+        loads_(static_cast<std::size_t>(ranks)) {
+    for (int r = 0; r < ranks; ++r) loads_[r].rank = r;
+  }
+
+  // The next job for a thread of a rank, or -1 when none is left (or one failed).
+  int next(int rank, int thread) {
+    const std::lock_guard lock(mutex_);
+    if (!failure_.empty() || handedOut_ == static_cast<int>(order_.size())) return -1;
+    const int job = order_[handedOut_++];
+    inFlight_.push_back({rank, thread, job});
+    ++loads_[rank].jobs;
+    return job;
+  }
+  void finished(int rank, int job, JobResult result) {
+    const std::lock_guard lock(mutex_);
+    loads_[rank].points += static_cast<int>(result.points.size());
+    loads_[rank].busySeconds += result.busySeconds;
+    results_[job] = std::move(result);
+    settle(job);
+  }
+  void failed(int rank, int job, const std::string& why) {
+    const std::lock_guard lock(mutex_);
+    if (failure_.empty()) failure_ = "rank " + std::to_string(rank) + ", " + describe(job) + ": " + why;
+    settle(job);
+  }
+  // Nothing more to hand out and nothing in flight.
+  bool over() {
+    const std::lock_guard lock(mutex_);
+    return inFlight_.empty() &&
+           (!failure_.empty() || handedOut_ == static_cast<int>(order_.size()));
+  }
+  void setRank(int rank, const std::string& host, int threads) {
+    const std::lock_guard lock(mutex_);
+    loads_[rank].host = host;
+    loads_[rank].threads = threads;
+  }
+  std::string inFlight() {
+    const std::lock_guard lock(mutex_);
+    std::string text;
+    for (const InFlight& f : inFlight_) {
+      text += "\n  rank " + std::to_string(f.rank) + ", thread " + std::to_string(f.thread) +
+              ": " + describe(f.job);
+    }
+    return text.empty() ? " none" : text;
+  }
+  const std::string& failure() const { return failure_; }
+  std::vector<JobResult> takeResults() { return std::move(results_); }
+  std::vector<RankLoad> loads() const { return loads_; }
+
+ private:
+  struct InFlight {
+    int rank, thread, job;
+  };
+  void settle(int job) {
+    inFlight_.erase(std::find_if(inFlight_.begin(), inFlight_.end(),
+                                 [job](const InFlight& f) { return f.job == job; }));
+  }
+  std::string describe(int job) const {
+    const Job& j = jobs_[job];
+    std::string text = "curve '" + curveLabel(plan_, j.curve, j.direction) + "'";
+    if (plan_.kind == StudyKind::PeakOverFrequency) {
+      return text + ", peak search at " + plan_.xKey + " = " + formatValue(j.xs.front());
+    }
+    if (j.xs.size() == 1) return text + ", f = " + formatValue(j.xs.front()) + " Hz";
+    return text + ", sweep of " + std::to_string(j.xs.size()) + " frequencies";
+  }
+
+  const StudyPlan& plan_;
+  const std::vector<Job>& jobs_;
+  std::vector<int> order_;
+  std::mutex mutex_;
+  int handedOut_ = 0;
+  std::vector<InFlight> inFlight_;
+  std::vector<JobResult> results_;
+  std::vector<RankLoad> loads_;
+  std::string failure_;
+};
+
+// Rank 0's answer to one request of another rank's thread.
+void serve(const Message& m, Dispatcher& dispatcher, DirectoryStore& store, int& threadsLeft) {
+  const json& q = m.body;
+  const std::string op = q.at("op");
+  const int thread = q.value("thread", 0);
+  const auto reply = [&](const json& answer) { send(answer, m.source, kReplyTag + thread); };
+  if (op == "hello") {
+    dispatcher.setRank(m.source, q.at("host"), q.at("threads"));
+    threadsLeft += q.at("threads").get<int>();
+  } else if (op == "job") {
+    const int job = dispatcher.next(m.source, thread);
+    if (job < 0) --threadsLeft;
+    reply({{"job", job}});
+  } else if (op == "finished") {
+    const std::optional<json> point = store.finished(q.at("key"));
+    reply({{"point", point ? *point : json(nullptr)}});
+  } else if (op == "state") {
+    try {
+      reply({{"state", bytesJson(store.endState(q.at("key")))}});
+    } catch (const std::runtime_error& e) {
+      reply({{"error", e.what()}});
+    }
+  } else if (op == "done") {
+    std::optional<std::vector<unsigned char>> state;
+    if (q.at("state").is_binary()) {
+      state.emplace(q["state"].get_binary().begin(), q["state"].get_binary().end());
+    }
+    try {
+      store.done(q.at("key"), q.at("outcome"), state ? &*state : nullptr, q.at("description"),
+                 q.at("reused"));
+      reply(json::object());
+    } catch (const std::exception& e) {  // e.g. the disk is full: that job fails, cleanly
+      reply({{"error", e.what()}});
+    }
+  } else if (op == "result") {
+    dispatcher.finished(m.source, q.at("job"), resultFrom(q.at("result")));
+  } else if (op == "failed") {
+    dispatcher.failed(m.source, q.at("job"), q.at("error"));
+  } else {
+    throw std::logic_error("rank 0: unknown request '" + op + "' from rank " +
+                           std::to_string(m.source));
+  }
+}
+
+}  // namespace
+
+Ranks::Ranks(int& argc, char**& argv) {
+  if (announcedRanks() == 0) return;
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
+  joined_ = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  if (provided < MPI_THREAD_SERIALIZED) {
+    if (primary()) std::fprintf(stderr, "granudamp: this MPI library cannot serve threads\n");
+    abortAll(1);
+  }
+  MPI_Comm node;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &node);
+  MPI_Comm_size(node, &nodeRanks_);
+  MPI_Comm_free(&node);
+}
+
+Ranks::~Ranks() {
+  if (joined_) MPI_Finalize();
+}
+
+StartAgreement Ranks::agreeToStart(int code, const std::string& fingerprint) const {
+  char primaryPrint[17] = {};
+  if (primary()) fingerprint.copy(primaryPrint, 16);
+  MPI_Bcast(primaryPrint, sizeof primaryPrint, MPI_CHAR, 0, MPI_COMM_WORLD);
+  if (!primary() && code == 0 && primaryPrint[0] != '\0' && fingerprint != primaryPrint) {
+    std::fprintf(stderr,
+                 "granudamp rank %d (%s): the study resolves differently here than on rank 0; "
+                 "every rank must read the same study and case files\n",
+                 rank_, hostName().c_str());
+    code = 2;
+  }
+  const int mine[2] = {code, primary() ? code : 0};
+  int all[2] = {0, 0};
+  MPI_Allreduce(mine, all, 2, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  return {all[0], all[1] != 0};
+}
+
+int Ranks::shareExitCode(int code) const {
+  MPI_Request request;
+  MPI_Ibcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD, &request);
+  waitFor(request);
+  return code;
+}
+
+void Ranks::abortAll(int code) const {
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::_Exit(code);  // MPI_Abort does not return; this says so to the compiler
+}
+
+StudyOutcome runStudyOverRanks(const StudyPlan& plan, const StudyOptions& options) {
+  const auto begin = std::chrono::steady_clock::now();
+  const std::vector<Job> jobs = planJobs(plan);
+  Progress progress(expectedPoints(plan), options.progressBar);
+  DirectoryStore store(options.outDir, progress);
+  StudyExecution execution(plan, store, options.stopAfterRuns);
+  Dispatcher dispatcher(plan, jobs, options.ranks->size());
+  dispatcher.setRank(0, hostName(), options.jobs);
+
+  std::vector<std::thread> pool;
+  for (int t = 0; t < options.jobs; ++t) {
+    pool.emplace_back([&, t] {
+      for (int job; (job = dispatcher.next(0, t)) >= 0;) {
+        try {
+          dispatcher.finished(0, job, execution.runJob(jobs[job]));
+        } catch (const std::exception& e) {
+          dispatcher.failed(0, job, e.what());
+        }
+      }
+    });
+  }
+  // Slurm's scancel and time limit, and mpirun when another rank dies, send SIGTERM: say what
+  // was running before going.
+  const auto previousTerm = std::signal(SIGTERM, noteStopSignal);
+  const auto previousInt = std::signal(SIGINT, noteStopSignal);
+  int threadsLeft = 0, ranksGreeted = 0;
+  try {
+    while (ranksGreeted < options.ranks->size() - 1 || threadsLeft > 0 || !dispatcher.over()) {
+      if (stopSignal != 0) {
+        progress.finish();
+        std::fprintf(stderr,
+                     "granudamp: stopped by signal %d; finished points are kept in %s/points "
+                     "(the same command resumes); jobs in flight:%s\n",
+                     static_cast<int>(stopSignal), options.outDir.c_str(),
+                     dispatcher.inFlight().c_str());
+        std::fflush(stderr);
+        std::_Exit(128 + stopSignal);
+      }
+      std::optional<Message> m = tryReceive(MPI_ANY_SOURCE, kRequestTag);
+      if (!m) {
+        std::this_thread::sleep_for(kPollInterval);
+        continue;
+      }
+      ranksGreeted += m->body.at("op") == "hello";
+      serve(*m, dispatcher, store, threadsLeft);
+    }
+  } catch (const std::exception& e) {
+    progress.finish();
+    std::fprintf(stderr, "granudamp rank 0: %s\n", e.what());
+    options.ranks->abortAll(1);
+  }
+  for (std::thread& t : pool) t.join();
+  std::signal(SIGTERM, previousTerm);
+  std::signal(SIGINT, previousInt);
+  progress.finish();
+  if (!dispatcher.failure().empty()) throw std::runtime_error(dispatcher.failure());
+
+  StudyOutcome outcome = assembleOutcome(plan, dispatcher.takeResults());
+  outcome.ran = store.ran();
+  outcome.reused = store.reused();
+  outcome.ranks = dispatcher.loads();
+  outcome.wallSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return outcome;
+}
+
+void runStudyWorker(const StudyPlan& plan, const StudyOptions& options) {
+  const std::vector<Job> jobs = planJobs(plan);
+  PrimaryStore store;
+  StudyExecution execution(plan, store, options.stopAfterRuns);
+  send({{"op", "hello"}, {"host", hostName()}, {"threads", options.jobs}}, 0, kRequestTag);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < options.jobs; ++t) {
+    pool.emplace_back([&, t] {
+      threadIndex = t;
+      for (int job; (job = callPrimary({{"op", "job"}}).at("job").get<int>()) >= 0;) {
+        try {
+          const JobResult result = execution.runJob(jobs[job]);
+          send({{"op", "result"}, {"thread", t}, {"job", job}, {"result", resultJson(result)}},
+               0, kRequestTag);
+        } catch (const std::exception& e) {
+          send({{"op", "failed"}, {"thread", t}, {"job", job}, {"error", e.what()}}, 0,
+               kRequestTag);
+        }
+      }
+    });
+  }
+  for (std::thread& t : pool) t.join();
+}
+
+#endif
+
+}  // namespace granudamp

@@ -1,0 +1,187 @@
+// `mpirun -np N granudamp study` as a cluster user meets it: the same report as one process,
+// a failing point reported without a hang, a killed job resumed on another number of ranks,
+// bad input refused once. Three ranks on this machine's cores (--oversubscribe).
+#include <nlohmann/json.hpp>
+
+#include "study_fixture.hpp"
+
+namespace {
+
+using namespace granudamp_test;
+using nlohmann::json;
+
+// A hung job fails the test (exit 124) instead of hanging it.
+std::string ranks(int n) {
+  return "timeout 300 " + std::string(GRANUDAMP_MPIEXEC) +
+         " --oversubscribe --allow-run-as-root -np " + std::to_string(n);
+}
+
+// Two curves; without continuation every point is its own job, so six jobs for three ranks.
+std::string twoCurveStudy(bool continuation) {
+  return smallStudy(std::string(R"(,
+  "curves": [ { "label": "30 spheres", "set": {} },
+              { "label": "15 spheres", "set": { "particles.count": 15 } } ],
+  "continuation": { "enabled": )") + (continuation ? "true" : "false") + " }");
+}
+
+// The report without what measures the machine: timings, host, ranks.
+json comparableReport(json report) {
+  report["points"] = comparable(report["points"]);
+  report.erase("machine");
+  report["summary"].erase("wall_seconds");
+  report["summary"].erase("ranks");
+  return report;
+}
+
+// points.csv without its wall_seconds column (no field of these studies holds a comma).
+std::string withoutWallSeconds(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, result;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::istringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const auto column = std::find(header.begin(), header.end(), "wall_seconds") - header.begin();
+  EXPECT_LT(column, static_cast<long>(header.size()));
+  for (in.seekg(0); std::getline(in, line);) {
+    std::istringstream fields(line);
+    int k = 0;
+    for (std::string field; std::getline(fields, field, ','); ++k) {
+      if (k != column) result += field + ",";
+    }
+    result += "\n";
+  }
+  return result;
+}
+
+TEST_F(Cli, StudyOnThreeRanksWritesWhatOneProcessWrites) {
+  const std::string study = write("two.json", twoCurveStudy(false));
+  const Outcome one = granudamp("study " + study + " --jobs 2 --out " + (dir_ / "one").string());
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  const Outcome three =
+      granudamp("study " + study + " --jobs 1 --out " + (dir_ / "three").string(), "", ranks(3));
+  ASSERT_EQ(three.exitCode, 0) << three.err;
+  EXPECT_NE(three.err.find("3 ranks x 1 jobs"), std::string::npos) << three.err;
+  EXPECT_NE(three.out.find("6 points (6 run, 0 cached)"), std::string::npos) << three.out;
+
+  const json a = readJson(dir_ / "one" / "report.json");
+  const json b = readJson(dir_ / "three" / "report.json");
+  EXPECT_EQ(comparableReport(a), comparableReport(b));
+  EXPECT_EQ(withoutWallSeconds(slurp(dir_ / "one" / "points.csv")),
+            withoutWallSeconds(slurp(dir_ / "three" / "points.csv")));
+  EXPECT_EQ(slurp(dir_ / "one" / "two.png"), slurp(dir_ / "three" / "two.png"));
+  ASSERT_FALSE(slurp(dir_ / "one" / "two.png").empty());
+
+  // Every rank's share of the work is in the report, and the shares add up.
+  const json& load = b["summary"]["ranks"];
+  ASSERT_EQ(load.size(), 3u);
+  int jobs = 0, points = 0;
+  for (int r = 0; r < 3; ++r) {
+    EXPECT_EQ(load[r]["rank"], r);
+    EXPECT_EQ(load[r]["threads"], 1);
+    EXPECT_FALSE(load[r]["host"].get<std::string>().empty());
+    EXPECT_GE(load[r]["busy_fraction"].get<double>(), 0.0);
+    EXPECT_LE(load[r]["busy_fraction"].get<double>(), 1.0);
+    jobs += load[r]["jobs"].get<int>();
+    points += load[r]["points"].get<int>();
+  }
+  EXPECT_EQ(jobs, 6);
+  EXPECT_EQ(points, 6);
+  ASSERT_EQ(a["summary"]["ranks"].size(), 1u);
+  EXPECT_EQ(a["summary"]["ranks"][0]["points"], 6);
+}
+
+TEST_F(Cli, FailingPointOnAnyRankIsReportedAndTheJobEnds) {
+  // A step ten times the contact time of the real impacts: the run stops with a diagnosis.
+  const std::string study = write("failing.json", smallStudy(R"(,
+  "curves": [ { "label": "fits", "set": {} },
+              { "label": "step too long",
+                "set": { "time.impact_speed": 0.0001, "time.steps_per_contact": 10 } } ],
+  "continuation": { "enabled": false })"));
+  const Outcome o = granudamp("study " + study + " --jobs 1 --out " + (dir_ / "out").string(),
+                              "", ranks(3));
+  EXPECT_EQ(o.exitCode, 1) << o.err;
+  for (const char* f : {"10.5", "11", "11.5"}) {
+    EXPECT_NE(o.err.find(std::string("failed point: curve 'step too long', excitation.frequency = ") +
+                         f + ", f = " + f + " Hz: unstable simulation: overlap / radius"),
+              std::string::npos)
+        << o.err;
+  }
+  const json report = readJson(dir_ / "out" / "report.json");
+  EXPECT_EQ(report["summary"]["failed"], 3);
+  EXPECT_EQ(report["summary"]["points"], 6);
+  for (const json& p : report["points"]) {
+    EXPECT_EQ(p.contains("error"), p["curve"] == "step too long") << p.dump();
+  }
+}
+
+TEST_F(Cli, JobThatCannotGoOnEndsEveryRankWithItsReason) {
+  // A chain whose next point must start from an end state that is no longer readable.
+  const std::string study = write("chain.json", twoCurveStudy(true));
+  const std::string out = (dir_ / "out").string();
+  ASSERT_EQ(granudamp("study " + study + " --out " + out).exitCode, 0);
+  const json report = readJson(fs::path(out) / "report.json");
+  const std::string first = report["points"][0]["key"], second = report["points"][1]["key"];
+  std::ofstream(fs::path(out) / "points" / (first + ".state")) << "not a state";
+  fs::remove(fs::path(out) / "points" / (second + ".json"));
+
+  const Outcome o = granudamp("study " + study + " --jobs 1 --out " + out, "", ranks(3));
+  EXPECT_EQ(o.exitCode, 1) << o.err;
+  EXPECT_NE(o.err.find("curve '30 spheres', sweep of 3 frequencies: "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find(first + ".state: "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("delete it and its .json to run that point again"), std::string::npos);
+}
+
+TEST_F(Cli, KilledJobResumesOnAnotherNumberOfRanks) {
+  const std::string study = write("chain.json", twoCurveStudy(true));
+  const std::string out = (dir_ / "resumed").string();
+  // The hook ends a rank abruptly after two points, like a kill; mpirun ends the others.
+  const Outcome killed = granudamp("study " + study + " --jobs 1 --out " + out,
+                                   "GRANUDAMP_TEST_STOP_AFTER_RUNS=2", ranks(3));
+  EXPECT_NE(killed.exitCode, 0);
+  EXPECT_NE(killed.exitCode, 124) << "the job hung";
+  EXPECT_FALSE(fs::exists(fs::path(out) / "report.json"));
+  int finished = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(out) / "points")) {
+    finished += entry.path().extension() == ".json";
+    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos);  // nothing half-written
+  }
+  EXPECT_GE(finished, 2);
+  EXPECT_LT(finished, 6);
+
+  const Outcome resumed = granudamp("study " + study + " --jobs 1 --out " + out, "", ranks(2));
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("6 points (" + std::to_string(6 - finished) + " run, " +
+                             std::to_string(finished) + " cached)"),
+            std::string::npos)
+      << resumed.out;
+  ASSERT_EQ(granudamp("study " + study + " --out " + (dir_ / "whole").string()).exitCode, 0);
+  const json a = readJson(fs::path(out) / "report.json");
+  const json b = readJson(dir_ / "whole" / "report.json");
+  EXPECT_EQ(comparable(a["points"]), comparable(b["points"]));
+  EXPECT_EQ(a["curves"], b["curves"]);
+}
+
+TEST_F(Cli, BadStudyIsRefusedOnceAndNothingIsWritten) {
+  const std::string study = write("bad.json", smallStudy(R"(, "fidelity": "sloppy")"));
+  const std::string out = (dir_ / "out").string();
+  const Outcome o = granudamp("study " + study + " --out " + out, "", ranks(3));
+  EXPECT_EQ(o.exitCode, 2) << o.err;
+  const std::string needle = "/fidelity";
+  const std::size_t at = o.err.find(needle);
+  ASSERT_NE(at, std::string::npos) << o.err;
+  EXPECT_EQ(o.err.find(needle, at + 1), std::string::npos) << "said more than once:\n" << o.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, OnlyStudyRunsOverRanks) {
+  const std::string out = (dir_ / "run").string();
+  const Outcome o = granudamp("run " + std::string(GRANUDAMP_CASES) + "/table1.json --out " + out,
+                              "", ranks(2));
+  EXPECT_EQ(o.exitCode, 2);
+  EXPECT_NE(o.err.find("only 'study' runs over MPI ranks; start 'run' without mpirun or srun"),
+            std::string::npos)
+      << o.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
