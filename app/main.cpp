@@ -156,6 +156,14 @@ int executeStudy(const StudyPlan& plan, const std::string& stem, const StudyOpti
   std::printf("%zu points (%d run, %d cached), %d steady, %zu failed, in %.1f s; wrote %s\n",
               outcome.points.size(), outcome.ran, outcome.reused, converged,
               outcome.failures.size(), outcome.wallSeconds, (dir / "report.json").c_str());
+  if (options.ranks) {  // the load balance: each rank's threads' time in jobs over the wall time
+    std::cerr << "ranks busy:";
+    for (const RankLoad& r : outcome.ranks) {
+      std::fprintf(stderr, " %d: %.0f%% (%d jobs)", r.rank,
+                   100.0 * r.busySeconds / (r.threads * outcome.wallSeconds), r.jobs);
+    }
+    std::cerr << "\n";
+  }
   for (const std::string& line : outcome.failures) std::cerr << "failed point: " << line << "\n";
   if (!plotProblem.empty()) std::cerr << "granudamp: no plots: " << plotProblem << "\n";
   return outcome.failures.empty() && plotProblem.empty() ? 0 : kFailure;

@@ -16,6 +16,8 @@ packages=(
   gnuplot-nox           # report: response curves (PNG through its cairo terminal)
   libgtest-dev          # tests
   libbenchmark-dev      # bench
+  libopenmpi-dev        # studies over MPI ranks (optional: the build works without it)
+  openmpi-bin           # mpirun, for those studies and their tests
 )
 if [ "${1:-}" = "--tests" ]; then
   packages+=(chromium)  # tests: index.html in a real browser (headless)

@@ -37,6 +37,11 @@ granudamp_cli_test(bench_test study bench_test.cpp)
 if(MPI_CXX_FOUND)
   granudamp_cli_test(mpi_test mpi mpi_test.cpp)
   target_compile_definitions(mpi_test PRIVATE GRANUDAMP_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  # The other configuration, built beside this one.
+  add_test(NAME build_without_mpi
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build_without_mpi.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR}/without-mpi)
+  set_tests_properties(build_without_mpi PROPERTIES LABELS mpi TIMEOUT 900)
 endif()
 
 granudamp_test(unit_contact unit unit_contact.cpp)
