@@ -178,11 +178,7 @@ int studyOverRanks(const Ranks& ranks, const std::string& studyPath,
   int code = 0;
   try {
     plan.emplace(loadStudy(studyPath, overrides));
-    if (ranks.primary()) prepareOutputDirectory(options.outDir);
   } catch (const CaseError&) {
-    problem = std::current_exception();
-    code = kBadInput;
-  } catch (const BadInput&) {
     problem = std::current_exception();
     code = kBadInput;
   } catch (const std::exception&) {
@@ -198,6 +194,19 @@ int studyOverRanks(const Ranks& ranks, const std::string& studyPath,
     }
     return start.code;
   }
+  // Only now is --out created: nothing is written when any rank refuses the study.
+  std::exception_ptr unusableOut;
+  if (ranks.primary()) {
+    try {
+      prepareOutputDirectory(options.outDir);
+    } catch (const BadInput&) {
+      unusableOut = std::current_exception();
+    }
+  }
+  if (const int outCode = ranks.fromPrimary(unusableOut ? kBadInput : 0); outCode != 0) {
+    if (unusableOut) std::rethrow_exception(unusableOut);
+    return outCode;
+  }
   if (!ranks.primary()) {
     try {
       runStudyWorker(*plan, options);
@@ -205,18 +214,18 @@ int studyOverRanks(const Ranks& ranks, const std::string& studyPath,
       std::cerr << "granudamp rank " << ranks.rank() << ": " << e.what() << "\n";
       ranks.abortAll(kFailure);
     }
-    return ranks.shareExitCode(0);
+    return ranks.fromPrimary(0);
   }
   StudyOptions primary = options;
   primary.ranks = &ranks;
   int result = kFailure;
   try {
     result = executeStudy(*plan, fs::path(studyPath).stem().string(), primary);
-  } catch (...) {
-    ranks.shareExitCode(kFailure);
+  } catch (...) {  // what runStudy throws once every rank is done is an error (exit 1)
+    ranks.fromPrimary(kFailure);
     throw;
   }
-  return ranks.shareExitCode(result);
+  return ranks.fromPrimary(result);
 }
 
 int studyCommand(const std::string& studyPath, const std::string& outDir,

@@ -3,6 +3,7 @@
 // ranks of an MPI job (study_ranks.cpp): the jobs, where finished points are kept, and the
 // outcome put together in the plan's order whoever ran what.
 #include <atomic>
+#include <chrono>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -26,6 +27,7 @@ struct JobResult {
   std::vector<StudyPointRecord> points;
   std::vector<StudyPeak> peaks;  // a peak search's one peak
   double busySeconds = 0.0;
+  int rank = 0;                  // which rank ran it
 };
 
 // Where finished points are kept, and who hears of each point: DIR/points here, or rank 0
@@ -84,8 +86,11 @@ std::vector<Job> planJobs(const StudyPlan& plan);
 std::vector<int> jobOrder(const std::vector<Job>& jobs);
 // Points expected (peak searches may take a few more or fewer), for the progress log.
 int expectedPoints(const StudyPlan& plan);
-// The jobs' results in job order, which is the plan's order; failed points listed.
-StudyOutcome assembleOutcome(const StudyPlan& plan, std::vector<JobResult> results);
+// The jobs' results in job order, which is the plan's order; failed points listed; each
+// rank's load (ranks: rank, host and threads filled in) summed from the jobs it ran.
+StudyOutcome assembleOutcome(const StudyPlan& plan, std::vector<JobResult> results,
+                             const DirectoryStore& store, std::vector<RankLoad> ranks,
+                             std::chrono::steady_clock::time_point begin);
 std::string hostName();
 
 }  // namespace granudamp

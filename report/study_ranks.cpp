@@ -3,6 +3,7 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -26,16 +27,13 @@ using nlohmann::json;
 
 namespace {
 
-// The ranks an MPI launcher announced in the environment: OpenMPI's mpirun, MPICH's Hydra and
-// Slurm's srun (PMI or PMIx) each set one of these. 0 without a launcher.
+// The ranks a launcher announced in the environment: OpenMPI's mpirun, MPICH's Hydra and
+// Slurm's srun (with or without an MPI plugin) each set one of these. 0 without a launcher.
 int announcedRanks() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_STEP_NUM_TASKS"}) {
     if (const char* value = std::getenv(name)) return std::max(1, std::atoi(value));
   }
-  if (std::getenv("PMIX_RANK") || std::getenv("PMI_RANK")) {
-    const char* tasks = std::getenv("SLURM_STEP_NUM_TASKS");
-    return tasks ? std::max(1, std::atoi(tasks)) : 1;
-  }
+  if (std::getenv("PMIX_RANK") || std::getenv("PMI_RANK")) return 1;
   return 0;
 }
 
@@ -51,15 +49,9 @@ std::string studyFingerprint(const StudyPlan& plan) {
   return contentKey({{"study", plan.resolved}, {"base", plan.baseCase}});
 }
 
-int Ranks::defaultThreads() const {
-  const int cores = usableCores();
-  const bool bound = cores < static_cast<int>(std::thread::hardware_concurrency());
-  return bound ? cores : std::max(1, cores / nodeRanks_);
-}
-
 #if !GRANUDAMP_HAVE_MPI
 
-Ranks::Ranks(int&, char**&) {
+Ranks::Ranks(int&, char**&) : threads_(usableCores()) {
   if (announcedRanks() > 1) {
     throw std::runtime_error(
         "this granudamp was built without MPI, but an MPI launcher started it on " +
@@ -69,10 +61,12 @@ Ranks::Ranks(int&, char**&) {
   }
 }
 Ranks::~Ranks() = default;
+// With one rank these are never reached (the callers check size() first); they keep the
+// interface whole.
 StartAgreement Ranks::agreeToStart(int code, const std::string&) const {
   return {code, code != 0};
 }
-int Ranks::shareExitCode(int code) const { return code; }
+int Ranks::fromPrimary(int value) const { return value; }
 void Ranks::abortAll(int code) const { std::exit(code); }
 
 StudyOutcome runStudyOverRanks(const StudyPlan&, const StudyOptions&) {
@@ -86,8 +80,9 @@ void runStudyWorker(const StudyPlan&, const StudyOptions&) {
 
 namespace {
 
-// MPI_THREAD_SERIALIZED: one thread of a rank in MPI at a time. Waits poll with a short sleep
-// instead of blocking, because a blocked OpenMPI call spins a core the simulations need.
+// MPI_THREAD_SERIALIZED: one thread of a rank in MPI at a time. While the study runs, waits
+// poll with a short sleep instead of blocking, because a blocked OpenMPI call spins a core the
+// simulations need (the collectives at the start are short and block).
 std::mutex mpiLock;
 constexpr auto kPollInterval = std::chrono::milliseconds(2);
 constexpr int kRequestTag = 1;  // to rank 0
@@ -217,6 +212,7 @@ class PrimaryStore final : public PointStore {
  public:
   std::optional<json> finished(const std::string& key) override {
     json reply = callPrimary({{"op", "finished"}, {"key", key}});
+    if (reply.contains("error")) throw std::runtime_error(reply["error"].get<std::string>());
     if (reply.at("point").is_null()) return std::nullopt;
     return std::move(reply.at("point"));
   }
@@ -239,7 +235,9 @@ class PrimaryStore final : public PointStore {
   }
 };
 
-volatile std::sig_atomic_t stopSignal = 0;
+// Set by a signal handler, read by rank 0's watcher thread.
+std::atomic<int> stopSignal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "a signal handler may only touch lock-free atomics");
 extern "C" void noteStopSignal(int signal) { stopSignal = signal; }
 
 // Rank 0's record of the jobs: which are handed out to whom, their results, the first failure.
@@ -247,8 +245,8 @@ class Dispatcher {
  public:
   Dispatcher(const StudyPlan& plan, const std::vector<Job>& jobs, int ranks)
       : plan_(plan), jobs_(jobs), order_(jobOrder(jobs)), results_(jobs.size()),
-        loads_(static_cast<std::size_t>(ranks)) {
-    for (int r = 0; r < ranks; ++r) loads_[r].rank = r;
+        ranks_(static_cast<std::size_t>(ranks)) {
+    for (int r = 0; r < ranks; ++r) ranks_[r].rank = r;
   }
 
   // The next job for a thread of a rank, or -1 when none is left (or one failed).
@@ -257,13 +255,11 @@ class Dispatcher {
     if (!failure_.empty() || handedOut_ == static_cast<int>(order_.size())) return -1;
     const int job = order_[handedOut_++];
     inFlight_.push_back({rank, thread, job});
-    ++loads_[rank].jobs;
     return job;
   }
   void finished(int rank, int job, JobResult result) {
     const std::lock_guard lock(mutex_);
-    loads_[rank].points += static_cast<int>(result.points.size());
-    loads_[rank].busySeconds += result.busySeconds;
+    result.rank = rank;
     results_[job] = std::move(result);
     settle(job);
   }
@@ -280,8 +276,8 @@ class Dispatcher {
   }
   void setRank(int rank, const std::string& host, int threads) {
     const std::lock_guard lock(mutex_);
-    loads_[rank].host = host;
-    loads_[rank].threads = threads;
+    ranks_.at(rank).host = host;
+    ranks_.at(rank).threads = threads;
   }
   std::string inFlight() {
     const std::lock_guard lock(mutex_);
@@ -294,15 +290,19 @@ class Dispatcher {
   }
   const std::string& failure() const { return failure_; }
   std::vector<JobResult> takeResults() { return std::move(results_); }
-  std::vector<RankLoad> loads() const { return loads_; }
+  std::vector<RankLoad> ranks() const { return ranks_; }
 
  private:
   struct InFlight {
     int rank, thread, job;
   };
   void settle(int job) {
-    inFlight_.erase(std::find_if(inFlight_.begin(), inFlight_.end(),
-                                 [job](const InFlight& f) { return f.job == job; }));
+    const auto f = std::find_if(inFlight_.begin(), inFlight_.end(),
+                                [job](const InFlight& g) { return g.job == job; });
+    if (f == inFlight_.end()) {
+      throw std::logic_error("rank 0: job " + std::to_string(job) + " came back but was not out");
+    }
+    inFlight_.erase(f);
   }
   std::string describe(int job) const {
     const Job& j = jobs_[job];
@@ -311,7 +311,8 @@ class Dispatcher {
       return text + ", peak search at " + plan_.xKey + " = " + formatValue(j.xs.front());
     }
     if (j.xs.size() == 1) return text + ", f = " + formatValue(j.xs.front()) + " Hz";
-    return text + ", sweep of " + std::to_string(j.xs.size()) + " frequencies";
+    return text + ", sweep of " + std::to_string(j.xs.size()) + " frequencies from " +
+           formatValue(j.xs.front()) + " Hz";
   }
 
   const StudyPlan& plan_;
@@ -321,70 +322,97 @@ class Dispatcher {
   int handedOut_ = 0;
   std::vector<InFlight> inFlight_;
   std::vector<JobResult> results_;
-  std::vector<RankLoad> loads_;
+  std::vector<RankLoad> ranks_;
   std::string failure_;
 };
 
-// Rank 0's answer to one request of another rank's thread.
+// Rank 0's answer to one request of another rank's thread. A request that waits for an answer
+// gets the error as its answer when rank 0 cannot serve it (its job then fails, cleanly).
 void serve(const Message& m, Dispatcher& dispatcher, DirectoryStore& store, int& threadsLeft) {
   const json& q = m.body;
   const std::string op = q.at("op");
-  const int thread = q.value("thread", 0);
-  const auto reply = [&](const json& answer) { send(answer, m.source, kReplyTag + thread); };
+  const auto reply = [&](const json& answer) {
+    send(answer, m.source, kReplyTag + q.at("thread").get<int>());
+  };
   if (op == "hello") {
-    dispatcher.setRank(m.source, q.at("host"), q.at("threads"));
+    dispatcher.setRank(m.source, q.at("host").get<std::string>(), q.at("threads").get<int>());
     threadsLeft += q.at("threads").get<int>();
-  } else if (op == "job") {
-    const int job = dispatcher.next(m.source, thread);
-    if (job < 0) --threadsLeft;
-    reply({{"job", job}});
-  } else if (op == "finished") {
-    const std::optional<json> point = store.finished(q.at("key"));
-    reply({{"point", point ? *point : json(nullptr)}});
-  } else if (op == "state") {
-    try {
-      reply({{"state", bytesJson(store.endState(q.at("key")))}});
-    } catch (const std::runtime_error& e) {
-      reply({{"error", e.what()}});
-    }
-  } else if (op == "done") {
-    std::optional<std::vector<unsigned char>> state;
-    if (q.at("state").is_binary()) {
-      state.emplace(q["state"].get_binary().begin(), q["state"].get_binary().end());
-    }
-    try {
-      store.done(q.at("key"), q.at("outcome"), state ? &*state : nullptr, q.at("description"),
-                 q.at("reused"));
-      reply(json::object());
-    } catch (const std::exception& e) {  // e.g. the disk is full: that job fails, cleanly
-      reply({{"error", e.what()}});
-    }
   } else if (op == "result") {
     dispatcher.finished(m.source, q.at("job"), resultFrom(q.at("result")));
   } else if (op == "failed") {
     dispatcher.failed(m.source, q.at("job"), q.at("error"));
+  } else if (op == "job") {
+    const int job = dispatcher.next(m.source, q.at("thread"));
+    if (job < 0) --threadsLeft;
+    reply({{"job", job}});
   } else {
-    throw std::logic_error("rank 0: unknown request '" + op + "' from rank " +
-                           std::to_string(m.source));
+    json answer = json::object();
+    try {
+      if (op == "finished") {
+        const std::optional<json> point = store.finished(q.at("key"));
+        answer["point"] = point ? *point : json(nullptr);
+      } else if (op == "state") {
+        answer["state"] = bytesJson(store.endState(q.at("key")));
+      } else if (op == "done") {
+        std::optional<std::vector<unsigned char>> state;
+        if (q.at("state").is_binary()) {
+          state.emplace(q["state"].get_binary().begin(), q["state"].get_binary().end());
+        }
+        store.done(q.at("key"), q.at("outcome"), state ? &*state : nullptr,
+                   q.at("description"), q.at("reused"));
+      } else {
+        throw std::logic_error("unknown request '" + op + "'");
+      }
+    } catch (const std::exception& e) {  // e.g. a full disk
+      answer = {{"error", std::string(e.what())}};
+    }
+    reply(answer);
   }
+}
+
+// This rank's cores, shared with the ranks of its node that may use exactly the same ones:
+// unbound ranks share the node, ranks bound to a socket share it, ranks bound to cores don't.
+int threadsPerRank(MPI_Comm node) {
+  cpu_set_t mine;
+  CPU_ZERO(&mine);
+  if (sched_getaffinity(0, sizeof mine, &mine) != 0) return 1;
+  int ranks = 1;
+  MPI_Comm_size(node, &ranks);
+  std::vector<cpu_set_t> all(static_cast<std::size_t>(ranks));
+  MPI_Allgather(&mine, sizeof mine, MPI_BYTE, all.data(), sizeof mine, MPI_BYTE, node);
+  const long sharing = std::count_if(all.begin(), all.end(),
+                                     [&](const cpu_set_t& s) { return CPU_EQUAL(&s, &mine); });
+  return std::max(1, CPU_COUNT(&mine) / static_cast<int>(sharing));
 }
 
 }  // namespace
 
 Ranks::Ranks(int& argc, char**& argv) {
-  if (announcedRanks() == 0) return;
+  const int announced = announcedRanks();
+  if (announced == 0) {
+    threads_ = usableCores();
+    return;
+  }
   int provided = 0;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
   joined_ = true;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  if (size_ < announced) {  // each process alone: it would run the whole study N times
+    MPI_Finalize();
+    joined_ = false;
+    throw std::runtime_error(
+        "the launcher started " + std::to_string(announced) +
+        " processes, but MPI sees each alone; under Slurm use srun --mpi=pmix (or the "
+        "plugin for the MPI library granudamp was built with: srun --mpi=list), or mpirun");
+  }
   if (provided < MPI_THREAD_SERIALIZED) {
     if (primary()) std::fprintf(stderr, "granudamp: this MPI library cannot serve threads\n");
     abortAll(1);
   }
   MPI_Comm node;
   MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &node);
-  MPI_Comm_size(node, &nodeRanks_);
+  threads_ = threadsPerRank(node);
   MPI_Comm_free(&node);
 }
 
@@ -399,7 +427,7 @@ StartAgreement Ranks::agreeToStart(int code, const std::string& fingerprint) con
   if (!primary() && code == 0 && primaryPrint[0] != '\0' && fingerprint != primaryPrint) {
     std::fprintf(stderr,
                  "granudamp rank %d (%s): the study resolves differently here than on rank 0; "
-                 "every rank must read the same study and case files\n",
+                 "every rank must read the same study and case files with the same granudamp\n",
                  rank_, hostName().c_str());
     code = 2;
   }
@@ -409,11 +437,11 @@ StartAgreement Ranks::agreeToStart(int code, const std::string& fingerprint) con
   return {all[0], all[1] != 0};
 }
 
-int Ranks::shareExitCode(int code) const {
+int Ranks::fromPrimary(int value) const {
   MPI_Request request;
-  MPI_Ibcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD, &request);
+  MPI_Ibcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD, &request);
   waitFor(request);
-  return code;
+  return value;
 }
 
 void Ranks::abortAll(int code) const {
@@ -426,47 +454,55 @@ StudyOutcome runStudyOverRanks(const StudyPlan& plan, const StudyOptions& option
   const auto begin = std::chrono::steady_clock::now();
   const std::vector<Job> jobs = planJobs(plan);
   Progress progress(expectedPoints(plan), options.progressBar);
-  DirectoryStore store(options.outDir, progress);
-  StudyExecution execution(plan, store, options.stopAfterRuns);
   Dispatcher dispatcher(plan, jobs, options.ranks->size());
   dispatcher.setRank(0, hostName(), options.jobs);
-
+  std::optional<DirectoryStore> store;
+  std::optional<StudyExecution> execution;
   std::vector<std::thread> pool;
-  for (int t = 0; t < options.jobs; ++t) {
-    pool.emplace_back([&, t] {
-      for (int job; (job = dispatcher.next(0, t)) >= 0;) {
-        try {
-          dispatcher.finished(0, job, execution.runJob(jobs[job]));
-        } catch (const std::exception& e) {
-          dispatcher.failed(0, job, e.what());
-        }
-      }
-    });
-  }
-  // Slurm's scancel and time limit, and mpirun when another rank dies, send SIGTERM: say what
-  // was running before going.
+  std::atomic<bool> over{false};
+  // Slurm's scancel and time limit, and mpirun or srun when another rank dies, send SIGTERM:
+  // say what was running before going. A thread of its own, so that it is heard whatever rank
+  // 0's other threads are doing.
   const auto previousTerm = std::signal(SIGTERM, noteStopSignal);
   const auto previousInt = std::signal(SIGINT, noteStopSignal);
-  int threadsLeft = 0, ranksGreeted = 0;
-  try {
-    while (ranksGreeted < options.ranks->size() - 1 || threadsLeft > 0 || !dispatcher.over()) {
-      if (stopSignal != 0) {
-        progress.finish();
+  std::thread watcher([&] {
+    while (!over) {
+      if (const int signal = stopSignal) {
         std::fprintf(stderr,
-                     "granudamp: stopped by signal %d; finished points are kept in %s/points "
-                     "(the same command resumes); jobs in flight:%s\n",
-                     static_cast<int>(stopSignal), options.outDir.c_str(),
-                     dispatcher.inFlight().c_str());
+                     "\ngranudamp: stopped by signal %d; finished points are kept in %s/points "
+                     "(the same command resumes, on any number of ranks); jobs in flight:%s\n",
+                     signal, options.outDir.c_str(), dispatcher.inFlight().c_str());
         std::fflush(stderr);
-        std::_Exit(128 + stopSignal);
+        std::_Exit(128 + signal);
       }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  // Whatever stops rank 0 before the other ranks are told there is no more work must end them
+  // too: they would wait for it for ever.
+  try {
+    store.emplace(options.outDir, progress);
+    execution.emplace(plan, *store, options.stopAfterRuns);
+    for (int t = 0; t < options.jobs; ++t) {
+      pool.emplace_back([&, t] {
+        for (int job; (job = dispatcher.next(0, t)) >= 0;) {
+          try {
+            dispatcher.finished(0, job, execution->runJob(jobs[job]));
+          } catch (const std::exception& e) {
+            dispatcher.failed(0, job, e.what());
+          }
+        }
+      });
+    }
+    int threadsLeft = 0, ranksGreeted = 0;
+    while (ranksGreeted < options.ranks->size() - 1 || threadsLeft > 0 || !dispatcher.over()) {
       std::optional<Message> m = tryReceive(MPI_ANY_SOURCE, kRequestTag);
       if (!m) {
         std::this_thread::sleep_for(kPollInterval);
         continue;
       }
       ranksGreeted += m->body.at("op") == "hello";
-      serve(*m, dispatcher, store, threadsLeft);
+      serve(*m, dispatcher, *store, threadsLeft);
     }
   } catch (const std::exception& e) {
     progress.finish();
@@ -474,18 +510,13 @@ StudyOutcome runStudyOverRanks(const StudyPlan& plan, const StudyOptions& option
     options.ranks->abortAll(1);
   }
   for (std::thread& t : pool) t.join();
+  over = true;
+  watcher.join();
   std::signal(SIGTERM, previousTerm);
   std::signal(SIGINT, previousInt);
   progress.finish();
   if (!dispatcher.failure().empty()) throw std::runtime_error(dispatcher.failure());
-
-  StudyOutcome outcome = assembleOutcome(plan, dispatcher.takeResults());
-  outcome.ran = store.ran();
-  outcome.reused = store.reused();
-  outcome.ranks = dispatcher.loads();
-  outcome.wallSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-  return outcome;
+  return assembleOutcome(plan, dispatcher.takeResults(), *store, dispatcher.ranks(), begin);
 }
 
 void runStudyWorker(const StudyPlan& plan, const StudyOptions& options) {
@@ -500,11 +531,9 @@ void runStudyWorker(const StudyPlan& plan, const StudyOptions& options) {
       for (int job; (job = callPrimary({{"op", "job"}}).at("job").get<int>()) >= 0;) {
         try {
           const JobResult result = execution.runJob(jobs[job]);
-          send({{"op", "result"}, {"thread", t}, {"job", job}, {"result", resultJson(result)}},
-               0, kRequestTag);
+          send({{"op", "result"}, {"job", job}, {"result", resultJson(result)}}, 0, kRequestTag);
         } catch (const std::exception& e) {
-          send({{"op", "failed"}, {"thread", t}, {"job", job}, {"error", e.what()}}, 0,
-               kRequestTag);
+          send({{"op", "failed"}, {"job", job}, {"error", e.what()}}, 0, kRequestTag);
         }
       }
     });

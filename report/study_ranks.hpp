@@ -31,21 +31,21 @@ class Ranks {
   int size() const { return size_; }
   bool primary() const { return rank_ == 0; }
   // Threads per rank when --jobs is not given: the cores this process may use, shared with
-  // the other ranks of its node unless each is bound to cores of its own.
-  int defaultThreads() const;
+  // the ranks of its node that may use the same cores.
+  int defaultThreads() const { return threads_; }
 
   // Collective, before any rank waits on another: every rank's startup code (0: ready) and
   // the fingerprint of the study it read (studyFingerprint), checked against rank 0's; a rank
   // whose study differs says so and counts as not ready (code 2).
   StartAgreement agreeToStart(int code, const std::string& fingerprint) const;
-  // Collective, at the end: rank 0's exit code, for every rank.
-  int shareExitCode(int code) const;
+  // Collective: rank 0's value (its exit code, whether it could prepare --out), for every rank.
+  int fromPrimary(int value) const;
   // Ends every rank of the job at once (a rank that cannot go on must not leave the others
   // waiting for it).
   [[noreturn]] void abortAll(int code) const;
 
  private:
-  int rank_ = 0, size_ = 1, nodeRanks_ = 1;
+  int rank_ = 0, size_ = 1, threads_ = 1;
   bool joined_ = false;
 };
 

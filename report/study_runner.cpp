@@ -306,9 +306,15 @@ std::vector<int> jobOrder(const std::vector<Job>& jobs) {
   return order;
 }
 
-StudyOutcome assembleOutcome(const StudyPlan& plan, std::vector<JobResult> results) {
+StudyOutcome assembleOutcome(const StudyPlan& plan, std::vector<JobResult> results,
+                             const DirectoryStore& store, std::vector<RankLoad> ranks,
+                             std::chrono::steady_clock::time_point begin) {
   StudyOutcome outcome;
   for (JobResult& job : results) {
+    RankLoad& load = ranks.at(job.rank);
+    ++load.jobs;
+    load.points += static_cast<int>(job.points.size());
+    load.busySeconds += job.busySeconds;
     for (StudyPointRecord& r : job.points) {
       if (r.outcome.contains("error")) {
         outcome.failures.push_back("curve '" + plan.curves[r.curve].label + "', " +
@@ -320,6 +326,11 @@ StudyOutcome assembleOutcome(const StudyPlan& plan, std::vector<JobResult> resul
     }
     for (const StudyPeak& p : job.peaks) outcome.peaks.push_back(p);
   }
+  outcome.ran = store.ran();
+  outcome.reused = store.reused();
+  outcome.ranks = std::move(ranks);
+  outcome.wallSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return outcome;
 }
 
@@ -369,19 +380,10 @@ StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options) {
     throw;
   }
   progress.finish();
-
-  RankLoad load{0, hostName(), options.jobs, static_cast<int>(jobs.size()), 0, 0.0};
-  for (const JobResult& r : results) {
-    load.points += static_cast<int>(r.points.size());
-    load.busySeconds += r.busySeconds;
-  }
-  StudyOutcome outcome = assembleOutcome(plan, std::move(results));
-  outcome.ran = store.ran();
-  outcome.reused = store.reused();
-  outcome.ranks = {load};
-  outcome.wallSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-  return outcome;
+  RankLoad self;
+  self.host = hostName();
+  self.threads = options.jobs;
+  return assembleOutcome(plan, std::move(results), store, {self}, begin);
 }
 
 }  // namespace granudamp

@@ -11,5 +11,6 @@
 #SBATCH --output=fig7-paper-%j.log
 set -euo pipefail
 # --mpi=pmix starts Debian's OpenMPI 4; `srun --mpi=list` shows what this Slurm offers.
-srun --mpi=pmix build/granudamp study cases/fig7.json --set fidelity=paper \
-     --out "$HOME/studies/fig7-paper" --jobs "$SLURM_CPUS_PER_TASK"
+# --kill-on-bad-exit=1: a rank that dies ends the others, which would wait for it.
+srun --mpi=pmix --kill-on-bad-exit=1 build/granudamp study cases/fig7.json \
+     --set fidelity=paper --out "$HOME/studies/fig7-paper" --jobs "$SLURM_CPUS_PER_TASK"

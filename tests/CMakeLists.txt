@@ -35,8 +35,17 @@ granudamp_cli_test(cli_test cli cli_test.cpp)
 granudamp_cli_test(study_test study study_test.cpp)
 granudamp_cli_test(bench_test study bench_test.cpp)
 if(MPI_CXX_FOUND)
+  # Three ranks on any machine: OpenMPI wants leave to put more ranks than cores (and to run
+  # as root, as CI does); MPICH needs neither.
+  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE mpiexec_version
+                  ERROR_QUIET)
+  set(mpiexec_flags "")
+  if(mpiexec_version MATCHES "Open MPI|OpenRTE")
+    set(mpiexec_flags "--oversubscribe --allow-run-as-root")
+  endif()
   granudamp_cli_test(mpi_test mpi mpi_test.cpp)
-  target_compile_definitions(mpi_test PRIVATE GRANUDAMP_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  target_compile_definitions(mpi_test PRIVATE GRANUDAMP_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+                                              GRANUDAMP_MPIEXEC_FLAGS="${mpiexec_flags}")
   # The other configuration, built beside this one.
   add_test(NAME build_without_mpi
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build_without_mpi.sh ${PROJECT_SOURCE_DIR}

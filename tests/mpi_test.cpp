@@ -12,8 +12,8 @@ using nlohmann::json;
 
 // A hung job fails the test (exit 124) instead of hanging it.
 std::string ranks(int n) {
-  return "timeout 300 " + std::string(GRANUDAMP_MPIEXEC) +
-         " --oversubscribe --allow-run-as-root -np " + std::to_string(n);
+  return "timeout 300 " + std::string(GRANUDAMP_MPIEXEC) + " " GRANUDAMP_MPIEXEC_FLAGS " -np " +
+         std::to_string(n);
 }
 
 // Two curves; without continuation every point is its own job, so six jobs for three ranks.
@@ -90,6 +90,34 @@ TEST_F(Cli, StudyOnThreeRanksWritesWhatOneProcessWrites) {
   EXPECT_EQ(a["summary"]["ranks"][0]["points"], 6);
 }
 
+TEST_F(Cli, PeakStudyOnThreeRanksWritesWhatOneProcessWrites) {
+  // Six peak searches, each a chain of coarse and refining points continued from each other.
+  const std::string study = write("peak.json", std::string(R"({
+  "kind": "peak_over_frequency",
+  "base": ")") + GRANUDAMP_CASES + R"(/table1.json",
+  "set": { "particles.count": 20, "time.settle": 0.1 },
+  "x": { "key": "cavity.length", "values": [0.05, 0.058, 0.07] },
+  "curves": [ { "label": "a = 1 mm", "set": {} },
+              { "label": "a = 0.5 mm", "set": { "excitation.amplitude": 0.0005 } } ],
+  "frequency": { "from": 11.0, "to": 12.0, "step": 0.5, "tolerance": 0.2 },
+  "steady_state": { "block_periods": 2, "max_time": 0.8 }
+}
+)");
+  const Outcome one = granudamp("study " + study + " --jobs 2 --out " + (dir_ / "one").string());
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  const Outcome three =
+      granudamp("study " + study + " --jobs 1 --out " + (dir_ / "three").string(), "", ranks(3));
+  ASSERT_EQ(three.exitCode, 0) << three.err;
+  const json a = readJson(dir_ / "one" / "report.json");
+  const json b = readJson(dir_ / "three" / "report.json");
+  EXPECT_EQ(comparableReport(a), comparableReport(b));
+  ASSERT_EQ(b["curves"].size(), 2u);
+  EXPECT_EQ(b["curves"][0]["peak_frequency"].size(), 3u);
+  for (const char* png : {"peak.png", "peak_peak_frequency.png"}) {
+    EXPECT_EQ(slurp(dir_ / "one" / png), slurp(dir_ / "three" / png)) << png;
+  }
+}
+
 TEST_F(Cli, FailingPointOnAnyRankIsReportedAndTheJobEnds) {
   // A step ten times the contact time of the real impacts: the run stops with a diagnosis.
   const std::string study = write("failing.json", smallStudy(R"(,
@@ -126,7 +154,7 @@ TEST_F(Cli, JobThatCannotGoOnEndsEveryRankWithItsReason) {
 
   const Outcome o = granudamp("study " + study + " --jobs 1 --out " + out, "", ranks(3));
   EXPECT_EQ(o.exitCode, 1) << o.err;
-  EXPECT_NE(o.err.find("curve '30 spheres', sweep of 3 frequencies: "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("curve '30 spheres', sweep of 3 frequencies from 10.5 Hz: "), std::string::npos) << o.err;
   EXPECT_NE(o.err.find(first + ".state: "), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("delete it and its .json to run that point again"), std::string::npos);
 }
@@ -159,6 +187,54 @@ TEST_F(Cli, KilledJobResumesOnAnotherNumberOfRanks) {
   const json b = readJson(dir_ / "whole" / "report.json");
   EXPECT_EQ(comparable(a["points"]), comparable(b["points"]));
   EXPECT_EQ(a["curves"], b["curves"]);
+}
+
+TEST_F(Cli, TerminatedJobSaysWhatWasInFlightAndResumes) {
+  // Nine points of about a second each on three ranks; SIGTERM (from mpirun, as from
+  // Slurm's time limit or scancel) a second and a half after the start.
+  const std::string study = write("long.json", smallStudy(R"(,
+  "continuation": { "enabled": false })") );
+  const std::string out = (dir_ / "out").string();
+  const std::string args = "study " + study +
+                           " --set particles.count=60 --set steady_state.max_time=3 "
+                           "--set x.values=[10,10.25,10.5,10.75,11,11.25,11.5,11.75,12] "
+                           "--jobs 1 --out " + out;
+  const Outcome stopped =
+      granudamp(args, "", "timeout -s TERM 1.5 " + ranks(3).substr(std::string("timeout 300 ").size()));
+  EXPECT_NE(stopped.exitCode, 0);
+  EXPECT_NE(stopped.err.find("granudamp: stopped by signal 15; finished points are kept in " +
+                             out + "/points"),
+            std::string::npos)
+      << stopped.err;
+  EXPECT_NE(stopped.err.find("jobs in flight:\n  rank "), std::string::npos) << stopped.err;
+  EXPECT_FALSE(fs::exists(fs::path(out) / "report.json"));
+
+  const Outcome resumed = granudamp(args, "", ranks(2));
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("9 points ("), std::string::npos) << resumed.out;
+}
+
+TEST_F(Cli, RankThatReadsAnotherStudyIsRefusedAndNothingIsWritten) {
+  // Rank 0 and ranks 1-2 started with different settings, as nodes that see different files.
+  const std::string study = write("small.json", smallStudy());
+  const std::string out = (dir_ / "out").string();
+  const std::string rankZero = ranks(1) + " " + GRANUDAMP_EXE + " study " + study +
+                               " --out " + out + " : -np 2";
+  const Outcome o = granudamp("study " + study + " --set time.settle=0.2 --out " + out, "",
+                              rankZero);
+  EXPECT_EQ(o.exitCode, 2) << o.err;
+  EXPECT_NE(o.err.find("the study resolves differently here than on rank 0"), std::string::npos)
+      << o.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, UnusableOutputDirectoryEndsEveryRank) {
+  const std::string study = write("small.json", smallStudy());
+  write("file", "not a directory");
+  const Outcome o =
+      granudamp("study " + study + " --out " + (dir_ / "file" / "out").string(), "", ranks(3));
+  EXPECT_EQ(o.exitCode, 2) << o.err;
+  EXPECT_NE(o.err.find("cannot create the directory"), std::string::npos) << o.err;
 }
 
 TEST_F(Cli, BadStudyIsRefusedOnceAndNothingIsWritten) {
