@@ -31,7 +31,10 @@ int NeighborList::cellIndex(const Vec3& p) const {
     // Cells are at least cellSize_ wide; a particle outside the cavity goes to a border cell.
     const double extent = a == 0 ? cavity_.length : (a == 1 ? cavity_.height : cavity_.width);
     const double width = extent / cells_[a];
-    c[a] = std::clamp(static_cast<int>(std::floor(p[a] / width)), 0, cells_[a] - 1);
+    // Clamped as a double: a NaN or a far-away position must never reach the conversion to
+    // int (undefined behaviour); the step's check then names the particle.
+    const double cell = std::floor(p[a] / width);
+    c[a] = cell >= 1.0 ? (cell < cells_[a] - 1 ? static_cast<int>(cell) : cells_[a] - 1) : 0;
   }
   return (c[2] * cells_[1] + c[1]) * cells_[0] + c[0];
 }

@@ -170,11 +170,14 @@ void World::step() {
 
   computeForces(dt_);  // times its own stages
 
+  // Before the kick: a non-finite force has not yet spread to the velocities and spins of
+  // the particles it touches, so the check can name the particle it came from.
+  mark = Clock::now();
+  checkState("contact forces");
+  times_.checks += secondsSince(mark);
   mark = Clock::now();
   kick();
   times_.kick += secondsSince(mark);
-  checkState("contact forces");
-  times_.checks += secondsSince(mark);
 }
 
 void World::rebuildNeighbors() {
@@ -430,8 +433,6 @@ void World::primaryForces(double dt) {
 }
 
 void World::checkState(const char* stage) {
-  maxOverlapRatio_ = std::max(maxOverlapRatio_, stepMaxOverlap_);
-  if (stepMaxOverlap_ > scene_.limits.maxOverlapRatio) failOverlap(stage);
   const auto fail = [&](std::string where, std::string quantity, double value) {
     throw SimulationError(Diagnosis{phaseStage(stage), step_, driveTime(), std::move(where), std::move(quantity), value,
                                     "a non-finite value means the step is far too large or an "
@@ -440,14 +441,32 @@ void World::checkState(const char* stage) {
   if (!std::isfinite(cavityX_) || !std::isfinite(cavityV_) || !std::isfinite(primaryForce_)) {
     fail("primary", "primary displacement", cavityX_);
   }
-  // A non-finite position or velocity shows in the force first: checking it is enough.
-  if (!particles_.force.allFinite()) {
-    for (int i = 0; i < particles_.size(); ++i) {
-      if (!particles_.force.col(i).allFinite()) {
-        fail("particle " + std::to_string(particles_.id[i]), "force", particles_.force.col(i).norm());
+  // One sum finds any NaN or infinity (before the overlaps: an infinite position makes an
+  // infinite overlap): a non-finite velocity has made its position non-finite in the drift;
+  // a spin shows only here until it touches something.
+  const double sum = particles_.position.sum() + particles_.force.sum() +
+                     (rotation_ ? particles_.angularVelocity.sum() : 0.0);
+  if (!std::isfinite(sum)) {
+    // It spreads to the forces of the particles it touches: name the particle whose own
+    // state holds it first, then a force that went non-finite by itself.
+    const struct {
+      const Matrix3X& values;
+      const char* quantity;
+    } fields[] = {{particles_.position, "position"},
+                  {particles_.velocity, "velocity"},
+                  {particles_.angularVelocity, "angular velocity"},
+                  {particles_.force, "force"}};
+    for (const auto& field : fields) {
+      for (int i = 0; i < particles_.size(); ++i) {
+        if (!field.values.col(i).allFinite()) {
+          fail("particle " + std::to_string(particles_.id[i]), field.quantity,
+               field.values.col(i).norm());
+        }
       }
     }
   }
+  maxOverlapRatio_ = std::max(maxOverlapRatio_, stepMaxOverlap_);
+  if (stepMaxOverlap_ > scene_.limits.maxOverlapRatio) failOverlap(stage);
 }
 
 void World::failOverlap(const char* stage) {

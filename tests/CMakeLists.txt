@@ -57,6 +57,9 @@ granudamp_test(unit_contact unit unit_contact.cpp)
 granudamp_test(unit_neighbor unit unit_neighbor.cpp)
 granudamp_test(unit_allocation unit unit_allocation.cpp)
 
+granudamp_library_test(stability_test stability granudamp_loader stability_test.cpp)
+target_compile_definitions(stability_test PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
+
 granudamp_library_test(unit_schema unit granudamp_loader unit_schema.cpp)
 target_compile_definitions(unit_schema PRIVATE GRANUDAMP_DOCS="${PROJECT_SOURCE_DIR}/docs")
 granudamp_library_test(unit_study unit granudamp_report unit_study.cpp)
