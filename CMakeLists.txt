@@ -10,6 +10,9 @@ endif()
 
 option(GRANUDAMP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRANUDAMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# clang only: the libFuzzer target tests/fuzz (build with -fsanitize=fuzzer-no-link, see
+# docs/testing.md).
+option(GRANUDAMP_FUZZ "Build the libFuzzer target of the case and study loaders" OFF)
 # Studies over MPI ranks (mpirun, srun). AUTO: when an MPI library is installed.
 set(GRANUDAMP_MPI AUTO CACHE STRING "Build with MPI: AUTO, ON or OFF")
 set_property(CACHE GRANUDAMP_MPI PROPERTY STRINGS AUTO ON OFF)

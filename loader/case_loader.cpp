@@ -314,6 +314,13 @@ std::pair<std::string, json> parseAssignment(const std::string& assignment,
                                              const std::string& where) {
   const std::size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) throw CaseError({where + "expected PATH=VALUE"});
+  // Case files pass the JSON parser's UTF-8 check; --set arrives from the shell as raw bytes,
+  // and a bare word is kept as it is: check it here, or writing the case out would fail.
+  try {
+    (void)json(assignment).dump();
+  } catch (const json::type_error&) {
+    throw CaseError({where + "not valid UTF-8"});
+  }
   const std::string text = assignment.substr(eq + 1);
   json value;
   try {
@@ -554,7 +561,7 @@ std::string jsonPointer(const std::string& dotted) {
 }
 
 std::string shownValue(const json& value) {
-  std::string s = value.dump();
+  std::string s = value.dump(-1, ' ', false, json::error_handler_t::replace);
   return s.size() > 60 ? s.substr(0, 57) + "..." : s;
 }
 

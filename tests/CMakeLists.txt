@@ -46,11 +46,6 @@ if(MPI_CXX_FOUND)
   granudamp_cli_test(mpi_test mpi mpi_test.cpp)
   target_compile_definitions(mpi_test PRIVATE GRANUDAMP_MPIEXEC="${MPIEXEC_EXECUTABLE}"
                                               GRANUDAMP_MPIEXEC_FLAGS="${mpiexec_flags}")
-  # The other configuration, built beside this one.
-  add_test(NAME build_without_mpi
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build_without_mpi.sh ${PROJECT_SOURCE_DIR}
-                   ${CMAKE_BINARY_DIR}/without-mpi)
-  set_tests_properties(build_without_mpi PROPERTIES LABELS mpi TIMEOUT 900)
 endif()
 
 granudamp_test(unit_contact unit unit_contact.cpp)
@@ -59,6 +54,22 @@ granudamp_test(unit_allocation unit unit_allocation.cpp)
 
 granudamp_library_test(stability_test stability granudamp_loader stability_test.cpp)
 target_compile_definitions(stability_test PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
+
+# The loaders' fuzz target: its corpus is replayed in every build (CI); a clang build with
+# GRANUDAMP_FUZZ=ON fuzzes it with libFuzzer (docs/testing.md).
+add_executable(fuzz_replay fuzz/fuzz_loader.cpp fuzz/fuzz_replay.cpp)
+target_link_libraries(fuzz_replay PRIVATE granudamp_report)
+target_compile_definitions(fuzz_replay PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
+target_compile_options(fuzz_replay PRIVATE ${GRANUDAMP_WARNINGS})
+add_test(NAME fuzz_corpus_replay COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+set_tests_properties(fuzz_corpus_replay PROPERTIES LABELS unit)
+if(GRANUDAMP_FUZZ)
+  add_executable(fuzz_loader fuzz/fuzz_loader.cpp)
+  target_link_libraries(fuzz_loader PRIVATE granudamp_report)
+  target_compile_definitions(fuzz_loader PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
+  target_compile_options(fuzz_loader PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_loader PRIVATE -fsanitize=fuzzer)
+endif()
 
 granudamp_library_test(unit_schema unit granudamp_loader unit_schema.cpp)
 target_compile_definitions(unit_schema PRIVATE GRANUDAMP_DOCS="${PROJECT_SOURCE_DIR}/docs")

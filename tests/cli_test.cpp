@@ -129,6 +129,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"UnknownSetPath", "{}", "--set cavity.lenght=0.07",
                 "FILE: --set cavity.lenght=0.07: 'cavity.lenght' unknown key; did you mean "
                 "'cavity.length'?"},
+        // Found by the fuzzer: a bare --set word is kept as a string, and one that is not
+        // UTF-8 could not be written out (an uncaught JSON error, exit 1).
+        BadCase{"SetValueNotUtf8", "{}", "--set \"particles.material=$(printf '\\351t\\216')\"",
+                "FILE: --set particles.material=\351t\216: not valid UTF-8"},
         BadCase{"UnknownMaterial", R"({"particles": {"material": "gold"}})", "",
                 "FILE: /particles/material: unknown material; the library has \"acrylic\", "
                 "\"lead\", \"sus304\", \"steel\""},

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Builds the unit and verification tests with AddressSanitizer and UndefinedBehaviorSanitizer
+# into build-sanitize/ and runs them (CI runs this after the main tests). Any report fails.
+# The build is also the one without MPI (GRANUDAMP_MPI=OFF): its granudamp is checked too.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$root/build-sanitize"
+# -O1 -g1: what the sanitizers advise, and a build that fits in CI's time.
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRANUDAMP_BUILD_BENCHMARKS=OFF \
+  -DGRANUDAMP_MPI=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+# unit_allocation is left out: it counts allocations by replacing malloc, which ASan owns.
+targets=(verify_impact verify_energy verify_friction verify_primary verify_bed
+         unit_contact unit_neighbor unit_schema unit_study report_test fuzz_replay granudamp)
+cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
+# libOSMesa keeps what it allocates when it creates a context (report_test draws nothing, but
+# links it); nothing else is suppressed.
+printf 'leak:libOSMesa.so\n' > "$build/lsan.supp"
+export LSAN_OPTIONS="suppressions=$build/lsan.supp" UBSAN_OPTIONS="print_stacktrace=1"
+(cd "$build" && ctest --output-on-failure -j "$(nproc)" -L 'unit|verification' -E 'NOT_BUILT|^Allocation\.')
+"$root/tests/without_mpi_checks.sh" "$build/granudamp" "$root"
