@@ -441,7 +441,7 @@ void World::checkState(const char* stage) {
   if (!std::isfinite(cavityX_) || !std::isfinite(cavityV_) || !std::isfinite(primaryForce_)) {
     fail("primary", "primary displacement", cavityX_);
   }
-  // One sum finds any NaN or infinity (before the overlaps: an infinite position makes an
+  // Three sums find any NaN or infinity (before the overlaps: an infinite position makes an
   // infinite overlap): a non-finite velocity has made its position non-finite in the drift;
   // a spin shows only here until it touches something.
   const double sum = particles_.position.sum() + particles_.force.sum() +
@@ -453,7 +453,6 @@ void World::checkState(const char* stage) {
       const Matrix3X& values;
       const char* quantity;
     } fields[] = {{particles_.position, "position"},
-                  {particles_.velocity, "velocity"},
                   {particles_.angularVelocity, "angular velocity"},
                   {particles_.force, "force"}};
     for (const auto& field : fields) {

@@ -78,6 +78,13 @@ void runStudyWorker(const StudyPlan&, const StudyOptions&) {
 
 #else
 
+// What a job's result is made of, for the messages (found by ADL in this namespace).
+NLOHMANN_JSON_SERIALIZE_ENUM(SweepDirection, {{SweepDirection::Up, "up"}, {SweepDirection::Down, "down"}})
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPointRecord, curve, direction, role, x, frequency, outcome,
+                                   reused)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPeak, curve, direction, x, found, frequency, rms, bracketed,
+                                   converged, evaluations)
+
 namespace {
 
 // MPI_THREAD_SERIALIZED: one thread of a rank in MPI at a time. While the study runs, waits
@@ -137,59 +144,15 @@ Message receive(int source, int tag) {
   }
 }
 
-json recordJson(const StudyPointRecord& r) {
-  return {{"curve", r.curve},       {"down", r.direction == SweepDirection::Down},
-          {"role", r.role},         {"x", r.x},
-          {"frequency", r.frequency}, {"outcome", r.outcome},
-          {"reused", r.reused}};
-}
-
-StudyPointRecord recordFrom(const json& j) {
-  StudyPointRecord r;
-  r.curve = j.at("curve");
-  r.direction = j.at("down").get<bool>() ? SweepDirection::Down : SweepDirection::Up;
-  r.role = j.at("role");
-  r.x = j.at("x");
-  r.frequency = j.at("frequency");
-  r.outcome = j.at("outcome");
-  r.reused = j.at("reused");
-  return r;
-}
-
-json peakJson(const StudyPeak& p) {
-  return {{"curve", p.curve}, {"down", p.direction == SweepDirection::Down},
-          {"x", p.x},         {"found", p.found},
-          {"frequency", p.frequency}, {"rms", p.rms},
-          {"bracketed", p.bracketed}, {"converged", p.converged},
-          {"evaluations", p.evaluations}};
-}
-
-StudyPeak peakFrom(const json& j) {
-  StudyPeak p;
-  p.curve = j.at("curve");
-  p.direction = j.at("down").get<bool>() ? SweepDirection::Down : SweepDirection::Up;
-  p.x = j.at("x");
-  p.found = j.at("found");
-  p.frequency = j.at("frequency");
-  p.rms = j.at("rms");
-  p.bracketed = j.at("bracketed");
-  p.converged = j.at("converged");
-  p.evaluations = j.at("evaluations");
-  return p;
-}
-
 // CBOR carries doubles as their 8 bytes: the points reach rank 0 bit for bit.
 json resultJson(const JobResult& result) {
-  json points = json::array(), peaks = json::array();
-  for (const StudyPointRecord& r : result.points) points.push_back(recordJson(r));
-  for (const StudyPeak& p : result.peaks) peaks.push_back(peakJson(p));
-  return {{"points", points}, {"peaks", peaks}, {"busy_seconds", result.busySeconds}};
+  return {{"points", result.points}, {"peaks", result.peaks}, {"busy_seconds", result.busySeconds}};
 }
 
 JobResult resultFrom(const json& j) {
   JobResult result;
-  for (const json& r : j.at("points")) result.points.push_back(recordFrom(r));
-  for (const json& p : j.at("peaks")) result.peaks.push_back(peakFrom(p));
+  j.at("points").get_to(result.points);
+  j.at("peaks").get_to(result.peaks);
   result.busySeconds = j.at("busy_seconds");
   return result;
 }

@@ -8,14 +8,18 @@ build="$root/build-sanitize"
 # -O1 -g1: what the sanitizers advise, and a build that fits in CI's time.
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRANUDAMP_BUILD_BENCHMARKS=OFF \
   -DGRANUDAMP_MPI=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-# unit_allocation is left out: it counts allocations by replacing malloc, which ASan owns.
+  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer"
+# Every unit and verification program (add new ones here) and stability_test, of which the NaN
+# cases run (float-cast-overflow: GCC's undefined leaves out the NaN-to-int conversion they
+# reach). unit_allocation is left out: it counts allocations by replacing malloc, which ASan owns.
 targets=(verify_impact verify_energy verify_friction verify_primary verify_bed
-         unit_contact unit_neighbor unit_schema unit_study report_test fuzz_replay granudamp)
+         unit_contact unit_neighbor unit_schema unit_study report_test fuzz_replay
+         stability_test granudamp)
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
 # libOSMesa keeps what it allocates when it creates a context (report_test draws nothing, but
 # links it); nothing else is suppressed.
 printf 'leak:libOSMesa.so\n' > "$build/lsan.supp"
 export LSAN_OPTIONS="suppressions=$build/lsan.supp" UBSAN_OPTIONS="print_stacktrace=1"
-(cd "$build" && ctest --output-on-failure -j "$(nproc)" -L 'unit|verification' -E 'NOT_BUILT|^Allocation\.')
+(cd "$build" && ctest --output-on-failure -j "$(nproc)" -L 'unit|verification' -E NOT_BUILT &&
+  ctest --output-on-failure -R '^NonFinite\.')
 "$root/tests/without_mpi_checks.sh" "$build/granudamp" "$root"

@@ -190,17 +190,29 @@ TEST_F(Cli, KilledJobResumesOnAnotherNumberOfRanks) {
 }
 
 TEST_F(Cli, TerminatedJobSaysWhatWasInFlightAndResumes) {
-  // Nine points of about a second each on three ranks; SIGTERM (from mpirun, as from
-  // Slurm's time limit or scancel) a second and a half after the start.
+  // Nine points of about a second each on three ranks. Once the first is written, rank 0 gets
+  // SIGTERM, as every task does from Slurm's time limit or scancel (sent to the rank itself:
+  // through mpirun, its last words may not be forwarded before mpirun goes).
   const std::string study = write("long.json", smallStudy(R"(,
-  "continuation": { "enabled": false })") );
+  "continuation": { "enabled": false })"));
   const std::string out = (dir_ / "out").string();
+  const std::string terminate = write("terminate.sh", R"SH(#!/bin/sh
+out=$1; shift
+"$@" &
+for i in $(seq 600); do
+  [ -n "$(ls "$out/points" 2>/dev/null | grep json)" ] && break
+  sleep 0.1
+done
+for p in $(pgrep -f -- "--out $out"); do
+  tr '\0' '\n' < /proc/$p/environ 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=0' && kill -TERM $p
+done
+wait $!
+)SH");
   const std::string args = "study " + study +
                            " --set particles.count=60 --set steady_state.max_time=3 "
                            "--set x.values=[10,10.25,10.5,10.75,11,11.25,11.5,11.75,12] "
                            "--jobs 1 --out " + out;
-  const Outcome stopped =
-      granudamp(args, "", "timeout -s TERM 1.5 " + ranks(3).substr(std::string("timeout 300 ").size()));
+  const Outcome stopped = granudamp(args, "", "sh " + terminate + " " + out + " " + ranks(3));
   EXPECT_NE(stopped.exitCode, 0);
   EXPECT_NE(stopped.err.find("granudamp: stopped by signal 15; finished points are kept in " +
                              out + "/points"),

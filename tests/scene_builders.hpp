@@ -2,6 +2,7 @@
 // Small scenes for the engine tests, built directly (no case file).
 #include <fenv.h>
 
+#include <cstdint>
 #include <vector>
 
 #include "placement.hpp"
@@ -52,6 +53,17 @@ inline World worldWith(const Scene& scene, const std::vector<Vec3>& positions,
   World world(scene, std::move(particles));
   world.setDrive(CavityDrive::Held);
   return world;
+}
+
+// Deterministic pseudo-random velocities in [-speed, speed] per axis.
+inline void stir(World& world, double speed) {
+  std::uint64_t state = 12345;
+  auto& v = world.mutableParticles().velocity;
+  for (long i = 0; i < v.size(); ++i) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    v.data()[i] = speed * (static_cast<double>(state >> 11) * 0x1.0p-52 - 1.0);
+  }
+  world.refreshForces();
 }
 
 // Floating-point traps so a NaN or overflow stops where it appears (engine tests only; Mesa

@@ -47,17 +47,6 @@ void record(const std::string& name, double value) {
   ::testing::Test::RecordProperty(name, formatValue(value, 4));
 }
 
-// Deterministic pseudo-random velocities in [-speed, speed] per axis.
-void stir(World& world, double speed) {
-  std::uint64_t state = 12345;
-  auto& v = world.mutableParticles().velocity;
-  for (long i = 0; i < v.size(); ++i) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    v.data()[i] = speed * (static_cast<double>(state >> 11) * 0x1.0p-52 - 1.0);
-  }
-  world.refreshForces();
-}
-
 struct Drift {
   double firstHalf = 0.0, secondHalf = 0.0;  // largest |E - E0| / kinetic energy put in
   double whole() const { return std::max(firstHalf, secondHalf); }
@@ -73,7 +62,7 @@ Drift conservativeDrift(Scene scene, long steps) {
   scene.excitation.amplitude = 0.0;
   World world(scene, placeParticles(scene));
   world.setDrive(CavityDrive::Coupled);
-  stir(world, 0.3);
+  testing::stir(world, 0.3);
   const EnergyState initial = world.energyState();
   Drift drift;
   for (long s = 1; s <= steps; ++s) {
@@ -105,14 +94,14 @@ TEST(StiffContacts, AreRefusedAtTheDefaultStepAndStableAtTheStepNamed) {
 
   // At the largest step named (10 steps a contact) and at the accurate one (50 steps), an
   // elastic, frictionless box keeps its energy: within 1% and 1e-4 of the kinetic energy put
-  // in, with no runaway (the second half no worse than twice the first).
+  // in, with no runaway (the second half's worst no more than 1.5 times the first half's).
   FloatingPointTraps traps;
   for (const auto& [step, bound] : {std::pair{largest, 1e-2}, std::pair{largest / 5.0, 1e-4}}) {
     SCOPED_TRACE(step);
     const Drift drift = conservativeDrift(
         resolveCase(with(stiff, {{"time.step", step}}), "hard.json").scene, 1'000'000);
     EXPECT_LT(drift.whole(), bound);
-    EXPECT_LT(drift.secondHalf, 2.0 * drift.firstHalf);
+    EXPECT_LT(drift.secondHalf, 1.5 * drift.firstHalf);
     record("drift_first_half_at_" + formatValue(step, 4), drift.firstHalf);
     record("drift_second_half_at_" + formatValue(step, 4), drift.secondHalf);
   }
@@ -178,19 +167,22 @@ TEST(BedAtRest, StaysStillForTenSeconds) {
   const double scale = 9.81 * world.particles().mass.sum() * radius;  // J: the bed lifted by r
   for (long s = 0; s < 2 * perSecond; ++s) world.step();  // settles
   const Matrix3X settled = world.particles().position;
-  const double settledKinetic = world.energyState().translational;
-  double worstKinetic = 0.0;
+  double worstKinetic = 0.0, firstSecond = 0.0, lastSecond = 0.0;
   for (long s = 1; s <= 8 * perSecond; ++s) {
     world.step();
     if (s % 1000 == 0) {
       const EnergyState e = world.energyState();
-      worstKinetic = std::max(worstKinetic, e.translational + e.rotational);
+      const double kinetic = e.translational + e.rotational;
+      worstKinetic = std::max(worstKinetic, kinetic);
+      if (s <= perSecond) firstSecond = std::max(firstSecond, kinetic);
+      if (s > 7 * perSecond) lastSecond = std::max(lastSecond, kinetic);
     }
   }
   EXPECT_LT(worstKinetic / scale, 1e-6);
-  EXPECT_LE(world.energyState().translational, settledKinetic);  // what motion there is decays
-  // Every particle resting on others is caged and carries load: none may creep. On the floor
-  // a rattler may roll (no rolling resistance, as in the paper's model).
+  EXPECT_LT(lastSecond, 1.5 * firstSecond);  // no jitter grows: what motion there is fades
+  // Every particle resting on others is caged and carries load: none may creep. The floor
+  // layer is exempt: a rattler there may roll (no rolling resistance, as in the paper's model;
+  // 3 of its 12 did, by up to 0.8 r).
   const Eigen::VectorXd moved = (world.particles().position - settled).colwise().norm();
   double creep = 0.0;
   int resting = 0;
@@ -205,6 +197,7 @@ TEST(BedAtRest, StaysStillForTenSeconds) {
   record("resting_on_others", resting);
   record("worst_kinetic_over_mgr", worstKinetic / scale);
   record("creep_over_radius", creep / radius);
+  record("kinetic_first_second_over_last", firstSecond / lastSecond);
   EXPECT_EQ(world.particlesOutside(), 0);
 }
 
@@ -323,7 +316,9 @@ double bareResponse(const PrimarySystem& p, double a, double w, double t) {
 }
 
 // 7. No particles, zeta = 0.0027, driven at resonance from rest: the amplitude grows along the
-// closed-form envelope for 60 s (60 times the steady amplitude over the support's), no blow-up.
+// closed-form envelope for 60 s (12 decay times, to the steady 187 a), no blow-up. The bound
+// holds the engine's first-order error: the damper acts on half-step velocities, which shifts
+// the resonance by c dt / 4m of itself, 3.7e-4 of the amplitude at resonance (measured 3.8e-4).
 TEST(BareResonance, GrowsAlongTheClosedFormFor60Seconds) {
   FloatingPointTraps traps;
   Scene scene;
@@ -372,8 +367,8 @@ TEST(LongRun, HundredMillionStepsKeepTimeAndPosition) {
   const double steady = std::abs(steadyPhasor(scene.primary, a, w));
   record("mean_over_steady_amplitude", std::abs(mean) / steady);
   record("worst_error_over_steady_amplitude", worst / steady);
-  EXPECT_LT(std::abs(mean) / steady, 1e-3);
-  EXPECT_LT(worst / steady, 5e-3);
+  EXPECT_LT(std::abs(mean) / steady, 1e-4);
+  EXPECT_LT(worst / steady, 1e-4);
 }
 
 // 9. A NaN or infinity put into a particle's state stops the next step, naming that particle
@@ -407,7 +402,7 @@ TEST(NonFinite, StopsTheStepItAppearsInNamingTheParticle) {
 }
 
 // 10. Extreme but legal parameters: each runs with the energy balance closed and every
-// particle inside, or is refused with a reason.
+// particle inside (the issue allows a refusal with a reason; none of these needs one).
 TEST(ExtremeParameters, RunWithTheBalanceClosedOrAreRefused) {
   const std::vector<json> cases = {
       {{"contact.friction", 10.0}},
@@ -423,16 +418,11 @@ TEST(ExtremeParameters, RunWithTheBalanceClosedOrAreRefused) {
     json document = with(table1(), settings);
     document = with(document, {{"time.settle", 0.2}, {"time.duration", 0.5}, {"time.window", 0.2},
                                {"time.step", "auto"}});
-    const std::string why = refusal(document);
+    ASSERT_EQ(refusal(document), "");
     std::string name;  // a property name without quotes: "contact.friction=10"
     for (const auto& [path, value] : settings.items()) {
       name += (name.empty() ? "" : " ") + path + "=" +
               (value.is_string() ? value.get<std::string>() : std::string(value.is_object() ? "custom" : value.dump()));
-    }
-    if (!why.empty()) {
-      EXPECT_NE(why.find("hard.json: /"), std::string::npos) << why;  // names the key
-      ::testing::Test::RecordProperty(name, "refused: " + why);
-      continue;
     }
     FloatingPointTraps traps;
     const RunResult r = runSimulation(resolveCase(document, "hard.json").scene);

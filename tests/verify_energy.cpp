@@ -14,17 +14,6 @@ namespace {
 
 using testing::FloatingPointTraps;
 
-// Deterministic pseudo-random velocities in [-speed, speed] per axis.
-void stir(World& world, double speed) {
-  std::uint64_t state = 12345;
-  auto& v = world.mutableParticles().velocity;
-  for (long i = 0; i < v.size(); ++i) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    v.data()[i] = speed * (static_cast<double>(state >> 11) * 0x1.0p-52 - 1.0);
-  }
-  world.refreshForces();
-}
-
 // alpha = 0, mu = 0, c = 0: 120 particles colliding in the Table-1 cavity (with gravity and
 // the primary free to move) keep their total energy over 1e5 steps of 1 us (about 100 steps
 // per collision; the drift of the symplectic Verlet scheme stays bounded and falls as dt^2).
@@ -39,7 +28,7 @@ TEST(EnergyConservation, ElasticFrictionlessBoxKeepsTotalEnergy) {
   scene.time.step = 1.0e-6;
   World world(scene, placeParticles(scene));
   world.setDrive(CavityDrive::Coupled);
-  stir(world, 0.3);
+  testing::stir(world, 0.3);
   const EnergyState initial = world.energyState();
   const double scale = initial.translational;
   double worst = 0.0;

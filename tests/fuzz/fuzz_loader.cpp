@@ -46,9 +46,14 @@ void load(char target, const std::string& text) {
       granudamp::resolveCase(document, "fuzz.json");
       return;
     }
-    case 'p':
-      granudamp::loadStudy(cases + "/fig5a.json", lines(text));
+    case 'p': {
+      std::vector<std::string> overrides;
+      for (const std::string& line : lines(text)) {
+        if (line.rfind("base=", 0) != 0) overrides.push_back(line);  // a path: see above
+      }
+      granudamp::loadStudy(cases + "/fig5a.json", overrides);
       return;
+    }
     default: {
       const json document = json::parse(text, nullptr, false);
       if (document.is_discarded()) return;

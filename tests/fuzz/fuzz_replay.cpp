@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   int inputs = 0;
   for (int a = 1; a < argc; ++a) {
     for (const auto& entry : std::filesystem::directory_iterator(argv[a])) {
+      std::fprintf(stderr, "%s\n", entry.path().c_str());  // names the input if it aborts
       std::ifstream in(entry.path(), std::ios::binary);
       const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in),
                                             std::istreambuf_iterator<char>()};
