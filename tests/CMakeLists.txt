@@ -3,12 +3,18 @@ include(GoogleTest)
 
 # A test program over one library: unit (pieces alone) and verification (against
 # closed-form results).
+# COST n: ctest starts costlier tests first, so that a slow one does not end a run alone (it
+# has no timings yet on a fresh machine).
 function(granudamp_library_test name label library)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 3 arg "" "COST" "")
+  if(NOT arg_COST)
+    set(arg_COST 0)
+  endif()
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${GRANUDAMP_WARNINGS})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${arg_COST} DISCOVERY_TIMEOUT 60)
 endfunction()
 function(granudamp_test name label)
   granudamp_library_test(${name} ${label} granudamp_engine ${ARGN})
@@ -28,7 +34,7 @@ endfunction()
 granudamp_test(verify_impact verification verify_impact.cpp)
 granudamp_test(verify_energy verification verify_energy.cpp)
 granudamp_test(verify_friction verification verify_friction.cpp)
-granudamp_test(verify_primary verification verify_primary.cpp)
+granudamp_test(verify_primary verification verify_primary.cpp COST 50)
 granudamp_test(verify_bed verification verify_bed.cpp)
 
 granudamp_cli_test(cli_test cli cli_test.cpp)
@@ -73,7 +79,7 @@ endif()
 
 granudamp_library_test(unit_schema unit granudamp_loader unit_schema.cpp)
 target_compile_definitions(unit_schema PRIVATE GRANUDAMP_DOCS="${PROJECT_SOURCE_DIR}/docs")
-granudamp_library_test(unit_study unit granudamp_report unit_study.cpp)
+granudamp_library_test(unit_study unit granudamp_report unit_study.cpp COST 100)
 
 granudamp_library_test(report_test unit granudamp_render report_test.cpp)
 granudamp_library_test(render_test render granudamp_render render_test.cpp)
