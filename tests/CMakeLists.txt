@@ -35,7 +35,7 @@ granudamp_test(verify_impact verification verify_impact.cpp)
 granudamp_test(verify_energy verification verify_energy.cpp)
 granudamp_test(verify_friction verification verify_friction.cpp)
 granudamp_test(verify_primary verification verify_primary.cpp COST 50)
-granudamp_test(verify_bed verification verify_bed.cpp)
+granudamp_test(verify_bed verification verify_bed.cpp COST 200)
 
 granudamp_cli_test(cli_test cli cli_test.cpp)
 granudamp_cli_test(study_test study study_test.cpp)
