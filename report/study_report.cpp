@@ -1,13 +1,12 @@
 #include "study_report.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
 #include "code_version.hpp"
+#include "study_jobs.hpp"
 
 namespace granudamp {
 
@@ -94,8 +93,7 @@ std::string csvField(const json& v) {
 }  // namespace
 
 json machineJson() {
-  char host[256] = {};
-  gethostname(host, sizeof host - 1);
+  const std::string host = hostName();
   std::string model;
   std::ifstream cpuinfo("/proc/cpuinfo");
   for (std::string line; std::getline(cpuinfo, line);) {
