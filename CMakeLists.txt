@@ -37,9 +37,10 @@ else()
   message(STATUS "granudamp: no MPI; studies run on threads (GRANUDAMP_MPI=${GRANUDAMP_MPI})")
 endif()
 
-# Data flow, one way: engine <- loader <- report <- app.
+# Data flow, one way: engine <- loader <- study <- report <- app, and loader <- render <- app.
 add_subdirectory(engine)
 add_subdirectory(loader)
+add_subdirectory(study)
 add_subdirectory(report)
 add_subdirectory(render)
 add_subdirectory(app)

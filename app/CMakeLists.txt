@@ -1,7 +1,7 @@
-# The thin executable over engine, loader and report.
+# The thin executable: the command line over study, report and render.
 add_executable(granudamp main.cpp)
 target_include_directories(granudamp SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(granudamp PRIVATE granudamp_render)
+target_link_libraries(granudamp PRIVATE granudamp_report granudamp_render)
 target_compile_definitions(granudamp PRIVATE GRANUDAMP_VERSION="${PROJECT_VERSION}"
                                              GRANUDAMP_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 target_compile_options(granudamp PRIVATE ${GRANUDAMP_WARNINGS})

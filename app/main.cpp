@@ -14,9 +14,10 @@
 #include <thread>
 #include <vector>
 
-#include "bench.hpp"
+#include "bench_report.hpp"
 #include "case_loader.hpp"
 #include "offscreen_context.hpp"
+#include "file_io.hpp"
 #include "result_json.hpp"
 #include "simulation.hpp"
 #include "claims.hpp"
@@ -152,7 +153,7 @@ int executeStudy(const StudyPlan& plan, const std::string& stem, const StudyOpti
                       studyReportJson(plan, outcome, plots).dump(1) + "\n");
   writeFileAtomically((dir / "points.csv").string(), studyPointsCsv(plan, outcome));
   int converged = 0;
-  for (const StudyPointRecord& r : outcome.points) converged += r.outcome.value("converged", false);
+  for (const StudyPointRecord& r : outcome.points) converged += r.outcome.converged;
   std::printf("%zu points (%d run, %d cached), %d steady, %zu failed, in %.1f s; wrote %s\n",
               outcome.points.size(), outcome.ran, outcome.reused, converged,
               outcome.failures.size(), outcome.wallSeconds, (dir / "report.json").c_str());

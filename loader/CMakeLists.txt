@@ -1,8 +1,11 @@
-# Case loading: JSON case files into plain engine structs (the only place strings stop).
+# Case and study files into plain engine structs (the only place strings stop), and the file
+# formats: trajectories, files written atomically.
 add_library(granudamp_loader STATIC
   case_loader.cpp
   case_schema.cpp
+  file_io.cpp
   material_library.cpp
+  trajectory_file.cpp
 )
 target_include_directories(granudamp_loader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granudamp_loader PUBLIC granudamp_engine nlohmann_json::nlohmann_json)

@@ -11,7 +11,7 @@
 
 #include "frame_renderer.hpp"
 #include "offscreen_context.hpp"
-#include "result_json.hpp"
+#include "file_io.hpp"
 #include "trajectory_file.hpp"
 
 namespace granudamp {

@@ -5,9 +5,10 @@
 #include <functional>
 #include <initializer_list>
 #include <limits>
-#include <numeric>
 #include <optional>
 #include <sstream>
+
+#include "statistics.hpp"
 
 namespace granudamp {
 
@@ -54,26 +55,6 @@ int failedPoints(const std::vector<Curve>& curves) {
                                              [](double y) { return std::isnan(y); }));
   }
   return failed;
-}
-
-std::size_t argMax(const std::vector<double>& v) {
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < v.size(); ++i) {
-    if (v[i] > v[best] || std::isnan(v[best])) best = i;
-  }
-  return best;
-}
-
-std::size_t argMin(const std::vector<double>& v) {
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < v.size(); ++i) {
-    if (v[i] < v[best] || std::isnan(v[best])) best = i;
-  }
-  return best;
-}
-
-double mean(const std::vector<double>& v) {
-  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
 
 std::string fixed(double v, int digits) {

@@ -13,7 +13,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "result_json.hpp"
+#include "file_io.hpp"
 
 extern char** environ;
 

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "case_loader.hpp"
-#include "result_json.hpp"
+#include "file_io.hpp"
 #include "trajectory_file.hpp"
 
 namespace granudamp {

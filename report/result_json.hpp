@@ -11,8 +11,4 @@ namespace granudamp {
 
 nlohmann::json runResultToJson(const RunResult& result, const LoadedCase& loaded);
 
-// Writes to a temporary file beside `path`, then renames it over `path`, so a reader (or a
-// killed run) never sees a half-written file. Throws std::runtime_error on failure.
-void writeFileAtomically(const std::string& path, const std::string& text);
-
 }  // namespace granudamp

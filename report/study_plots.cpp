@@ -44,8 +44,6 @@ Axis axisFor(const std::string& key) {
   return {key + (unit.empty() || unit == "-" ? "" : " [" + unit + "]"), metres ? 1e3 : 1.0};
 }
 
-double value(const json& v) { return v.is_number() ? v.get<double>() : kNaN; }
-
 // The closed-form r.m.s. of the bare primary system (eq. (1) without particles) over f;
 // none for a prescribed cavity, whose motion is given.
 std::optional<PlotSeries> bareCurve(const StudyPlan& plan, const StudyCurve& curve,
@@ -87,10 +85,11 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const StudyOutcome& 
         const std::vector<const StudyPointRecord*> points = sortedPoints(outcome, c, d);
         for (const StudyPointRecord* r : points) {
           s.x.push_back(r->x * xAxis.scale);
-          s.y.push_back(1e3 * value(r->outcome.value("rms_displacement", json(nullptr))));
-          s.converged.push_back(r->outcome.value("converged", false));
+          s.y.push_back(r->outcome.failed() ? kNaN : 1e3 * r->outcome.rmsDisplacement);
+          s.converged.push_back(r->outcome.converged);
         }
-        s.bare = !points.empty() && points.front()->outcome.value("particle_count", -1) == 0;
+        s.bare = !points.empty() && !points.front()->outcome.failed() &&
+                 points.front()->outcome.particleCount == 0;
         if (s.bare && d == plan.directions.front()) {
           if (auto line = bareCurve(plan, plan.curves[c], plan.xValues.front(),
                                        plan.xValues.back())) {

@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "code_version.hpp"
-#include "study_jobs.hpp"
+#include "study_runner.hpp"
 
 namespace granudamp {
 
@@ -35,7 +35,8 @@ json pointJson(const StudyPlan& plan, const StudyPointRecord& r) {
   for (const auto& [key, value] : plan.curves[r.curve].settings.items()) p[key] = value;
   p[plan.xKey] = r.x;
   p["excitation.frequency"] = r.frequency;
-  for (const auto& [key, value] : r.outcome.items()) p[key] = value;
+  const json outcome = r.outcome;
+  for (const auto& [key, value] : outcome.items()) p[key] = value;
   return p;
 }
 
@@ -54,8 +55,8 @@ json curvesJson(const StudyPlan& plan, const StudyOutcome& outcome, const StudyP
         const std::vector<const StudyPointRecord*> points = sortedPoints(outcome, c, d);
         for (const StudyPointRecord* r : points) {
           x.push_back(r->x);
-          y.push_back(r->outcome.value("rms_displacement", json(nullptr)));
-          converged.push_back(r->outcome.at("converged"));
+          y.push_back(r->outcome.failed() ? json(nullptr) : json(r->outcome.rmsDisplacement));
+          converged.push_back(r->outcome.converged);
         }
       } else {
         json frequency = json::array(), bracketed = json::array();
@@ -113,7 +114,7 @@ json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
   int converged = 0;
   for (const StudyPointRecord& r : outcome.points) {
     points.push_back(pointJson(plan, r));
-    if (r.outcome.value("converged", false)) ++converged;
+    if (r.outcome.converged) ++converged;
   }
   // The load balance: each rank's time in jobs over its threads' time in the study.
   json ranks = json::array();

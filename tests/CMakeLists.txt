@@ -12,7 +12,7 @@ function(granudamp_library_test name label library)
   endif()
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_options(${name} PRIVATE ${GRANUDAMP_WARNINGS})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${arg_COST} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -24,6 +24,7 @@ endfunction()
 function(granudamp_cli_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE GRANUDAMP_EXE="$<TARGET_FILE:granudamp>"
                                              GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
   target_compile_options(${name} PRIVATE ${GRANUDAMP_WARNINGS})
@@ -64,14 +65,14 @@ target_compile_definitions(stability_test PRIVATE GRANUDAMP_CASES="${PROJECT_SOU
 # The loaders' fuzz target: its corpus is replayed in every build (CI); a clang build with
 # GRANUDAMP_FUZZ=ON fuzzes it with libFuzzer (docs/testing.md).
 add_executable(fuzz_replay fuzz/fuzz_loader.cpp fuzz/fuzz_replay.cpp)
-target_link_libraries(fuzz_replay PRIVATE granudamp_report)
+target_link_libraries(fuzz_replay PRIVATE granudamp_study)
 target_compile_definitions(fuzz_replay PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
 target_compile_options(fuzz_replay PRIVATE ${GRANUDAMP_WARNINGS})
 add_test(NAME fuzz_corpus_replay COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
 set_tests_properties(fuzz_corpus_replay PROPERTIES LABELS unit)
 if(GRANUDAMP_FUZZ)
   add_executable(fuzz_loader fuzz/fuzz_loader.cpp)
-  target_link_libraries(fuzz_loader PRIVATE granudamp_report)
+  target_link_libraries(fuzz_loader PRIVATE granudamp_study)
   target_compile_definitions(fuzz_loader PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
   target_compile_options(fuzz_loader PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_loader PRIVATE -fsanitize=fuzzer)
@@ -79,9 +80,10 @@ endif()
 
 granudamp_library_test(unit_schema unit granudamp_loader unit_schema.cpp)
 target_compile_definitions(unit_schema PRIVATE GRANUDAMP_DOCS="${PROJECT_SOURCE_DIR}/docs")
-granudamp_library_test(unit_study unit granudamp_report unit_study.cpp COST 100)
+granudamp_library_test(unit_study unit granudamp_study unit_study.cpp COST 100)
 
-granudamp_library_test(report_test unit granudamp_render report_test.cpp)
+granudamp_library_test(report_test unit granudamp_report report_test.cpp)
+target_link_libraries(report_test PRIVATE granudamp_render)  # reads the plots back as PNG
 granudamp_library_test(render_test render granudamp_render render_test.cpp)
 target_compile_definitions(render_test PRIVATE GRANUDAMP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 
@@ -103,7 +105,7 @@ set_tests_properties(reproduce_fig5a PROPERTIES LABELS reproduce FIXTURES_SETUP 
 add_executable(browser_test browser_test.cpp)
 target_link_libraries(browser_test PRIVATE granudamp_render GTest::gtest_main
                                            nlohmann_json::nlohmann_json)
-target_include_directories(browser_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(browser_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(browser_test PRIVATE
                            GRANUDAMP_EXE="$<TARGET_FILE:granudamp>"
                            GRANUDAMP_REPRODUCTION="${CMAKE_BINARY_DIR}/artefacts/reproduce")

@@ -7,7 +7,7 @@
 #include <functional>
 #include <vector>
 
-#include "bench.hpp"
+#include "bench_ladders.hpp"
 #include "peak_search.hpp"
 #include "scene_builders.hpp"
 #include "steady_state.hpp"

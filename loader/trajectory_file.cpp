@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "result_json.hpp"
+#include "file_io.hpp"
 
 namespace granudamp {
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "point_outcome.hpp"
 #include "study_plan.hpp"
 
 namespace granudamp {
@@ -28,7 +29,7 @@ struct StudyPointRecord {
   SweepDirection direction = SweepDirection::Up;
   std::string role;  // "sweep", "coarse" or "refine"
   double x = 0.0, frequency = 0.0;
-  nlohmann::json outcome;  // the point file's content: measured values, or "error"
+  PointOutcome outcome;
   bool reused = false;
 };
 
@@ -63,6 +64,11 @@ std::string contentKey(const nlohmann::json& identity);
 // A 16-hex-digit FNV-1a hash of everything a point's result depends on.
 std::string pointKey(const nlohmann::json& resolvedCase, const SteadyStateSettings& settings,
                      const std::string& startKey);
+// A hash of everything the points of a study depend on (ranks check that they read the same).
+std::string studyFingerprint(const StudyPlan& plan);
+
+// This machine's name, for the report's load balance.
+std::string hostName();
 
 // On rank 0 of an MPI job (options.ranks), the other ranks must be in runStudyWorker.
 StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options);

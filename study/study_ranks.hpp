@@ -49,8 +49,6 @@ class Ranks {
   bool joined_ = false;
 };
 
-// A hash of everything the points of a study depend on.
-std::string studyFingerprint(const StudyPlan& plan);
 // Rank 0 of a job of more than one rank (runStudy calls it).
 StudyOutcome runStudyOverRanks(const StudyPlan& plan, const StudyOptions& options);
 // The other ranks: run the jobs rank 0 hands out until there are none left.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "progress.hpp"
+#include "record_cache.hpp"
 #include "study_runner.hpp"
 
 namespace granudamp {
@@ -35,12 +36,12 @@ struct JobResult {
 class PointStore {
  public:
   virtual ~PointStore() = default;
-  // A finished point's file, when it and its end state are there and complete.
-  virtual std::optional<nlohmann::json> finished(const std::string& key) = 0;
+  // A finished point, when its file and its end state are there and complete.
+  virtual std::optional<PointOutcome> finished(const std::string& key) = 0;
   // A finished point's end state; throws std::runtime_error when it is missing or unreadable.
   virtual std::vector<unsigned char> endState(const std::string& key) = 0;
   // A point is done (run or reused): a new successful point is kept, and logged.
-  virtual void done(const std::string& key, const nlohmann::json& outcome,
+  virtual void done(const std::string& key, const PointOutcome& outcome,
                     const std::vector<unsigned char>* endState, const std::string& description,
                     bool reused) = 0;
 };
@@ -49,16 +50,16 @@ class PointStore {
 class DirectoryStore final : public PointStore {
  public:
   DirectoryStore(const std::string& outDir, Progress& progress);
-  std::optional<nlohmann::json> finished(const std::string& key) override;
+  std::optional<PointOutcome> finished(const std::string& key) override;
   std::vector<unsigned char> endState(const std::string& key) override;
-  void done(const std::string& key, const nlohmann::json& outcome,
+  void done(const std::string& key, const PointOutcome& outcome,
             const std::vector<unsigned char>* endState, const std::string& description,
             bool reused) override;
   int ran() const { return ran_; }
   int reused() const { return reused_; }
 
  private:
-  std::string pointsDir_;
+  RecordCache points_;
   Progress& progress_;
   std::atomic<int> ran_{0}, reused_{0};
 };
@@ -91,6 +92,5 @@ int expectedPoints(const StudyPlan& plan);
 StudyOutcome assembleOutcome(const StudyPlan& plan, std::vector<JobResult> results,
                              const DirectoryStore& store, std::vector<RankLoad> ranks,
                              std::chrono::steady_clock::time_point begin);
-std::string hostName();
 
 }  // namespace granudamp

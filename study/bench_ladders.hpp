@@ -7,8 +7,8 @@
 //  - response: one frequency response (cases/bench_response.json: Fig. 5(a), lambda = 0.092,
 //    around the peak) run as a study, so that the steady-state criterion and continuation
 //    count too; the error is the larger of the curve's mean error and the peak's.
-// Finished runs are cached under DIR (a killed bench resumes); DIR/bench.json holds the table,
-// DIR/bench_scene.png and DIR/bench_response.png the time-against-error plots.
+// Finished runs are cached under DIR (a killed bench resumes). What a person reads (bench.json,
+// the plots, the table) is written by report/bench_report.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -95,10 +95,14 @@ struct BenchPlan {
 // on bad input, including --set of a key that a ladder sets itself.
 BenchPlan planBench(const BenchOptions& options);
 
-// Runs both ladders (reusing what DIR holds), writes bench.json and the PNGs; returns the
-// exit status (0, or 1 when a run or a plot failed).
-int runBench(const BenchPlan& plan);
+struct BenchLadders {
+  BenchLadder scene, response;  // judged
+  int samples = 0;              // rung-seeds
+  int simulated = 0;            // of their runs or points, those computed now (not reused)
+  bool anyFailed = false;
+};
 
-nlohmann::json ladderJson(const BenchLadder& ladder);
+// Runs every rung-seed of both ladders (reusing what DIR holds) and judges the rungs.
+BenchLadders runLadders(const BenchPlan& plan);
 
 }  // namespace granudamp

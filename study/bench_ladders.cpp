@@ -1,21 +1,18 @@
-#include "bench.hpp"
+#include "bench_ladders.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <mutex>
+#include <optional>
 
 #include "case_loader.hpp"
-#include "code_version.hpp"
 #include "parallel_for.hpp"
-#include "plot.hpp"
-#include "result_json.hpp"
+#include "record_cache.hpp"
 #include "simulation.hpp"
 #include "simulation_error.hpp"
-#include "study_plan.hpp"
-#include "study_report.hpp"
+#include "statistics.hpp"
 #include "study_runner.hpp"
 
 namespace granudamp {
@@ -135,45 +132,58 @@ const std::vector<const char*> kQuickScene = {"time.settle=0.02", "time.duration
 const std::vector<const char*> kQuickResponse = {"x.values=[11.25]", "steady_state.max_time=0.3",
                                                  "time.settle=0.02"};
 
-const std::vector<const char*> kSceneRecordKeys = {"rms_displacement", "wall_seconds",
-                                                   "particle_steps"};
+// One scene run as the cache keeps it (DIR/scene/KEY.json).
+struct SceneRecord {
+  double rmsDisplacement = 0.0, wallSeconds = 0.0, particleSteps = 0.0;
+  double timeStep = 0.0, energyBalanceError = 0.0, maxOverlapRatio = 0.0;  // for a reader
+};
+
+json sceneRecordJson(const SceneRecord& r) {
+  return {{"rms_displacement", r.rmsDisplacement},
+          {"wall_seconds", r.wallSeconds},
+          {"particle_steps", r.particleSteps},
+          {"time_step", r.timeStep},
+          {"energy_balance_error", r.energyBalanceError},
+          {"max_overlap_ratio", r.maxOverlapRatio}};
+}
+
+// A cached record with what the ladder reads; nullopt: missing or damaged, run it again.
+std::optional<SceneRecord> cachedSceneRecord(const RecordCache& cache, const std::string& key) {
+  const std::optional<json> j = cache.record(key);
+  if (!j) return std::nullopt;
+  for (const char* field : {"rms_displacement", "wall_seconds", "particle_steps"}) {
+    if (!j->contains(field) || !(*j)[field].is_number()) return std::nullopt;
+  }
+  SceneRecord r;
+  r.rmsDisplacement = (*j)["rms_displacement"].get<double>();
+  r.wallSeconds = (*j)["wall_seconds"].get<double>();
+  r.particleSteps = (*j)["particle_steps"].get<double>();
+  return r;
+}
 
 BenchSample runSceneSample(const BenchOptions& options, const LoadedCase& loaded, int seed) {
   BenchSample s;
   s.seed = seed;
-  const fs::path file =
-      fs::path(options.outDir) / "scene" / (contentKey({{"bench", "scene"}, {"case", loaded.resolved}}) + ".json");
-  json record;
-  if (fs::exists(file)) {
-    try {
-      record = readJsonFile(file.string());
-    } catch (const CaseError&) {
-      record = json();  // damaged: run it again
-    }
-  }
-  const bool complete = std::all_of(
-      kSceneRecordKeys.begin(), kSceneRecordKeys.end(),
-      [&](const char* key) { return record.contains(key) && record[key].is_number(); });
-  if (!complete) {
+  const RecordCache cache(fs::path(options.outDir) / "scene");
+  const std::string key = contentKey({{"bench", "scene"}, {"case", loaded.resolved}});
+  std::optional<SceneRecord> record = cachedSceneRecord(cache, key);
+  if (!record) {
     try {
       const RunResult r = runSimulation(loaded.scene);
-      record = {{"rms_displacement", r.rmsDisplacement},
-                {"wall_seconds", r.wallSeconds},
-                {"particle_steps", static_cast<double>(r.particleCount) *
-                                       static_cast<double>(r.settleSteps + r.excitedSteps)},
-                {"time_step", r.timeStep},
-                {"energy_balance_error", r.balance.relativeError},
-                {"max_overlap_ratio", r.maxOverlapRatio}};
-      writeFileAtomically(file.string(), record.dump(1) + "\n");
+      record = SceneRecord{r.rmsDisplacement, r.wallSeconds,
+                           static_cast<double>(r.particleCount) *
+                               static_cast<double>(r.settleSteps + r.excitedSteps),
+                           r.timeStep, r.balance.relativeError, r.maxOverlapRatio};
+      cache.writeRecord(key, sceneRecordJson(*record));
       s.simulated = 1;
     } catch (const SimulationError& e) {
       s.failure = e.what();
       return s;
     }
   }
-  s.values = {record["rms_displacement"].get<double>()};
-  s.seconds = record["wall_seconds"].get<double>();
-  s.particleSteps = record["particle_steps"].get<double>();
+  s.values = {record->rmsDisplacement};
+  s.seconds = record->wallSeconds;
+  s.particleSteps = record->particleSteps;
   return s;
 }
 
@@ -193,20 +203,15 @@ BenchSample runResponseSample(const BenchOptions& options, const StudyPlan& plan
   x.clear();
   for (const StudyPointRecord* p : sortedPoints(outcome, 0, SweepDirection::Up)) {
     x.push_back(p->x);
-    const json& r = p->outcome;
-    s.values.push_back(r["rms_displacement"].get<double>());
-    s.seconds += r["wall_seconds"].get<double>();
-    s.particleSteps += r["particle_count"].get<double>() * r["steps"].get<double>();
-    s.converged = s.converged && r["converged"].get<bool>();
+    const PointOutcome& r = p->outcome;
+    s.values.push_back(r.rmsDisplacement);
+    s.seconds += r.wallSeconds;
+    s.particleSteps += static_cast<double>(r.particleCount) * static_cast<double>(r.steps);
+    s.converged = s.converged && r.converged;
   }
   return s;
 }
 
-double mean(const std::vector<double>& v) {
-  double sum = 0.0;
-  for (const double x : v) sum += x;
-  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
-}
 
 // Per value: mean over the seeds that ran, and the relative standard error of that mean.
 void summarize(BenchResult& r) {
@@ -242,10 +247,6 @@ void summarize(BenchResult& r) {
   r.particleStepsPerSecond = seconds > 0.0 ? steps / seconds : 0.0;
 }
 
-std::size_t argmax(const std::vector<double>& v) {
-  return static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin());
-}
-
 }  // namespace
 
 void judgeLadder(BenchLadder& ladder) {
@@ -260,7 +261,7 @@ void judgeLadder(BenchLadder& ladder) {
       deviations.push_back(std::abs(r.mean[v] - ref.mean[v]) / ref.mean[v]);
     }
     r.curveError = mean(deviations);
-    const std::size_t peak = argmax(r.mean), refPeak = argmax(ref.mean);
+    const std::size_t peak = argMax(r.mean), refPeak = argMax(ref.mean);
     r.peakError = std::abs(r.mean[peak] - ref.mean[refPeak]) / ref.mean[refPeak];
     if (!ladder.x.empty()) {
       r.peakFrequency = ladder.x[peak];
@@ -288,145 +289,6 @@ int cheapestWithin(const BenchLadder& ladder, double tolerance) {
   }
   return best;
 }
-
-json ladderJson(const BenchLadder& ladder) {
-  json rungs = json::array();
-  for (const BenchResult& r : ladder.results) {
-    json samples = json::array();
-    for (const BenchSample& s : r.samples) {
-      json j = {{"seed", s.seed}, {"seconds", s.seconds}};
-      if (!s.failure.empty()) {
-        j["error"] = s.failure;
-      } else if (ladder.x.empty()) {
-        j["rms_displacement"] = s.values.front();
-      } else {
-        j["rms_displacement"] = s.values;
-        j["converged"] = s.converged;
-      }
-      samples.push_back(std::move(j));
-    }
-    json j = {{"group", r.rung.group},
-              {"label", r.rung.label},
-              {"set", r.rung.set},
-              {"reference", r.rung.reference},
-              {"preset", r.rung.preset.empty() ? json() : json(r.rung.preset)},
-              {"failed", r.failed},
-              {"seconds", r.seconds},
-              {"particle_steps_per_second", r.particleStepsPerSecond},
-              {"judged", r.judged},
-              {"error", r.judged ? json(r.error) : json()},
-              {"uncertainty", r.judged ? json(r.uncertainty) : json()},
-              {"spread", r.spread},
-              {"pareto", r.pareto},
-              {"samples", samples}};
-    if (ladder.x.empty()) {
-      j["rms_displacement"] = r.mean.empty() ? json() : json(r.mean.front());
-    } else {
-      j["rms_displacement"] = r.mean;
-      j["curve_error"] = r.curveError;
-      j["peak_error"] = r.peakError;
-      j["peak_frequency"] = r.peakFrequency;
-      j["peak_frequency_error"] = r.peakFrequencyError;
-    }
-    rungs.push_back(std::move(j));
-  }
-  json out = {{"rungs", rungs}};
-  if (!ladder.x.empty()) out["x"] = ladder.x;
-  for (const double tol : {0.01, 0.05}) {
-    const int k = cheapestWithin(ladder, tol);
-    out[tol == 0.01 ? "cheapest_within_1_percent" : "cheapest_within_5_percent"] =
-        k < 0 ? json() : json(ladder.results[k].rung.label);
-  }
-  return out;
-}
-
-namespace {
-
-void plotLadder(const BenchLadder& ladder, const std::string& title, const std::string& dir) {
-  constexpr double kFloor = 5e-4;  // errors below 0.05% sit on the axis (far below the spread)
-  PlotSpec spec;
-  spec.title = title;
-  spec.xLabel = ladder.x.empty() ? "simulation time per run [s, one core]"
-                                 : "simulation time per curve [s, one core]";
-  spec.yLabel = "error [%]";
-  spec.xLog = spec.yLog = true;
-  std::vector<std::string> groups;
-  double tMin = INFINITY, tMax = 0.0, eMax = 0.0;
-  for (const BenchResult& r : ladder.results) {
-    if (!r.judged) continue;
-    if (std::find(groups.begin(), groups.end(), r.rung.group) == groups.end()) {
-      groups.push_back(r.rung.group);
-    }
-    tMin = std::min(tMin, r.seconds);
-    tMax = std::max(tMax, r.seconds);
-    eMax = std::max(eMax, r.error);
-  }
-  if (groups.empty()) return;
-  const auto percent = [&](double e) { return 100.0 * std::max(e, kFloor); };
-  for (const std::string& g : groups) {
-    PlotSeries s;
-    s.label = g == "reference" ? "reference (error 0)" : g;
-    s.pointsOnly = true;
-    for (const BenchResult& r : ladder.results) {
-      if (!r.judged || r.rung.group != g) continue;
-      s.x.push_back(r.seconds);
-      s.y.push_back(percent(r.error));
-      if (!r.rung.preset.empty()) spec.labels.push_back({r.seconds, percent(r.error), r.rung.preset + " preset"});
-    }
-    spec.series.push_back(std::move(s));
-  }
-  std::vector<const BenchResult*> front;
-  for (const BenchResult& r : ladder.results) {
-    if (r.pareto) front.push_back(&r);
-  }
-  std::sort(front.begin(), front.end(),
-            [](const BenchResult* a, const BenchResult* b) { return a->seconds < b->seconds; });
-  PlotSeries pareto;
-  pareto.label = "Pareto front";
-  pareto.lineOnly = true;
-  for (const BenchResult* r : front) {
-    pareto.x.push_back(r->seconds);
-    pareto.y.push_back(percent(r->error));
-  }
-  spec.series.push_back(std::move(pareto));
-  const BenchResult& ref = ladder.results.front();
-  spec.xMin = tMin / 1.5;
-  spec.xMax = tMax * 1.5;
-  PlotSeries noise;
-  noise.label = "reference spread";
-  noise.lineOnly = true;
-  noise.dashed = true;
-  noise.x = {spec.xMin, spec.xMax};
-  noise.y = {percent(ref.spread), percent(ref.spread)};
-  spec.series.push_back(std::move(noise));
-  spec.yMin = 100.0 * kFloor / 2.0;
-  spec.yMax = std::max(percent(eMax), percent(ref.spread)) * 2.0;
-  spec.note = "reference: " + ref.rung.label + "; errors below 0.05% drawn at 0.05%";
-  renderPlot(spec, dir, "bench_" + ladder.name);
-}
-
-void printLadder(const BenchLadder& ladder) {
-  std::printf("\n%s ladder (%zu values, error against '%s'):\n", ladder.name.c_str(),
-              ladder.results.front().mean.size(), ladder.results.front().rung.label.c_str());
-  std::printf("  %-52s %10s %12s %9s %9s %s\n", "rung", "seconds", "p-steps/s", "error%", "+-%", "");
-  for (const BenchResult& r : ladder.results) {
-    if (!r.judged) {
-      std::printf("  %-52s %s\n", r.rung.label.c_str(),
-                  r.failed ? "failed" : "not judged (the reference failed)");
-      continue;
-    }
-    std::printf("  %-52s %10.2f %12.3g %9.2f %9.2f %s%s\n", r.rung.label.c_str(), r.seconds,
-                r.particleStepsPerSecond, 100.0 * r.error, 100.0 * r.uncertainty,
-                r.pareto ? "pareto " : "", r.rung.preset.empty() ? "" : ("[" + r.rung.preset + "]").c_str());
-  }
-  for (const double tol : {0.01, 0.05}) {
-    const int k = cheapestWithin(ladder, tol);
-    std::printf("  cheapest within %.0f%%: %s\n", 100.0 * tol,
-                k < 0 ? "none" : ladder.results[k].rung.label.c_str());
-  }
-}
-
-}  // namespace
 
 BenchPlan planBench(const BenchOptions& options) {
   // Keys every rung sets (a --set of one would never apply) or that would make rungs equal
@@ -467,46 +329,46 @@ BenchPlan planBench(const BenchOptions& options) {
   return plan;
 }
 
-int runBench(const BenchPlan& plan) {
-  const BenchOptions& options = plan.options;
-  BenchLadder scene, response;
-  scene.name = "scene";
-  response.name = "response";
-  for (const BenchRung& r : sceneRungs()) scene.results.emplace_back().rung = r;
-  for (const BenchRung& r : responseRungs()) response.results.emplace_back().rung = r;
-  for (const auto& run : plan.sceneRuns) scene.results[run.rung].samples.emplace_back();
-  for (const auto& run : plan.responseRuns) response.results[run.rung].samples.emplace_back();
-  fs::create_directories(fs::path(options.outDir) / "scene");
+namespace {
 
-  std::mutex print;
-  int done = 0;
-  // Stores a finished sample and logs it (under the lock: several threads finish at once).
-  const auto record = [&](BenchLadder& ladder, int rung, int slot, int seed, std::size_t total,
-                          BenchSample s) {
-    std::lock_guard<std::mutex> lock(print);
-    std::fprintf(stderr, "bench %s %d/%zu: %s, seed %d: %s\n", ladder.name.c_str(), ++done,
+// Stores finished samples and logs each (under a lock: several threads finish at once).
+class SampleLog {
+ public:
+  void record(BenchLadder& ladder, int rung, int slot, int seed, std::size_t total,
+              BenchSample s) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    std::fprintf(stderr, "bench %s %d/%zu: %s, seed %d: %s\n", ladder.name.c_str(), ++done_,
                  total, ladder.results[rung].rung.label.c_str(), seed,
                  s.failure.empty() ? (std::to_string(s.seconds) + " s").c_str() : s.failure.c_str());
     ladder.results[rung].samples[slot] = std::move(s);
-  };
+  }
+  void restart() { done_ = 0; }
+
+ private:
+  std::mutex mutex_;
+  int done_ = 0;
+};
+
+void runSceneLadder(const BenchPlan& plan, BenchLadder& scene, SampleLog& log) {
   // Costliest first, so that the pool does not end on one long run.
   std::vector<const BenchPlan::SceneRun*> order;
   for (const auto& run : plan.sceneRuns) order.push_back(&run);
   std::stable_sort(order.begin(), order.end(), [](const auto* a, const auto* b) {
     return a->loaded.scene.time.step < b->loaded.scene.time.step;
   });
-  parallelFor(static_cast<int>(order.size()), options.jobs, [&](int k) {
+  parallelFor(static_cast<int>(order.size()), plan.options.jobs, [&](int k) {
     const BenchPlan::SceneRun& run = *order[k];
-    record(scene, run.rung, run.slot, run.seed, order.size(),
-           runSceneSample(options, run.loaded, run.seed));
+    log.record(scene, run.rung, run.slot, run.seed, order.size(),
+               runSceneSample(plan.options, run.loaded, run.seed));
   });
+}
 
-  done = 0;
+void runResponseLadder(const BenchPlan& plan, BenchLadder& response, SampleLog& log) {
   std::vector<std::vector<double>> xs(plan.responseRuns.size());
-  parallelFor(static_cast<int>(plan.responseRuns.size()), options.jobs, [&](int k) {
+  parallelFor(static_cast<int>(plan.responseRuns.size()), plan.options.jobs, [&](int k) {
     const BenchPlan::ResponseRun& run = plan.responseRuns[k];
-    record(response, run.rung, run.slot, run.seed, plan.responseRuns.size(),
-           runResponseSample(options, run.plan, run.seed, xs[k]));
+    log.record(response, run.rung, run.slot, run.seed, plan.responseRuns.size(),
+               runResponseSample(plan.options, run.plan, run.seed, xs[k]));
   });
   // Every rung sweeps the same x values (the study's); the first that ran gives them.
   for (const std::vector<double>& x : xs) {
@@ -515,60 +377,37 @@ int runBench(const BenchPlan& plan) {
       break;
     }
   }
+}
 
-  judgeLadder(scene);
-  judgeLadder(response);
-  int simulated = 0, samples = 0;
-  for (const BenchLadder* l : {&scene, &response}) {
+BenchLadder emptyLadder(const char* name, const std::vector<BenchRung>& rungs) {
+  BenchLadder ladder;
+  ladder.name = name;
+  for (const BenchRung& r : rungs) ladder.results.emplace_back().rung = r;
+  return ladder;
+}
+
+}  // namespace
+
+BenchLadders runLadders(const BenchPlan& plan) {
+  BenchLadders out{emptyLadder("scene", sceneRungs()), emptyLadder("response", responseRungs())};
+  for (const auto& run : plan.sceneRuns) out.scene.results[run.rung].samples.emplace_back();
+  for (const auto& run : plan.responseRuns) out.response.results[run.rung].samples.emplace_back();
+  SampleLog log;
+  runSceneLadder(plan, out.scene, log);
+  log.restart();
+  runResponseLadder(plan, out.response, log);
+  judgeLadder(out.scene);
+  judgeLadder(out.response);
+  for (const BenchLadder* l : {&out.scene, &out.response}) {
     for (const BenchResult& r : l->results) {
+      if (r.failed) out.anyFailed = true;
       for (const BenchSample& sample : r.samples) {
-        simulated += sample.simulated;
-        ++samples;
+        out.simulated += sample.simulated;
+        ++out.samples;
       }
     }
   }
-  printLadder(scene);
-  printLadder(response);
-
-  int status = 0;
-  for (const BenchLadder* l : {&scene, &response}) {
-    for (const BenchResult& r : l->results) {
-      if (r.failed) status = 1;
-    }
-  }
-  json scenePng = "bench_scene.png", responsePng = "bench_response.png";
-  try {
-    plotLadder(scene, "Speed against error (against the reference): one run of " + fs::path(options.sceneCase).filename().string(),
-               options.outDir);
-    plotLadder(response, "Speed against error (against the reference): frequency response " +
-                             fs::path(options.responseStudy).filename().string(),
-               options.outDir);
-  } catch (const PlotError& e) {
-    std::cerr << "granudamp: no plots: " << e.what() << "\n";
-    scenePng = responsePng = json();
-    status = 1;
-  }
-  json report = {
-      {"granudamp_version", GRANUDAMP_CODE_VERSION},
-      {"machine", machineJson()},
-      {"jobs", options.jobs},
-      {"quick", options.quick},
-      {"scene_case", options.sceneCase},
-      {"response_study", options.responseStudy},
-      {"overrides", options.overrides},
-      {"scene", ladderJson(scene)},
-      {"response", ladderJson(response)},
-      {"precision",
-       "double only: a single-precision position loses the per-step motion of slow particles "
-       "(float resolves 3e-9 m at 5 cm; v dt is 2e-9 m at 1 mm/s and dt = 2 us)"},
-  };
-  report["scene"]["case"] = plan.referenceScene.resolved;
-  report["scene"]["png"] = scenePng;
-  report["response"]["png"] = responsePng;
-  writeFileAtomically((fs::path(options.outDir) / "bench.json").string(), report.dump(1) + "\n");
-  std::printf("%d rung-seeds, %d runs or points simulated (the rest reused); wrote %s\n",
-              samples, simulated, (fs::path(options.outDir) / "bench.json").c_str());
-  return status;
+  return out;
 }
 
 }  // namespace granudamp

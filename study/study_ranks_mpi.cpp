@@ -1,6 +1,6 @@
+// Studies over MPI ranks: CMake builds this file when MPI is found (study_ranks_single.cpp
+// otherwise).
 #include "study_ranks.hpp"
-
-#include <sched.h>
 
 #include <algorithm>
 #include <atomic>
@@ -16,67 +16,13 @@
 
 #include "case_loader.hpp"
 #include "study_jobs.hpp"
+#include "launch_environment.hpp"
 
-#if GRANUDAMP_HAVE_MPI
 #include <mpi.h>
-#endif
 
 namespace granudamp {
 
 using nlohmann::json;
-
-namespace {
-
-// The ranks a launcher announced in the environment: OpenMPI's mpirun, MPICH's Hydra and
-// Slurm's srun (with or without an MPI plugin) each set one of these. 0 without a launcher.
-int announcedRanks() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_STEP_NUM_TASKS"}) {
-    if (const char* value = std::getenv(name)) return std::max(1, std::atoi(value));
-  }
-  if (std::getenv("PMIX_RANK") || std::getenv("PMI_RANK")) return 1;
-  return 0;
-}
-
-int usableCores() {
-  cpu_set_t set;
-  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-}  // namespace
-
-std::string studyFingerprint(const StudyPlan& plan) {
-  return contentKey({{"study", plan.resolved}, {"base", plan.baseCase}});
-}
-
-#if !GRANUDAMP_HAVE_MPI
-
-Ranks::Ranks(int&, char**&) : threads_(usableCores()) {
-  if (announcedRanks() > 1) {
-    throw std::runtime_error(
-        "this granudamp was built without MPI, but an MPI launcher started it on " +
-        std::to_string(announcedRanks()) +
-        " ranks; install libopenmpi-dev and rebuild (cmake -DGRANUDAMP_MPI=ON), or run it "
-        "without mpirun/srun (it runs the points on threads)");
-  }
-}
-Ranks::~Ranks() = default;
-// With one rank these are never reached (the callers check size() first); they keep the
-// interface whole.
-StartAgreement Ranks::agreeToStart(int code, const std::string&) const {
-  return {code, code != 0};
-}
-int Ranks::fromPrimary(int value) const { return value; }
-void Ranks::abortAll(int code) const { std::exit(code); }
-
-StudyOutcome runStudyOverRanks(const StudyPlan&, const StudyOptions&) {
-  throw std::logic_error("runStudyOverRanks: this build has no MPI");
-}
-void runStudyWorker(const StudyPlan&, const StudyOptions&) {
-  throw std::logic_error("runStudyWorker: this build has no MPI");
-}
-
-#else
 
 // What a job's result is made of, for the messages (found by ADL in this namespace).
 NLOHMANN_JSON_SERIALIZE_ENUM(SweepDirection, {{SweepDirection::Up, "up"}, {SweepDirection::Down, "down"}})
@@ -173,11 +119,11 @@ json callPrimary(json request) {
 // A worker rank's view of rank 0's DIR/points.
 class PrimaryStore final : public PointStore {
  public:
-  std::optional<json> finished(const std::string& key) override {
-    json reply = callPrimary({{"op", "finished"}, {"key", key}});
+  std::optional<PointOutcome> finished(const std::string& key) override {
+    const json reply = callPrimary({{"op", "finished"}, {"key", key}});
     if (reply.contains("error")) throw std::runtime_error(reply["error"].get<std::string>());
     if (reply.at("point").is_null()) return std::nullopt;
-    return std::move(reply.at("point"));
+    return reply.at("point").get<PointOutcome>();
   }
   std::vector<unsigned char> endState(const std::string& key) override {
     const json reply = callPrimary({{"op", "state"}, {"key", key}});
@@ -185,7 +131,7 @@ class PrimaryStore final : public PointStore {
     const auto& bytes = reply.at("state").get_binary();
     return {bytes.begin(), bytes.end()};
   }
-  void done(const std::string& key, const json& outcome,
+  void done(const std::string& key, const PointOutcome& outcome,
             const std::vector<unsigned char>* endState, const std::string& description,
             bool reused) override {
     const json reply = callPrimary({{"op", "done"},
@@ -312,8 +258,8 @@ void serve(const Message& m, Dispatcher& dispatcher, DirectoryStore& store, int&
     json answer = json::object();
     try {
       if (op == "finished") {
-        const std::optional<json> point = store.finished(q.at("key"));
-        answer["point"] = point ? *point : json(nullptr);
+        const std::optional<PointOutcome> point = store.finished(q.at("key"));
+        answer["point"] = point ? json(*point) : json(nullptr);
       } else if (op == "state") {
         answer["state"] = bytesJson(store.endState(q.at("key")));
       } else if (op == "done") {
@@ -321,7 +267,7 @@ void serve(const Message& m, Dispatcher& dispatcher, DirectoryStore& store, int&
         if (q.at("state").is_binary()) {
           state.emplace(q["state"].get_binary().begin(), q["state"].get_binary().end());
         }
-        store.done(q.at("key"), q.at("outcome"), state ? &*state : nullptr,
+        store.done(q.at("key"), q.at("outcome").get<PointOutcome>(), state ? &*state : nullptr,
                    q.at("description"), q.at("reused"));
       } else {
         throw std::logic_error("unknown request '" + op + "'");
@@ -503,7 +449,5 @@ void runStudyWorker(const StudyPlan& plan, const StudyOptions& options) {
   }
   for (std::thread& t : pool) t.join();
 }
-
-#endif
 
 }  // namespace granudamp

@@ -7,8 +7,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -19,7 +17,6 @@
 #include "parallel_for.hpp"
 #include "peak_search.hpp"
 #include "progress.hpp"
-#include "result_json.hpp"
 #include "simulation_error.hpp"
 #include "study_jobs.hpp"
 #include "study_ranks.hpp"
@@ -44,6 +41,10 @@ std::string pointKey(const json& resolvedCase, const SteadyStateSettings& s,
                      {"start", startKey}});
 }
 
+std::string studyFingerprint(const StudyPlan& plan) {
+  return contentKey({{"study", plan.resolved}, {"base", plan.baseCase}});
+}
+
 // Where a point starts: fresh (empty key) or from a finished point's end state, read only
 // when a point that continues from it actually runs.
 struct StudyExecution::ChainLink {
@@ -51,82 +52,38 @@ struct StudyExecution::ChainLink {
   std::optional<ContinuationState> state;
 };
 
-namespace {
-
-std::vector<unsigned char> readBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-json outcomeJson(const SteadyRun& s, const LoadedCase& loaded) {
-  const RunResult& r = s.run;
-  return {
-      {"rms_displacement", r.rmsDisplacement},
-      {"max_displacement", r.maxDisplacement},
-      {"converged", s.converged},
-      {"excited_time", s.excitedTime},
-      {"settle_time", static_cast<double>(r.settleSteps) * r.timeStep},
-      {"measurement_window", {r.window.start, r.window.end}},
-      {"block_rms", s.blockRms},
-      {"power_input", r.powerInput},
-      {"energy_balance_error", r.balance.relativeError},
-      {"max_overlap_ratio", r.maxOverlapRatio},
-      {"particles_outside", r.particlesOutside},
-      {"particle_count", r.particleCount},
-      {"mass_ratio", loaded.derived.massRatio},
-      {"time_step", r.timeStep},
-      {"steps", r.settleSteps + r.excitedSteps},
-      {"wall_seconds", r.wallSeconds},
-      {"particle_steps_per_second", r.particleStepsPerSecond},
-  };
-}
-
-}  // namespace
-
 DirectoryStore::DirectoryStore(const std::string& outDir, Progress& progress)
-    : pointsDir_((fs::path(outDir) / "points").string()), progress_(progress) {
-  fs::create_directories(pointsDir_);
-}
+    : points_(fs::path(outDir) / "points"), progress_(progress) {}
 
-std::optional<json> DirectoryStore::finished(const std::string& key) {
-  const fs::path pointFile = fs::path(pointsDir_) / (key + ".json");
-  if (!fs::exists(pointFile) || !fs::exists(fs::path(pointsDir_) / (key + ".state"))) {
-    return std::nullopt;
-  }
-  try {
-    json cached = readJsonFile(pointFile.string());
-    if (cached.contains("rms_displacement") && cached.contains("converged") &&
-        cached.contains("excited_time") && cached.contains("wall_seconds")) {
-      return cached;
+std::optional<PointOutcome> DirectoryStore::finished(const std::string& key) {
+  if (!points_.hasState(key)) return std::nullopt;
+  if (std::optional<json> cached = points_.record(key)) {
+    try {
+      return cached->get<PointOutcome>();
+    } catch (const json::exception&) {
     }
-  } catch (const CaseError&) {
   }
   return std::nullopt;  // an unreadable or foreign point file is run again (and rewritten)
 }
 
 std::vector<unsigned char> DirectoryStore::endState(const std::string& key) {
-  const fs::path file = fs::path(pointsDir_) / (key + ".state");
-  std::vector<unsigned char> bytes = readBytes(file);
+  std::vector<unsigned char> bytes = points_.state(key);
   try {
     (void)ContinuationState::fromBytes(bytes);
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(file.string() + ": " + e.what() +
+    throw std::runtime_error(points_.statePath(key).string() + ": " + e.what() +
                              "; delete it and its .json to run that point again");
   }
   return bytes;
 }
 
-void DirectoryStore::done(const std::string& key, const json& outcome,
+void DirectoryStore::done(const std::string& key, const PointOutcome& outcome,
                           const std::vector<unsigned char>* endState,
                           const std::string& description, bool reused) {
-  if (!reused && !outcome.contains("error")) {
+  if (!reused && !outcome.failed()) {
     // The state first: a point file promises that its state is there.
-    if (endState) {
-      writeFileAtomically((fs::path(pointsDir_) / (key + ".state")).string(),
-                          std::string(endState->begin(), endState->end()));
-    }
-    writeFileAtomically((fs::path(pointsDir_) / (key + ".json")).string(),
-                        outcome.dump(1) + "\n");
+    if (endState) points_.writeState(key, *endState);
+    points_.writeRecord(key, outcome);
   }
   ++(reused ? reused_ : ran_);
   progress_.pointDone(description, reused);
@@ -178,12 +135,12 @@ JobResult StudyExecution::runJob(const Job& job) {
       start = nearest->second;
     }
     ChainLink end = evaluate(r, start);
-    if (r.outcome.contains("error")) {
+    if (r.outcome.failed()) {
       failed = true;
       return 0.0;
     }
     evaluated.emplace_back(f, std::move(end));
-    return r.outcome.at("rms_displacement").get<double>();
+    return r.outcome.rmsDisplacement;
   };
   const PeakSearchResult found = findPeak(coarse, plan_.frequency.tolerance, response);
   StudyPeak& peak = result.peaks.emplace_back();
@@ -196,7 +153,7 @@ JobResult StudyExecution::runJob(const Job& job) {
   peak.bracketed = found.bracketed;
   peak.evaluations = found.evaluations;
   for (const StudyPointRecord& r : records) {
-    if (!failed && r.frequency == found.frequency) peak.converged = r.outcome.at("converged");
+    if (!failed && r.frequency == found.frequency) peak.converged = r.outcome.converged;
   }
   return finish();
 }
@@ -209,7 +166,7 @@ StudyExecution::ChainLink StudyExecution::evaluate(StudyPointRecord& record, Cha
   // Without particles the closed-form steady state is a better start than any neighbour.
   if (startsOnClosedForm(loaded.scene)) start = ChainLink{};
   const std::string key = pointKey(loaded.resolved, plan_.steadyState, start.key);
-  if (std::optional<json> cached = store_.finished(key)) {
+  if (std::optional<PointOutcome> cached = store_.finished(key)) {
     record.outcome = std::move(*cached);
     record.reused = true;
     store_.done(key, record.outcome, nullptr, describe(record), true);
@@ -218,22 +175,22 @@ StudyExecution::ChainLink StudyExecution::evaluate(StudyPointRecord& record, Cha
   if (!start.key.empty() && !start.state) {
     start.state = ContinuationState::fromBytes(store_.endState(start.key));
   }
-  json outcome;
+  PointOutcome outcome;
   ChainLink next;
   std::vector<unsigned char> endBytes;
   try {
     const SteadyRun run = runSteadyState(loaded.scene, plan_.steadyState,
                                          start.state ? &*start.state : nullptr);
-    outcome = outcomeJson(run, loaded);
+    outcome = measuredOutcome(run, loaded);
     endBytes = run.end.toBytes();
     next = ChainLink{key, run.end};
   } catch (const SimulationError& e) {
-    outcome = {{"error", e.what()}, {"converged", false}};
+    outcome = failedOutcome(e.what());
   } catch (const std::invalid_argument& e) {  // e.g. placement: the particles do not fit
-    outcome = {{"error", e.what()}, {"converged", false}};
+    outcome = failedOutcome(e.what());
   }
-  outcome["key"] = key;
-  outcome["continued_from"] = start.key.empty() ? json(nullptr) : json(start.key);
+  outcome.key = key;
+  outcome.continuedFrom = start.key;
   record.outcome = outcome;
   store_.done(key, outcome, endBytes.empty() ? nullptr : &endBytes, describe(record), false);
   if (stopAfterRuns_ > 0 && ++ranHere_ >= stopAfterRuns_) {
@@ -250,12 +207,11 @@ std::string StudyExecution::describe(const StudyPointRecord& r) const {
     text += ", " + plan_.xKey + " = " + formatValue(r.x, 4);
   }
   text += ", f = " + formatValue(r.frequency, 5) + " Hz: ";
-  const json& o = r.outcome;
-  if (o.contains("error")) return text + "FAILED: " + o["error"].get<std::string>();
-  text += "rms " + formatValue(1e3 * o["rms_displacement"].get<double>(), 4) + " mm, " +
-          (o["converged"].get<bool>() ? "steady after " : "NOT steady after ") +
-          formatValue(o["excited_time"].get<double>(), 3) + " s (" +
-          formatValue(o["wall_seconds"].get<double>(), 3) + " s wall)";
+  const PointOutcome& o = r.outcome;
+  if (o.failed()) return text + "FAILED: " + *o.error;
+  text += "rms " + formatValue(1e3 * o.rmsDisplacement, 4) + " mm, " +
+          (o.converged ? "steady after " : "NOT steady after ") +
+          formatValue(o.excitedTime, 3) + " s (" + formatValue(o.wallSeconds, 3) + " s wall)";
   return text;
 }
 
@@ -316,11 +272,10 @@ StudyOutcome assembleOutcome(const StudyPlan& plan, std::vector<JobResult> resul
     load.points += static_cast<int>(job.points.size());
     load.busySeconds += job.busySeconds;
     for (StudyPointRecord& r : job.points) {
-      if (r.outcome.contains("error")) {
+      if (r.outcome.failed()) {
         outcome.failures.push_back("curve '" + plan.curves[r.curve].label + "', " +
                                    plan.xKey + " = " + formatValue(r.x) + ", f = " +
-                                   formatValue(r.frequency) + " Hz: " +
-                                   r.outcome["error"].get<std::string>());
+                                   formatValue(r.frequency) + " Hz: " + *r.outcome.error);
       }
       outcome.points.push_back(std::move(r));
     }

@@ -1,0 +1,213 @@
+#include "bench_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "code_version.hpp"
+#include "file_io.hpp"
+#include "plot.hpp"
+#include "study_report.hpp"
+
+namespace granudamp {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+json ladderJson(const BenchLadder& ladder) {
+  json rungs = json::array();
+  for (const BenchResult& r : ladder.results) {
+    json samples = json::array();
+    for (const BenchSample& s : r.samples) {
+      json j = {{"seed", s.seed}, {"seconds", s.seconds}};
+      if (!s.failure.empty()) {
+        j["error"] = s.failure;
+      } else if (ladder.x.empty()) {
+        j["rms_displacement"] = s.values.front();
+      } else {
+        j["rms_displacement"] = s.values;
+        j["converged"] = s.converged;
+      }
+      samples.push_back(std::move(j));
+    }
+    json j = {{"group", r.rung.group},
+              {"label", r.rung.label},
+              {"set", r.rung.set},
+              {"reference", r.rung.reference},
+              {"preset", r.rung.preset.empty() ? json() : json(r.rung.preset)},
+              {"failed", r.failed},
+              {"seconds", r.seconds},
+              {"particle_steps_per_second", r.particleStepsPerSecond},
+              {"judged", r.judged},
+              {"error", r.judged ? json(r.error) : json()},
+              {"uncertainty", r.judged ? json(r.uncertainty) : json()},
+              {"spread", r.spread},
+              {"pareto", r.pareto},
+              {"samples", samples}};
+    if (ladder.x.empty()) {
+      j["rms_displacement"] = r.mean.empty() ? json() : json(r.mean.front());
+    } else {
+      j["rms_displacement"] = r.mean;
+      j["curve_error"] = r.curveError;
+      j["peak_error"] = r.peakError;
+      j["peak_frequency"] = r.peakFrequency;
+      j["peak_frequency_error"] = r.peakFrequencyError;
+    }
+    rungs.push_back(std::move(j));
+  }
+  json out = {{"rungs", rungs}};
+  if (!ladder.x.empty()) out["x"] = ladder.x;
+  for (const double tol : {0.01, 0.05}) {
+    const int k = cheapestWithin(ladder, tol);
+    out[tol == 0.01 ? "cheapest_within_1_percent" : "cheapest_within_5_percent"] =
+        k < 0 ? json() : json(ladder.results[k].rung.label);
+  }
+  return out;
+}
+
+namespace {
+
+void plotLadder(const BenchLadder& ladder, const std::string& title, const std::string& dir) {
+  constexpr double kFloor = 5e-4;  // errors below 0.05% sit on the axis (far below the spread)
+  PlotSpec spec;
+  spec.title = title;
+  spec.xLabel = ladder.x.empty() ? "simulation time per run [s, one core]"
+                                 : "simulation time per curve [s, one core]";
+  spec.yLabel = "error [%]";
+  spec.xLog = spec.yLog = true;
+  std::vector<std::string> groups;
+  double tMin = INFINITY, tMax = 0.0, eMax = 0.0;
+  for (const BenchResult& r : ladder.results) {
+    if (!r.judged) continue;
+    if (std::find(groups.begin(), groups.end(), r.rung.group) == groups.end()) {
+      groups.push_back(r.rung.group);
+    }
+    tMin = std::min(tMin, r.seconds);
+    tMax = std::max(tMax, r.seconds);
+    eMax = std::max(eMax, r.error);
+  }
+  if (groups.empty()) return;
+  const auto percent = [&](double e) { return 100.0 * std::max(e, kFloor); };
+  for (const std::string& g : groups) {
+    PlotSeries s;
+    s.label = g == "reference" ? "reference (error 0)" : g;
+    s.pointsOnly = true;
+    for (const BenchResult& r : ladder.results) {
+      if (!r.judged || r.rung.group != g) continue;
+      s.x.push_back(r.seconds);
+      s.y.push_back(percent(r.error));
+      if (!r.rung.preset.empty()) spec.labels.push_back({r.seconds, percent(r.error), r.rung.preset + " preset"});
+    }
+    spec.series.push_back(std::move(s));
+  }
+  std::vector<const BenchResult*> front;
+  for (const BenchResult& r : ladder.results) {
+    if (r.pareto) front.push_back(&r);
+  }
+  std::sort(front.begin(), front.end(),
+            [](const BenchResult* a, const BenchResult* b) { return a->seconds < b->seconds; });
+  PlotSeries pareto;
+  pareto.label = "Pareto front";
+  pareto.lineOnly = true;
+  for (const BenchResult* r : front) {
+    pareto.x.push_back(r->seconds);
+    pareto.y.push_back(percent(r->error));
+  }
+  spec.series.push_back(std::move(pareto));
+  const BenchResult& ref = ladder.results.front();
+  spec.xMin = tMin / 1.5;
+  spec.xMax = tMax * 1.5;
+  PlotSeries noise;
+  noise.label = "reference spread";
+  noise.lineOnly = true;
+  noise.dashed = true;
+  noise.x = {spec.xMin, spec.xMax};
+  noise.y = {percent(ref.spread), percent(ref.spread)};
+  spec.series.push_back(std::move(noise));
+  spec.yMin = 100.0 * kFloor / 2.0;
+  spec.yMax = std::max(percent(eMax), percent(ref.spread)) * 2.0;
+  spec.note = "reference: " + ref.rung.label + "; errors below 0.05% drawn at 0.05%";
+  renderPlot(spec, dir, "bench_" + ladder.name);
+}
+
+void printLadder(const BenchLadder& ladder) {
+  std::printf("\n%s ladder (%zu values, error against '%s'):\n", ladder.name.c_str(),
+              ladder.results.front().mean.size(), ladder.results.front().rung.label.c_str());
+  std::printf("  %-52s %10s %12s %9s %9s %s\n", "rung", "seconds", "p-steps/s", "error%", "+-%", "");
+  for (const BenchResult& r : ladder.results) {
+    if (!r.judged) {
+      std::printf("  %-52s %s\n", r.rung.label.c_str(),
+                  r.failed ? "failed" : "not judged (the reference failed)");
+      continue;
+    }
+    std::printf("  %-52s %10.2f %12.3g %9.2f %9.2f %s%s\n", r.rung.label.c_str(), r.seconds,
+                r.particleStepsPerSecond, 100.0 * r.error, 100.0 * r.uncertainty,
+                r.pareto ? "pareto " : "", r.rung.preset.empty() ? "" : ("[" + r.rung.preset + "]").c_str());
+  }
+  for (const double tol : {0.01, 0.05}) {
+    const int k = cheapestWithin(ladder, tol);
+    std::printf("  cheapest within %.0f%%: %s\n", 100.0 * tol,
+                k < 0 ? "none" : ladder.results[k].rung.label.c_str());
+  }
+}
+
+}  // namespace
+
+
+namespace {
+
+// Both ladders' time-against-error plots; false when gnuplot failed.
+bool plotLadders(const BenchPlan& plan, const BenchLadders& ladders) {
+  const BenchOptions& options = plan.options;
+  try {
+    plotLadder(ladders.scene, "Speed against error (against the reference): one run of " + fs::path(options.sceneCase).filename().string(),
+               options.outDir);
+    plotLadder(ladders.response, "Speed against error (against the reference): frequency response " +
+                             fs::path(options.responseStudy).filename().string(),
+               options.outDir);
+  } catch (const PlotError& e) {
+    std::cerr << "granudamp: no plots: " << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
+json benchReportJson(const BenchPlan& plan, const BenchLadders& ladders, bool plotted) {
+  const BenchOptions& options = plan.options;
+  json report = {
+      {"granudamp_version", GRANUDAMP_CODE_VERSION},
+      {"machine", machineJson()},
+      {"jobs", options.jobs},
+      {"quick", options.quick},
+      {"scene_case", options.sceneCase},
+      {"response_study", options.responseStudy},
+      {"overrides", options.overrides},
+      {"scene", ladderJson(ladders.scene)},
+      {"response", ladderJson(ladders.response)},
+      {"precision",
+       "double only: a single-precision position loses the per-step motion of slow particles "
+       "(float resolves 3e-9 m at 5 cm; v dt is 2e-9 m at 1 mm/s and dt = 2 us)"},
+  };
+  report["scene"]["case"] = plan.referenceScene.resolved;
+  report["scene"]["png"] = plotted ? json("bench_scene.png") : json();
+  report["response"]["png"] = plotted ? json("bench_response.png") : json();
+  return report;
+}
+
+}  // namespace
+
+int runBench(const BenchPlan& plan) {
+  const BenchLadders ladders = runLadders(plan);
+  printLadder(ladders.scene);
+  printLadder(ladders.response);
+  const bool plotted = plotLadders(plan, ladders);
+  const fs::path file = fs::path(plan.options.outDir) / "bench.json";
+  writeFileAtomically(file.string(), benchReportJson(plan, ladders, plotted).dump(1) + "\n");
+  std::printf("%d rung-seeds, %d runs or points simulated (the rest reused); wrote %s\n",
+              ladders.samples, ladders.simulated, file.c_str());
+  return ladders.anyFailed || !plotted ? 1 : 0;
+}
+
+}  // namespace granudamp
