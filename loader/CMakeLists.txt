@@ -2,6 +2,9 @@
 add_library(granudamp_loader STATIC
   case_loader.cpp
   case_schema.cpp
+  schema.cpp
+  study_schema.cpp
+  validator.cpp
   material_library.cpp
 )
 target_include_directories(granudamp_loader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

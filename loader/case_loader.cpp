@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <sstream>
 
 #include "case_schema.hpp"
 #include "contact_law.hpp"
@@ -16,182 +15,13 @@ namespace granudamp {
 
 using nlohmann::json;
 
-namespace {
-
-std::string joinLines(const std::vector<std::string>& lines) {
-  std::string out;
-  for (const std::string& l : lines) out += (out.empty() ? "" : "\n") + l;
-  return out;
-}
-
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-std::string suggestion(const std::string& key, const std::string& section) {
-  std::string best;
-  std::size_t bestDistance = 1000;
-  for (const std::string& candidate : keysBelow(section)) {
-    const std::size_t d = editDistance(key, candidate);
-    if (d < bestDistance) {
-      bestDistance = d;
-      best = candidate;
-    }
-  }
-  if (best.empty() || bestDistance > std::max<std::size_t>(3, key.size() / 2)) {
-    std::string all;
-    for (const std::string& k : keysBelow(section)) all += (all.empty() ? "" : ", ") + k;
-    return "known keys here: " + all;
-  }
-  return "did you mean '" + (section.empty() ? best : section + "." + best) + "'?";
-}
-
-std::string rangeRule(const KeySpec& k) {
-  std::string rule;
-  if (k.min) rule += std::string(k.minExclusive ? "> " : ">= ") + formatValue(*k.min);
-  if (k.max) {
-    rule += std::string(rule.empty() ? "" : " and ") + (k.maxExclusive ? "< " : "<= ") +
-            formatValue(*k.max);
-  }
-  return rule;
-}
-
-class Validator {
- public:
-  explicit Validator(std::string source) : source_(std::move(source)) {}
-
-  void fail(const std::string& dotted, const std::string& message) {
-    problems_.push_back(source_ + ": " + jsonPointer(dotted) + ": " + message);
-  }
-
-  void checkObject(const json& object, const std::string& section) {
-    for (auto it = object.begin(); it != object.end(); ++it) {
-      const std::string path = section.empty() ? it.key() : section + "." + it.key();
-      if (it.key().find('.') != std::string::npos) {
-        problems_.push_back(source_ + ": " + (section.empty() ? "" : jsonPointer(section)) + "/" +
-                            it.key() + ": a key name cannot hold '.'; nest objects instead, "
-                            "e.g. {\"cavity\": {\"length\": ...}}");
-        continue;
-      }
-      const KeySpec* spec = findKey(path);
-      if (spec) {
-        checkValue(*spec, it.value());
-      } else if (isSection(path)) {
-        if (it.value().is_object()) {
-          checkObject(it.value(), path);
-        } else {
-          fail(path, "must be an object, got " + shownValue(it.value()));
-        }
-      } else {
-        fail(path, "unknown key; " + suggestion(it.key(), section));
-      }
-    }
-  }
-
-  void checkValue(const KeySpec& k, const json& v) {
-    switch (k.type) {
-      case KeyType::NumberOrAuto:
-        if (v.is_string() && v.get<std::string>() == "auto") return;
-        if (!v.is_number()) {
-          fail(k.path, "must be a number (" + k.unit + ") or \"auto\", got " + shownValue(v));
-          return;
-        }
-        checkNumber(k, v);
-        return;
-      case KeyType::Number:
-        if (!v.is_number()) {
-          fail(k.path, "must be a number" + unitNote(k) + ", got " + shownValue(v));
-          return;
-        }
-        checkNumber(k, v);
-        return;
-      case KeyType::Integer:
-        if (!v.is_number_integer() &&
-            !(v.is_number_float() && std::isfinite(v.get<double>()) &&
-              std::floor(v.get<double>()) == v.get<double>())) {
-          fail(k.path, "must be an integer, got " + shownValue(v));
-          return;
-        }
-        checkNumber(k, v);
-        return;
-      case KeyType::String:
-        if (!v.is_string() ||
-            std::find(k.choices.begin(), k.choices.end(), v.get<std::string>()) ==
-                k.choices.end()) {
-          std::string list;
-          for (const std::string& c : k.choices) list += (list.empty() ? "\"" : ", \"") + c + "\"";
-          fail(k.path, "must be one of " + list + ", got " + shownValue(v));
-        }
-        return;
-      case KeyType::Boolean:
-        if (!v.is_boolean()) fail(k.path, "must be true or false, got " + shownValue(v));
-        return;
-      case KeyType::Material:
-        if (v.is_string()) {
-          if (!findMaterial(v.get<std::string>())) {
-            std::string list;
-            for (const NamedMaterial& m : materialLibrary()) {
-              list += (list.empty() ? "\"" : ", \"") + m.name + "\"";
-            }
-            fail(k.path, "unknown material; the library has " + list +
-                             ", or give an object {density, youngs_modulus, poisson_ratio}, "
-                             "got " + shownValue(v));
-          }
-        } else if (v.is_object()) {
-          checkObject(v, k.path);
-          for (const char* member : {"density", "youngs_modulus", "poisson_ratio"}) {
-            if (!v.contains(member)) fail(k.path + "." + member, "missing (required in a material)");
-          }
-        } else {
-          fail(k.path, "must be a material name or an object, got " + shownValue(v));
-        }
-        return;
-    }
-  }
-
-  bool ok() const { return problems_.empty(); }
-  const std::vector<std::string>& problems() const { return problems_; }
-  const std::string& source() const { return source_; }
-
- private:
-  static std::string unitNote(const KeySpec& k) {
-    return k.unit.empty() || k.unit == "-" ? "" : " (" + k.unit + ")";
-  }
-
-  void checkNumber(const KeySpec& k, const json& v) {
-    const double x = v.get<double>();
-    if (!std::isfinite(x)) {
-      fail(k.path, "must be finite, got " + shownValue(v));
-      return;
-    }
-    const bool low = k.min && (k.minExclusive ? x <= *k.min : x < *k.min);
-    const bool high = k.max && (k.maxExclusive ? x >= *k.max : x > *k.max);
-    if (low || high) fail(k.path, "must be " + rangeRule(k) + ", got " + shownValue(v));
-  }
-
-  std::string source_;
-  std::vector<std::string> problems_;
-};
-
-}  // namespace
-
 json* locateKey(json& document, const std::string& dotted, bool create) {
   json* node = &document;
   std::size_t start = 0;
   while (true) {
     const std::size_t dot = dotted.find('.', start);
-    const std::string key = dotted.substr(start, dot == std::string::npos ? dotted.npos : dot - start);
+    const std::string key =
+        dotted.substr(start, dot == std::string::npos ? dotted.npos : dot - start);
     if (!node->is_object()) {
       if (!create) return nullptr;
       *node = json::object();
@@ -218,9 +48,6 @@ Material materialFrom(const json& v) {
 }
 
 }  // namespace
-
-CaseError::CaseError(std::vector<std::string> problems)
-    : std::runtime_error(joinLines(problems)), problems_(std::move(problems)) {}
 
 json readJsonFile(const std::string& path) {
   std::error_code error;
@@ -257,13 +84,8 @@ json readJsonFile(const std::string& path) {
 }
 
 const char* alternativeKey(const std::string& path) {
-  static const std::pair<const char*, const char*> pairs[] = {
-      {"particles.count", "particles.mass_ratio"}, {"contact.alpha", "contact.restitution"}};
-  for (const auto& [a, b] : pairs) {
-    if (path == a) return b;
-    if (path == b) return a;
-  }
-  return nullptr;
+  const KeySpec* k = findKey(path);
+  return k && !k->alternative.empty() ? k->alternative.c_str() : nullptr;
 }
 
 namespace {
@@ -285,8 +107,9 @@ void setCaseValue(json& document, const std::string& path, const json& value,
     const std::size_t dot = path.rfind('.');
     const std::string section = dot == std::string::npos ? "" : path.substr(0, dot);
     const std::string key = dot == std::string::npos ? path : path.substr(dot + 1);
-    const std::string hint = isSection(path) ? "is a section; set one of its keys"
-                                             : "unknown key; " + suggestion(key, section);
+    const std::string hint = caseSchema().isSection(path)
+                                 ? "is a section; set one of its keys"
+                                 : "unknown key; " + caseSchema().unknownKeyHint(key, section);
     throw CaseError({where + "'" + path + "' " + hint});
   }
   // A material sub-key on a named (or default) material starts from the library entry.
@@ -297,8 +120,8 @@ void setCaseValue(json& document, const std::string& path, const json& value,
     if (!name.is_string()) continue;
     if (const auto m = findMaterial(name.get<std::string>())) {
       *locateKey(document, base, true) = json{{"density", m->density},
-                                           {"youngs_modulus", m->youngsModulus},
-                                           {"poisson_ratio", m->poissonRatio}};
+                                              {"youngs_modulus", m->youngsModulus},
+                                              {"poisson_ratio", m->poissonRatio}};
     }
   }
   // Setting one of a pair of alternatives replaces the other.
@@ -339,105 +162,135 @@ void applyOverride(json& document, const std::string& assignment, const std::str
   setCaseValue(document, path, value, where);
 }
 
-LoadedCase resolveCase(const json& document, const std::string& source) {
-  Validator v(source);
+namespace {
+
+// Reads a case whose defaults are all filled in, by dotted path.
+class CaseReader {
+ public:
+  explicit CaseReader(const json& resolved) : resolved_(resolved) {}
+  const json& get(const std::string& path) const { return *find(resolved_, path); }
+  double number(const std::string& path) const { return get(path).get<double>(); }
+  bool has(const std::string& path) const { return find(resolved_, path) != nullptr; }
+
+ private:
+  const json& resolved_;
+};
+
+// Every key against the schema; the keys of a pair of alternatives exclude each other.
+void checkKeys(const json& document, Validator& v) {
   if (!document.is_object()) {
     v.fail("", "a case must be a JSON object, got " + shownValue(document));
-    throw CaseError(v.problems());
+    v.throwIfFailed();
   }
   v.checkObject(document, "");
-  const auto given = [&](const char* path) { return find(document, path) != nullptr; };
-  if (given("particles.count") && given("particles.mass_ratio")) {
-    v.fail("particles", "give either count or mass_ratio, not both");
-  }
-  if (given("contact.alpha") && given("contact.restitution")) {
-    v.fail("contact", "give either alpha or restitution, not both");
-  }
-  if (!v.ok()) throw CaseError(v.problems());
-
-  // Defaults: every key of the schema with a fallback (material sub-keys come with objects).
-  json resolved = document;
   for (const KeySpec& k : caseSchema()) {
-    if (k.fallback.is_null() || k.path.find(".material.") != std::string::npos) continue;
-    if (!find(resolved, k.path)) *locateKey(resolved, k.path, true) = k.fallback;
+    if (k.fallbackWithoutAlternative.is_null()) continue;  // only the first key of a pair
+    if (find(document, k.path) && find(document, k.alternative)) {
+      const std::size_t dot = k.path.rfind('.');
+      v.fail(k.path.substr(0, dot), "give either " + k.path.substr(dot + 1) + " or " +
+                                        k.alternative.substr(k.alternative.rfind('.') + 1) +
+                                        ", not both");
+    }
   }
-  const auto get = [&](const std::string& path) { return *find(resolved, path); };
-  const auto number = [&](const std::string& path) { return get(path).get<double>(); };
-  const auto has = [&](const std::string& path) { return find(resolved, path) != nullptr; };
+  v.throwIfFailed();
+}
 
-  if (!has("particles.count") && !has("particles.mass_ratio")) {
-    *locateKey(resolved, "particles.count", true) = 200;
+// The case with every default of the schema filled in (material sub-keys come with objects).
+json withDefaults(const json& document) {
+  json resolved = document;
+  const auto missing = [&](const std::string& path) { return find(resolved, path) == nullptr; };
+  for (const KeySpec& k : caseSchema()) {
+    if (k.path.find(".material.") != std::string::npos) continue;
+    if (!k.fallback.is_null() && missing(k.path)) {
+      *locateKey(resolved, k.path, true) = k.fallback;
+    }
+    if (!k.fallbackWithoutAlternative.is_null() && missing(k.path) && missing(k.alternative)) {
+      *locateKey(resolved, k.path, true) = k.fallbackWithoutAlternative;
+    }
   }
-  if (!has("contact.alpha") && !has("contact.restitution")) {
-    *locateKey(resolved, "contact.alpha", true) = 0.077;
+  // Not a number of its own: the window follows the duration.
+  if (missing("time.window")) {
+    *locateKey(resolved, "time.window", true) =
+        find(resolved, "time.duration")->get<double>() / 2.0;
   }
-  if (!has("time.window")) *locateKey(resolved, "time.window", true) = number("time.duration") / 2.0;
+  return resolved;
+}
 
-  LoadedCase out;
-  out.source = source;
-  Scene& s = out.scene;
-  DerivedValues& d = out.derived;
-  s.primary = PrimarySystem{number("primary.mass"), number("primary.stiffness"),
-                            number("primary.damping")};
-  s.excitation = Excitation{get("excitation.mode") == "base" ? ExcitationMode::Base
-                                                             : ExcitationMode::Prescribed,
-                            number("excitation.amplitude"), number("excitation.frequency")};
-  s.cavity = CavityGeometry{number("cavity.length"), number("cavity.height"),
-                            number("cavity.width"), materialFrom(get("cavity.material"))};
+void readSystem(const CaseReader& r, Scene& s) {
+  s.primary = PrimarySystem{r.number("primary.mass"), r.number("primary.stiffness"),
+                            r.number("primary.damping")};
+  s.excitation =
+      Excitation{valueNamed(kExcitationModes, r.get("excitation.mode").get<std::string>()),
+                 r.number("excitation.amplitude"), r.number("excitation.frequency")};
+  s.cavity = CavityGeometry{r.number("cavity.length"), r.number("cavity.height"),
+                            r.number("cavity.width"), materialFrom(r.get("cavity.material"))};
+  s.seed = r.get("particles.seed").get<std::uint64_t>();
+  s.gravity = Vec3(0.0, -r.number("gravity"), 0.0);
+  s.skinRatio = r.number("neighbor.skin_ratio");
+  s.sortInterval = r.get("neighbor.sort_interval").get<int>();
+  s.limits.maxOverlapRatio = r.number("limits.max_overlap_ratio");
+  s.time.settle = r.number("time.settle");
+  s.time.duration = r.number("time.duration");
+  s.time.window = r.number("time.window");
+}
+
+// The one species; a mass ratio becomes a count (a count above the limit stops here).
+void readParticles(const CaseReader& r, LoadedCase& out, Validator& v) {
   Species species;
-  species.radius = number("particles.radius");
-  species.material = materialFrom(get("particles.material"));
+  DerivedValues& d = out.derived;
+  species.radius = r.number("particles.radius");
+  species.material = materialFrom(r.get("particles.material"));
   d.particleMass = species.material.density * 4.0 / 3.0 * M_PI * std::pow(species.radius, 3);
-  if (has("particles.mass_ratio")) {
-    const double count = std::round(number("particles.mass_ratio") * s.primary.mass / d.particleMass);
+  if (r.has("particles.mass_ratio")) {
+    const double count =
+        std::round(r.number("particles.mass_ratio") * out.scene.primary.mass / d.particleMass);
     if (count > 100000) {
-      v.fail("particles.mass_ratio", "gives " + formatValue(count) +
-                                         " particles, above the limit of 100000");
-      throw CaseError(v.problems());
+      v.fail("particles.mass_ratio",
+             "gives " + formatValue(count) + " particles, above the limit of 100000");
+      v.throwIfFailed();
     }
     species.count = static_cast<int>(count);
   } else {
-    species.count = get("particles.count").get<int>();
+    species.count = r.get("particles.count").get<int>();
   }
   d.particleCount = species.count;
-  d.massRatio = species.count * d.particleMass / s.primary.mass;
-  s.species = {species};
-  s.seed = get("particles.seed").get<std::uint64_t>();
+  d.massRatio = species.count * d.particleMass / out.scene.primary.mass;
+  out.scene.species = {species};
+}
 
-  s.contact.friction = number("contact.friction");
-  if (has("contact.restitution")) {
-    d.restitution = number("contact.restitution");
-    s.contact.alpha = alphaFromRestitution(d.restitution);
+void readContact(const CaseReader& r, Scene& s, DerivedValues& d, Validator& v) {
+  ContactSettings& c = s.contact;
+  c.friction = r.number("contact.friction");
+  if (r.has("contact.restitution")) {
+    d.restitution = r.number("contact.restitution");
+    c.alpha = alphaFromRestitution(d.restitution);
     const double maxAlpha = findKey("contact.alpha")->max.value();
-    if (s.contact.alpha > maxAlpha) {
+    if (c.alpha > maxAlpha) {
       v.fail("contact.restitution",
-             "implies alpha = " + formatValue(s.contact.alpha) + ", above the limit " +
-                 formatValue(maxAlpha) + " (restitution must be >= " +
-                 formatValue(restitutionFromAlpha(maxAlpha)) + "), got " +
-                 formatValue(d.restitution));
+             "implies alpha = " + formatValue(c.alpha) + ", above the limit " +
+                 formatValue(maxAlpha) +
+                 " (restitution must be >= " + formatValue(restitutionFromAlpha(maxAlpha)) +
+                 "), got " + formatValue(d.restitution));
     }
   } else {
-    s.contact.alpha = number("contact.alpha");
-    d.restitution = restitutionFromAlpha(s.contact.alpha);
+    c.alpha = r.number("contact.alpha");
+    d.restitution = restitutionFromAlpha(c.alpha);
   }
-  d.alpha = s.contact.alpha;
-  if (has("contact.stiffness_particle")) s.contact.stiffnessParticle = number("contact.stiffness_particle");
-  if (has("contact.stiffness_wall")) s.contact.stiffnessWall = number("contact.stiffness_wall");
-  s.contact.tangential =
-      get("contact.tangential") == "mindlin" ? TangentialModel::Mindlin : TangentialModel::Sliding;
-  s.contact.slipVelocity = number("contact.slip_velocity");
-  s.contact.rotation = get("contact.rotation").get<bool>();
-  s.contact.slipSpringLessDashpot = get("contact.slip_spring") == "coulomb_less_dashpot";
-  s.gravity = Vec3(0.0, -number("gravity"), 0.0);
-  s.skinRatio = number("neighbor.skin_ratio");
-  s.sortInterval = get("neighbor.sort_interval").get<int>();
-  s.limits.maxOverlapRatio = number("limits.max_overlap_ratio");
-  s.time.settle = number("time.settle");
-  s.time.duration = number("time.duration");
-  s.time.window = number("time.window");
+  d.alpha = c.alpha;
+  if (r.has("contact.stiffness_particle"))
+    c.stiffnessParticle = r.number("contact.stiffness_particle");
+  if (r.has("contact.stiffness_wall")) c.stiffnessWall = r.number("contact.stiffness_wall");
+  c.tangential = valueNamed(kTangentialModels, r.get("contact.tangential").get<std::string>());
+  c.slipVelocity = r.number("contact.slip_velocity");
+  c.rotation = r.get("contact.rotation").get<bool>();
+  c.slipSpringLessDashpot =
+      valueNamed(kSlipSprings, r.get("contact.slip_spring").get<std::string>());
+}
 
-  const double period = 1.0 / s.excitation.frequency;
-  // Cross-field checks, all reported together.
+// The particles fit in the cavity; the measurement window fits in the excited time.
+void checkFit(const json& document, const CaseReader& r, LoadedCase& out, Validator& v) {
+  const Scene& s = out.scene;
+  const Species& species = s.species.front();
   const double diameter = 2.0 * species.radius;
   if (diameter >= std::min({s.cavity.length, s.cavity.height, s.cavity.width})) {
     v.fail("particles.radius", "a particle of diameter " + formatValue(diameter) +
@@ -445,14 +298,15 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
                                    " x " + formatValue(s.cavity.height) + " x " +
                                    formatValue(s.cavity.width) + " m cavity");
   } else {
-    d.placementCapacity = placementCapacity(s.cavity, species.radius);
-    if (species.count > d.placementCapacity) {
-      v.fail(has("particles.mass_ratio") ? "particles.mass_ratio" : "particles.count",
+    out.derived.placementCapacity = placementCapacity(s.cavity, species.radius);
+    if (species.count > out.derived.placementCapacity) {
+      v.fail(r.has("particles.mass_ratio") ? "particles.mass_ratio" : "particles.count",
              formatValue(species.count) + " particles of radius " + formatValue(species.radius) +
                  " m do not fit: the placement lattice holds " +
-                 std::to_string(d.placementCapacity));
+                 std::to_string(out.derived.placementCapacity));
     }
   }
+  const double period = 1.0 / s.excitation.frequency;
   if (s.time.window > s.time.duration) {
     v.fail("time.window", "must not exceed time.duration (" + formatValue(s.time.duration) +
                               " s), got " + formatValue(s.time.window));
@@ -461,34 +315,40 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
       v.fail("time.window", "must hold at least one excitation period (" + formatValue(period) +
                                 " s), got " + formatValue(s.time.window));
     } else {
-      v.fail("time.duration", "half of it (the default time.window) must hold at least one "
-                              "excitation period (" + formatValue(period) + " s), got " +
-                                  formatValue(s.time.duration));
+      v.fail("time.duration",
+             "half of it (the default time.window) must hold at least one "
+             "excitation period (" +
+                 formatValue(period) + " s), got " + formatValue(s.time.duration));
     }
   }
+}
 
-  // Time step against the shortest Hertz contact time at the largest impact speed.
-  const double impactSpeed = number("time.impact_speed");
+// The time step against the shortest Hertz contact time at the largest impact speed.
+void resolveTimeStep(const CaseReader& r, LoadedCase& out, Validator& v) {
+  Scene& s = out.scene;
+  DerivedValues& d = out.derived;
+  const Species& species = s.species.front();
+  const double period = 1.0 / s.excitation.frequency;
+  const double impactSpeed = r.number("time.impact_speed");
   const PairCoefficients pair = makePairCoefficients(
       species.radius, d.particleMass, species.material, species.radius, d.particleMass,
       species.material, s.contact, s.contact.stiffnessParticle);
   const PairCoefficients wall =
-      makePairCoefficients(species.radius, d.particleMass, species.material, kInfinite,
-                           kInfinite, s.cavity.material, s.contact, s.contact.stiffnessWall);
+      makePairCoefficients(species.radius, d.particleMass, species.material, kInfinite, kInfinite,
+                           s.cavity.material, s.contact, s.contact.stiffnessWall);
   d.stiffnessParticle = pair.kn;
   d.stiffnessWall = wall.kn;
   d.contactTime = std::min(hertzContactTime(pair.kn, pair.effMass, impactSpeed),
                            hertzContactTime(wall.kn, wall.effMass, impactSpeed));
   d.stepLimit = d.contactTime / 10.0;
-  if (get("time.step").is_string()) {
-    d.timeStep = d.contactTime / number("time.steps_per_contact");
+  if (r.get("time.step").is_string()) {
+    d.timeStep = d.contactTime / r.number("time.steps_per_contact");
   } else {
-    d.timeStep = number("time.step");
+    d.timeStep = r.number("time.step");
     if (d.timeStep > d.stepLimit && species.count > 0) {
       v.fail("time.step", "must be at most " + formatValue(d.stepLimit) +
-                              " s (10 steps per Hertz contact time, " +
-                              formatValue(d.contactTime) + " s at time.impact_speed " +
-                              formatValue(impactSpeed) + " m/s); " +
+                              " s (10 steps per Hertz contact time, " + formatValue(d.contactTime) +
+                              " s at time.impact_speed " + formatValue(impactSpeed) + " m/s); " +
                               formatValue(d.contactTime / 50.0) +
                               " s (50 steps) is accurate, or use \"auto\"; got " +
                               formatValue(d.timeStep));
@@ -500,42 +360,61 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
   }
   const double steps = (s.time.settle + s.time.duration) / d.timeStep;
   if (steps > 1e11) {
-    v.fail("time.step", "makes " + formatValue(steps) + " steps over time.settle + "
-                        "time.duration, above the limit of 1e11, got " + formatValue(d.timeStep));
+    v.fail("time.step", "makes " + formatValue(steps) +
+                            " steps over time.settle + "
+                            "time.duration, above the limit of 1e11, got " +
+                            formatValue(d.timeStep));
   }
   s.time.step = d.timeStep;
+}
 
+void readOutput(const CaseReader& r, LoadedCase& out, Validator& v) {
+  const double period = 1.0 / out.scene.excitation.frequency;
+  const double timeStep = out.derived.timeStep;
   OutputSettings& o = out.output;
-  o.render = get("output.render.enabled").get<bool>();
-  o.trajectory = o.render || get("output.trajectory.enabled").get<bool>();
-  o.frameInterval = has("output.trajectory.interval")
-                        ? number("output.trajectory.interval")
-                        : period / number("output.trajectory.frames_per_period");
-  o.span = std::min(number("output.trajectory.periods") * period, s.time.duration);
+  o.render = r.get("output.render.enabled").get<bool>();
+  o.trajectory = o.render || r.get("output.trajectory.enabled").get<bool>();
+  const bool byInterval = r.has("output.trajectory.interval");
+  o.frameInterval = byInterval ? r.number("output.trajectory.interval")
+                               : period / r.number("output.trajectory.frames_per_period");
+  o.span = std::min(r.number("output.trajectory.periods") * period, out.scene.time.duration);
+  const char* frameKey =
+      byInterval ? "output.trajectory.interval" : "output.trajectory.frames_per_period";
   if (o.trajectory && o.frameInterval > o.span) {
-    v.fail(has("output.trajectory.interval") ? "output.trajectory.interval"
-                                             : "output.trajectory.frames_per_period",
-           "frames are " + formatValue(o.frameInterval) + " s apart, longer than the recorded span (" +
-               formatValue(o.span) + " s, output.trajectory.periods or time.duration)");
+    v.fail(frameKey, "frames are " + formatValue(o.frameInterval) +
+                         " s apart, longer than the recorded span (" + formatValue(o.span) +
+                         " s, output.trajectory.periods or time.duration)");
   }
-  if (o.trajectory && o.frameInterval < d.timeStep) {
-    v.fail(has("output.trajectory.interval") ? "output.trajectory.interval"
-                                             : "output.trajectory.frames_per_period",
-           "frames would be closer than one time step (" + formatValue(d.timeStep) + " s)");
+  if (o.trajectory && o.frameInterval < timeStep) {
+    v.fail(frameKey, "frames would be closer than one time step (" + formatValue(timeStep) + " s)");
   }
   RenderSettings& rs = o.rendering;
-  const std::string view = get("output.render.view").get<std::string>();
-  rs.view = view == "side" ? ViewChoice::Side : view == "top" ? ViewChoice::Top : ViewChoice::Perspective;
-  rs.width = get("output.render.width").get<int>();
-  rs.height = get("output.render.height").get<int>();
-  const std::string colour = get("output.render.colour").get<std::string>();
-  rs.colour = colour == "contact" ? ColourChoice::Contact
-              : colour == "single" ? ColourChoice::Single : ColourChoice::Speed;
-  rs.speedMax = has("output.render.speed_max") ? number("output.render.speed_max") : 0.0;
-  rs.contactSheet = get("output.render.contact_sheet").get<bool>();
-  rs.vtk = get("output.render.vtk").get<bool>();
-  rs.marks = get("output.render.marks").get<bool>();
-  if (!v.ok()) throw CaseError(v.problems());
+  rs.view = valueNamed(kViews, r.get("output.render.view").get<std::string>());
+  rs.width = r.get("output.render.width").get<int>();
+  rs.height = r.get("output.render.height").get<int>();
+  rs.colour = valueNamed(kColours, r.get("output.render.colour").get<std::string>());
+  rs.speedMax = r.has("output.render.speed_max") ? r.number("output.render.speed_max") : 0.0;
+  rs.contactSheet = r.get("output.render.contact_sheet").get<bool>();
+  rs.vtk = r.get("output.render.vtk").get<bool>();
+  rs.marks = r.get("output.render.marks").get<bool>();
+}
+
+}  // namespace
+
+LoadedCase resolveCase(const json& document, const std::string& source) {
+  Validator v(caseSchema(), source);
+  checkKeys(document, v);
+  json resolved = withDefaults(document);
+  const CaseReader r(resolved);
+  LoadedCase out;
+  out.source = source;
+  readSystem(r, out.scene);
+  readParticles(r, out, v);
+  readContact(r, out.scene, out.derived, v);
+  checkFit(document, r, out, v);
+  resolveTimeStep(r, out, v);
+  readOutput(r, out, v);
+  v.throwIfFailed();
   out.resolved = std::move(resolved);
   return out;
 }
@@ -552,24 +431,6 @@ LoadedCase loadCase(const std::string& path, const std::vector<std::string>& ove
   }
   if (!problems.empty()) throw CaseError(problems);
   return resolveCase(document, path);
-}
-
-std::string jsonPointer(const std::string& dotted) {
-  std::string p = "/" + dotted;
-  std::replace(p.begin(), p.end(), '.', '/');
-  return p;
-}
-
-std::string shownValue(const json& value) {
-  std::string s = value.dump(-1, ' ', false, json::error_handler_t::replace);
-  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
-}
-
-std::string formatValue(double v, int digits) {
-  std::ostringstream out;
-  out.precision(digits);
-  out << v;
-  return out.str();
 }
 
 json derivedToJson(const DerivedValues& d) {

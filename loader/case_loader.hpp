@@ -1,25 +1,16 @@
 #pragma once
 // Case files (JSON) into a resolved engine Scene. Every problem is collected and reported at
-// once as "SOURCE: /json/pointer: rule, got VALUE"; nothing runs on a bad case.
+// once as "SOURCE: /json/pointer: rule, got VALUE" (validator.hpp); nothing runs on a bad case.
 #include <nlohmann/json.hpp>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "output_settings.hpp"
 #include "scene.hpp"
+#include "validator.hpp"
 
 namespace granudamp {
-
-class CaseError : public std::runtime_error {
- public:
-  explicit CaseError(std::vector<std::string> problems);
-  const std::vector<std::string>& problems() const { return problems_; }
-
- private:
-  std::vector<std::string> problems_;
-};
 
 // Numbers that follow from the case and are worth showing (validate, result.json).
 struct DerivedValues {
@@ -70,10 +61,5 @@ LoadedCase resolveCase(const nlohmann::json& document, const std::string& source
 LoadedCase loadCase(const std::string& path, const std::vector<std::string>& overrides);
 
 nlohmann::json derivedToJson(const DerivedValues& d);
-
-// Pieces of error messages, shared by the case and study loaders.
-std::string jsonPointer(const std::string& dotted);  // "a.b" -> "/a/b"
-std::string shownValue(const nlohmann::json& value); // compact JSON, cut at 60 characters
-std::string formatValue(double v, int digits = 6);   // significant digits
 
 }  // namespace granudamp

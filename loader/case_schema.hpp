@@ -1,45 +1,64 @@
 #pragma once
 // Every case key: its type, unit, default and allowed range. The single source for
 // validation, defaults and the reference in docs/case_reference.md (a test keeps them in step).
-#include <nlohmann/json.hpp>
-#include <optional>
+// The defaults of numbers the engine also has are read from a default-made Scene (and
+// RenderSettings), so that each default is written once, where the engine declares it.
 #include <string>
 #include <vector>
 
+#include "output_settings.hpp"
+#include "scene.hpp"
+#include "schema.hpp"
+
 namespace granudamp {
 
-enum class KeyType {
-  Number,
-  Integer,
-  String,        // one of `choices`
-  NumberOrAuto,  // a number or the string "auto"
-  Material,      // a library name or an object {density, youngs_modulus, poisson_ratio}
-  Boolean,
+const Schema& caseSchema();
+const KeySpec* findKey(const std::string& path);  // in the case schema
+
+// The names a case file uses for an engine choice: one table gives the schema's choices and
+// default and the loader's reading of the name.
+template <class T>
+struct NamedChoice {
+  const char* name;
+  T value;
 };
 
-struct KeySpec {
-  KeySpec(std::string path_, KeyType type_, nlohmann::json fallback_, std::string unit_,
-          std::string doc_)
-      : path(std::move(path_)), type(type_), fallback(std::move(fallback_)),
-        unit(std::move(unit_)), doc(std::move(doc_)) {}
+inline constexpr NamedChoice<ExcitationMode> kExcitationModes[] = {
+    {"base", ExcitationMode::Base}, {"prescribed", ExcitationMode::Prescribed}};
+inline constexpr NamedChoice<TangentialModel> kTangentialModels[] = {
+    {"mindlin", TangentialModel::Mindlin}, {"sliding", TangentialModel::Sliding}};
+// ContactSettings::slipSpringLessDashpot.
+inline constexpr NamedChoice<bool> kSlipSprings[] = {{"coulomb", false},
+                                                     {"coulomb_less_dashpot", true}};
+inline constexpr NamedChoice<ViewChoice> kViews[] = {
+    {"perspective", ViewChoice::Perspective}, {"side", ViewChoice::Side}, {"top", ViewChoice::Top}};
+inline constexpr NamedChoice<ColourChoice> kColours[] = {{"speed", ColourChoice::Speed},
+                                                         {"contact", ColourChoice::Contact},
+                                                         {"single", ColourChoice::Single}};
 
-  std::string path;        // dotted, e.g. "cavity.length"
-  KeyType type;
-  nlohmann::json fallback;  // default; null: no default (optional key or derived)
-  std::string unit;
-  std::string doc;
-  std::optional<double> min;  // numbers: lower bound
-  bool minExclusive = false;
-  std::optional<double> max;  // numbers: upper bound
-  bool maxExclusive = false;
-  std::vector<std::string> choices;  // strings
-};
+template <class T, std::size_t N>
+std::vector<std::string> choiceNames(const NamedChoice<T> (&table)[N]) {
+  std::vector<std::string> names;
+  for (const NamedChoice<T>& c : table) names.emplace_back(c.name);
+  return names;
+}
 
-const std::vector<KeySpec>& caseSchema();
-const KeySpec* findKey(const std::string& path);
-// Object paths that hold keys ("primary", "particles.material" when an object, ...).
-bool isSection(const std::string& path);
-// Known keys directly below `section` ("" for the top level), for suggestions.
-std::vector<std::string> keysBelow(const std::string& section);
+// The name of `value` (the table holds every value a case can choose).
+template <class T, std::size_t N>
+std::string nameOf(const NamedChoice<T> (&table)[N], T value) {
+  for (const NamedChoice<T>& c : table) {
+    if (c.value == value) return c.name;
+  }
+  return table[0].name;
+}
+
+// The value named `name`; the first entry's for a name the schema would have refused.
+template <class T, std::size_t N>
+T valueNamed(const NamedChoice<T> (&table)[N], const std::string& name) {
+  for (const NamedChoice<T>& c : table) {
+    if (name == c.name) return c.value;
+  }
+  return table[0].value;
+}
 
 }  // namespace granudamp

@@ -1,0 +1,248 @@
+#include "study_schema.hpp"
+
+#include <cmath>
+#include <optional>
+
+namespace granudamp {
+
+namespace {
+
+// "must be "a", "b" or "c"": a choice key's rule, as study files have always said it.
+KeySpec withChoiceRule(KeySpec k) {
+  std::string list;
+  for (std::size_t i = 0; i < k.choices.size(); ++i) {
+    list += (i == 0                      ? ""
+             : i + 1 == k.choices.size() ? " or "
+                                         : ", ") +
+            ("\"" + k.choices[i] + "\"");
+  }
+  return withRule(std::move(k), "must be " + list);
+}
+
+// An integer written as one (2, not 2.0).
+KeySpec literalInteger(std::string path, std::string doc, double min, double max,
+                       std::string rule) {
+  KeySpec k = integerKey(std::move(path), nullptr, std::move(doc), min, max);
+  k.integerLiteral = true;
+  return withRule(std::move(k), std::move(rule));
+}
+
+KeySpec structured(std::string path, std::string unit, std::string doc) {
+  return KeySpec{std::move(path), KeyType::Structured, nullptr, std::move(unit), std::move(doc)};
+}
+
+Schema buildStudySchema() {
+  std::vector<std::string> fidelities;
+  for (const FidelityPreset& p : fidelityPresets()) fidelities.emplace_back(p.name);
+  // A version of 1.0 passes, as it always has: not a literal integer.
+  KeySpec version =
+      withRule(integerKey("schema_version", 1, "study file format version", 1, 1), "must be 1");
+  std::vector<KeySpec> keys = {
+      version,
+      withChoiceRule(choiceKey("kind", nullptr, {"frequency_response", "peak_over_frequency"},
+                               "r.m.s. of x against f per curve, or the peak over f against "
+                               "a swept key (required)")),
+      withRule(KeySpec{"title", KeyType::String, "", "", "shown on the report and plots"},
+               "must be a string"),
+      structured("base", "", "the base case: a case file (relative to the study) or inline"),
+      structured("set", "", "case keys by dotted path, set on the base after the preset"),
+      withChoiceRule(choiceKey("fidelity", fidelities.front(), fidelities,
+                               "preset of the time keys and the steady-state criterion")),
+      structured("x", "", "{key, values} or {key, from, to, step or count}: the swept case key"),
+      structured("frequency", "Hz",
+                 "peak studies: {from, to, step or count, tolerance} of the peak search"),
+      structured("curves", "", "[{label, set}]: named variants of the base case"),
+      structured("grid", "", "{case key: values}: a curve for every combination"),
+      KeySpec{"continuation.enabled", KeyType::Boolean, true, "",
+              "each point starts from the state of the point before it"},
+      withChoiceRule(choiceKey("continuation.direction", "up", {"up", "down", "both"},
+                               "direction of the sweep along x (both: two curves)")),
+      literalInteger("steady_state.block_periods",
+                     "excitation periods per block (default: "
+                     "the preset's)",
+                     1, 1000, "must be an integer from 1 to 1000"),
+      literalInteger("steady_state.blocks", "blocks that must agree (default: the preset's)", 2,
+                     100, "must be an integer from 2 to 100"),
+      withRule(withMax(optionalNumberKey("steady_state.tolerance", "-",
+                                         "relative scatter of the block r.m.s. (default: the "
+                                         "preset's)",
+                                         0.0, true),
+                       1.0, true),
+               "must be a number above 0 and below 1"),
+      withRule(optionalNumberKey("steady_state.max_time", "s",
+                                 "excited time after which a point stops unconverged "
+                                 "(default: the preset's)",
+                                 0.0, true),
+               "must be a positive number (s)"),
+  };
+  std::vector<SchemaSection> sections = {
+      {"",
+       "a study has schema_version, kind, title, base, set, fidelity, x, frequency, curves, "
+       "grid, continuation, steady_state",
+       "must be an object"},
+      {"continuation", "continuation has enabled and direction", "must be {enabled, direction}"},
+      {"steady_state", "steady_state has block_periods, blocks, tolerance, max_time",
+       "must be an object"},
+  };
+  return Schema(std::move(keys), std::move(sections), "");
+}
+
+// The members of a range, for did-you-mean hints.
+const Schema& rangeSchema() {
+  static const Schema schema(
+      {structured("from", "", "first value"), structured("to", "", "last value (included)"),
+       structured("step", "", "spacing"), structured("count", "", "number of values")},
+      {{"", "a range has from, to and step or count", "must be an object"}}, "");
+  return schema;
+}
+
+std::vector<nlohmann::json> readListed(const nlohmann::json& list, const std::string& at,
+                                       bool numeric, Validator& v) {
+  std::vector<nlohmann::json> out;
+  if (list.empty()) v.failAt(at, "needs at least one value");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string item = at + "/" + std::to_string(i);
+    if (numeric && !list[i].is_number()) {
+      v.failAt(item, "must be a number", list[i]);
+      return {};
+    }
+    if (!list[i].is_primitive() || list[i].is_null()) {
+      v.failAt(item, "must be a number, string or boolean", list[i]);
+      return {};
+    }
+    out.push_back(list[i]);
+  }
+  return out;
+}
+
+// {from, to, count}: evenly spaced, both ends included.
+std::vector<nlohmann::json> readCounted(const nlohmann::json& range, double from, double to,
+                                        const std::string& at, Validator& v) {
+  const nlohmann::json& count = range["count"];
+  if (!count.is_number_integer() || count.get<long>() < 1 || count.get<long>() > 10000) {
+    v.failAt(at + "/count", "must be an integer from 1 to 10000", count);
+    return {};
+  }
+  const long n = count.get<long>();
+  if (n == 1 && to != from) v.failAt(at + "/count", "one value needs from = to");
+  std::vector<nlohmann::json> out;
+  for (long i = 0; i < n; ++i) {
+    out.push_back(
+        n == 1 ? from : from + (to - from) * static_cast<double>(i) / static_cast<double>(n - 1));
+  }
+  return out;
+}
+
+// {from, to, step}: from + i step (not accumulated), `to` included when it lies on the grid.
+std::vector<nlohmann::json> readStepped(const nlohmann::json& range, double from, double to,
+                                        double step, const std::string& at, Validator& v) {
+  if (step <= 0.0) {
+    v.failAt(at + "/step", "must be positive", range["step"]);
+    return {};
+  }
+  const double span = (to - from) / step;
+  if (span > 10000.0) {
+    v.failAt(at, "more than 10000 values");
+    return {};
+  }
+  const long n = static_cast<long>(std::floor(span + 1e-9)) + 1;
+  std::vector<nlohmann::json> out;
+  for (long i = 0; i < n; ++i) out.push_back(from + static_cast<double>(i) * step);
+  return out;
+}
+
+std::vector<nlohmann::json> readRange(const nlohmann::json& range, const std::string& at,
+                                      Validator& v) {
+  for (const auto& [key, value] : range.items()) {
+    if (!rangeSchema().find(key)) {
+      v.failAt(at + "/" + key, "unknown key; " + rangeSchema().unknownKeyHint(key, ""));
+    }
+  }
+  const auto number = [&](const char* key) -> std::optional<double> {
+    if (!range.contains(key)) return std::nullopt;
+    if (!range[key].is_number()) {
+      v.failAt(at + "/" + key, "must be a number", range[key]);
+      return std::nullopt;
+    }
+    return range[key].get<double>();
+  };
+  const auto from = number("from"), to = number("to"), step = number("step");
+  if (!range.contains("from") || !range.contains("to")) {
+    v.failAt(at, "a range needs from and to");
+    return {};
+  }
+  if (!from || !to) return {};
+  if (range.contains("step") == range.contains("count")) {
+    v.failAt(at, "a range needs exactly one of step and count");
+    return {};
+  }
+  if (*to < *from) {
+    v.failAt(at, "empty range: to (" + formatValue(*to) + ") is below from (" + formatValue(*from) +
+                     ")");
+    return {};
+  }
+  if (range.contains("count")) return readCounted(range, *from, *to, at, v);
+  if (!step) return {};
+  return readStepped(range, *from, *to, *step, at, v);
+}
+
+}  // namespace
+
+const Schema& curveSchema() {
+  static const Schema schema(
+      {KeySpec{"label", KeyType::String, nullptr, "", "the curve's name in plots and tables"},
+       structured("set", "", "case keys by dotted path that make this curve")},
+      {{"", "a curve has label and set", "must be an object"}}, "");
+  return schema;
+}
+
+std::vector<nlohmann::json> readValueList(const nlohmann::json& list, const std::string& at,
+                                          bool numeric, Validator& v) {
+  if (list.is_array()) return readListed(list, at, numeric, v);
+  if (!list.is_object()) {
+    v.failAt(at, "must be a list of values or a range {from, to, step or count}", list);
+    return {};
+  }
+  return readRange(list, at, v);
+}
+
+std::vector<double> increasingValues(const std::vector<nlohmann::json>& values,
+                                     const std::string& at, Validator& v) {
+  std::vector<double> out;
+  for (const nlohmann::json& value : values) out.push_back(value.get<double>());
+  for (std::size_t i = 1; i < out.size(); ++i) {
+    if (!(out[i] > out[i - 1])) {
+      v.failAt(at, "values must increase");
+      return {};
+    }
+  }
+  return out;
+}
+
+const Schema& studySchema() {
+  static const Schema schema = buildStudySchema();
+  return schema;
+}
+
+const std::vector<FidelityPreset>& fidelityPresets() {
+  static const std::vector<FidelityPreset> table = {
+      {"preview",
+       {{"time.step", "auto"}, {"time.steps_per_contact", 12}, {"time.settle", 0.2}},
+       {3, 2, 0.01, 3.0},  // tolerance 1%, not 3%: from `granudamp bench` (docs/benchmarks.md)
+       0.2},
+      {"paper",
+       {{"time.step", "auto"}, {"time.steps_per_contact", 50}, {"time.settle", 0.5}},
+       {10, 3, 0.01, 20.0},
+       0.02},
+  };
+  return table;
+}
+
+const FidelityPreset* findPreset(const std::string& name) {
+  for (const FidelityPreset& p : fidelityPresets()) {
+    if (name == p.name) return &p;
+  }
+  return nullptr;
+}
+
+}  // namespace granudamp

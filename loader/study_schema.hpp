@@ -1,0 +1,40 @@
+#pragma once
+// Every key of a study file, and the fidelity presets that give a study its defaults: the
+// study's counterpart of case_schema, checked by the same Validator. What the keys mean:
+// docs/studies.md.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "schema.hpp"
+#include "steady_state.hpp"
+#include "validator.hpp"
+
+namespace granudamp {
+
+const Schema& studySchema();
+
+// A fidelity preset fixes the case's time keys and the steady-state criterion; the study
+// file and --set override any of them. Values and their reasons: docs/studies.md.
+struct FidelityPreset {
+  const char* name;
+  nlohmann::json caseSettings;  // dotted case path -> value
+  SteadyStateSettings steadyState;
+  double frequencyTolerance;  // Hz
+};
+
+const std::vector<FidelityPreset>& fidelityPresets();  // the first is the default
+const FidelityPreset* findPreset(const std::string& name);
+
+// The members of a curve {label, set}, for did-you-mean hints.
+const Schema& curveSchema();
+
+// A study's list of values: [v, ...], or a range {from, to, step} / {from, to, count}; `at`
+// is its JSON pointer ("/x", "/grid/particles.radius"). Empty after reporting a problem.
+std::vector<nlohmann::json> readValueList(const nlohmann::json& list, const std::string& at,
+                                          bool numeric, Validator& v);
+// The values as numbers, each above the one before; empty after reporting otherwise.
+std::vector<double> increasingValues(const std::vector<nlohmann::json>& values,
+                                     const std::string& at, Validator& v);
+
+}  // namespace granudamp
