@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "case_loader.hpp"
 #include "case_schema.hpp"
 #include "material_library.hpp"
 
@@ -38,6 +39,38 @@ TEST(Schema, EveryLibraryMaterialIsDocumented) {
   for (const NamedMaterial& m : materialLibrary()) {
     EXPECT_NE(doc.find("| `" + m.name + "` |"), std::string::npos) << m.name;
   }
+}
+
+// Each default is written once: the loader fills in the schema's, and the schema's engine
+// numbers are a default-made Scene's.
+TEST(Schema, AnEmptyCaseResolvesToTheSchemasDefaults) {
+  const LoadedCase loaded = resolveCase(nlohmann::json::object(), "empty.json");
+  for (const KeySpec& k : caseSchema()) {
+    const nlohmann::json& fallback =
+        k.fallback.is_null() ? k.fallbackWithoutAlternative : k.fallback;
+    if (fallback.is_null() || k.path.find(".material.") != std::string::npos) continue;
+    const nlohmann::json::json_pointer at(jsonPointer(k.path));
+    ASSERT_TRUE(loaded.resolved.contains(at)) << k.path;
+    EXPECT_EQ(loaded.resolved.at(at), fallback) << k.path;
+  }
+  const Scene defaults;
+  const Scene& s = loaded.scene;
+  EXPECT_EQ(s.primary.mass, defaults.primary.mass);
+  EXPECT_EQ(s.excitation.frequency, defaults.excitation.frequency);
+  EXPECT_EQ(s.cavity.length, defaults.cavity.length);
+  EXPECT_EQ(s.contact.alpha, defaults.contact.alpha);
+  EXPECT_EQ(s.contact.friction, defaults.contact.friction);
+  EXPECT_EQ(s.gravity, defaults.gravity);
+  EXPECT_EQ(s.time.duration, defaults.time.duration);
+  EXPECT_EQ(s.time.window, defaults.time.window);
+  EXPECT_EQ(s.seed, defaults.seed);
+  EXPECT_EQ(loaded.output.rendering.width, RenderSettings{}.width);
+}
+
+TEST(Schema, MisspelledCaseKeyGetsTheNearestKey) {
+  EXPECT_EQ(caseSchema().unknownKeyHint("lenght", "cavity"), "did you mean 'cavity.length'?");
+  EXPECT_EQ(caseSchema().unknownKeyHint("zzzzzzzz", "primary"),
+            "known keys here: mass, stiffness, damping");
 }
 
 }  // namespace

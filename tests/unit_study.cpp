@@ -11,6 +11,7 @@
 #include "peak_search.hpp"
 #include "scene_builders.hpp"
 #include "steady_state.hpp"
+#include "study_plan.hpp"
 
 namespace granudamp {
 namespace {
@@ -317,6 +318,52 @@ TEST(BenchLadder, FailedRungsAreNeitherOnTheFrontNorChosen) {
   EXPECT_TRUE(l.results[1].failed);
   EXPECT_FALSE(l.results[1].pareto);
   EXPECT_EQ(cheapestWithin(l, 0.5), 0);
+}
+
+// The study file is checked by the case loader's validator: a misspelled key gets the
+// nearest known key, at the top level and inside a section.
+std::string studyProblems(const nlohmann::json& study) {
+  try {
+    resolveStudy(study, "study.json", ".", {});
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+nlohmann::json smallStudy() {
+  return {{"kind", "frequency_response"},
+          {"base", nlohmann::json::object()},
+          {"x", {{"key", "excitation.frequency"}, {"values", {10.0, 11.0}}}}};
+}
+
+TEST(StudyFile, MisspelledKeyGetsTheNearestKey) {
+  nlohmann::json study = smallStudy();
+  study["stedy_state"] = {{"tolerance", 0.1}};
+  EXPECT_EQ(studyProblems(study),
+            "study.json: /stedy_state: unknown key; did you mean 'steady_state'?");
+  study = smallStudy();
+  study["continuation"] = {{"enabeld", false}};
+  EXPECT_EQ(studyProblems(study),
+            "study.json: /continuation/enabeld: unknown key; did you mean "
+            "'continuation.enabled'?");
+}
+
+TEST(StudyFile, UnknownKeyFarFromAnyListsTheKnownOnes) {
+  nlohmann::json study = smallStudy();
+  study["steady_state"] = {{"convergence_window", 3}};
+  EXPECT_EQ(studyProblems(study),
+            "study.json: /steady_state/convergence_window: unknown key; steady_state has "
+            "block_periods, blocks, tolerance, max_time");
+}
+
+TEST(StudyFile, StudyKeysKeepTheirOwnRules) {
+  nlohmann::json study = smallStudy();
+  study["steady_state"] = {{"blocks", 2.0}};  // an integer written as one
+  study["fidelity"] = "fast";
+  EXPECT_EQ(studyProblems(study),
+            "study.json: /fidelity: must be \"preview\" or \"paper\", got \"fast\"\n"
+            "study.json: /steady_state/blocks: must be an integer from 2 to 100, got 2.0");
 }
 
 }  // namespace
