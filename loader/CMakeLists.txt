@@ -5,7 +5,10 @@ add_library(granudamp_loader STATIC
   case_schema.cpp
   file_io.cpp
   material_library.cpp
+  schema.cpp
+  study_schema.cpp
   trajectory_file.cpp
+  validator.cpp
 )
 target_include_directories(granudamp_loader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granudamp_loader PUBLIC granudamp_engine nlohmann_json::nlohmann_json)
