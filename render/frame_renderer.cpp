@@ -309,6 +309,16 @@ struct FrameRenderer::Impl {
     MaskedFloatingPointTraps masked;
     const Camera camera = frameCamera(s, view, width, height);
     const Eigen::Matrix4f viewProjection = camera.projection * camera.view;
+    clearFrame();
+    uploadCavity(s);
+    drawBackWalls(s, viewProjection);
+    if (s.count > 0) drawSpheres(s, camera);
+    drawEdges(s, viewProjection);
+    drawOverlay(s);
+    return readBack();
+  }
+
+  void clearFrame() {
     glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo);
     glViewport(0, 0, width, height);
     glClearColor(0.97f, 0.97f, 0.96f, 1.0f);
@@ -318,55 +328,59 @@ struct FrameRenderer::Impl {
     glDepthFunc(GL_LESS);
     glEnable(GL_MULTISAMPLE);
     glDisable(GL_BLEND);
-    uploadCavity(s);
-    drawBackWalls(s, viewProjection);
+  }
 
-    if (s.count > 0) {
-      // Front to back, so the early depth test rejects what is hidden.
-      order.resize(static_cast<std::size_t>(s.count));
-      depth.resize(static_cast<std::size_t>(s.count));
-      for (int i = 0; i < s.count; ++i) {
-        order[static_cast<std::size_t>(i)] = i;
-        const Eigen::Vector4f p(s.positions[3 * i], s.positions[3 * i + 1], s.positions[3 * i + 2], 1);
-        depth[static_cast<std::size_t>(i)] = (camera.view * p).z();
-      }
-      std::sort(order.begin(), order.end(), [&](int a, int b) {
-        return depth[static_cast<std::size_t>(a)] > depth[static_cast<std::size_t>(b)];
-      });
-      instances.resize(static_cast<std::size_t>(s.count) * 11);
-      for (int k = 0; k < s.count; ++k) {
-        const int i = order[static_cast<std::size_t>(k)];
-        float* d = &instances[static_cast<std::size_t>(k) * 11];
-        d[0] = s.positions[3 * i];
-        d[1] = s.positions[3 * i + 1];
-        d[2] = s.positions[3 * i + 2];
-        d[3] = s.radii[i];
-        d[4] = s.colours[3 * i];
-        d[5] = s.colours[3 * i + 1];
-        d[6] = s.colours[3 * i + 2];
-        for (int c = 0; c < 4; ++c) d[7 + c] = s.orientations ? s.orientations[4 * i + c] : (c == 0);
-      }
-      glDisable(GL_BLEND);
-      glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
-      glUseProgram(sphereProgram);
-      glUniformMatrix4fv(glGetUniformLocation(sphereProgram, "view"), 1, GL_FALSE, camera.view.data());
-      glUniformMatrix4fv(glGetUniformLocation(sphereProgram, "projection"), 1, GL_FALSE,
-                         camera.projection.data());
-      const Eigen::Matrix3f rotation = camera.view.block<3, 3>(0, 0);
-      glUniformMatrix3fv(glGetUniformLocation(sphereProgram, "viewRotation"), 1, GL_FALSE,
-                         rotation.data());
-      glUniform1i(glGetUniformLocation(sphereProgram, "orthographic"), camera.orthographic);
-      glUniform1i(glGetUniformLocation(sphereProgram, "marks"), s.orientations != nullptr);
-      glBindVertexArray(sphereVao);
-      glBindBuffer(GL_ARRAY_BUFFER, instanceVbo);
-      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(float)),
-                   instances.data(), GL_STREAM_DRAW);
-      glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, s.count);
-      glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  // One instance of 11 floats per sphere (centre, radius, colour, orientation), front to back,
+  // so the early depth test rejects what is hidden.
+  void fillInstances(const FrameScene& s, const Camera& camera) {
+    order.resize(static_cast<std::size_t>(s.count));
+    depth.resize(static_cast<std::size_t>(s.count));
+    for (int i = 0; i < s.count; ++i) {
+      order[static_cast<std::size_t>(i)] = i;
+      const Eigen::Vector4f p(s.positions[3 * i], s.positions[3 * i + 1], s.positions[3 * i + 2], 1);
+      depth[static_cast<std::size_t>(i)] = (camera.view * p).z();
     }
-    drawEdges(s, viewProjection);
-    drawOverlay(s);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return depth[static_cast<std::size_t>(a)] > depth[static_cast<std::size_t>(b)];
+    });
+    instances.resize(static_cast<std::size_t>(s.count) * 11);
+    for (int k = 0; k < s.count; ++k) {
+      const int i = order[static_cast<std::size_t>(k)];
+      float* d = &instances[static_cast<std::size_t>(k) * 11];
+      d[0] = s.positions[3 * i];
+      d[1] = s.positions[3 * i + 1];
+      d[2] = s.positions[3 * i + 2];
+      d[3] = s.radii[i];
+      d[4] = s.colours[3 * i];
+      d[5] = s.colours[3 * i + 1];
+      d[6] = s.colours[3 * i + 2];
+      for (int c = 0; c < 4; ++c) d[7 + c] = s.orientations ? s.orientations[4 * i + c] : (c == 0);
+    }
+  }
 
+  void drawSpheres(const FrameScene& s, const Camera& camera) {
+    fillInstances(s, camera);
+    glDisable(GL_BLEND);
+    glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glUseProgram(sphereProgram);
+    glUniformMatrix4fv(glGetUniformLocation(sphereProgram, "view"), 1, GL_FALSE, camera.view.data());
+    glUniformMatrix4fv(glGetUniformLocation(sphereProgram, "projection"), 1, GL_FALSE,
+                       camera.projection.data());
+    const Eigen::Matrix3f rotation = camera.view.block<3, 3>(0, 0);
+    glUniformMatrix3fv(glGetUniformLocation(sphereProgram, "viewRotation"), 1, GL_FALSE,
+                       rotation.data());
+    glUniform1i(glGetUniformLocation(sphereProgram, "orthographic"), camera.orthographic);
+    glUniform1i(glGetUniformLocation(sphereProgram, "marks"), s.orientations != nullptr);
+    glBindVertexArray(sphereVao);
+    glBindBuffer(GL_ARRAY_BUFFER, instanceVbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(float)),
+                 instances.data(), GL_STREAM_DRAW);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, s.count);
+    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  }
+
+  // Resolves the multisampled frame and reads it back, opaque, row 0 at the top.
+  Image readBack() {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
     glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);

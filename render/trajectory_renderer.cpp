@@ -59,34 +59,6 @@ void colourFrame(const Trajectory& t, std::size_t k, const RenderSettings& setti
   }
 }
 
-FrameScene sceneOf(const Trajectory& t, std::size_t k, const std::vector<float>& positions,
-                   const std::vector<float>& orientations, const std::vector<float>& colours,
-                   const RenderSettings& settings, float speedScale, double motionMin,
-                   double motionMax) {
-  FrameScene s;
-  s.count = t.particleCount;
-  s.positions = positions.data();
-  s.orientations = settings.marks ? orientations.data() : nullptr;
-  s.radii = t.radii.data();
-  s.colours = colours.data();
-  s.cavityX = t.frames[k].cavityX;
-  s.length = t.length;
-  s.height = t.height;
-  s.width = t.width;
-  s.motionMin = motionMin;
-  s.motionMax = motionMax;
-  const TrajectoryFrame& f = t.frames[k];
-  s.lines = {format("t = %.4f s", f.time) + format("   phase %.0f deg", f.phase),
-             format("x = %+.2f mm", 1e3 * f.cavityX) +
-                 format("   %.0f on the floor", static_cast<double>(f.floorContacts))};
-  if (settings.colour == ColourChoice::Speed) {
-    s.colourBar = ColourBar{true, 0.0f, speedScale, "speed rel. to cavity (m/s)"};
-  } else if (settings.colour == ColourChoice::Contact) {
-    s.lines.push_back("orange: on the floor, blue: not");
-  }
-  return s;
-}
-
 void splitRecords(const Trajectory& t, std::size_t k, std::vector<float>& positions,
                   std::vector<float>& orientations) {
   const float* records = t.frameRecords(k);
@@ -148,132 +120,192 @@ void writeVtkCavity(const std::string& path, const Trajectory& t, std::size_t k)
   if (!out) throw RenderError(path + ": write failed");
 }
 
+// Draws frames of one trajectory: the colour scale and framing fixed over the whole sequence,
+// the per-frame arrays reused from frame to frame.
+class FramePainter {
+ public:
+  FramePainter(const Trajectory& t, const RenderSettings& settings, float speedScale)
+      : t_(t), settings_(settings), speedScale_(speedScale) {
+    for (const TrajectoryFrame& f : t.frames) {
+      motionMin_ = std::min(motionMin_, f.cavityX);
+      motionMax_ = std::max(motionMax_, f.cavityX);
+    }
+  }
+
+  Image draw(FrameRenderer& renderer, std::size_t k) {
+    splitRecords(t_, k, positions_, orientations_);
+    colourFrame(t_, k, settings_, speedScale_, colours_);
+    return renderer.render(sceneOf(k));
+  }
+
+ private:
+  FrameScene sceneOf(std::size_t k) const {
+    FrameScene s;
+    s.count = t_.particleCount;
+    s.positions = positions_.data();
+    s.orientations = settings_.marks ? orientations_.data() : nullptr;
+    s.radii = t_.radii.data();
+    s.colours = colours_.data();
+    s.cavityX = t_.frames[k].cavityX;
+    s.length = t_.length;
+    s.height = t_.height;
+    s.width = t_.width;
+    s.motionMin = motionMin_;
+    s.motionMax = motionMax_;
+    const TrajectoryFrame& f = t_.frames[k];
+    s.lines = {format("t = %.4f s", f.time) + format("   phase %.0f deg", f.phase),
+               format("x = %+.2f mm", 1e3 * f.cavityX) +
+                   format("   %.0f on the floor", static_cast<double>(f.floorContacts))};
+    if (settings_.colour == ColourChoice::Speed) {
+      s.colourBar = ColourBar{true, 0.0f, speedScale_, "speed rel. to cavity (m/s)"};
+    } else if (settings_.colour == ColourChoice::Contact) {
+      s.lines.push_back("orange: on the floor, blue: not");
+    }
+    return s;
+  }
+
+  const Trajectory& t_;
+  const RenderSettings& settings_;
+  float speedScale_;
+  double motionMin_ = 0.0, motionMax_ = 0.0;  // m, range of the cavity's x over the sequence
+  std::vector<float> positions_, orientations_, colours_;
+};
+
+// Creates outDir and removes frames of an earlier rendering there, which would mix with these.
+void prepareFrameFolder(const std::string& outDir) {
+  std::error_code error;
+  fs::create_directories(outDir, error);
+  if (error) throw RenderError(outDir + ": cannot create: " + error.message());
+  for (const auto& entry : fs::directory_iterator(outDir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") fs::remove(entry.path());
+  }
+}
+
+// The top of the speed colour bar: the 98th percentile over the whole sequence, unless given.
+float speedScaleOf(const Trajectory& t, const RenderSettings& settings) {
+  float speedScale = static_cast<float>(settings.speedMax);
+  if (speedScale > 0.0f) return speedScale;
+  std::vector<float> speeds;
+  for (std::size_t k = 0; k < t.frames.size(); ++k) {
+    for (int i = 0; i < t.particleCount; ++i) {
+      speeds.push_back(relativeSpeed(
+          t.frameRecords(k) + static_cast<std::size_t>(i) * kFloatsPerParticle, t.frames[k].cavityV));
+    }
+  }
+  if (!speeds.empty()) {
+    const std::size_t at = static_cast<std::size_t>(0.98 * static_cast<double>(speeds.size() - 1));
+    std::nth_element(speeds.begin(), speeds.begin() + static_cast<long>(at), speeds.end());
+    speedScale = speeds[at];
+  }
+  return std::max(speedScale, 1e-3f);
+}
+
+// Every frame as outDir/frame_NNNN.png, timed into `summary`; returns the frames' index entries.
+// Frame k is encoded on a second thread while frame k + 1 is drawn.
+json writeFrames(const Trajectory& t, const RenderSettings& settings, FramePainter& painter,
+                 const std::string& outDir, RenderSummary& summary) {
+  json frames = json::array();
+  FrameRenderer renderer(settings.width, settings.height, settings.view);
+  std::future<double> encoding;
+  const Clock::time_point start = Clock::now();
+  for (std::size_t k = 0; k < t.frames.size(); ++k) {
+    const Clock::time_point mark = Clock::now();
+    Image image = painter.draw(renderer, k);
+    summary.renderSeconds += std::chrono::duration<double>(Clock::now() - mark).count();
+    if (encoding.valid()) summary.encodeSeconds += encoding.get();
+    const std::string name = numbered("frame", k, "png");
+    encoding = std::async(std::launch::async,
+                          [path = (fs::path(outDir) / name).string(), frame = std::move(image)] {
+                            const Clock::time_point begin = Clock::now();
+                            writePng(path, frame);
+                            return std::chrono::duration<double>(Clock::now() - begin).count();
+                          });
+    const TrajectoryFrame& f = t.frames[k];
+    frames.push_back({{"file", name}, {"time", f.time}, {"phase_degrees", f.phase},
+                      {"cavity_x", f.cavityX}, {"floor_contacts", f.floorContacts},
+                      {"floor_overlaps", f.floorOverlaps}});
+  }
+  if (encoding.valid()) summary.encodeSeconds += encoding.get();
+  summary.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+  summary.frames = static_cast<int>(t.frames.size());
+  return frames;
+}
+
+// The frame whose phase is nearest `wanted` (degrees) in the last recorded period (or the
+// whole recording when it is shorter).
+std::size_t frameNearestPhase(const Trajectory& t, double wanted) {
+  const double period = 1.0 / t.frequency;
+  const double lastPeriodStart = t.frames.back().time - period * (1.0 - 1e-9);
+  const auto phaseDistance = [](double a, double b) {
+    const double d = std::fmod(std::abs(a - b), 360.0);
+    return std::min(d, 360.0 - d);
+  };
+  std::size_t best = t.frames.size() - 1;
+  for (std::size_t k = 0; k < t.frames.size(); ++k) {
+    if (t.frames[k].time < lastPeriodStart && t.frames.front().time < lastPeriodStart) continue;
+    if (phaseDistance(t.frames[k].phase, wanted) < phaseDistance(t.frames[best].phase, wanted)) {
+      best = k;
+    }
+  }
+  return best;
+}
+
+// Eight tiles at phases 0, 45, ..., 315 degrees in two rows, into outDir/contact_sheet.png;
+// returns its path.
+std::string writeContactSheet(const Trajectory& t, const RenderSettings& settings,
+                              FramePainter& painter, const std::string& outDir) {
+  const int columns = 4, rows = 2;
+  const int tileW = std::max(16, settings.width / 2), tileH = std::max(16, settings.height / 2);
+  Image sheet;
+  sheet.width = columns * tileW;
+  sheet.height = rows * tileH;
+  sheet.rgba.assign(4 * static_cast<std::size_t>(sheet.width) * sheet.height, 255);
+  FrameRenderer tiles(tileW, tileH, settings.view);
+  for (int tile = 0; tile < columns * rows; ++tile) {
+    const double wanted = 360.0 * tile / (columns * rows);
+    const Image image = painter.draw(tiles, frameNearestPhase(t, wanted));
+    const int x0 = (tile % columns) * tileW, y0 = (tile / columns) * tileH;
+    for (int y = 0; y < tileH; ++y) {
+      std::copy_n(image.pixel(0, y), 4 * static_cast<std::size_t>(tileW), sheet.pixel(x0, y0 + y));
+    }
+  }
+  const std::string path = (fs::path(outDir) / "contact_sheet.png").string();
+  writePng(path, sheet);
+  return path;
+}
+
+// outDir/vtk: particles and cavity of every frame, and the .pvd series that ties them to times.
+void writeVtkSeries(const Trajectory& t, const std::string& outDir) {
+  const fs::path vtkDir = fs::path(outDir) / "vtk";
+  fs::create_directories(vtkDir);
+  std::string collection = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+  for (std::size_t k = 0; k < t.frames.size(); ++k) {
+    const std::string name = numbered("particles", k, "vtp");
+    const std::string cavity = numbered("cavity", k, "vtp");
+    writeVtkFrame((vtkDir / name).string(), t, k);
+    writeVtkCavity((vtkDir / cavity).string(), t, k);
+    const std::string time = format("%.9g", t.frames[k].time);
+    collection += "<DataSet timestep=\"" + time + "\" part=\"0\" file=\"" + name + "\"/>\n";
+    collection += "<DataSet timestep=\"" + time + "\" part=\"1\" file=\"" + cavity + "\"/>\n";
+  }
+  collection += "</Collection>\n</VTKFile>\n";
+  writeFileAtomically((vtkDir / "trajectory.pvd").string(), collection);
+}
+
 }  // namespace
 
 RenderSummary renderTrajectory(const std::string& runDir, const std::string& outDir,
                                const RenderSettings& settings) {
   const Trajectory t = readTrajectory(runDir);
-  std::error_code error;
-  fs::create_directories(outDir, error);
-  if (error) throw RenderError(outDir + ": cannot create: " + error.message());
-  // Frames of an earlier rendering into the same folder would mix with these.
-  for (const auto& entry : fs::directory_iterator(outDir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") fs::remove(entry.path());
-  }
-
-  // Speed scale: the 98th percentile over the whole sequence, unless given.
-  float speedScale = static_cast<float>(settings.speedMax);
-  if (speedScale <= 0.0f) {
-    std::vector<float> speeds;
-    for (std::size_t k = 0; k < t.frames.size(); ++k) {
-      for (int i = 0; i < t.particleCount; ++i) {
-        speeds.push_back(relativeSpeed(
-            t.frameRecords(k) + static_cast<std::size_t>(i) * kFloatsPerParticle, t.frames[k].cavityV));
-      }
-    }
-    if (!speeds.empty()) {
-      const std::size_t at = static_cast<std::size_t>(0.98 * static_cast<double>(speeds.size() - 1));
-      std::nth_element(speeds.begin(), speeds.begin() + static_cast<long>(at), speeds.end());
-      speedScale = speeds[at];
-    }
-    speedScale = std::max(speedScale, 1e-3f);
-  }
-  double motionMin = 0.0, motionMax = 0.0;
-  for (const TrajectoryFrame& f : t.frames) {
-    motionMin = std::min(motionMin, f.cavityX);
-    motionMax = std::max(motionMax, f.cavityX);
-  }
-
+  prepareFrameFolder(outDir);
+  const float speedScale = speedScaleOf(t, settings);
   const auto context = OffscreenContext::create();
+  FramePainter painter(t, settings, speedScale);
   RenderSummary summary;
-  std::vector<float> positions, orientations, colours;
-  json frames = json::array();
-  {
-    // Frame k is encoded on a second thread while frame k + 1 is drawn.
-    FrameRenderer renderer(settings.width, settings.height, settings.view);
-    std::future<double> encoding;
-    const Clock::time_point start = Clock::now();
-    for (std::size_t k = 0; k < t.frames.size(); ++k) {
-      const Clock::time_point mark = Clock::now();
-      splitRecords(t, k, positions, orientations);
-      colourFrame(t, k, settings, speedScale, colours);
-      Image image = renderer.render(sceneOf(t, k, positions, orientations, colours, settings,
-                                            speedScale, motionMin, motionMax));
-      summary.renderSeconds += std::chrono::duration<double>(Clock::now() - mark).count();
-      if (encoding.valid()) summary.encodeSeconds += encoding.get();
-      const std::string name = numbered("frame", k, "png");
-      encoding = std::async(std::launch::async,
-                            [path = (fs::path(outDir) / name).string(), frame = std::move(image)] {
-                              const Clock::time_point begin = Clock::now();
-                              writePng(path, frame);
-                              return std::chrono::duration<double>(Clock::now() - begin).count();
-                            });
-      const TrajectoryFrame& f = t.frames[k];
-      frames.push_back({{"file", name}, {"time", f.time}, {"phase_degrees", f.phase},
-                        {"cavity_x", f.cavityX}, {"floor_contacts", f.floorContacts},
-                        {"floor_overlaps", f.floorOverlaps}});
-    }
-    if (encoding.valid()) summary.encodeSeconds += encoding.get();
-    summary.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
-    summary.frames = static_cast<int>(t.frames.size());
-  }
-
-  if (settings.contactSheet) {
-    // Eight tiles at phases 0, 45, ..., 315 degrees, from the last recorded period (or the
-    // whole recording when it is shorter), two rows.
-    const double period = 1.0 / t.frequency;
-    const double lastPeriodStart = t.frames.back().time - period * (1.0 - 1e-9);
-    const int columns = 4, rows = 2;
-    const int tileW = std::max(16, settings.width / 2), tileH = std::max(16, settings.height / 2);
-    Image sheet;
-    sheet.width = columns * tileW;
-    sheet.height = rows * tileH;
-    sheet.rgba.assign(4 * static_cast<std::size_t>(sheet.width) * sheet.height, 255);
-    FrameRenderer tiles(tileW, tileH, settings.view);
-    const auto phaseDistance = [](double a, double b) {
-      const double d = std::fmod(std::abs(a - b), 360.0);
-      return std::min(d, 360.0 - d);
-    };
-    for (int tile = 0; tile < columns * rows; ++tile) {
-      const double wanted = 360.0 * tile / (columns * rows);
-      std::size_t best = t.frames.size() - 1;
-      for (std::size_t k = 0; k < t.frames.size(); ++k) {
-        if (t.frames[k].time < lastPeriodStart && t.frames.front().time < lastPeriodStart) continue;
-        if (phaseDistance(t.frames[k].phase, wanted) < phaseDistance(t.frames[best].phase, wanted)) {
-          best = k;
-        }
-      }
-      splitRecords(t, best, positions, orientations);
-      colourFrame(t, best, settings, speedScale, colours);
-      const Image image = tiles.render(sceneOf(t, best, positions, orientations, colours, settings,
-                                               speedScale, motionMin, motionMax));
-      const int x0 = (tile % columns) * tileW, y0 = (tile / columns) * tileH;
-      for (int y = 0; y < tileH; ++y) {
-        std::copy_n(image.pixel(0, y), 4 * static_cast<std::size_t>(tileW), sheet.pixel(x0, y0 + y));
-      }
-    }
-    summary.contactSheet = (fs::path(outDir) / "contact_sheet.png").string();
-    writePng(summary.contactSheet, sheet);
-  }
-
-  if (settings.vtk) {
-    const fs::path vtkDir = fs::path(outDir) / "vtk";
-    fs::create_directories(vtkDir);
-    std::string collection = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-    for (std::size_t k = 0; k < t.frames.size(); ++k) {
-      const std::string name = numbered("particles", k, "vtp");
-      const std::string cavity = numbered("cavity", k, "vtp");
-      writeVtkFrame((vtkDir / name).string(), t, k);
-      writeVtkCavity((vtkDir / cavity).string(), t, k);
-      const std::string time = format("%.9g", t.frames[k].time);
-      collection += "<DataSet timestep=\"" + time + "\" part=\"0\" file=\"" + name + "\"/>\n";
-      collection += "<DataSet timestep=\"" + time + "\" part=\"1\" file=\"" + cavity + "\"/>\n";
-    }
-    collection += "</Collection>\n</VTKFile>\n";
-    writeFileAtomically((vtkDir / "trajectory.pvd").string(), collection);
-  }
-
+  const json frames = writeFrames(t, settings, painter, outDir, summary);
+  if (settings.contactSheet) summary.contactSheet = writeContactSheet(t, settings, painter, outDir);
+  if (settings.vtk) writeVtkSeries(t, outDir);
   const json index = {{"frames", frames},
                       {"speed_scale", speedScale},
                       {"width", settings.width},
