@@ -96,8 +96,10 @@ Pixel plotPixel(const PlotSpec& spec, double x, double y) {
           (1.0 - (kBottom + fy * (kTop - kBottom))) * spec.height};
 }
 
-std::string gnuplotScript(const PlotSpec& spec, const std::string& pngName) {
-  std::ostringstream gp;
+namespace {
+
+// Terminal, margins, title, axis labels and ranges.
+void writeFrame(std::ostream& gp, const PlotSpec& spec, const std::string& pngName) {
   gp << "# Written by granudamp; edit and run `gnuplot " << pngName.substr(0, pngName.rfind('.'))
      << ".gp` to restyle. The data are inline below.\n";
   gp << "set terminal pngcairo size " << spec.width << "," << spec.height
@@ -113,31 +115,28 @@ std::string gnuplotScript(const PlotSpec& spec, const std::string& pngName) {
      << " noenhanced\n";
   gp << "set xrange [" << number(spec.xMin) << ":" << number(spec.xMax) << "]\n";
   gp << "set yrange [" << number(spec.yMin) << ":" << number(spec.yMax) << "]\n";
-  // Log axes get ticks at 1, 2 and 5 of each decade: one label a decade is too few.
-  const auto logTics = [&](const char* axis, double lo, double hi) {
-    if (!(lo > 0.0 && hi > lo)) {
-      throw PlotError(std::string("a logarithmic ") + axis + " axis needs 0 < min < max");
-    }
-    gp << "set logscale " << axis << "\nset " << axis << "tics (";
-    const char* separator = "";
-    for (double decade = std::pow(10.0, std::floor(std::log10(lo))); decade <= hi; decade *= 10.0) {
-      for (const double m : {1.0, 2.0, 5.0}) {
-        if (m * decade < lo || m * decade > hi) continue;
-        gp << separator << number(m * decade);
-        separator = ", ";
-      }
-    }
-    gp << ")\n";
-  };
-  if (spec.xLog) logTics("x", spec.xMin, spec.xMax);
-  if (spec.yLog) logTics("y", spec.yMin, spec.yMax);
-  for (const PlotLabel& l : spec.labels) {
-    gp << "set label " << quoted(l.text) << " at " << number(l.x) << "," << number(l.y)
-       << " offset 0.8,0.8 noenhanced front\n";
+}
+
+// A log axis gets ticks at 1, 2 and 5 of each decade: one label a decade is too few.
+void writeLogTics(std::ostream& gp, const char* axis, double lo, double hi) {
+  if (!(lo > 0.0 && hi > lo)) {
+    throw PlotError(std::string("a logarithmic ") + axis + " axis needs 0 < min < max");
   }
-  gp << "set grid lc rgb \"#dddddd\"\nset border lw 1\nset tics out nomirror\n";
-  gp << "set key outside right top vertical Left reverse noenhanced samplen 3 spacing 1.3\n";
-  gp << "set datafile missing \"NaN\"\n";
+  gp << "set logscale " << axis << "\nset " << axis << "tics (";
+  const char* separator = "";
+  for (double decade = std::pow(10.0, std::floor(std::log10(lo))); decade <= hi; decade *= 10.0) {
+    for (const double m : {1.0, 2.0, 5.0}) {
+      if (m * decade < lo || m * decade > hi) continue;
+      gp << separator << number(m * decade);
+      separator = ", ";
+    }
+  }
+  gp << ")\n";
+}
+
+// Each series as an inline data block $curveK (x, y, 1 if steady); returns whether any point
+// is not steady.
+bool writeDataBlocks(std::ostream& gp, const PlotSpec& spec) {
   bool anyUnsteady = false;
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
     const PlotSeries& s = spec.series[k];
@@ -150,6 +149,12 @@ std::string gnuplotScript(const PlotSpec& spec, const std::string& pngName) {
     }
     gp << "EOD\n";
   }
+  return anyUnsteady;
+}
+
+// The plot command: one clause per series, then open rings around the points whose response
+// never settled.
+void writePlotCommand(std::ostream& gp, const PlotSpec& spec, bool anyUnsteady) {
   gp << "plot ";
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
     const PlotSeries& s = spec.series[k];
@@ -166,7 +171,7 @@ std::string gnuplotScript(const PlotSpec& spec, const std::string& pngName) {
          << " ps 1.1 dt " << kDashTypes[style];
     }
   }
-  if (anyUnsteady) {  // open rings around the points whose response never settled
+  if (anyUnsteady) {
     bool titled = false;
     for (std::size_t k = 0; k < spec.series.size(); ++k) {
       const std::vector<bool>& steady = spec.series[k].converged;
@@ -178,6 +183,23 @@ std::string gnuplotScript(const PlotSpec& spec, const std::string& pngName) {
     }
   }
   gp << "\n";
+}
+
+}  // namespace
+
+std::string gnuplotScript(const PlotSpec& spec, const std::string& pngName) {
+  std::ostringstream gp;
+  writeFrame(gp, spec, pngName);
+  if (spec.xLog) writeLogTics(gp, "x", spec.xMin, spec.xMax);
+  if (spec.yLog) writeLogTics(gp, "y", spec.yMin, spec.yMax);
+  for (const PlotLabel& l : spec.labels) {
+    gp << "set label " << quoted(l.text) << " at " << number(l.x) << "," << number(l.y)
+       << " offset 0.8,0.8 noenhanced front\n";
+  }
+  gp << "set grid lc rgb \"#dddddd\"\nset border lw 1\nset tics out nomirror\n";
+  gp << "set key outside right top vertical Left reverse noenhanced samplen 3 spacing 1.3\n";
+  gp << "set datafile missing \"NaN\"\n";
+  writePlotCommand(gp, spec, writeDataBlocks(gp, spec));
   return gp.str();
 }
 
