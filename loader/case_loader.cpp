@@ -525,12 +525,11 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
   }
   RenderSettings& rs = o.rendering;
   const std::string view = get("output.render.view").get<std::string>();
-  rs.view = view == "side" ? ViewChoice::Side : view == "top" ? ViewChoice::Top : ViewChoice::Perspective;
+  rs.view = choiceNamed(kViewNames, view);
   rs.width = get("output.render.width").get<int>();
   rs.height = get("output.render.height").get<int>();
   const std::string colour = get("output.render.colour").get<std::string>();
-  rs.colour = colour == "contact" ? ColourChoice::Contact
-              : colour == "single" ? ColourChoice::Single : ColourChoice::Speed;
+  rs.colour = choiceNamed(kColourNames, colour);
   rs.speedMax = has("output.render.speed_max") ? number("output.render.speed_max") : 0.0;
   rs.contactSheet = get("output.render.contact_sheet").get<bool>();
   rs.vtk = get("output.render.vtk").get<bool>();

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "output_settings.hpp"
+
 namespace granudamp {
 
 namespace {
@@ -143,11 +145,11 @@ std::vector<KeySpec> buildSchema() {
              "recorded span: the last this many excitation periods", 0.0, true),
       KeySpec{"output.render.enabled", KeyType::Boolean, false, "",
               "render DIR/frames after the run (records the trajectory too)"},
-      choice("output.render.view", "perspective", {"perspective", "side", "top"},
+      choice("output.render.view", "perspective", choiceNames(kViewNames),
              "camera: three-quarter perspective, side (x-y) or top (x-z)"),
       integer("output.render.width", 1280, "image width in pixels", 16, 8192),
       integer("output.render.height", 720, "image height in pixels", 16, 8192),
-      choice("output.render.colour", "speed", {"speed", "contact", "single"},
+      choice("output.render.colour", "speed", choiceNames(kColourNames),
              "speed relative to the cavity, floor contact, or one colour"),
       optionalNumber("output.render.speed_max", "m/s",
                      "top of the speed colour bar (default: 98th percentile)", 0.0, true),
