@@ -1,5 +1,5 @@
 # The thin executable over engine, loader and report.
-add_executable(granudamp main.cpp)
+add_executable(granudamp main.cpp verbs.cpp)
 target_include_directories(granudamp SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(granudamp PRIVATE granudamp_render)
 target_compile_definitions(granudamp PRIVATE GRANUDAMP_VERSION="${PROJECT_VERSION}"

@@ -12,6 +12,7 @@ add_library(granudamp_report STATIC
   study_report.cpp
   study_ranks.cpp
   study_runner.cpp
+  study_start.cpp
   trajectory_file.cpp
 )
 # The code version keys the study cache: regenerated at every build.

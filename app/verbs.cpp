@@ -1,0 +1,255 @@
+#include "verbs.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "case_loader.hpp"
+#include "claims.hpp"
+#include "reproduction_page.hpp"
+#include "result_json.hpp"
+#include "simulation.hpp"
+#include "study_plan.hpp"
+#include "study_report.hpp"
+#include "study_runner.hpp"
+#include "study_start.hpp"
+#include "trajectory_file.hpp"
+#include "trajectory_renderer.hpp"
+
+namespace granudamp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Creates DIR if needed and proves it writable, before any work starts.
+void prepareOutputDirectory(const std::string& dir) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error || !fs::is_directory(dir)) {
+    throw BadInput("--out " + dir + ": cannot create the directory" +
+                   (error ? ": " + error.message() : ""));
+  }
+  const fs::path probe = fs::path(dir) / ".granudamp-write-test";
+  std::ofstream(probe).put('x');
+  const bool writable = fs::exists(probe);
+  fs::remove(probe, error);
+  if (!writable) throw BadInput("--out " + dir + ": the directory is not writable");
+}
+
+void printRenderSummary(const RenderSummary& s, const std::string& dir) {
+  std::printf("rendered %d frames into %s: %.1f frames/s end to end (%.1f ms draw, %.1f ms "
+              "encode per frame, overlapped)%s%s\n",
+              s.frames, dir.c_str(), s.frames / s.wallSeconds, 1e3 * s.renderSeconds / s.frames,
+              1e3 * s.encodeSeconds / s.frames, s.contactSheet.empty() ? "" : "; ",
+              s.contactSheet.c_str());
+}
+
+// A loaded case into outDir (already prepared): result.json, and the trajectory and frames
+// when the case asks for them.
+int executeRun(const LoadedCase& loaded, const std::string& outDir) {
+  const Scene& scene = loaded.scene;
+  std::cerr << "granudamp run: " << loaded.derived.particleCount << " particles, step "
+            << scene.time.step << " s, settle " << scene.time.settle << " s + excite "
+            << scene.time.duration << " s\n";
+  RunResult result;
+  if (loaded.output.trajectory) {
+    TrajectoryWriter writer(outDir, scene);
+    const FrameRecorder recorder{
+        frameSteps(scene, loaded.output.frameInterval, loaded.output.span),
+        [&writer](const World& world) { writer.append(world); }};
+    result = runSimulation(scene, &recorder);
+    writer.finish();
+  } else {
+    result = runSimulation(scene);
+  }
+  const std::string path = (fs::path(outDir) / "result.json").string();
+  writeFileAtomically(path, runResultToJson(result, loaded).dump(2) + "\n");
+  std::printf("rms_displacement %.6g m, max %.6g m, power_input %.4g W\n",
+              result.rmsDisplacement, result.maxDisplacement, result.powerInput);
+  std::printf("energy_balance_error %.2e, max_overlap_ratio %.4f, particles_outside %d\n",
+              result.balance.relativeError, result.maxOverlapRatio, result.particlesOutside);
+  std::printf("%ld steps in %.2f s, %.3g particle-steps/s; wrote %s\n",
+              result.settleSteps + result.excitedSteps, result.wallSeconds,
+              result.particleStepsPerSecond, path.c_str());
+  if (loaded.output.render) {
+    const std::string frames = (fs::path(outDir) / "frames").string();
+    const RenderSummary summary = renderTrajectory(outDir, frames, loaded.output.rendering);
+    printRenderSummary(summary, frames);
+  }
+  return 0;
+}
+
+int defaultJobs(const Ranks& ranks, int jobs) { return jobs > 0 ? jobs : ranks.defaultThreads(); }
+
+StudyOptions studyOptions(const Ranks& ranks, const std::string& outDir, int jobs) {
+  StudyOptions options;
+  options.outDir = outDir;
+  options.jobs = defaultJobs(ranks, jobs);
+  options.progressBar = isatty(STDERR_FILENO) != 0;
+  if (const char* stop = std::getenv("GRANUDAMP_TEST_STOP_AFTER_RUNS")) {
+    options.stopAfterRuns = std::atol(stop);
+  }
+  return options;
+}
+
+// A loaded study into outDir (already prepared): points, plots, report.json, points.csv.
+// With options.ranks, this is rank 0 of an MPI job whose other ranks run runStudyWorker.
+int executeStudy(const StudyPlan& plan, const std::string& stem, const StudyOptions& options) {
+  const std::string& outDir = options.outDir;
+  std::cerr << "granudamp study " << stem << ": " << plan.curves.size() << " curves, "
+            << plan.xValues.size() << " values of " << plan.xKey << ", fidelity "
+            << plan.fidelity << ", ";
+  if (options.ranks) std::cerr << options.ranks->size() << " ranks x ";
+  std::cerr << options.jobs << " jobs\n";
+  const StudyOutcome outcome = runStudy(plan, options);
+  const fs::path dir(outDir);
+  // The report is written even when plotting fails: the points are what took the time.
+  StudyPlots plots;
+  std::string plotProblem;
+  try {
+    plots = renderStudyPlots(plan, outcome, outDir, stem);
+  } catch (const PlotError& e) {
+    plotProblem = e.what();
+  }
+  writeFileAtomically((dir / "report.json").string(),
+                      studyReportJson(plan, outcome, plots).dump(1) + "\n");
+  writeFileAtomically((dir / "points.csv").string(), studyPointsCsv(plan, outcome));
+  int converged = 0;
+  for (const StudyPointRecord& r : outcome.points) converged += r.outcome.value("converged", false);
+  std::printf("%zu points (%d run, %d cached), %d steady, %zu failed, in %.1f s; wrote %s\n",
+              outcome.points.size(), outcome.ran, outcome.reused, converged,
+              outcome.failures.size(), outcome.wallSeconds, (dir / "report.json").c_str());
+  if (options.ranks) {  // the load balance: each rank's threads' time in jobs over the wall time
+    std::cerr << "ranks busy:";
+    for (const RankLoad& r : outcome.ranks) {
+      std::fprintf(stderr, " %d: %.0f%% (%d jobs)", r.rank,
+                   100.0 * r.busySeconds / (r.threads * outcome.wallSeconds), r.jobs);
+    }
+    std::cerr << "\n";
+  }
+  for (const std::string& line : outcome.failures) std::cerr << "failed point: " << line << "\n";
+  if (!plotProblem.empty()) std::cerr << "granudamp: no plots: " << plotProblem << "\n";
+  return outcome.failures.empty() && plotProblem.empty() ? 0 : kExitFailure;
+}
+
+std::string casesDirectory() {
+  const char* custom = std::getenv("GRANUDAMP_CASES");
+  return custom ? custom : GRANUDAMP_CASES_DIR;
+}
+
+}  // namespace
+
+int runCommand(const std::string& casePath, const std::string& outDir,
+               const std::vector<std::string>& overrides) {
+  const LoadedCase loaded = loadCase(casePath, overrides);
+  prepareOutputDirectory(outDir);
+  return executeRun(loaded, outDir);
+}
+
+int validateCommand(const std::string& casePath, const std::vector<std::string>& overrides) {
+  if (const nlohmann::json document = readJsonFile(casePath); isStudyDocument(document)) {
+    const StudyPlan plan = resolveStudy(document, casePath,
+                                        fs::path(casePath).parent_path().string(), overrides);
+    std::cout << plan.resolved.dump(2) << "\n";
+    std::cerr << casePath << ": valid study of " << plan.curves.size() << " curves\n";
+    return 0;
+  }
+  const LoadedCase loaded = loadCase(casePath, overrides);
+  std::cout << loaded.resolved.dump(2) << "\n";
+  std::cerr << casePath << ": valid; derived " << derivedToJson(loaded.derived).dump() << "\n";
+  return 0;
+}
+
+int renderCommand(const std::string& runDir, const std::string& outDir,
+                  const RenderSettings& settings) {
+  readTrajectory(runDir, false);  // the index is sound before anything is written
+  prepareOutputDirectory(outDir);
+  printRenderSummary(renderTrajectory(runDir, outDir, settings), outDir);
+  return 0;
+}
+
+int studyCommand(const Ranks& ranks, const std::string& studyPath, const std::string& outDir,
+                 const std::vector<std::string>& overrides, int jobs) {
+  const StudyOptions options = studyOptions(ranks, outDir, jobs);
+  const std::string stem = fs::path(studyPath).stem().string();
+  if (ranks.size() > 1) {
+    return runStudyOnEveryRank(
+        ranks, StudyStart{studyPath, overrides, options, [&] { prepareOutputDirectory(outDir); },
+                          [&](const StudyPlan& plan, const StudyOptions& primary) {
+                            return executeStudy(plan, stem, primary);
+                          }});
+  }
+  const StudyPlan plan = loadStudy(studyPath, overrides);
+  prepareOutputDirectory(outDir);
+  return executeStudy(plan, stem, options);
+}
+
+int reproduceCommand(const Ranks& ranks, const std::string& figure, const std::string& outDir,
+                     const std::vector<std::string>& overrides, int jobs) {
+  std::vector<const PaperFigure*> figures;
+  for (const PaperFigure& f : paperFigures()) {
+    if (figure == "all" || figure == f.name) figures.push_back(&f);
+  }
+  if (figures.empty()) {
+    std::string names;
+    for (const PaperFigure& f : paperFigures()) names += std::string(" ") + f.name;
+    throw BadInput("reproduce: unknown figure '" + figure + "'; one of" + names + " or all");
+  }
+  // Study keys (fidelity, steady_state...) concern the studies; case keys apply to all.
+  std::vector<std::string> caseOverrides;
+  for (const std::string& o : overrides) {
+    if (!isStudyKey(o.substr(0, o.find('=')))) caseOverrides.push_back(o);
+  }
+  // Everything is loaded before anything is written.
+  std::vector<StudyPlan> plans;
+  std::vector<LoadedCase> runs;
+  for (const PaperFigure* f : figures) {
+    const std::string file = (fs::path(casesDirectory()) / (std::string(f->name) + ".json")).string();
+    if (f->study) {
+      plans.push_back(loadStudy(file, overrides));
+    } else {
+      runs.push_back(loadCase(file, caseOverrides));
+    }
+  }
+  prepareOutputDirectory(outDir);
+  int status = 0;
+  std::size_t nextPlan = 0, nextRun = 0;
+  for (const PaperFigure* f : figures) {
+    const std::string dir = (fs::path(outDir) / f->name).string();
+    prepareOutputDirectory(dir);
+    const int result = f->study ? executeStudy(plans[nextPlan++], f->name, studyOptions(ranks, dir, jobs))
+                                : executeRun(runs[nextRun++], dir);
+    status = std::max(status, result);
+  }
+  const ReproductionData data = readReproduction(outDir);
+  const std::vector<ClaimCheck> claims = checkClaims(data);
+  writeReproductionReport(outDir, data, claims);
+  const std::string page = writeReproductionPage(outDir, data, claims);
+  for (const ClaimCheck& c : claims) {
+    std::printf("%-7s %d. %s (Fig. %s): %s\n", verdictName(c.verdict), c.number,
+                c.statement.c_str(), c.figures.c_str(), c.evidence.c_str());
+  }
+  std::printf("report: %s\n", page.c_str());
+  return status;
+}
+
+int benchCommand(const Ranks& ranks, BenchOptions options, int jobs) {
+  if (options.sceneCase.empty()) options.sceneCase = (fs::path(casesDirectory()) / "bench_scene.json").string();
+  if (options.responseStudy.empty()) {
+    options.responseStudy = (fs::path(casesDirectory()) / "bench_response.json").string();
+  }
+  options.jobs = defaultJobs(ranks, jobs);
+  const BenchPlan plan = planBench(options);  // every rung checked before anything is written
+  prepareOutputDirectory(options.outDir);
+  return runBench(plan);
+}
+
+}  // namespace granudamp
