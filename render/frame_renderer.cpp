@@ -99,6 +99,17 @@ struct FrameRenderer::Impl {
 
   Impl(int w, int h, ViewChoice v) : width(w), height(h), view(v) {
     MaskedFloatingPointTraps masked;
+    createFramebuffers(w, h);
+    sphereProgram = link(shaders::kSphereVertex, shaders::kSphereFragment);
+    flatProgram = link(shaders::kFlatVertex, shaders::kFlatFragment);
+    overlayProgram = link(shaders::kOverlayVertex, shaders::kOverlayFragment);
+    createVertexArrays();
+    text = std::make_unique<GlyphAtlas>(std::max(10, h / 30));
+    smallText = std::make_unique<GlyphAtlas>(std::max(9, h / 40));
+  }
+
+  // Drawing goes to a multisampled framebuffer, resolved into a plain one to be read back.
+  void createFramebuffers(int w, int h) {
     constexpr int kSamples = 4;
     glGenRenderbuffers(1, &msaaColour);
     glBindRenderbuffer(GL_RENDERBUFFER, msaaColour);
@@ -120,11 +131,11 @@ struct FrameRenderer::Impl {
     glGenFramebuffers(1, &resolveFbo);
     glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColour);
+  }
 
-    sphereProgram = link(shaders::kSphereVertex, shaders::kSphereFragment);
-    flatProgram = link(shaders::kFlatVertex, shaders::kFlatFragment);
-    overlayProgram = link(shaders::kOverlayVertex, shaders::kOverlayFragment);
-
+  // Spheres: a unit quad's corners, per-instance centre and radius, colour, orientation.
+  // The cavity: positions only. The overlay: GlyphQuadVertex (position, colour, texture).
+  void createVertexArrays() {
     glGenVertexArrays(1, &sphereVao);
     glBindVertexArray(sphereVao);
     const float corners[8] = {-1, -1, 1, -1, -1, 1, 1, 1};
@@ -167,9 +178,6 @@ struct FrameRenderer::Impl {
     glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, overlayStride,
                           reinterpret_cast<const void*>(6 * sizeof(float)));
     glBindVertexArray(0);
-
-    text = std::make_unique<GlyphAtlas>(std::max(10, h / 30));
-    smallText = std::make_unique<GlyphAtlas>(std::max(9, h / 40));
   }
 
   ~Impl() {

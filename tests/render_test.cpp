@@ -227,5 +227,16 @@ TEST_F(Render, MissingOrOlderTrajectoriesAreRefusedWithAReason) {
   }
 }
 
+// The one table of view and colour names that the case schema and the CLI both read.
+TEST(ChoiceNames, EachNameNamesItsChoiceInTheDocumentedOrder) {
+  EXPECT_EQ(choiceNames(kViewNames), (std::vector<std::string>{"perspective", "side", "top"}));
+  EXPECT_EQ(choiceNames(kColourNames), (std::vector<std::string>{"speed", "contact", "single"}));
+  for (const auto& [view, name] : kViewNames) EXPECT_EQ(choiceNamed(kViewNames, name), view);
+  for (const auto& [colour, name] : kColourNames) EXPECT_EQ(choiceNamed(kColourNames, name), colour);
+  EXPECT_EQ(kViewNames.front().first, RenderSettings{}.view);  // the first name is the default
+  EXPECT_EQ(kColourNames.front().first, RenderSettings{}.colour);
+  EXPECT_THROW(choiceNamed(kViewNames, "front"), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace granudamp
