@@ -176,9 +176,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", GRANUDAMP_VERSION);
   Arguments arguments;
-  const Verbs verbs{addRun(app, arguments),       addValidate(app, arguments),
-                    addStudy(app, arguments),     addReproduce(app, arguments),
-                    addBench(app, arguments),     addRender(app, arguments)};
+  // In the order --help lists them.
+  const Verbs verbs{addRun(app, arguments),   addValidate(app, arguments),
+                    addStudy(app, arguments), addReproduce(app, arguments),
+                    addBench(app, arguments), addRender(app, arguments)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
