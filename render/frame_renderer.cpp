@@ -99,6 +99,17 @@ struct FrameRenderer::Impl {
 
   Impl(int w, int h, ViewChoice v) : width(w), height(h), view(v) {
     MaskedFloatingPointTraps masked;
+    createFramebuffers(w, h);
+    sphereProgram = link(shaders::kSphereVertex, shaders::kSphereFragment);
+    flatProgram = link(shaders::kFlatVertex, shaders::kFlatFragment);
+    overlayProgram = link(shaders::kOverlayVertex, shaders::kOverlayFragment);
+    createVertexArrays();
+    text = std::make_unique<GlyphAtlas>(std::max(10, h / 30));
+    smallText = std::make_unique<GlyphAtlas>(std::max(9, h / 40));
+  }
+
+  // Drawing goes to a multisampled framebuffer, resolved into a plain one to be read back.
+  void createFramebuffers(int w, int h) {
     constexpr int kSamples = 4;
     glGenRenderbuffers(1, &msaaColour);
     glBindRenderbuffer(GL_RENDERBUFFER, msaaColour);
@@ -120,11 +131,11 @@ struct FrameRenderer::Impl {
     glGenFramebuffers(1, &resolveFbo);
     glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColour);
+  }
 
-    sphereProgram = link(shaders::kSphereVertex, shaders::kSphereFragment);
-    flatProgram = link(shaders::kFlatVertex, shaders::kFlatFragment);
-    overlayProgram = link(shaders::kOverlayVertex, shaders::kOverlayFragment);
-
+  // Spheres: a unit quad's corners, per-instance centre and radius, colour, orientation.
+  // The cavity: positions only. The overlay: GlyphQuadVertex (position, colour, texture).
+  void createVertexArrays() {
     glGenVertexArrays(1, &sphereVao);
     glBindVertexArray(sphereVao);
     const float corners[8] = {-1, -1, 1, -1, -1, 1, 1, 1};
@@ -167,9 +178,6 @@ struct FrameRenderer::Impl {
     glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, overlayStride,
                           reinterpret_cast<const void*>(6 * sizeof(float)));
     glBindVertexArray(0);
-
-    text = std::make_unique<GlyphAtlas>(std::max(10, h / 30));
-    smallText = std::make_unique<GlyphAtlas>(std::max(9, h / 40));
   }
 
   ~Impl() {
@@ -309,6 +317,16 @@ struct FrameRenderer::Impl {
     MaskedFloatingPointTraps masked;
     const Camera camera = frameCamera(s, view, width, height);
     const Eigen::Matrix4f viewProjection = camera.projection * camera.view;
+    clearFrame();
+    uploadCavity(s);
+    drawBackWalls(s, viewProjection);
+    if (s.count > 0) drawSpheres(s, camera);
+    drawEdges(s, viewProjection);
+    drawOverlay(s);
+    return readBack();
+  }
+
+  void clearFrame() {
     glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo);
     glViewport(0, 0, width, height);
     glClearColor(0.97f, 0.97f, 0.96f, 1.0f);
@@ -318,55 +336,59 @@ struct FrameRenderer::Impl {
     glDepthFunc(GL_LESS);
     glEnable(GL_MULTISAMPLE);
     glDisable(GL_BLEND);
-    uploadCavity(s);
-    drawBackWalls(s, viewProjection);
+  }
 
-    if (s.count > 0) {
-      // Front to back, so the early depth test rejects what is hidden.
-      order.resize(static_cast<std::size_t>(s.count));
-      depth.resize(static_cast<std::size_t>(s.count));
-      for (int i = 0; i < s.count; ++i) {
-        order[static_cast<std::size_t>(i)] = i;
-        const Eigen::Vector4f p(s.positions[3 * i], s.positions[3 * i + 1], s.positions[3 * i + 2], 1);
-        depth[static_cast<std::size_t>(i)] = (camera.view * p).z();
-      }
-      std::sort(order.begin(), order.end(), [&](int a, int b) {
-        return depth[static_cast<std::size_t>(a)] > depth[static_cast<std::size_t>(b)];
-      });
-      instances.resize(static_cast<std::size_t>(s.count) * 11);
-      for (int k = 0; k < s.count; ++k) {
-        const int i = order[static_cast<std::size_t>(k)];
-        float* d = &instances[static_cast<std::size_t>(k) * 11];
-        d[0] = s.positions[3 * i];
-        d[1] = s.positions[3 * i + 1];
-        d[2] = s.positions[3 * i + 2];
-        d[3] = s.radii[i];
-        d[4] = s.colours[3 * i];
-        d[5] = s.colours[3 * i + 1];
-        d[6] = s.colours[3 * i + 2];
-        for (int c = 0; c < 4; ++c) d[7 + c] = s.orientations ? s.orientations[4 * i + c] : (c == 0);
-      }
-      glDisable(GL_BLEND);
-      glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
-      glUseProgram(sphereProgram);
-      glUniformMatrix4fv(glGetUniformLocation(sphereProgram, "view"), 1, GL_FALSE, camera.view.data());
-      glUniformMatrix4fv(glGetUniformLocation(sphereProgram, "projection"), 1, GL_FALSE,
-                         camera.projection.data());
-      const Eigen::Matrix3f rotation = camera.view.block<3, 3>(0, 0);
-      glUniformMatrix3fv(glGetUniformLocation(sphereProgram, "viewRotation"), 1, GL_FALSE,
-                         rotation.data());
-      glUniform1i(glGetUniformLocation(sphereProgram, "orthographic"), camera.orthographic);
-      glUniform1i(glGetUniformLocation(sphereProgram, "marks"), s.orientations != nullptr);
-      glBindVertexArray(sphereVao);
-      glBindBuffer(GL_ARRAY_BUFFER, instanceVbo);
-      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(float)),
-                   instances.data(), GL_STREAM_DRAW);
-      glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, s.count);
-      glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  // One instance of 11 floats per sphere (centre, radius, colour, orientation), front to back,
+  // so the early depth test rejects what is hidden.
+  void fillInstances(const FrameScene& s, const Camera& camera) {
+    order.resize(static_cast<std::size_t>(s.count));
+    depth.resize(static_cast<std::size_t>(s.count));
+    for (int i = 0; i < s.count; ++i) {
+      order[static_cast<std::size_t>(i)] = i;
+      const Eigen::Vector4f p(s.positions[3 * i], s.positions[3 * i + 1], s.positions[3 * i + 2], 1);
+      depth[static_cast<std::size_t>(i)] = (camera.view * p).z();
     }
-    drawEdges(s, viewProjection);
-    drawOverlay(s);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return depth[static_cast<std::size_t>(a)] > depth[static_cast<std::size_t>(b)];
+    });
+    instances.resize(static_cast<std::size_t>(s.count) * 11);
+    for (int k = 0; k < s.count; ++k) {
+      const int i = order[static_cast<std::size_t>(k)];
+      float* d = &instances[static_cast<std::size_t>(k) * 11];
+      d[0] = s.positions[3 * i];
+      d[1] = s.positions[3 * i + 1];
+      d[2] = s.positions[3 * i + 2];
+      d[3] = s.radii[i];
+      d[4] = s.colours[3 * i];
+      d[5] = s.colours[3 * i + 1];
+      d[6] = s.colours[3 * i + 2];
+      for (int c = 0; c < 4; ++c) d[7 + c] = s.orientations ? s.orientations[4 * i + c] : (c == 0);
+    }
+  }
 
+  void drawSpheres(const FrameScene& s, const Camera& camera) {
+    fillInstances(s, camera);
+    glDisable(GL_BLEND);
+    glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glUseProgram(sphereProgram);
+    glUniformMatrix4fv(glGetUniformLocation(sphereProgram, "view"), 1, GL_FALSE, camera.view.data());
+    glUniformMatrix4fv(glGetUniformLocation(sphereProgram, "projection"), 1, GL_FALSE,
+                       camera.projection.data());
+    const Eigen::Matrix3f rotation = camera.view.block<3, 3>(0, 0);
+    glUniformMatrix3fv(glGetUniformLocation(sphereProgram, "viewRotation"), 1, GL_FALSE,
+                       rotation.data());
+    glUniform1i(glGetUniformLocation(sphereProgram, "orthographic"), camera.orthographic);
+    glUniform1i(glGetUniformLocation(sphereProgram, "marks"), s.orientations != nullptr);
+    glBindVertexArray(sphereVao);
+    glBindBuffer(GL_ARRAY_BUFFER, instanceVbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(float)),
+                 instances.data(), GL_STREAM_DRAW);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, s.count);
+    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  }
+
+  // Resolves the multisampled frame and reads it back, opaque, row 0 at the top.
+  Image readBack() {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
     glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);

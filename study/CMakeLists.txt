@@ -12,6 +12,7 @@ add_library(granudamp_study STATIC
   point_outcome.cpp
   progress.cpp
   record_cache.cpp
+  study_start.cpp
   study_plan.cpp
   study_runner.cpp
   ${study_ranks_source}

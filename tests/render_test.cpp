@@ -13,6 +13,7 @@
 #include "frame_renderer.hpp"
 #include "offscreen_context.hpp"
 #include "placement.hpp"
+#include "case_schema.hpp"
 #include "render_builders.hpp"
 #include "trajectory_file.hpp"
 #include "trajectory_renderer.hpp"
@@ -225,6 +226,16 @@ TEST_F(Render, MissingOrOlderTrajectoriesAreRefusedWithAReason) {
     EXPECT_NE(std::string(e.what()).find("trajectory format version 0 is not supported"),
               std::string::npos) << e.what();
   }
+}
+
+// The one table of view and colour names that the case schema and the CLI both read.
+TEST(ChoiceNames, EachNameNamesItsChoiceInTheDocumentedOrder) {
+  EXPECT_EQ(choiceNames(kViews), (std::vector<std::string>{"perspective", "side", "top"}));
+  EXPECT_EQ(choiceNames(kColours), (std::vector<std::string>{"speed", "contact", "single"}));
+  for (const auto& c : kViews) EXPECT_EQ(valueNamed(kViews, c.name), c.value);
+  for (const auto& c : kColours) EXPECT_EQ(valueNamed(kColours, c.name), c.value);
+  EXPECT_EQ(kViews[0].value, RenderSettings{}.view);  // the first name is the default
+  EXPECT_EQ(kColours[0].value, RenderSettings{}.colour);
 }
 
 }  // namespace
