@@ -64,13 +64,6 @@ std::string shownValue(const json& value) {
   return s.size() > 60 ? s.substr(0, 57) + "..." : s;
 }
 
-std::string formatValue(double v, int digits) {
-  std::ostringstream out;
-  out.precision(digits);
-  out << v;
-  return out.str();
-}
-
 Validator::Validator(const Schema& schema, std::string source)
     : schema_(schema), source_(std::move(source)) {}
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "number_format.hpp"
 #include "schema.hpp"
 
 namespace granudamp {
@@ -23,7 +24,6 @@ class CaseError : public std::runtime_error {
 // Pieces of error messages, shared by the case and study loaders.
 std::string jsonPointer(const std::string& dotted);   // "a.b" -> "/a/b"
 std::string shownValue(const nlohmann::json& value);  // compact JSON, cut at 60 characters
-std::string formatValue(double v, int digits = 6);    // significant digits
 
 class Validator {
  public:

@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "glyph_atlas.hpp"
+#include "number_format.hpp"
 #include "offscreen_context.hpp"
 #include "shaders.hpp"
 
@@ -77,11 +78,6 @@ GLuint link(const char* vertex, const char* fragment) {
   return program;
 }
 
-std::string formatValue(float v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", static_cast<double>(v));
-  return text;
-}
 
 }  // namespace
 
@@ -280,8 +276,8 @@ struct FrameRenderer::Impl {
       }
       const float labelX = x0 + w * 1.3f;
       const float line = static_cast<float>(smallText->lineHeight());
-      smallText->layout(formatValue(s.colourBar.max), labelX, y0 + 0.3f * line, ink, labels);
-      smallText->layout(formatValue(s.colourBar.min), labelX, y0 + h + 0.3f * line, ink, labels);
+      smallText->layout(formatValue(s.colourBar.max, 3), labelX, y0 + 0.3f * line, ink, labels);
+      smallText->layout(formatValue(s.colourBar.min, 3), labelX, y0 + h + 0.3f * line, ink, labels);
       const float labelWidth = smallText->width(s.colourBar.label);
       smallText->layout(s.colourBar.label,
                         static_cast<float>(width) - labelWidth - 0.02f * static_cast<float>(height),

@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "number_format.hpp"
 #include "statistics.hpp"
 
 namespace granudamp {
@@ -57,15 +58,7 @@ int failedPoints(const std::vector<Curve>& curves) {
   return failed;
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(digits);
-  out << v;
-  return out.str();
-}
-
-std::string mm(double metres) { return fixed(1e3 * metres, 2) + " mm"; }
+std::string mm(double metres) { return formatFixed(1e3 * metres, 2) + " mm"; }
 
 // Relative spread (max - min) / mean across curves at each x, for curves on the same x.
 std::vector<double> spreads(const std::vector<Curve>& curves) {
@@ -152,7 +145,7 @@ ClaimCheck dampingLowersPeak(const ReproductionData& data) {
                 const double peak = k.y[argMax(k.y)];
                 v.holds = v.holds && peak < reference;
                 v.evidence += ", " + k.label + " " + mm(peak) + " (" +
-                              fixed(100.0 * (peak / reference - 1.0), 0) + "%)";
+                              formatFixed(100.0 * (peak / reference - 1.0), 0) + "%)";
               }
               return v;
             },
@@ -178,7 +171,7 @@ ClaimCheck responseFallsWithMassRatio(const ReproductionData& data) {
                 std::vector<double> at;
                 for (const Curve& k : curves) at.push_back(k.y[i]);
                 (ordered(at, false, true) ? holds : fails)
-                    .push_back(fixed(1e3 * curves.front().x[i], 0));
+                    .push_back(formatFixed(1e3 * curves.front().x[i], 0));
               }
               const double share = static_cast<double>(holds.size()) /
                                    static_cast<double>(holds.size() + fails.size());
@@ -199,7 +192,7 @@ std::vector<double> optima(const std::vector<Curve>& curves, std::vector<std::st
   for (const Curve& k : curves) {
     const std::size_t i = argMin(k.y);
     out.push_back(k.x[i]);
-    parts.push_back(k.label + ": L = " + fixed(1e3 * k.x[i], 0) + " mm (" + mm(k.y[i]) + ")");
+    parts.push_back(k.label + ": L = " + formatFixed(1e3 * k.x[i], 0) + " mm (" + mm(k.y[i]) + ")");
   }
   return out;
 }
@@ -234,10 +227,10 @@ ClaimCheck radiusMovesOptimumAndMattersWhenShort(const ReproductionData& data) {
               return FigureVerdict{
                   risesOverall(best) && spread.front() > spread.back(),
                   "optimum " + list(parts) + "; spread across radii " +
-                      fixed(100.0 * spread.front(), 0) + "% at L = " +
-                      fixed(1e3 * curves.front().x.front(), 0) + " mm against " +
-                      fixed(100.0 * spread.back(), 0) + "% at L = " +
-                      fixed(1e3 * curves.front().x.back(), 0) + " mm"};
+                      formatFixed(100.0 * spread.front(), 0) + "% at L = " +
+                      formatFixed(1e3 * curves.front().x.front(), 0) + " mm against " +
+                      formatFixed(100.0 * spread.back(), 0) + "% at L = " +
+                      formatFixed(1e3 * curves.front().x.back(), 0) + " mm"};
             },
             "", "needs fig8");
   return c;
@@ -251,11 +244,11 @@ ClaimCheck heightAndWidthMatterLittle(const ReproductionData& data) {
               const double typical = mean(spread);
               return FigureVerdict{
                   typical <= kLittleInfluence,
-                  fixed(100.0 * typical, 1) + "% (at most " +
-                      fixed(100.0 * *std::max_element(spread.begin(), spread.end()), 1) + "%)"};
+                  formatFixed(100.0 * typical, 1) + "% (at most " +
+                      formatFixed(100.0 * *std::max_element(spread.begin(), spread.end()), 1) + "%)"};
             },
             "spread across the curves, mean over the lengths (little: at most " +
-                fixed(100.0 * kLittleInfluence, 0) + "%): ",
+                formatFixed(100.0 * kLittleInfluence, 0) + "%): ",
             "needs fig9a or fig9b");
   return c;
 }
@@ -271,7 +264,7 @@ ClaimCheck acrylicPeaksLowest(const ReproductionData& data) {
               for (const Curve& k : curves) {
                 if (k.bare) continue;
                 const double f = k.x[argMax(k.y)];
-                evidence += (evidence.empty() ? "" : ", ") + k.label + " " + fixed(f, 2) + " Hz";
+                evidence += (evidence.empty() ? "" : ", ") + k.label + " " + formatFixed(f, 2) + " Hz";
                 std::string lower = k.label;
                 std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
                 if (lower.find("acrylic") != std::string::npos) {
@@ -296,7 +289,7 @@ ClaimCheck floorContactsGrowWithLength(const ReproductionData& data) {
   }
   c.verdict = a->second > b->second ? ClaimVerdict::Pass : ClaimVerdict::Fail;
   c.evidence = "particles on the floor, mean over the recorded frames: L = 78 mm (6a) " +
-               fixed(a->second, 1) + ", L = 58 mm (6b) " + fixed(b->second, 1);
+               formatFixed(a->second, 1) + ", L = 58 mm (6b) " + formatFixed(b->second, 1);
   return c;
 }
 

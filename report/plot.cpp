@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "file_io.hpp"
+#include "number_format.hpp"
 
 extern char** environ;
 
@@ -43,12 +44,7 @@ std::string quoted(const std::string& text) {
   return out + "\"";
 }
 
-std::string number(double v) {
-  std::ostringstream out;
-  out.precision(10);
-  out << v;
-  return out.str();
-}
+std::string number(double v) { return formatValue(v, 10); }
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 
 #include "case_loader.hpp"
 #include "file_io.hpp"
+#include "number_format.hpp"
 #include "trajectory_file.hpp"
 
 namespace granudamp {
@@ -81,12 +82,7 @@ std::string escaped(const std::string& text) {
   return out;
 }
 
-std::string seconds(double s) {
-  std::ostringstream out;
-  out.precision(s < 100.0 ? 3 : 4);
-  out << s << " s";
-  return out.str();
-}
+std::string seconds(double s) { return formatValue(s, s < 100.0 ? 3 : 4) + " s"; }
 
 std::string value(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
