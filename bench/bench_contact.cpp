@@ -35,7 +35,7 @@ template <class Model>
 void BM_Contact(benchmark::State& state) {
   const Scene scene = granudamp::testing::table1Scene(2);
   const Species& s = scene.species[0];
-  const double mass = s.material.density * 4.0 / 3.0 * M_PI * s.radius * s.radius * s.radius;
+  const double mass = sphereMass(s);
   const PairCoefficients c = makePairCoefficients(s.radius, mass, s.material, s.radius, mass,
                                                   s.material, scene.contact,
                                                   scene.contact.stiffnessParticle);

@@ -65,13 +65,10 @@ void BM_ScaledTroughStep(benchmark::State& state) {
     world.step();
   }
   state.SetItemsProcessed(state.iterations() * count);
-  // Where the time went: steps between neighbour rebuilds, and the rebuilds' share.
+  // Where the time went (the stage timer's estimates): steps between neighbour rebuilds,
+  // and the rebuilds' share.
   const StageTimes& after = world.stageTimes();
-  const double total = (after.kick - before.kick) + (after.drift - before.drift) +
-                       (after.neighbor - before.neighbor) +
-                       (after.pairContacts - before.pairContacts) +
-                       (after.wallContacts - before.wallContacts) +
-                       (after.primary - before.primary) + (after.checks - before.checks);
+  const double total = after.total() - before.total();
   const long rebuilds = world.neighborRebuilds() - rebuildsBefore;
   state.counters["steps_per_rebuild"] =
       rebuilds > 0 ? static_cast<double>(state.iterations()) / static_cast<double>(rebuilds) : 0.0;

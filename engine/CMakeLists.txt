@@ -1,8 +1,13 @@
 # The DEM engine: Eigen only; knows nothing of JSON, rendering or reports.
 add_library(granudamp_engine STATIC
+  contact_forces.cpp
   contact_law.cpp
+  continuation_state.cpp
+  diagnostics.cpp
   neighbor_list.cpp
   placement.cpp
+  primary_state.cpp
+  run_driver.cpp
   simulation.cpp
   steady_state.cpp
   world.cpp

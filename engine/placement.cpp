@@ -80,7 +80,7 @@ ParticleStore placeParticles(const Scene& scene) {
   int index = 0;
   for (int s = 0; s < static_cast<int>(scene.species.size()); ++s) {
     const Species& species = scene.species[s];
-    const double mass = species.material.density * 4.0 / 3.0 * M_PI * std::pow(species.radius, 3);
+    const double mass = sphereMass(species);
     for (int k = 0; k < species.count; ++k, ++index) {
       // Sites are generated floor up, so a partial bed starts as flat layers. A smaller
       // species sits at the bottom of its site.

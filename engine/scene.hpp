@@ -1,6 +1,7 @@
 #pragma once
 // The engine's input: a fully resolved scene, plain numbers only (the loader turns case
 // files into this; tests build it directly). Every field carries its unit.
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -41,6 +42,11 @@ struct Species {
   int count = 0;
 };
 
+// kg, rho 4/3 pi r^3
+inline double sphereMass(const Species& s) {
+  return s.material.density * 4.0 / 3.0 * M_PI * std::pow(s.radius, 3);
+}
+
 enum class TangentialModel {
   None,     // frictionless: no tangential force, no rotation integrated
   Mindlin,  // history spring (Mindlin no-slip stiffness) capped by Coulomb, eq. (9) made well-posed
@@ -72,6 +78,14 @@ struct Limits {
   double maxOverlapRatio = 0.2;  // stop when a contact overlap exceeds this fraction of a radius
 };
 
+// How the scene's author names the settings a diagnosis advises on (string literals): the
+// case loader gives its case keys; a scene built in code keeps these words.
+struct SettingNames {
+  const char* timeStep = "the time step";          // TimeSettings::step
+  const char* overlapLimit = "the overlap limit";  // Limits::maxOverlapRatio
+  const char* contact = "the contact settings";    // ContactSettings, the materials
+};
+
 struct Scene {
   PrimarySystem primary;
   Excitation excitation;
@@ -86,6 +100,7 @@ struct Scene {
   int sortInterval = 10;
   Limits limits;
   std::uint64_t seed = 1;  // initial placement
+  SettingNames settingNames;
 };
 
 }  // namespace granudamp

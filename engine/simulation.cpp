@@ -1,10 +1,9 @@
 #include "simulation.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
-#include "placement.hpp"
+#include "run_driver.hpp"
 
 namespace granudamp {
 
@@ -53,17 +52,6 @@ std::uint64_t stateHash(const World& world) {
   return fnv1a(cavity, sizeof cavity, hash);
 }
 
-void settle(const Scene& scene, World& world, RunResult& r) {
-  world.setDrive(CavityDrive::Held);
-  r.settleSteps = std::lround(scene.time.settle / scene.time.step);
-  for (long s = 0; s < r.settleSteps; ++s) world.step();
-}
-
-CavityDrive excitedDrive(const Scene& scene) {
-  return scene.excitation.mode == ExcitationMode::Base ? CavityDrive::Coupled
-                                                        : CavityDrive::Harmonic;
-}
-
 std::vector<long> frameSteps(const Scene& scene, double interval, double span) {
   const double dt = scene.time.step;
   const long last = std::lround(scene.time.duration / dt);
@@ -78,68 +66,23 @@ std::vector<long> frameSteps(const Scene& scene, double interval, double span) {
   return steps;
 }
 
-void summarizeRun(const Scene& scene, const World& world, double wallSeconds,
-                  double excitedWallSeconds, RunResult& r) {
-  r.wallSeconds = wallSeconds;
-  r.excitedWallSeconds = excitedWallSeconds;
-  r.particleStepsPerSecond =
-      excitedWallSeconds > 0.0
-          ? static_cast<double>(r.particleCount) * static_cast<double>(r.excitedSteps) /
-                excitedWallSeconds
-          : 0.0;
-  r.finalEnergy = world.energyState();
-  r.ledger = world.ledger();
-  r.balance = energyBalance(scene.excitation.mode, r.ledger, r.initialEnergy, r.finalEnergy);
-  r.maxOverlapRatio = world.maxOverlapRatio();
-  r.particlesOutside = world.particlesOutside();
-  r.neighborRebuilds = world.neighborRebuilds();
-  r.stateHash = stateHash(world);
-  r.stageTimes = world.stageTimes();
-  r.active = world.activeTerms();
-}
-
 RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder) {
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point start = Clock::now();
-  World world(scene, placeParticles(scene));
-  world.trackOrientation(recorder != nullptr);
-  RunResult r;
-  r.particleCount = world.particles().size();
-  r.timeStep = scene.time.step;
-  r.initialEnergy = world.energyState();
-
-  settle(scene, world, r);
-
-  const Clock::time_point excitedStart = Clock::now();
-  world.setDrive(excitedDrive(scene));
-  r.window = measurementWindow(scene);
-  r.excitedSteps = r.window.lastStep;
-  double sumSquares = 0.0;
-  double wallWorkAtWindow = 0.0;
-  std::size_t nextFrame = 0;
-  for (long s = 1; s <= r.excitedSteps; ++s) {
-    world.step();
-    if (recorder && nextFrame < recorder->steps.size() && recorder->steps[nextFrame] == s) {
-      recorder->capture(world);
-      ++nextFrame;
-    }
-    if (s == r.window.firstStep) wallWorkAtWindow = world.ledger().wallWork;
-    if (s > r.window.firstStep) {
-      const double x = world.cavityPosition();
-      sumSquares += x * x;
-      r.maxDisplacement = std::max(r.maxDisplacement, std::abs(x));
-    }
-  }
-  const Clock::time_point end = Clock::now();
-
-  const long samples = r.window.lastStep - r.window.firstStep;
-  r.rmsDisplacement = samples > 0 ? std::sqrt(sumSquares / static_cast<double>(samples)) : 0.0;
-  const double windowLength = r.window.end - r.window.start;
-  r.powerInput =
-      windowLength > 0.0 ? (world.ledger().wallWork - wallWorkAtWindow) / windowLength : 0.0;
-  summarizeRun(scene, world, std::chrono::duration<double>(end - start).count(),
-               std::chrono::duration<double>(end - excitedStart).count(), r);
-  return r;
+  RunStart start;
+  start.recorder = recorder;
+  return driveRun(scene, start, [&scene](ExcitedRun& run, RunResult& r) {
+    r.window = measurementWindow(scene);
+    r.excitedSteps = r.window.lastStep;
+    run.advanceTo(r.window.firstStep);
+    const DisplacementBlock window = run.measureTo(r.window.lastStep);
+    const long samples = r.window.lastStep - r.window.firstStep;
+    r.rmsDisplacement =
+        samples > 0 ? std::sqrt(window.sumSquares / static_cast<double>(samples)) : 0.0;
+    r.maxDisplacement = window.maxAbs;
+    const double windowLength = r.window.end - r.window.start;
+    r.powerInput = windowLength > 0.0
+                       ? (run.world().ledger().wallWork - window.wallWorkBefore) / windowLength
+                       : 0.0;
+  });
 }
 
 }  // namespace granudamp

@@ -71,18 +71,6 @@ std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t hash = kFn
 // FNV-1a over the bytes of the particle and cavity state: equal hashes, equal states.
 std::uint64_t stateHash(const World& world);
 
-// Settles the particles under gravity for time.settle with the cavity held; records the steps.
-void settle(const Scene& scene, World& world, RunResult& r);
-
-// The cavity's drive while the scene is excited.
-CavityDrive excitedDrive(const Scene& scene);
-
-// Fills the parts of a result that follow from the world at the end of a run (energy
-// balance against r.initialEnergy, overlap, escapes, hash, stage times, active terms) and
-// the timings (particle-steps per second from r.particleCount and r.excitedSteps).
-void summarizeRun(const Scene& scene, const World& world, double wallSeconds,
-                  double excitedWallSeconds, RunResult& r);
-
 // Throws SimulationError (with a diagnosis) when the run becomes unstable.
 RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder = nullptr);
 

@@ -1,15 +1,13 @@
 #include "steady_state.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <complex>
-#include <cstring>
 #include <numeric>
-#include <stdexcept>
+#include <tuple>
 #include <utility>
 
-#include "placement.hpp"
+#include "run_driver.hpp"
 
 namespace granudamp {
 
@@ -48,51 +46,6 @@ bool isPeriodic(std::span<const double> blockRms, const SteadyStateSettings& set
   return true;
 }
 
-namespace {
-
-constexpr std::uint32_t kStateMagic = 0x53434447;  // "GDCS"
-constexpr std::uint32_t kStateVersion = 1;
-
-void apply(const ContinuationState& state, ParticleStore& particles) {
-  const int n = particles.size();
-  if (state.position.size() != static_cast<std::size_t>(3 * n)) {
-    throw std::invalid_argument("continuation state holds " +
-                                std::to_string(state.position.size() / 3) +
-                                " particles, the scene " + std::to_string(n));
-  }
-  for (int i = 0; i < n; ++i) {
-    const std::size_t at = 3 * static_cast<std::size_t>(particles.id[i]);
-    for (int a = 0; a < 3; ++a) {
-      particles.position(a, i) = state.position[at + a];
-      particles.velocity(a, i) = state.velocity[at + a];
-      particles.angularVelocity(a, i) = state.angularVelocity[at + a];
-    }
-  }
-}
-
-ContinuationState capture(const World& world) {
-  const ParticleStore& p = world.particles();
-  const std::size_t n = static_cast<std::size_t>(p.size());
-  ContinuationState s;
-  s.position.resize(3 * n);
-  s.velocity.resize(3 * n);
-  s.angularVelocity.resize(3 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t at = 3 * static_cast<std::size_t>(p.id[i]);
-    const int col = static_cast<int>(i);
-    for (int a = 0; a < 3; ++a) {
-      s.position[at + a] = p.position(a, col) - (a == 0 ? world.cavityPosition() : 0.0);
-      s.velocity[at + a] = p.velocity(a, col);
-      s.angularVelocity[at + a] = p.angularVelocity(a, col);
-    }
-  }
-  s.cavityPosition = world.cavityPosition();
-  s.cavityVelocity = world.cavityVelocity();
-  return s;
-}
-
-}  // namespace
-
 std::complex<double> bareResponse(const PrimarySystem& p, double frequency) {
   const double w = 2.0 * M_PI * frequency;
   return std::complex<double>(p.stiffness, p.damping * w) /
@@ -111,113 +64,16 @@ std::pair<double, double> bareSteadyStateStart(const Scene& scene) {
   return {amplitude.imag(), 2.0 * M_PI * scene.excitation.frequency * amplitude.real()};
 }
 
-std::vector<unsigned char> ContinuationState::toBytes() const {
-  const std::uint32_t header[3] = {kStateMagic, kStateVersion,
-                                   static_cast<std::uint32_t>(position.size() / 3)};
-  std::vector<unsigned char> bytes(sizeof header + sizeof(double) * (2 + 3 * position.size()));
-  unsigned char* out = bytes.data();
-  const auto put = [&out](const void* data, std::size_t size) {
-    std::memcpy(out, data, size);
-    out += size;
-  };
-  put(header, sizeof header);
-  const double cavity[2] = {cavityPosition, cavityVelocity};
-  put(cavity, sizeof cavity);
-  for (const std::vector<double>* v : {&position, &velocity, &angularVelocity}) {
-    put(v->data(), sizeof(double) * v->size());
-  }
-  return bytes;
-}
+namespace {
 
-ContinuationState ContinuationState::fromBytes(std::span<const unsigned char> bytes) {
-  std::uint32_t header[3];
-  if (bytes.size() < sizeof header) throw std::invalid_argument("continuation state truncated");
-  std::memcpy(header, bytes.data(), sizeof header);
-  if (header[0] != kStateMagic || header[1] != kStateVersion) {
-    throw std::invalid_argument("not a continuation state of this version");
-  }
-  const std::size_t values = 3 * static_cast<std::size_t>(header[2]);
-  if (bytes.size() != sizeof header + sizeof(double) * (2 + 3 * values)) {
-    throw std::invalid_argument("continuation state truncated");
-  }
-  const unsigned char* in = bytes.data() + sizeof header;
-  const auto take = [&in](void* data, std::size_t size) {
-    std::memcpy(data, in, size);
-    in += size;
-  };
-  ContinuationState s;
-  double cavity[2];
-  take(cavity, sizeof cavity);
-  s.cavityPosition = cavity[0];
-  s.cavityVelocity = cavity[1];
-  for (std::vector<double>* v : {&s.position, &s.velocity, &s.angularVelocity}) {
-    v->resize(values);
-    take(v->data(), sizeof(double) * values);
-  }
-  return s;
-}
-
-SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings,
-                         const ContinuationState* start) {
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point begin = Clock::now();
-  ParticleStore particles = placeParticles(scene);
-  if (start) apply(*start, particles);
-  World world(scene, std::move(particles));
-  SteadyRun out;
-  RunResult& r = out.run;
-  r.particleCount = world.particles().size();
-  r.timeStep = scene.time.step;
-  if (startsOnClosedForm(scene)) {
-    const auto [x0, v0] = bareSteadyStateStart(scene);
-    world.setDrive(CavityDrive::Coupled, x0, v0);
-  } else if (start && scene.excitation.mode == ExcitationMode::Base) {
-    world.setDrive(CavityDrive::Coupled, start->cavityPosition, start->cavityVelocity);
-  } else if (start) {
-    // A prescribed cavity starts at X = 0 on its own motion; a chain ends on whole
-    // periods, where the particles last saw it there.
-    world.setDrive(CavityDrive::Harmonic);
-  }
-  r.initialEnergy = world.energyState();
-  if (!start && !startsOnClosedForm(scene)) {
-    settle(scene, world, r);
-    world.setDrive(excitedDrive(scene));
-  }
-  const Clock::time_point excitedStart = Clock::now();
-
-  const double dt = scene.time.step;
-  const double blockTime = settings.blockPeriods / scene.excitation.frequency;
-  const int maxBlocks = std::max(2 * settings.blocks,
-                                 static_cast<int>(std::floor(settings.maxTime / blockTime + 1e-9)));
-  struct Block {
-    long firstStep, lastStep;  // steps (firstStep, lastStep] of the excitation
-    double sumSquares, maxAbs, wallWorkBefore;
-  };
-  std::vector<Block> blocks;
-  long step = 0;
-  for (int b = 1; b <= maxBlocks; ++b) {
-    Block block{step, std::lround(b * blockTime / dt), 0.0, 0.0, world.ledger().wallWork};
-    for (; step < block.lastStep; ++step) {
-      world.step();
-      const double x = world.cavityPosition();
-      block.sumSquares += x * x;
-      block.maxAbs = std::max(block.maxAbs, std::abs(x));
-    }
-    blocks.push_back(block);
-    out.blockRms.push_back(
-        std::sqrt(block.sumSquares / static_cast<double>(block.lastStep - block.firstStep)));
-    if (isPeriodic(out.blockRms, settings)) {
-      out.converged = true;
-      break;
-    }
-  }
-  const Clock::time_point end = Clock::now();
-
-  // The measurement: the last `blocks` blocks, converged or not.
-  const auto measured = std::span<const Block>(blocks).last(
+// The result's measurement: the last settings.blocks blocks, converged or not.
+void measureLastBlocks(std::span<const DisplacementBlock> blocks,
+                       const SteadyStateSettings& settings, double dt, double wallWork,
+                       RunResult& r) {
+  const auto measured = blocks.last(
       std::min<std::size_t>(blocks.size(), static_cast<std::size_t>(settings.blocks)));
   double sumSquares = 0.0;
-  for (const Block& b : measured) {
+  for (const DisplacementBlock& b : measured) {
     sumSquares += b.sumSquares;
     r.maxDisplacement = std::max(r.maxDisplacement, b.maxAbs);
   }
@@ -228,13 +84,49 @@ SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings
   r.window.periods = static_cast<int>(measured.size()) * settings.blockPeriods;
   r.rmsDisplacement =
       std::sqrt(sumSquares / static_cast<double>(r.window.lastStep - r.window.firstStep));
-  r.powerInput = (world.ledger().wallWork - measured.front().wallWorkBefore) /
-                 (r.window.end - r.window.start);
-  r.excitedSteps = step;
-  out.excitedTime = static_cast<double>(step) * dt;
-  out.end = capture(world);
-  summarizeRun(scene, world, std::chrono::duration<double>(end - begin).count(),
-               std::chrono::duration<double>(end - excitedStart).count(), r);
+  r.powerInput = (wallWork - measured.front().wallWorkBefore) / (r.window.end - r.window.start);
+}
+
+// Where a steady-state run starts: on the closed form, from a chain neighbour's end, or
+// settled from the placement.
+RunStart steadyStart(const Scene& scene, const ContinuationState* state) {
+  RunStart start;
+  start.state = state;
+  start.settle = !state && !startsOnClosedForm(scene);
+  if (startsOnClosedForm(scene)) {
+    std::tie(start.cavityPosition, start.cavityVelocity) = bareSteadyStateStart(scene);
+  } else if (state && scene.excitation.mode == ExcitationMode::Base) {
+    start.cavityPosition = state->cavityPosition;
+    start.cavityVelocity = state->cavityVelocity;
+  }
+  // A prescribed cavity starts at X = 0 on its own motion; a chain ends on whole periods,
+  // where the particles last saw it there.
+  return start;
+}
+
+}  // namespace
+
+SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings,
+                         const ContinuationState* start) {
+  SteadyRun out;
+  out.run = driveRun(scene, steadyStart(scene, start), [&](ExcitedRun& run, RunResult& r) {
+    const double dt = scene.time.step;
+    const double blockTime = settings.blockPeriods / scene.excitation.frequency;
+    const int maxBlocks = std::max(
+        2 * settings.blocks, static_cast<int>(std::floor(settings.maxTime / blockTime + 1e-9)));
+    std::vector<DisplacementBlock> blocks;
+    for (int b = 1; b <= maxBlocks && !out.converged; ++b) {
+      const DisplacementBlock& block =
+          blocks.emplace_back(run.measureTo(std::lround(b * blockTime / dt)));
+      out.blockRms.push_back(
+          std::sqrt(block.sumSquares / static_cast<double>(block.lastStep - block.firstStep)));
+      out.converged = isPeriodic(out.blockRms, settings);
+    }
+    measureLastBlocks(blocks, settings, dt, run.world().ledger().wallWork, r);
+    r.excitedSteps = run.stepsDone();
+    out.excitedTime = static_cast<double>(run.stepsDone()) * dt;
+    out.end = captureContinuation(run.world());
+  });
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "continuation_state.hpp"
 #include "scene.hpp"
 #include "simulation.hpp"
 
@@ -26,17 +27,6 @@ struct SteadyStateSettings {
 // the geometric tail of their trend (ratio capped at 0.9) is within tolerance too (no slow
 // transient left). Tolerances are relative to the last window's mean.
 bool isPeriodic(std::span<const double> blockRms, const SteadyStateSettings& settings);
-
-// The state a point hands to the next point of a continuation chain: particles in the
-// cavity frame, in placement order, and the cavity's displacement and velocity.
-struct ContinuationState {
-  std::vector<double> position, velocity, angularVelocity;  // 3 per particle
-  double cavityPosition = 0.0, cavityVelocity = 0.0;
-
-  std::vector<unsigned char> toBytes() const;
-  // Throws std::invalid_argument on a truncated or foreign buffer.
-  static ContinuationState fromBytes(std::span<const unsigned char> bytes);
-};
 
 struct SteadyRun {
   RunResult run;  // its window is the measured blocks; its rms over them

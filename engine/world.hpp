@@ -1,30 +1,21 @@
 #pragma once
 // The DEM world: particles in a box cavity that moves along x, and the primary system.
-// World::step() only sequences the stages; each stage is timed into StageTimes.
-#include <string>
-#include <variant>
+// World::step() only sequences the stages; the force stages share a StepContext, and each
+// stage is timed (sampled) into StageTimes.
 #include <vector>
 
+#include "contact_forces.hpp"
 #include "contact_kernel.hpp"
 #include "contact_law.hpp"
 #include "energy.hpp"
 #include "neighbor_list.hpp"
 #include "particle_store.hpp"
+#include "primary_state.hpp"
 #include "scene.hpp"
+#include "stage_timer.hpp"
+#include "step_context.hpp"
 
 namespace granudamp {
-
-// How the cavity moves during the current phase.
-enum class CavityDrive {
-  Held,       // at rest at x = 0 (settling)
-  Harmonic,   // X = a sin(w t): the "prescribed" mode
-  Coupled,    // the primary mass of eq. (1), driven through its support u = a sin(w t)
-};
-
-struct StageTimes {  // s, accumulated
-  double kick = 0.0, drift = 0.0, neighbor = 0.0, pairContacts = 0.0, wallContacts = 0.0,
-         primary = 0.0, checks = 0.0;
-};
 
 // Which terms this scene computes (the rest is compiled out of the loop).
 struct ActiveTerms {
@@ -57,17 +48,20 @@ class World {
   const EnergyLedger& ledger() const { return ledger_; }
   const ParticleStore& particles() const { return particles_; }
   ParticleStore& mutableParticles() { return particles_; }  // tests set initial states
-  const StageTimes& stageTimes() const { return times_; }
+  const StageTimes& stageTimes() const { return timer_.times(); }
   ActiveTerms activeTerms() const;
-  const PairCoefficients& pairCoefficients(int si, int sj) const;
-  const PairCoefficients& wallCoefficients(int s) const { return wallCoeff_[s]; }
+  const PairCoefficients& pairCoefficients(int si, int sj) const {
+    return coefficients_.between(si, sj);
+  }
+  const PairCoefficients& wallCoefficients(int s) const { return coefficients_.wall[s]; }
 
   double timeStep() const { return dt_; }
   long stepIndex() const { return step_; }
   // s since the current phase began (n dt, never accumulated)
   double driveTime() const { return static_cast<double>(step_ - driveStart_) * dt_; }
-  double cavityPosition() const { return cavityX_; }  // m, X (primary displacement in base mode)
-  double cavityVelocity() const { return cavityV_; }  // m/s, full step
+  const PrimaryState& primary() const { return primary_; }
+  double cavityPosition() const { return primary_.position; }  // m, X
+  double cavityVelocity() const { return primary_.velocity; }  // m/s, full step
   double maxOverlapRatio() const { return maxOverlapRatio_; }
   int particlesOutside() const;
   long neighborRebuilds() const { return neighbors_.rebuildCount; }
@@ -75,41 +69,20 @@ class World {
   long contactCount() const;
 
  private:
-  using AnyModel = std::variant<ContactModel<false, TangentialModel::None>,
-                                ContactModel<true, TangentialModel::None>,
-                                ContactModel<false, TangentialModel::Mindlin>,
-                                ContactModel<true, TangentialModel::Mindlin>,
-                                ContactModel<false, TangentialModel::Sliding>,
-                                ContactModel<true, TangentialModel::Sliding>,
-                                ContactModel<false, TangentialModel::Mindlin, false>,
-                                ContactModel<true, TangentialModel::Mindlin, false>,
-                                ContactModel<false, TangentialModel::Sliding, false>,
-                                ContactModel<true, TangentialModel::Sliding, false>>;
-  template <TangentialModel T, bool R> static AnyModel selectModel(bool damping);
-
+  // The stages of a step, in order.
   void kick();
-  void rebuildNeighbors();
-  void moveCavity();
-  void rotateOrientations(double angleStep);
-  void computeForces(double dt);  // dt = 0: evaluate only, no spring advance, no work booked
-  template <class Model> void pairForces(double dt);
-  template <class Model> void wallForces(double dt);
-  void primaryForces(double dt);
-  void checkState(const char* stage);
-  [[noreturn]] void failOverlap(const char* stage);
-  std::string phaseStage(const char* stage) const;
-  double excitation(double t) const;  // u(t) or X(t) = a sin(w t)
+  void drift();
+  void updateNeighbors();
+  void computeForces(StepContext& context);  // gravity, contacts, primary: timed inside
+  void checkState(const StepContext& context);
 
-  Scene scene_;
-  ParticleStore particles_;
-  NeighborList neighbors_;
-  std::vector<ContactHistory> wallHistory_;  // 6 per particle: -x, +x, -y, +y, -z, +z
-  std::vector<unsigned char> wallTouching_;  // per particle, bit w set while touching wall w
-  std::vector<PairCoefficients> pairCoeff_;   // [si * species + sj]
-  std::vector<PairCoefficients> wallCoeff_;   // [s]
-  std::vector<char> outside_;                 // ever left the cavity
-  unsigned wallsTouched_ = 0;                 // ActiveTerms::wallsTouched
-  struct SortScratch {  // buffers of sortByCell, kept so that sorting does not allocate
+  StepContext stepContext(double dt);
+  void rotateOrientations(double interval);
+  void addContactEnergy(int i, EnergyState& e) const;
+
+  // Buffers of sortByCell, kept so that sorting does not allocate.
+  struct SortScratch {
+    std::vector<int> newIndexOf;
     Matrix3X columns3;
     Eigen::Matrix4Xd columns4;
     Eigen::VectorXd numbers;
@@ -118,31 +91,26 @@ class World {
     std::vector<unsigned char> wallTouching;
     std::vector<char> outside;
   };
-  std::vector<int> newIndexOf_;
-  SortScratch sortScratch_;
-  AnyModel model_;
-  bool rotation_ = false;
+
+  Scene scene_;
+  ParticleStore particles_;
+  NeighborList neighbors_;
+  WallContacts walls_;
+  ContactCoefficients coefficients_;
+  AnyContactModel model_;
+  bool rotation_ = false;  // the model integrates spins
   bool trackOrientation_ = false;
+  SortScratch sortScratch_;
 
-  double dt_;
-  double omega_;
-  long step_ = 0;
-  long driveStart_ = 0;
-  CavityDrive drive_ = CavityDrive::Held;
+  double dt_;                // s
+  long step_ = 0;            // steps since the world was made
+  long driveStart_ = 0;      // step_ at the start of the current phase
+  HarmonicMotion excitation_;
+  PrimaryState primary_;
 
-  // Cavity / primary state: X, V (half step inside a step), force on M, support u.
-  double cavityX_ = 0.0, cavityV_ = 0.0, primaryForce_ = 0.0, support_ = 0.0;
-  double previousCavityX_ = 0.0, previousSupport_ = 0.0;
-  double wallForceX_ = 0.0;       // x force of the walls on the particles (this step)
-  double supportForce_ = 0.0;     // k (u - x) + c (u' - x'), previous evaluation
-  double damperForce_ = 0.0;      // c (u' - x'), previous evaluation
-
-  double stepMaxOverlap_ = 0.0;   // this step: worst overlap / radius and where
-  int worstI_ = -1, worstJ_ = -1;  // worstJ_ < 0: wall -(worstJ_ + 1)
-  double maxOverlapRatio_ = 0.0;
-
+  double maxOverlapRatio_ = 0.0;  // over the run
   EnergyLedger ledger_;
-  StageTimes times_;
+  StageTimer timer_;
 };
 
 }  // namespace granudamp

@@ -387,7 +387,7 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
   Species species;
   species.radius = number("particles.radius");
   species.material = materialFrom(get("particles.material"));
-  d.particleMass = species.material.density * 4.0 / 3.0 * M_PI * std::pow(species.radius, 3);
+  d.particleMass = sphereMass(species);
   if (has("particles.mass_ratio")) {
     const double count = std::round(number("particles.mass_ratio") * s.primary.mass / d.particleMass);
     if (count > 100000) {
@@ -432,6 +432,7 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
   s.skinRatio = number("neighbor.skin_ratio");
   s.sortInterval = get("neighbor.sort_interval").get<int>();
   s.limits.maxOverlapRatio = number("limits.max_overlap_ratio");
+  s.settingNames = SettingNames{"time.step", "limits.max_overlap_ratio", "the contact keys"};
   s.time.settle = number("time.settle");
   s.time.duration = number("time.duration");
   s.time.window = number("time.window");

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cavity_walls.hpp"
+
 namespace granudamp {
 
 using nlohmann::json;
@@ -27,10 +29,9 @@ json energyStateToJson(const EnergyState& e) {
 
 // The walls a run touched, by the names of docs/case_reference.md's frame.
 json wallsTouched(unsigned bits) {
-  static const char* const kNames[6] = {"x=0", "x=L", "y=0 (floor)", "y=H (ceiling)", "z=0", "z=W"};
   json names = json::array();
   for (int w = 0; w < 6; ++w) {
-    if (bits & (1u << w)) names.push_back(kNames[w]);
+    if (bits & (1u << w)) names.push_back(kCavityWalls[w].plane);
   }
   return names;
 }
@@ -89,7 +90,9 @@ json runResultToJson(const RunResult& r, const LoadedCase& loaded) {
       {"stage_seconds",
        {{"kick", t.kick},
         {"drift", t.drift},
+        {"cavity", t.cavity},
         {"neighbor", t.neighbor},
+        {"gravity", t.gravity},
         {"pair_contacts", t.pairContacts},
         {"wall_contacts", t.wallContacts},
         {"primary", t.primary},

@@ -1,0 +1,32 @@
+#pragma once
+// The contact stages of a step: the pair loop over the neighbour list and the wall loop, each
+// specialized at compile time for the scene's contact model (one std::visit per stage).
+#include <variant>
+
+#include "contact_kernel.hpp"
+#include "step_context.hpp"
+
+namespace granudamp {
+
+using AnyContactModel = std::variant<ContactModel<false, TangentialModel::None>,
+                                     ContactModel<true, TangentialModel::None>,
+                                     ContactModel<false, TangentialModel::Mindlin>,
+                                     ContactModel<true, TangentialModel::Mindlin>,
+                                     ContactModel<false, TangentialModel::Sliding>,
+                                     ContactModel<true, TangentialModel::Sliding>,
+                                     ContactModel<false, TangentialModel::Mindlin, false>,
+                                     ContactModel<true, TangentialModel::Mindlin, false>,
+                                     ContactModel<false, TangentialModel::Sliding, false>,
+                                     ContactModel<true, TangentialModel::Sliding, false>>;
+
+// The model the settings call for: friction 0 means no tangential force and no rotation.
+AnyContactModel selectContactModel(const ContactSettings& contact);
+bool rotates(const AnyContactModel& model);
+
+// Adds the particle-particle contact forces and torques; raises context.worst.
+void addPairForces(const AnyContactModel& model, StepContext& context);
+// Adds the particle-wall contact forces and torques; raises context.worst and sets
+// context.wallForceX.
+void addWallForces(const AnyContactModel& model, StepContext& context);
+
+}  // namespace granudamp
