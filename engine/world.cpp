@@ -10,7 +10,9 @@ namespace granudamp {
 
 namespace {
 
-// The coefficients' sphere mass: the same formula as sphereMass, with r^3 as three products.
+// sphereMass with r^3 as three products: it rounds differently from pow(r, 3) for about 4
+// radii in 10 (steel at 3 mm among them), and one bit changes a chaotic run, so it stays
+// until results may change (branch wt-engine-sphere-mass makes this sphereMass).
 double sphereMassForCoefficients(const Species& s) {
   return s.material.density * 4.0 / 3.0 * M_PI * s.radius * s.radius * s.radius;
 }
