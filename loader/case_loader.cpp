@@ -229,6 +229,8 @@ void readSystem(const CaseReader& r, Scene& s) {
   s.skinRatio = r.number("neighbor.skin_ratio");
   s.sortInterval = r.get("neighbor.sort_interval").get<int>();
   s.limits.maxOverlapRatio = r.number("limits.max_overlap_ratio");
+  // A diagnosis names what to change by the case keys that set it.
+  s.settingNames = SettingNames{"time.step", "limits.max_overlap_ratio", "the contact keys"};
   s.time.settle = r.number("time.settle");
   s.time.duration = r.number("time.duration");
   s.time.window = r.number("time.window");
@@ -240,7 +242,7 @@ void readParticles(const CaseReader& r, LoadedCase& out, Validator& v) {
   DerivedValues& d = out.derived;
   species.radius = r.number("particles.radius");
   species.material = materialFrom(r.get("particles.material"));
-  d.particleMass = species.material.density * 4.0 / 3.0 * M_PI * std::pow(species.radius, 3);
+  d.particleMass = sphereMass(species);
   if (r.has("particles.mass_ratio")) {
     const double count =
         std::round(r.number("particles.mass_ratio") * out.scene.primary.mass / d.particleMass);
