@@ -2,22 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "cavity_walls.hpp"
 #include "contact_law.hpp"
+#include "number_format.hpp"
 
 namespace granudamp {
 
 namespace {
 
-std::string formatNumber(double v) {
-  std::ostringstream out;
-  out.precision(4);
-  out << v;
-  return out.str();
-}
+// Four significant digits: enough to act on, short enough to read.
+std::string formatNumber(double v) { return formatValue(v, 4); }
 
 std::string phaseStage(const CheckPoint& at) {
   return std::string(at.settling ? "settling" : "excitation") + ", " + at.stage;

@@ -1,6 +1,6 @@
 #pragma once
 // The parts of a study run shared by the threads of one process (study_runner.cpp) and the
-// ranks of an MPI job (study_ranks.cpp): the jobs, where finished points are kept, and the
+// ranks of an MPI job (study_ranks_mpi.cpp): the jobs, where finished points are kept, and the
 // outcome put together in the plan's order whoever ran what.
 #include <atomic>
 #include <chrono>
