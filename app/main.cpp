@@ -11,7 +11,6 @@
 #include "case_loader.hpp"
 #include "case_schema.hpp"
 #include "offscreen_context.hpp"
-#include "simulation_error.hpp"
 #include "study_start.hpp"
 #include "trajectory_file.hpp"
 #include "verbs.hpp"
@@ -154,10 +153,7 @@ int dispatchReportingErrors(const Verbs& verbs, Arguments& a, const Ranks& ranks
   } catch (const BadInput& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
-  } catch (const SimulationError& e) {
-    std::cerr << "granudamp: " << e.what() << "\n";
-    return kExitFailure;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // an unstable simulation among them
     std::cerr << "granudamp: " << e.what() << "\n";
     return kExitFailure;
   }
