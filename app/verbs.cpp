@@ -124,10 +124,16 @@ int executeStudy(const StudyPlan& plan, const std::string& stem, const StudyOpti
   writeFileAtomically((dir / "report.json").string(),
                       studyReportJson(plan, outcome, plots).dump(1) + "\n");
   writeFileAtomically((dir / "points.csv").string(), studyPointsCsv(plan, outcome));
-  int converged = 0;
-  for (const StudyPointRecord& r : outcome.points) converged += r.outcome.converged;
-  std::printf("%zu points (%d run, %d cached), %d steady, %zu failed, in %.1f s; wrote %s\n",
+  int converged = 0, multistable = 0;
+  for (const StudyPointRecord& r : outcome.points) {
+    converged += r.outcome.converged;
+    multistable += r.outcome.multistable;
+  }
+  // Runs count starts: a point of two starts is two runs.
+  std::printf("%zu points (%d run, %d cached), %d precise to %s%%, %d multistable, %zu failed, "
+              "in %.1f s; wrote %s\n",
               outcome.points.size(), outcome.ran, outcome.reused, converged,
+              formatValue(100.0 * plan.steadyState.precision, 3).c_str(), multistable,
               outcome.failures.size(), outcome.wallSeconds, (dir / "report.json").c_str());
   if (options.ranks) {  // the load balance: each rank's threads' time in jobs over the wall time
     std::cerr << "ranks busy:";

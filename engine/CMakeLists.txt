@@ -5,6 +5,7 @@ add_library(granudamp_engine STATIC
   continuation_state.cpp
   diagnostics.cpp
   neighbor_list.cpp
+  output_analysis.cpp
   placement.cpp
   primary_state.cpp
   run_driver.cpp

@@ -33,6 +33,16 @@ void summarizeRun(const Scene& scene, const World& world, double wallSeconds,
   r.active = world.activeTerms();
 }
 
+// initial += after - before, term by term.
+void addChange(EnergyState& initial, const EnergyState& before, const EnergyState& after) {
+  for (double EnergyState::*term :
+       {&EnergyState::translational, &EnergyState::rotational, &EnergyState::gravity,
+        &EnergyState::normalElastic, &EnergyState::tangentialElastic,
+        &EnergyState::primaryKinetic, &EnergyState::primarySpring}) {
+    initial.*term += after.*term - before.*term;
+  }
+}
+
 CavityDrive excitedDrive(const Scene& scene) {
   return scene.excitation.mode == ExcitationMode::Base ? CavityDrive::Coupled
                                                         : CavityDrive::Harmonic;
@@ -79,9 +89,15 @@ RunResult driveRun(const Scene& scene, const RunStart& start, const Excite& exci
     world.setDrive(CavityDrive::Held);
     r.settleSteps = std::lround(scene.time.settle / scene.time.step);
     for (long s = 0; s < r.settleSteps; ++s) world.step();
-    world.setDrive(excitedDrive(scene));
+    // A settled bed may start moving, on a moving primary: the energy that puts in counts
+    // as initial energy, as it would have been had the run started that way.
+    const EnergyState before = world.energyState();
+    world.setDrive(excitedDrive(scene), start.cavityPosition, start.cavityVelocity);
+    world.shiftParticleVelocities(start.bedVelocityShift);
+    addChange(r.initialEnergy, before, world.energyState());
   } else {
     world.setDrive(excitedDrive(scene), start.cavityPosition, start.cavityVelocity);
+    world.shiftParticleVelocities(start.bedVelocityShift);
     r.initialEnergy = world.energyState();
   }
   const Clock::time_point excitedStart = Clock::now();

@@ -47,6 +47,7 @@ struct RunStart {
   const ContinuationState* state = nullptr;  // the particles' start; none: the placement
   bool settle = true;
   double cavityPosition = 0.0, cavityVelocity = 0.0;  // m, m/s
+  double bedVelocityShift = 0.0;  // m/s in x, added to every particle as the excitation starts
   const FrameRecorder* recorder = nullptr;            // frames also track orientations
 };
 

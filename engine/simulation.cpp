@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "run_driver.hpp"
 
@@ -73,10 +74,36 @@ RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder) {
     r.window = measurementWindow(scene);
     r.excitedSteps = r.window.lastStep;
     run.advanceTo(r.window.firstStep);
-    const DisplacementBlock window = run.measureTo(r.window.lastStep);
+    // Period by period, for the interval; the window's r.m.s. is over all its steps.
+    const int blocks = std::max(1, r.window.periods);
+    const double blockSteps =
+        static_cast<double>(r.window.lastStep - r.window.firstStep) / blocks;
+    DisplacementBlock window{r.window.firstStep, r.window.lastStep, 0.0, 0.0,
+                             run.world().ledger().wallWork};
+    std::vector<double> meanSquares;
+    for (int b = 1; b <= blocks; ++b) {
+      const DisplacementBlock block =
+          run.measureTo(r.window.firstStep + std::lround(b * blockSteps));
+      window.sumSquares += block.sumSquares;
+      window.maxAbs = std::max(window.maxAbs, block.maxAbs);
+      if (block.lastStep > block.firstStep) {
+        meanSquares.push_back(block.sumSquares /
+                              static_cast<double>(block.lastStep - block.firstStep));
+      }
+    }
     const long samples = r.window.lastStep - r.window.firstStep;
     r.rmsDisplacement =
         samples > 0 ? std::sqrt(window.sumSquares / static_cast<double>(samples)) : 0.0;
+    // The user chose the window: nothing is deleted. Blocks differ by a step at most, so the
+    // window's r.m.s. and the blocks' may differ in the last digits; the interval holds both.
+    r.rmsInterval = estimateRms(meanSquares, kConfidence, false);
+    r.rmsInterval.low = std::min(r.rmsInterval.low, r.rmsDisplacement);
+    r.rmsInterval.high = std::max(r.rmsInterval.high, r.rmsDisplacement);
+    r.rmsInterval.rms = r.rmsDisplacement;
+    r.rmsInterval.relativeHalfWidth =
+        samples > 0 && r.rmsDisplacement > 0.0
+            ? 0.5 * (r.rmsInterval.high - r.rmsInterval.low) / r.rmsDisplacement
+            : 0.0;
     r.maxDisplacement = window.maxAbs;
     const double windowLength = r.window.end - r.window.start;
     r.powerInput = windowLength > 0.0

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "energy.hpp"
+#include "output_analysis.hpp"
 #include "scene.hpp"
 #include "world.hpp"
 
@@ -34,6 +35,7 @@ EnergyBalance energyBalance(ExcitationMode mode, const EnergyLedger& ledger,
 
 struct RunResult {
   double rmsDisplacement = 0.0;  // m, primary x (base) or cavity X (prescribed) over the window
+  RmsEstimate rmsInterval;       // its confidence interval, over the window's periods
   double maxDisplacement = 0.0;  // m, max |x| over the window
   MeasurementWindow window;
   double powerInput = 0.0;       // W, mean power of the walls into the particles over the window

@@ -11,39 +11,10 @@
 
 namespace granudamp {
 
-bool isPeriodic(std::span<const double> blockRms, const SteadyStateSettings& settings) {
-  const std::size_t k = static_cast<std::size_t>(settings.blocks);
-  if (k == 0 || blockRms.size() < 2 * k) return false;
-  // Means of the last windows of k blocks, newest first.
-  const auto windowMean = [&](std::size_t age) {
-    const std::span<const double> w = blockRms.last((age + 1) * k).first(k);
-    return std::accumulate(w.begin(), w.end(), 0.0) / static_cast<double>(k);
-  };
-  const double mean = windowMean(0);
-  if (mean == 0.0) return true;  // at rest, and staying so
-  const double allowed = settings.tolerance * mean;
-  // Periodic: the standard error of the mean over the last two windows is within half the
-  // tolerance (a chaotic response scatters its blocks far more).
-  const std::span<const double> last = blockRms.last(2 * k);
-  const double both = std::accumulate(last.begin(), last.end(), 0.0) / static_cast<double>(2 * k);
-  double scatter = 0.0;
-  for (const double r : last) scatter += (r - both) * (r - both);
-  const double standardError = std::sqrt(scatter / static_cast<double>(2 * k - 1)) /
-                               std::sqrt(static_cast<double>(2 * k));
-  if (standardError > 0.5 * allowed) return false;
-  // Settled: the two windows agree.
-  const double change = mean - windowMean(1);
-  if (std::abs(change) > allowed) return false;
-  // A slow transient moves each window by little but the same way: where three windows
-  // show it, the geometric tail of that trend is the change still to come.
-  if (blockRms.size() >= 3 * k) {
-    const double changeBefore = windowMean(1) - windowMean(2);
-    if (change * changeBefore > 0.0) {
-      const double ratio = std::min(change / changeBefore, 0.9);
-      if (std::abs(change) * ratio / (1.0 - ratio) > allowed) return false;
-    }
-  }
-  return true;
+bool precisionReached(const RmsEstimate& estimate, const SteadyStateSettings& settings) {
+  return estimate.warmupEnded && estimate.independentBatches && estimate.stationary &&
+         estimate.blocksUsed >= settings.blocks &&
+         estimate.relativeHalfWidth <= settings.precision;
 }
 
 std::complex<double> bareResponse(const PrimarySystem& p, double frequency) {
@@ -58,6 +29,29 @@ bool startsOnClosedForm(const Scene& scene) {
   return particles == 0 && scene.excitation.mode == ExcitationMode::Base;
 }
 
+namespace {
+
+// The primary with the bed's mass added: the system when the bed moves with the cavity.
+PrimarySystem rigidSystem(const Scene& scene) {
+  PrimarySystem rigid = scene.primary;
+  for (const Species& s : scene.species) rigid.mass += s.count * sphereMass(s);
+  return rigid;
+}
+
+}  // namespace
+
+bool startsOnRigidSteadyState(const Scene& scene) {
+  return scene.excitation.mode == ExcitationMode::Base && !startsOnClosedForm(scene) &&
+         std::abs(bareResponse(rigidSystem(scene), scene.excitation.frequency)) <=
+             kRigidStartAmplification;
+}
+
+std::pair<double, double> rigidSteadyStateStart(const Scene& scene) {
+  const std::complex<double> amplitude =
+      scene.excitation.amplitude * bareResponse(rigidSystem(scene), scene.excitation.frequency);
+  return {amplitude.imag(), 2.0 * M_PI * scene.excitation.frequency * amplitude.real()};
+}
+
 std::pair<double, double> bareSteadyStateStart(const Scene& scene) {
   const std::complex<double> amplitude =
       scene.excitation.amplitude * bareResponse(scene.primary, scene.excitation.frequency);
@@ -66,15 +60,12 @@ std::pair<double, double> bareSteadyStateStart(const Scene& scene) {
 
 namespace {
 
-// The result's measurement: the last settings.blocks blocks, converged or not.
-void measureLastBlocks(std::span<const DisplacementBlock> blocks,
+// The result's measurement: the blocks after the warm-up, converged or not.
+void measureKeptBlocks(std::span<const DisplacementBlock> blocks, const RmsEstimate& estimate,
                        const SteadyStateSettings& settings, double dt, double wallWork,
                        RunResult& r) {
-  const auto measured = blocks.last(
-      std::min<std::size_t>(blocks.size(), static_cast<std::size_t>(settings.blocks)));
-  double sumSquares = 0.0;
+  const auto measured = blocks.subspan(static_cast<std::size_t>(estimate.blocksDeleted));
   for (const DisplacementBlock& b : measured) {
-    sumSquares += b.sumSquares;
     r.maxDisplacement = std::max(r.maxDisplacement, b.maxAbs);
   }
   r.window.firstStep = measured.front().firstStep;
@@ -82,19 +73,23 @@ void measureLastBlocks(std::span<const DisplacementBlock> blocks,
   r.window.start = static_cast<double>(r.window.firstStep) * dt;
   r.window.end = static_cast<double>(r.window.lastStep) * dt;
   r.window.periods = static_cast<int>(measured.size()) * settings.blockPeriods;
-  r.rmsDisplacement =
-      std::sqrt(sumSquares / static_cast<double>(r.window.lastStep - r.window.firstStep));
+  r.rmsDisplacement = estimate.rms;
+  r.rmsInterval = estimate;
   r.powerInput = (wallWork - measured.front().wallWorkBefore) / (r.window.end - r.window.start);
 }
 
 // Where a steady-state run starts: on the closed form, from a chain neighbour's end, or
 // settled from the placement.
-RunStart steadyStart(const Scene& scene, const ContinuationState* state) {
+RunStart steadyStart(const Scene& scene, const ContinuationState* state, bool rigidStart) {
   RunStart start;
   start.state = state;
   start.settle = !state && !startsOnClosedForm(scene);
   if (startsOnClosedForm(scene)) {
     std::tie(start.cavityPosition, start.cavityVelocity) = bareSteadyStateStart(scene);
+  } else if (rigidStart && startsOnRigidSteadyState(scene)) {
+    std::tie(start.cavityPosition, start.cavityVelocity) = rigidSteadyStateStart(scene);
+    // The particles keep their velocity relative to the cavity: at rest after settling.
+    start.bedVelocityShift = start.cavityVelocity - (state ? state->cavityVelocity : 0.0);
   } else if (state && scene.excitation.mode == ExcitationMode::Base) {
     start.cavityPosition = state->cavityPosition;
     start.cavityVelocity = state->cavityVelocity;
@@ -109,22 +104,30 @@ RunStart steadyStart(const Scene& scene, const ContinuationState* state) {
 SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings,
                          const ContinuationState* start) {
   SteadyRun out;
-  out.run = driveRun(scene, steadyStart(scene, start), [&](ExcitedRun& run, RunResult& r) {
+  const RunStart from = steadyStart(scene, start, settings.rigidStart);
+  out.rigidStart = settings.rigidStart && startsOnRigidSteadyState(scene);
+  out.run = driveRun(scene, from, [&](ExcitedRun& run, RunResult& r) {
     const double dt = scene.time.step;
     const double blockTime = settings.blockPeriods / scene.excitation.frequency;
     const int maxBlocks = std::max(
-        2 * settings.blocks, static_cast<int>(std::floor(settings.maxTime / blockTime + 1e-9)));
+        settings.blocks, static_cast<int>(std::floor(settings.maxTime / blockTime + 1e-9)));
     std::vector<DisplacementBlock> blocks;
+    std::vector<double> meanSquares;
+    RmsEstimate estimate;
     for (int b = 1; b <= maxBlocks && !out.converged; ++b) {
       const DisplacementBlock& block =
           blocks.emplace_back(run.measureTo(std::lround(b * blockTime / dt)));
-      out.blockRms.push_back(
-          std::sqrt(block.sumSquares / static_cast<double>(block.lastStep - block.firstStep)));
-      out.converged = isPeriodic(out.blockRms, settings);
+      meanSquares.push_back(block.sumSquares /
+                            static_cast<double>(block.lastStep - block.firstStep));
+      out.blockRms.push_back(std::sqrt(meanSquares.back()));
+      if (b < settings.blocks && b < maxBlocks) continue;
+      estimate = estimateRms(meanSquares, settings.confidence, true);
+      out.converged = precisionReached(estimate, settings);
     }
-    measureLastBlocks(blocks, settings, dt, run.world().ledger().wallWork, r);
+    measureKeptBlocks(blocks, estimate, settings, dt, run.world().ledger().wallWork, r);
     r.excitedSteps = run.stepsDone();
     out.excitedTime = static_cast<double>(run.stepsDone()) * dt;
+    out.warmupTime = r.window.start;
     out.end = captureContinuation(run.world());
   });
   return out;

@@ -1,38 +1,43 @@
 #pragma once
-// Runs a point of a study until its response is periodic. The r.m.s. of x is taken over
-// blocks of whole excitation periods; the response counts as steady when the last blocks
-// agree with each other and with the blocks before them.
+// Runs a point of a study until the r.m.s. of x is known to a stated precision. x is
+// measured in blocks of whole excitation periods; the warm-up is deleted from the block
+// series (MSER) and the rest gives the estimate and its confidence interval (batch means,
+// output_analysis.hpp). The run stops as soon as that interval is narrow enough.
 #include <complex>
 #include <span>
 #include <utility>
 #include <vector>
 
 #include "continuation_state.hpp"
+#include "output_analysis.hpp"
 #include "scene.hpp"
 #include "simulation.hpp"
 
 namespace granudamp {
 
 struct SteadyStateSettings {
-  int blockPeriods = 5;    // excitation periods per block
-  int blocks = 3;          // blocks that must agree (and are measured); 2x are compared
-  double tolerance = 0.02; // relative, of the block r.m.s.
-  double maxTime = 8.0;    // s of excitation; stop there unconverged (at least 2 x blocks run)
+  int blockPeriods = 1;      // excitation periods per block, the unit of the series
+  int blocks = 20;           // blocks kept after the warm-up before a run may stop
+  double precision = 0.03;   // the interval's half-width over the r.m.s. to stop at
+  double confidence = kConfidence;  // of the interval
+  int starts = 2;            // independent starts a study pools (one run is one start)
+  double maxTime = 8.0;      // s of excitation; stop there with the interval reached
+  bool rigidStart = true;    // start where startsOnRigidSteadyState (false: from rest)
 };
 
-// The criterion on the block r.m.s. values seen so far (oldest first), in windows of
-// `blocks` blocks. True when the last two windows' blocks scatter with a standard error of
-// their mean within tolerance / 2 (periodic, not chaotic), the last window's mean is within
-// tolerance of the one before (no drift), and, once three windows exist and move one way,
-// the geometric tail of their trend (ratio capped at 0.9) is within tolerance too (no slow
-// transient left). Tolerances are relative to the last window's mean.
-bool isPeriodic(std::span<const double> blockRms, const SteadyStateSettings& settings);
+// True when the estimate of the blocks so far may stop the run: the warm-up is over (MSER's
+// cut lies in the first half), the batches are independent, the kept blocks show no drift
+// (their halves agree), at least settings.blocks blocks are kept, and the interval's
+// relative half-width is within settings.precision.
+bool precisionReached(const RmsEstimate& estimate, const SteadyStateSettings& settings);
 
 struct SteadyRun {
-  RunResult run;  // its window is the measured blocks; its rms over them
-  bool converged = false;
+  RunResult run;  // its window: the blocks after the warm-up; rms and interval over them
+  bool converged = false;         // precisionReached before max_time
   double excitedTime = 0.0;       // s of excitation simulated
+  double warmupTime = 0.0;        // s of excitation deleted as transient
   std::vector<double> blockRms;   // m, every block in order
+  bool rigidStart = false;        // started on the rigid system's steady state
   ContinuationState end;
 };
 
@@ -44,11 +49,23 @@ bool startsOnClosedForm(const Scene& scene);
 // The displacement and velocity at t = 0 of that steady state.
 std::pair<double, double> bareSteadyStateStart(const Scene& scene);
 
+// Base mode with particles, far enough from resonance that the bed moves with the cavity
+// (|X / a| of the rigid system, primary plus bed mass, at most kRigidStartAmplification):
+// the excitation starts the primary on that system's closed-form steady state and the bed
+// with the cavity's velocity, instead of at rest. Below resonance that removes the free
+// vibration which decays over 2M/c = 5 s.
+inline constexpr double kRigidStartAmplification = 5.0;
+bool startsOnRigidSteadyState(const Scene& scene);
+// The displacement and velocity at t = 0 of the rigid system's steady state.
+std::pair<double, double> rigidSteadyStateStart(const Scene& scene);
+
 // A scene that startsOnClosedForm starts there, instead of waiting some 5 decay times 2M/c
 // (25 s for Table 1) for its free vibration to die out; it takes no `start`. Otherwise,
 // without `start`: place, settle for time.settle, then excite; with `start` (a chain
 // neighbour's end state, same particles): no settling, excite from that state; tangential
-// springs start unloaded, which costs one contact time of friction history.
+// springs start unloaded, which costs one contact time of friction history. Either way a
+// scene that startsOnRigidSteadyState has its primary put there, the particles keeping their
+// motion relative to the cavity.
 // Throws SimulationError when the run becomes unstable.
 SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings,
                          const ContinuationState* start = nullptr);

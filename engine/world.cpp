@@ -89,6 +89,10 @@ void World::setDrive(CavityDrive drive, double startPosition, double startVeloci
                         primary_.wallForceX);
 }
 
+void World::shiftParticleVelocities(double dx) {
+  if (dx != 0.0) particles_.velocity.row(0).array() += dx;
+}
+
 void World::step() {
   timer_.beginStep(step_);
   kick();

@@ -35,6 +35,8 @@ class World {
   // Coupled may start with the primary mass displaced and moving (a continuation); the
   // particles move along with the cavity so that no contact changes.
   void setDrive(CavityDrive drive, double startPosition = 0.0, double startVelocity = 0.0);
+  // Adds `dx` (m/s) to every particle's x velocity: a bed set moving with its cavity.
+  void shiftParticleVelocities(double dx);
   void step();
   // Recomputes the forces of a state set by hand (tests), without advancing anything.
   void refreshForces();

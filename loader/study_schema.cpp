@@ -58,20 +58,33 @@ Schema buildStudySchema() {
       withChoiceRule(choiceKey("continuation.direction", "up", {"up", "down", "both"},
                                "direction of the sweep along x (both: two curves)")),
       literalInteger("steady_state.block_periods",
-                     "excitation periods per block (default: "
+                     "excitation periods per block, the unit of the analysed series (default: "
                      "the preset's)",
                      1, 1000, "must be an integer from 1 to 1000"),
-      literalInteger("steady_state.blocks", "blocks that must agree (default: the preset's)", 2,
-                     100, "must be an integer from 2 to 100"),
-      withRule(withMax(optionalNumberKey("steady_state.tolerance", "-",
-                                         "relative scatter of the block r.m.s. (default: the "
-                                         "preset's)",
+      literalInteger("steady_state.blocks",
+                     "blocks kept after the warm-up before a point may stop (default: the "
+                     "preset's)",
+                     10, 100000, "must be an integer from 10 to 100000"),
+      withRule(withMax(optionalNumberKey("steady_state.precision", "-",
+                                         "relative half-width of the r.m.s.'s interval a "
+                                         "point stops at (default: the preset's)",
                                          0.0, true),
+                       0.5, false),
+               "must be a number above 0 and at most 0.5"),
+      withRule(withMax(optionalNumberKey("steady_state.confidence", "-",
+                                         "confidence level of every interval (default 0.95)",
+                                         0.5, true),
                        1.0, true),
-               "must be a number above 0 and below 1"),
+               "must be a number above 0.5 and below 1"),
+      literalInteger("steady_state.starts",
+                     "independent starts pooled at each point (default: the preset's)", 1, 64,
+                     "must be an integer from 1 to 64"),
+      KeySpec{"steady_state.rigid_start", KeyType::Boolean, true, "",
+              "start far from resonance on the rigid system's steady state (primary plus "
+              "bed mass) instead of at rest"},
       withRule(optionalNumberKey("steady_state.max_time", "s",
-                                 "excited time after which a point stops unconverged "
-                                 "(default: the preset's)",
+                                 "excited time after which a point stops with the interval "
+                                 "it reached (default: the preset's)",
                                  0.0, true),
                "must be a positive number (s)"),
   };
@@ -81,7 +94,9 @@ Schema buildStudySchema() {
        "grid, continuation, steady_state",
        "must be an object"},
       {"continuation", "continuation has enabled and direction", "must be {enabled, direction}"},
-      {"steady_state", "steady_state has block_periods, blocks, tolerance, max_time",
+      {"steady_state",
+       "steady_state has block_periods, blocks, precision, confidence, starts, rigid_start, "
+       "max_time",
        "must be an object"},
   };
   return Schema(std::move(keys), std::move(sections), "");
@@ -228,11 +243,12 @@ const std::vector<FidelityPreset>& fidelityPresets() {
   static const std::vector<FidelityPreset> table = {
       {"preview",
        {{"time.step", "auto"}, {"time.steps_per_contact", 12}, {"time.settle", 0.2}},
-       {3, 2, 0.01, 3.0},  // tolerance 1%, not 3%: from `granudamp bench` (docs/benchmarks.md)
+       // blocks, precision, starts, max_time: measured on fig5a and fig7 (docs/studies.md)
+       {1, 10, 0.05, kConfidence, 2, 4.0},
        0.2},
       {"paper",
        {{"time.step", "auto"}, {"time.steps_per_contact", 50}, {"time.settle", 0.5}},
-       {10, 3, 0.01, 20.0},
+       {1, 20, 0.01, kConfidence, 2, 30.0},
        0.02},
   };
   return table;

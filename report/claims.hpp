@@ -1,6 +1,8 @@
 #pragma once
-// The paper's qualitative findings, each checked against our numbers: PASS or FAIL with the
-// numbers behind it, or "not run" when the figures it needs are missing. Each check reads
+// The paper's qualitative findings, each checked against our numbers and their 95%
+// intervals: PASS where the intervals separate the way the finding says, FAIL where they
+// contradict it, UNDECIDED where they overlap (with the precision that would decide it), or
+// "not run" when the figures it needs are missing. Each check reads
 // report.json documents (and Figure 6's floor counts), so synthetic reports test it.
 #include <map>
 #include <nlohmann/json.hpp>
@@ -9,7 +11,7 @@
 
 namespace granudamp {
 
-enum class ClaimVerdict { Pass, Fail, NotRun };
+enum class ClaimVerdict { Pass, Fail, Undecided, NotRun };
 
 struct ClaimCheck {
   int number = 0;              // 1-7, as listed in docs/reproduce.md
@@ -17,6 +19,7 @@ struct ClaimCheck {
   std::string statement;       // the paper's finding
   ClaimVerdict verdict = ClaimVerdict::NotRun;
   std::string evidence;        // the numbers behind the verdict
+  double neededPrecision = 0.0;  // UNDECIDED: the relative half-width that would decide it
 };
 
 struct ReproductionData {
@@ -30,6 +33,6 @@ constexpr double kMostLengths = 0.7;       // claim 2: ordered at 70% of the cav
 
 std::vector<ClaimCheck> checkClaims(const ReproductionData& data);
 
-const char* verdictName(ClaimVerdict v);  // "PASS", "FAIL", "not run"
+const char* verdictName(ClaimVerdict v);  // "PASS", "FAIL", "UNDECIDED", "not run"
 
 }  // namespace granudamp

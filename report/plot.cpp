@@ -53,10 +53,12 @@ void fitRanges(PlotSpec& spec, double clipFactor) {
   for (const PlotSeries& s : spec.series) {
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (!std::isfinite(s.y[i])) continue;
+      const double top =
+          s.yHigh.empty() || !std::isfinite(s.yHigh[i]) ? s.y[i] : std::max(s.y[i], s.yHigh[i]);
       xMin = std::min(xMin, s.x[i]);
       xMax = std::max(xMax, s.x[i]);
-      all = std::max(all, s.y[i]);
-      if (!s.bare) damped = std::max(damped, s.y[i]);
+      all = std::max(all, top);
+      if (!s.bare) damped = std::max(damped, top);
     }
   }
   if (!(xMax > xMin)) {  // one x or none: a unit range around it
@@ -130,8 +132,8 @@ void writeLogTics(std::ostream& gp, const char* axis, double lo, double hi) {
   gp << ")\n";
 }
 
-// Each series as an inline data block $curveK (x, y, 1 if steady); returns whether any point
-// is not steady.
+// Each series as an inline data block $curveK (x, y, 1 if precise, interval low and high);
+// returns whether any point is not precise.
 bool writeDataBlocks(std::ostream& gp, const PlotSpec& spec) {
   bool anyUnsteady = false;
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
@@ -140,16 +142,18 @@ bool writeDataBlocks(std::ostream& gp, const PlotSpec& spec) {
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       const bool steady = s.converged.empty() || s.converged[i];
       anyUnsteady = anyUnsteady || !steady;
-      gp << number(s.x[i]) << " " << (std::isfinite(s.y[i]) ? number(s.y[i]) : "NaN") << " "
-         << (steady ? 1 : 0) << "\n";
+      const auto value = [](double v) { return std::isfinite(v) ? number(v) : "NaN"; };
+      gp << number(s.x[i]) << " " << value(s.y[i]) << " " << (steady ? 1 : 0) << " "
+         << value(s.yLow.empty() ? NAN : s.yLow[i]) << " "
+         << value(s.yHigh.empty() ? NAN : s.yHigh[i]) << "\n";
     }
     gp << "EOD\n";
   }
   return anyUnsteady;
 }
 
-// The plot command: one clause per series, then open rings around the points whose response
-// never settled.
+// The plot command: one clause per series, its error bars, then open rings around the
+// points that did not reach the precision asked for.
 void writePlotCommand(std::ostream& gp, const PlotSpec& spec, bool anyUnsteady) {
   gp << "plot ";
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
@@ -166,6 +170,10 @@ void writePlotCommand(std::ostream& gp, const PlotSpec& spec, bool anyUnsteady) 
       gp << " with linespoints lc rgb \"" << kColours[style] << "\" pt " << kPointTypes[style]
          << " ps 1.1 dt " << kDashTypes[style];
     }
+    if (!s.yLow.empty()) {
+      gp << ", \\\n     $curve" << k << " using 1:2:4:5 notitle with yerrorbars lc rgb \""
+         << kColours[style] << "\" pt 7 ps 0";
+    }
   }
   if (anyUnsteady) {
     bool titled = false;
@@ -173,7 +181,7 @@ void writePlotCommand(std::ostream& gp, const PlotSpec& spec, bool anyUnsteady) 
       const std::vector<bool>& steady = spec.series[k].converged;
       if (std::find(steady.begin(), steady.end(), false) == steady.end()) continue;
       gp << ", \\\n     $curve" << k << " using 1:($3 == 0 ? $2 : NaN) "
-         << (titled ? "notitle" : "title \"not steady by max_time\"")
+         << (titled ? "notitle" : "title \"not precise by max_time\"")
          << " with points pt 6 ps 2.2 lc rgb \"#000000\"";
       titled = true;
     }

@@ -22,6 +22,7 @@ struct PlotSeries {
   bool pointsOnly = false;       // a scatter: markers, no line
   bool dashed = false;           // with lineOnly: a dashed line (a level, not a curve)
   bool bare = false;             // the system without damper: may run off the top
+  std::vector<double> yLow, yHigh;  // empty: none; else each point's interval (error bars)
 };
 
 struct PlotLabel {  // text next to a data point
@@ -39,7 +40,8 @@ struct PlotSpec {
   std::string note;  // a line under the title (e.g. what is off scale)
 };
 
-// Axis ranges from the data: x over the data, y from 0 to the largest value with 10%
+// Axis ranges from the data: x over the data, y from 0 to the largest value (error bars
+// included) with 10%
 // headroom, but at most `clipFactor` times the largest value of the damped series when a
 // bare one rises far above them (its resonance would flatten everything else).
 void fitRanges(PlotSpec& spec, double clipFactor = 2.5);

@@ -1,8 +1,10 @@
 #include "reproduction_page.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <vector>
 
 #include "case_loader.hpp"
 #include "file_io.hpp"
@@ -149,6 +151,7 @@ img { max-width: 100%; height: auto; border: 1px solid #eee; }
 figure { margin: 0.5em 0; }
 .PASS { color: #fff; background: #2a7f2a; padding: 0 0.4em; font-weight: bold; }
 .FAIL { color: #fff; background: #b22222; padding: 0 0.4em; font-weight: bold; }
+.UNDECIDED { color: #000; background: #f0c040; padding: 0 0.4em; font-weight: bold; }
 .notrun { color: #555; background: #e4e4e4; padding: 0 0.4em; }
 )";
 
@@ -173,7 +176,11 @@ std::string writeReproductionPage(const std::string& dir, const ReproductionData
        << "</style>\n<script>" << kSelfCheck << "</script>\n</head>\n<body>\n";
   html << "<h1>Impact damping with granular materials: reproduction of Saeki (2002)</h1>\n";
   html << "<p>Made by granudamp. Each figure below is our simulation of the paper's; the "
-          "findings the paper states are checked against our numbers at the end.</p>\n";
+          "findings the paper states are checked against our numbers at the end. Every "
+          "point carries a 95% confidence interval (error bars; docs/studies.md says how it is "
+          "computed); a finding is PASS only where the intervals separate the way it says, "
+          "FAIL where they contradict it, and UNDECIDED where they overlap, with the precision "
+          "that would decide it.</p>\n";
 
   html << "<h2>Findings</h2>\n<table class=\"claims\">\n";
   for (const ClaimCheck& c : claims) {
@@ -193,15 +200,27 @@ std::string writeReproductionPage(const std::string& dir, const ReproductionData
       html << "<h2 id=\"" << f.name << "\">" << escaped(report.value("title", f.name))
            << "</h2>\n<p class=\"caption\">" << escaped(f.caption) << "</p>\n";
       double simulated = 0.0;
-      int converged = 0;
+      int converged = 0, multistable = 0;
+      std::vector<double> relative;
       const json points = report.value("points", json::array());
       for (const json& p : points) {
         simulated += p.value("wall_seconds", 0.0);
         converged += p.value("converged", false);
+        multistable += p.value("multistable", false);
+        if (p.contains("rms_ci_rel")) relative.push_back(p["rms_ci_rel"].get<double>());
       }
+      std::sort(relative.begin(), relative.end());
       const json summary = report.value("summary", json::object());
-      html << "<p>" << points.size() << " points (" << converged
-           << " steady), fidelity <b>" << escaped(report.value("fidelity", "")) << "</b>; "
+      const json study = report.value("study", json::object());
+      html << "<p>" << points.size() << " points (" << converged << " within +-"
+           << formatValue(100.0 * study.value("steady_state", json::object())
+                                      .value("precision", 0.0), 3)
+           << "%, " << multistable << " multistable";
+      if (!relative.empty()) {
+        html << "; interval half-width median " << formatFixed(100.0 * relative[relative.size() / 2], 1)
+             << "%, worst " << formatFixed(100.0 * relative.back(), 1) << "%";
+      }
+      html << "), fidelity <b>" << escaped(report.value("fidelity", "")) << "</b>; "
            << "simulation time of the points " << seconds(simulated)
            << ", wall time of the last invocation " << seconds(summary.value("wall_seconds", 0.0))
            << " (" << summary.value("ran", 0) << " points run, " << summary.value("reused", 0)
@@ -268,6 +287,7 @@ std::string writeReproductionReport(const std::string& dir, const ReproductionDa
                         {"statement", c.statement},
                         {"verdict", verdictName(c.verdict)},
                         {"evidence", c.evidence}});
+    if (c.verdict == ClaimVerdict::Undecided) findings.back()["needed_precision"] = c.neededPrecision;
   }
   json floor = json::object();
   for (const auto& [name, mean] : data.floorContacts) floor[name] = mean;

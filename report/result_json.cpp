@@ -46,6 +46,17 @@ json runResultToJson(const RunResult& r, const LoadedCase& loaded) {
       {"max_displacement", r.maxDisplacement},
       {"measurement_window", {r.window.start, r.window.end}},
       {"measurement_periods", r.window.periods},
+      // The window's periods are the blocks of the interval; the user chose the window, so
+      // no warm-up is deleted from it, and a run is one start.
+      {"rms_ci_low", r.rmsInterval.low},
+      {"rms_ci_high", r.rmsInterval.high},
+      {"rms_ci_rel", r.rmsInterval.relativeHalfWidth},
+      {"interval_batches", r.rmsInterval.batches},
+      {"independent_batches", r.rmsInterval.independentBatches},
+      {"warmup_time", 0.0},
+      {"starts", 1},
+      {"multistable", false},
+      {"excited_time", static_cast<double>(r.excitedSteps) * r.timeStep},
       {"power_input", r.powerInput},
       {"energy_balance_error", r.balance.relativeError},
       {"particle_count", r.particleCount},

@@ -85,8 +85,11 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const StudyOutcome& 
         const std::vector<const StudyPointRecord*> points = sortedPoints(outcome, c, d);
         for (const StudyPointRecord* r : points) {
           s.x.push_back(r->x * xAxis.scale);
-          s.y.push_back(r->outcome.failed() ? kNaN : 1e3 * r->outcome.rmsDisplacement);
-          s.converged.push_back(r->outcome.converged);
+          const PointOutcome& o = r->outcome;
+          s.y.push_back(o.failed() ? kNaN : 1e3 * o.rmsDisplacement);
+          s.yLow.push_back(o.failed() ? kNaN : 1e3 * o.rmsCiLow);
+          s.yHigh.push_back(o.failed() ? kNaN : 1e3 * o.rmsCiHigh);
+          s.converged.push_back(o.converged);
         }
         s.bare = !points.empty() && !points.front()->outcome.failed() &&
                  points.front()->outcome.particleCount == 0;
@@ -100,9 +103,14 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const StudyOutcome& 
         for (const StudyPeak& p : sortedPeaks(outcome, c, d)) {
           s.x.push_back(p.x * xAxis.scale);
           s.y.push_back(p.found ? 1e3 * p.rms : kNaN);
+          s.yLow.push_back(p.found ? 1e3 * p.rmsCiLow : kNaN);
+          s.yHigh.push_back(p.found ? 1e3 * p.rmsCiHigh : kNaN);
           s.converged.push_back(p.found && p.converged);
           f.x.push_back(p.x * xAxis.scale);
           f.y.push_back(p.found ? p.frequency : kNaN);
+          // The search's last bracket: where the maximum lies.
+          f.yLow.push_back(p.found ? p.frequencyLow : kNaN);
+          f.yHigh.push_back(p.found ? p.frequencyHigh : kNaN);
           f.converged.push_back(p.found && p.converged);
         }
       }

@@ -45,6 +45,7 @@ json curvesJson(const StudyPlan& plan, const StudyOutcome& outcome, const StudyP
   for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
     for (const SweepDirection d : plan.directions) {
       json x = json::array(), y = json::array(), converged = json::array();
+      json low = json::array(), high = json::array(), multistable = json::array();
       json curve = {{"label", curveLabel(plan, c, d)},
                     {"curve", plan.curves[c].label},
                     {"direction", directionName(d)},
@@ -55,25 +56,43 @@ json curvesJson(const StudyPlan& plan, const StudyOutcome& outcome, const StudyP
         const std::vector<const StudyPointRecord*> points = sortedPoints(outcome, c, d);
         for (const StudyPointRecord* r : points) {
           x.push_back(r->x);
-          y.push_back(r->outcome.failed() ? json(nullptr) : json(r->outcome.rmsDisplacement));
-          converged.push_back(r->outcome.converged);
+          const PointOutcome& o = r->outcome;
+          y.push_back(o.failed() ? json(nullptr) : json(o.rmsDisplacement));
+          low.push_back(o.failed() ? json(nullptr) : json(o.rmsCiLow));
+          high.push_back(o.failed() ? json(nullptr) : json(o.rmsCiHigh));
+          converged.push_back(o.converged);
+          multistable.push_back(o.multistable);
         }
       } else {
         json frequency = json::array(), bracketed = json::array();
+        json frequencyLow = json::array(), frequencyHigh = json::array();
+        const auto found = [](const StudyPeak& p, double v) {
+          return p.found ? json(v) : json(nullptr);
+        };
         for (const StudyPeak& p : sortedPeaks(outcome, c, d)) {
           x.push_back(p.x);
-          y.push_back(p.found ? json(p.rms) : json(nullptr));
-          frequency.push_back(p.found ? json(p.frequency) : json(nullptr));
+          y.push_back(found(p, p.rms));
+          low.push_back(found(p, p.rmsCiLow));
+          high.push_back(found(p, p.rmsCiHigh));
+          frequency.push_back(found(p, p.frequency));
+          frequencyLow.push_back(found(p, p.frequencyLow));
+          frequencyHigh.push_back(found(p, p.frequencyHigh));
           converged.push_back(p.found && p.converged);
+          multistable.push_back(p.found && p.multistable);
           bracketed.push_back(p.found && p.bracketed);
         }
         curve["peak_frequency"] = frequency;
+        curve["peak_frequency_low"] = frequencyLow;
+        curve["peak_frequency_high"] = frequencyHigh;
         curve["peak_frequency_png"] = plots.peakFrequency;
         curve["peak_bracketed"] = bracketed;
       }
       curve["x"] = x;
       curve["y"] = y;
+      curve["y_ci_low"] = low;
+      curve["y_ci_high"] = high;
       curve["converged"] = converged;
+      curve["multistable"] = multistable;
       curves.push_back(curve);
     }
   }
@@ -111,11 +130,18 @@ json machineJson() {
 json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
                      const StudyPlots& plots) {
   json points = json::array();
-  int converged = 0;
+  int converged = 0, multistable = 0;
+  std::vector<double> relative;  // of the measured points' intervals
   for (const StudyPointRecord& r : outcome.points) {
     points.push_back(pointJson(plan, r));
     if (r.outcome.converged) ++converged;
+    if (r.outcome.multistable) ++multistable;
+    if (!r.outcome.failed()) relative.push_back(r.outcome.rmsCiRel);
   }
+  std::sort(relative.begin(), relative.end());
+  const json medianRelative =
+      relative.empty() ? json(nullptr) : json(relative[relative.size() / 2]);
+  const json worstRelative = relative.empty() ? json(nullptr) : json(relative.back());
   // The load balance: each rank's time in jobs over its threads' time in the study.
   json ranks = json::array();
   for (const RankLoad& r : outcome.ranks) {
@@ -141,6 +167,11 @@ json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
       {"summary",
        {{"points", outcome.points.size()},
         {"converged", converged},
+        {"multistable", multistable},
+        {"precision", plan.steadyState.precision},
+        {"confidence", plan.steadyState.confidence},
+        {"median_rms_ci_rel", medianRelative},
+        {"worst_rms_ci_rel", worstRelative},
         {"failed", outcome.failures.size()},
         {"ran", outcome.ran},
         {"reused", outcome.reused},
@@ -154,9 +185,11 @@ json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
 std::string studyPointsCsv(const StudyPlan& plan, const StudyOutcome& outcome) {
   const std::vector<std::string> swept = sweptKeys(plan);
   static const char* const measured[] = {
-      "rms_displacement", "max_displacement", "converged",      "excited_time",
-      "wall_seconds",     "particle_count",   "power_input",    "energy_balance_error",
-      "max_overlap_ratio", "key",             "continued_from", "error"};
+      "rms_displacement",  "rms_ci_low",     "rms_ci_high",  "rms_ci_rel",
+      "warmup_time",       "blocks_used",    "starts",       "multistable",
+      "max_displacement",  "converged",      "excited_time", "wall_seconds",
+      "particle_count",    "power_input",    "energy_balance_error",
+      "max_overlap_ratio", "key",            "continued_from", "error"};
   std::ostringstream out;
   out << "curve,direction,role";
   for (const std::string& k : swept) out << "," << k;

@@ -29,6 +29,8 @@ PeakSearchResult findPeak(std::span<const double> coarse, double tolerance,
       points.begin());
   result.frequency = points[best].first;
   result.value = points[best].second;
+  result.bracketLow = points[best == 0 ? 0 : best - 1].first;
+  result.bracketHigh = points[std::min(best + 1, points.size() - 1)].first;
   if (best == 0 || best + 1 == points.size()) return result;
   result.bracketed = true;
 
@@ -51,6 +53,8 @@ PeakSearchResult findPeak(std::span<const double> coarse, double tolerance,
   }
   result.frequency = middle;
   result.value = atMiddle;
+  result.bracketLow = low;
+  result.bracketHigh = high;
   return result;
 }
 

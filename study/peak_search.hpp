@@ -11,6 +11,9 @@ struct PeakSearchResult {
   double frequency = 0.0;  // Hz, of the largest value evaluated
   double value = 0.0;
   bool bracketed = false;  // false: the coarse maximum is at an end of the range, not refined
+  // Hz, where the maximum lies: the search's last bracket; unbracketed, the coarse
+  // neighbours of the end it lies at.
+  double bracketLow = 0.0, bracketHigh = 0.0;
   int evaluations = 0;
 };
 

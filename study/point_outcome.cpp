@@ -1,5 +1,7 @@
 #include "point_outcome.hpp"
 
+#include <algorithm>
+
 namespace granudamp {
 
 using nlohmann::json;
@@ -14,6 +16,15 @@ PointOutcome measuredOutcome(const SteadyRun& s, const LoadedCase& loaded) {
   o.settleTime = static_cast<double>(r.settleSteps) * r.timeStep;
   o.measurementWindow = {r.window.start, r.window.end};
   o.blockRms = s.blockRms;
+  o.rmsCiLow = r.rmsInterval.low;
+  o.rmsCiHigh = r.rmsInterval.high;
+  o.rmsCiRel = r.rmsInterval.relativeHalfWidth;
+  o.warmupTime = s.warmupTime;
+  o.blocksUsed = r.rmsInterval.blocksUsed;
+  o.batches = r.rmsInterval.batches;
+  o.independentBatches = r.rmsInterval.independentBatches;
+  o.warmupEnded = r.rmsInterval.warmupEnded;
+  o.rigidStart = s.rigidStart;
   o.powerInput = r.powerInput;
   o.energyBalanceError = r.balance.relativeError;
   o.maxOverlapRatio = r.maxOverlapRatio;
@@ -27,10 +38,78 @@ PointOutcome measuredOutcome(const SteadyRun& s, const LoadedCase& loaded) {
   return o;
 }
 
+PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts, double confidence) {
+  if (starts.size() == 1) return starts.front();
+  for (const PointOutcome& o : starts) {
+    if (o.failed()) return o;
+  }
+  PointOutcome pooled = starts.front();
+  std::vector<MeanInterval> intervals;
+  pooled.converged = true;
+  pooled.excitedTime = pooled.settleTime = pooled.wallSeconds = 0.0;
+  pooled.steps = 0;
+  pooled.powerInput = pooled.particleStepsPerSecond = 0.0;
+  const double n = static_cast<double>(starts.size());
+  for (std::size_t j = 0; j < starts.size(); ++j) {
+    const PointOutcome& o = starts[j];
+    MeanInterval& m = intervals.emplace_back();
+    m.mean = o.rmsDisplacement;
+    m.low = o.rmsCiLow;
+    m.high = o.rmsCiHigh;
+    m.batches = o.batches;
+    pooled.startResults.push_back(StartSummary{static_cast<int>(j), o.rmsDisplacement,
+                                               o.rmsCiLow, o.rmsCiHigh, o.batches,
+                                               o.converged, o.excitedTime, o.key});
+    pooled.converged = pooled.converged && o.converged;
+    pooled.excitedTime += o.excitedTime;
+    pooled.settleTime += o.settleTime;
+    pooled.wallSeconds += o.wallSeconds;
+    pooled.steps += o.steps;
+    pooled.powerInput += o.powerInput / n;
+    pooled.particleStepsPerSecond += o.particleStepsPerSecond / n;
+    pooled.maxDisplacement = std::max(pooled.maxDisplacement, o.maxDisplacement);
+    pooled.warmupTime = std::max(pooled.warmupTime, o.warmupTime);
+    pooled.blocksUsed = std::min(pooled.blocksUsed, o.blocksUsed);
+    pooled.batches = std::min(pooled.batches, o.batches);
+    pooled.independentBatches = pooled.independentBatches && o.independentBatches;
+    pooled.warmupEnded = pooled.warmupEnded && o.warmupEnded;
+    pooled.energyBalanceError = std::max(pooled.energyBalanceError, o.energyBalanceError);
+    pooled.maxOverlapRatio = std::max(pooled.maxOverlapRatio, o.maxOverlapRatio);
+    pooled.particlesOutside = std::max(pooled.particlesOutside, o.particlesOutside);
+  }
+  const PooledInterval p = poolStarts(intervals, confidence);
+  pooled.rmsDisplacement = p.mean;
+  pooled.rmsCiLow = p.low;
+  pooled.rmsCiHigh = p.high;
+  pooled.rmsCiRel = p.mean > 0.0 ? 0.5 * (p.high - p.low) / p.mean : 0.0;
+  // Starts still in their transient may disagree for that alone: their hull is the
+  // interval, but only precise starts that disagree show two states.
+  pooled.multistable = p.disagree && pooled.converged;
+  pooled.starts = static_cast<int>(starts.size());
+  return pooled;
+}
+
 PointOutcome failedOutcome(std::string error) {
   PointOutcome o;
   o.error = std::move(error);
   return o;
+}
+
+void to_json(json& j, const StartSummary& s) {
+  j = {{"start", s.start},         {"rms_displacement", s.rms}, {"rms_ci_low", s.low},
+       {"rms_ci_high", s.high},    {"batches", s.batches},      {"converged", s.converged},
+       {"excited_time", s.excitedTime}, {"key", s.key}};
+}
+
+void from_json(const json& j, StartSummary& s) {
+  j.at("start").get_to(s.start);
+  j.at("rms_displacement").get_to(s.rms);
+  j.at("rms_ci_low").get_to(s.low);
+  j.at("rms_ci_high").get_to(s.high);
+  j.at("batches").get_to(s.batches);
+  j.at("converged").get_to(s.converged);
+  j.at("excited_time").get_to(s.excitedTime);
+  j.at("key").get_to(s.key);
 }
 
 void to_json(json& j, const PointOutcome& o) {
@@ -42,6 +121,17 @@ void to_json(json& j, const PointOutcome& o) {
   }
   j = {
       {"rms_displacement", o.rmsDisplacement},
+      {"rms_ci_low", o.rmsCiLow},
+      {"rms_ci_high", o.rmsCiHigh},
+      {"rms_ci_rel", o.rmsCiRel},
+      {"warmup_time", o.warmupTime},
+      {"blocks_used", o.blocksUsed},
+      {"batches", o.batches},
+      {"independent_batches", o.independentBatches},
+      {"warmup_ended", o.warmupEnded},
+      {"rigid_start", o.rigidStart},
+      {"starts", o.starts},
+      {"multistable", o.multistable},
       {"max_displacement", o.maxDisplacement},
       {"converged", o.converged},
       {"excited_time", o.excitedTime},
@@ -61,6 +151,7 @@ void to_json(json& j, const PointOutcome& o) {
       {"key", o.key},
       {"continued_from", continuedFrom},
   };
+  if (!o.startResults.empty()) j["start_results"] = o.startResults;
 }
 
 void from_json(const json& j, PointOutcome& o) {
@@ -73,6 +164,18 @@ void from_json(const json& j, PointOutcome& o) {
     return;
   }
   j.at("rms_displacement").get_to(o.rmsDisplacement);
+  j.at("rms_ci_low").get_to(o.rmsCiLow);
+  j.at("rms_ci_high").get_to(o.rmsCiHigh);
+  j.at("rms_ci_rel").get_to(o.rmsCiRel);
+  j.at("warmup_time").get_to(o.warmupTime);
+  j.at("blocks_used").get_to(o.blocksUsed);
+  j.at("batches").get_to(o.batches);
+  j.at("independent_batches").get_to(o.independentBatches);
+  j.at("warmup_ended").get_to(o.warmupEnded);
+  j.at("rigid_start").get_to(o.rigidStart);
+  j.at("starts").get_to(o.starts);
+  j.at("multistable").get_to(o.multistable);
+  if (j.contains("start_results")) j.at("start_results").get_to(o.startResults);
   j.at("max_displacement").get_to(o.maxDisplacement);
   j.at("converged").get_to(o.converged);
   j.at("excited_time").get_to(o.excitedTime);

@@ -13,10 +13,30 @@
 
 namespace granudamp {
 
+// One start's estimate, kept in a pooled point (report.json's start_results).
+struct StartSummary {
+  int start = 0;  // 0 is the study's own seed; start j runs with particles.seed + j
+  double rms = 0.0, low = 0.0, high = 0.0;  // m
+  int batches = 0;
+  bool converged = false;
+  double excitedTime = 0.0;  // s
+  std::string key;
+};
+
 struct PointOutcome {
   std::optional<std::string> error;  // set: the point failed, nothing below is measured
-  bool converged = false;            // steady by the study's criterion before max_time
-  double rmsDisplacement = 0.0;      // m, the measured window's r.m.s. of X
+  bool converged = false;            // the precision asked for reached before max_time
+  double rmsDisplacement = 0.0;      // m, the estimate: over the blocks after the warm-up
+  double rmsCiLow = 0.0, rmsCiHigh = 0.0;  // m, its confidence interval
+  double rmsCiRel = 0.0;             // half-width over the estimate
+  double warmupTime = 0.0;           // s of excitation deleted as transient
+  int blocksUsed = 0, batches = 0;   // blocks in the estimate; batches of its interval
+  bool independentBatches = false;   // the batch means passed the lag-1 test
+  bool warmupEnded = false;          // MSER's cut lies before the cap: the transient is over
+  bool rigidStart = false;           // the primary started on the rigid system's steady state
+  int starts = 1;                    // independent starts pooled
+  bool multistable = false;          // two precise starts' intervals are disjoint
+  std::vector<StartSummary> startResults;  // each start, when more than one is pooled
   double maxDisplacement = 0.0;      // m
   double excitedTime = 0.0;          // s of excitation run
   double settleTime = 0.0;           // s of settling before it
@@ -40,9 +60,15 @@ struct PointOutcome {
 
 // A finished steady-state run of a point.
 PointOutcome measuredOutcome(const SteadyRun& run, const LoadedCase& loaded);
+// The starts of one point pooled (output_analysis.hpp's poolStarts): the estimate is the
+// mean of theirs, times and steps add up, the worst of each check is kept, converged only if
+// every start reached its precision. A failed start fails the point. One start: itself.
+PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts, double confidence);
 // A point that could not be run (an unstable simulation, particles that do not fit).
 PointOutcome failedOutcome(std::string error);
 
+void to_json(nlohmann::json& j, const StartSummary& s);
+void from_json(const nlohmann::json& j, StartSummary& s);
 // A failed point keeps only error, converged, key and continued_from, as it always has.
 void to_json(nlohmann::json& j, const PointOutcome& o);
 // Throws nlohmann::json::exception when a measured point lacks a field.

@@ -22,6 +22,7 @@ struct Job {
   SweepDirection direction = SweepDirection::Up;
   std::vector<double> xs;  // frequency response: frequencies in run order; peak: one x
   double cost = 0.0;       // for scheduling only: particles times points
+  int start = 0;           // frequency response: which start; a peak search runs them all
 };
 
 struct JobResult {
@@ -73,7 +74,11 @@ class StudyExecution {
 
  private:
   struct ChainLink;
-  ChainLink evaluate(StudyPointRecord& record, ChainLink start);
+  // Runs one start of a point, or reuses it; nullopt: a start after the first of a scene
+  // without particles, which is deterministic and needs one.
+  std::optional<ChainLink> evaluate(StudyPointRecord& record, ChainLink start);
+  JobResult runSweep(const Job& job);
+  JobResult runPeakSearch(const Job& job);
   std::string describe(const StudyPointRecord& r) const;
 
   const StudyPlan& plan_;
@@ -87,8 +92,9 @@ std::vector<Job> planJobs(const StudyPlan& plan);
 std::vector<int> jobOrder(const std::vector<Job>& jobs);
 // Points expected (peak searches may take a few more or fewer), for the progress log.
 int expectedPoints(const StudyPlan& plan);
-// The jobs' results in job order, which is the plan's order; failed points listed; each
-// rank's load (ranks: rank, host and threads filled in) summed from the jobs it ran.
+// The jobs' results in job order, which is the plan's order, the starts of each point pooled
+// into one record; failed points listed; each rank's load (ranks: rank, host and threads
+// filled in) summed from the jobs it ran.
 StudyOutcome assembleOutcome(const StudyPlan& plan, std::vector<JobResult> results,
                              const DirectoryStore& store, std::vector<RankLoad> ranks,
                              std::chrono::steady_clock::time_point begin);

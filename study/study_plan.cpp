@@ -357,10 +357,19 @@ void readSteadyState(const json& document, StudyPlan& plan, Validator& v) {
   if (!s || !v.checkIsObject("steady_state", *s)) return;
   SteadyStateSettings& ss = plan.steadyState;
   for (const auto& [key, value] : s->items()) {
+    if (key == "tolerance") {  // the criterion before intervals (issue 15)
+      v.fail("steady_state.tolerance",
+             "no longer a key: a point now stops when its confidence interval is narrow "
+             "enough; set steady_state.precision (relative half-width, e.g. 0.03) instead");
+      continue;
+    }
     if (!v.checkMember("steady_state", key, value)) continue;
     if (key == "block_periods") ss.blockPeriods = value.get<int>();
     if (key == "blocks") ss.blocks = value.get<int>();
-    if (key == "tolerance") ss.tolerance = value;
+    if (key == "precision") ss.precision = value;
+    if (key == "confidence") ss.confidence = value;
+    if (key == "starts") ss.starts = value.get<int>();
+    if (key == "rigid_start") ss.rigidStart = value.get<bool>();
     if (key == "max_time") ss.maxTime = value;
   }
 }
@@ -414,9 +423,9 @@ void fillResolved(StudyPlan& plan, const std::string& baseName) {
   r["continuation"] = {
       {"enabled", plan.continuation},
       {"direction", plan.directions.size() == 2 ? "both" : directionName(plan.directions[0])}};
-  r["steady_state"] = {{"block_periods", ss.blockPeriods},
-                       {"blocks", ss.blocks},
-                       {"tolerance", ss.tolerance},
+  r["steady_state"] = {{"block_periods", ss.blockPeriods}, {"blocks", ss.blocks},
+                       {"precision", ss.precision},         {"confidence", ss.confidence},
+                       {"starts", ss.starts},               {"rigid_start", ss.rigidStart},
                        {"max_time", ss.maxTime}};
   if (peak) {
     r["frequency"] = {{"values", plan.frequency.coarse}, {"tolerance", plan.frequency.tolerance}};

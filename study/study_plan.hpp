@@ -45,7 +45,7 @@ struct StudyPlan {
 
 // True when the document is a study (it names a kind) rather than a case.
 bool isStudyDocument(const nlohmann::json& document);
-// True when a dotted --set path names a study key (fidelity, steady_state.tolerance, ...)
+// True when a dotted --set path names a study key (fidelity, steady_state.precision, ...)
 // rather than a case key.
 bool isStudyKey(const std::string& path);
 

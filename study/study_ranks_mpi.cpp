@@ -26,10 +26,11 @@ using nlohmann::json;
 
 // What a job's result is made of, for the messages (found by ADL in this namespace).
 NLOHMANN_JSON_SERIALIZE_ENUM(SweepDirection, {{SweepDirection::Up, "up"}, {SweepDirection::Down, "down"}})
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPointRecord, curve, direction, role, x, frequency, outcome,
-                                   reused)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPeak, curve, direction, x, found, frequency, rms, bracketed,
-                                   converged, evaluations)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPointRecord, curve, direction, role, x, frequency, start,
+                                   outcome, reused)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPeak, curve, direction, x, found, frequency, rms,
+                                   frequencyLow, frequencyHigh, rmsCiLow, rmsCiHigh, bracketed,
+                                   converged, multistable, evaluations)
 
 namespace {
 

@@ -34,10 +34,19 @@ std::string contentKey(const json& identity) {
   return hex;
 }
 
+SteadyStateSettings perStartSettings(const SteadyStateSettings& study, int starts) {
+  SteadyStateSettings one = study;
+  one.precision = std::min(0.5, study.precision * std::sqrt(static_cast<double>(starts)));
+  one.starts = 1;
+  return one;
+}
+
 std::string pointKey(const json& resolvedCase, const SteadyStateSettings& s,
                      const std::string& startKey) {
   return contentKey({{"case", resolvedCase},
-                     {"steady_state", {s.blockPeriods, s.blocks, s.tolerance, s.maxTime}},
+                     {"steady_state",
+                      {s.blockPeriods, s.blocks, s.precision, s.confidence, s.maxTime,
+                       s.rigidStart}},
                      {"start", startKey}});
 }
 
@@ -94,53 +103,72 @@ StudyExecution::StudyExecution(const StudyPlan& plan, PointStore& store, long st
 
 JobResult StudyExecution::runJob(const Job& job) {
   const auto begin = std::chrono::steady_clock::now();
+  JobResult result =
+      plan_.kind == StudyKind::FrequencyResponse ? runSweep(job) : runPeakSearch(job);
+  result.busySeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return result;
+}
+
+JobResult StudyExecution::runSweep(const Job& job) {
+  JobResult result;
+  ChainLink link;
+  for (const double f : job.xs) {
+    StudyPointRecord& r = result.points.emplace_back();
+    r.curve = job.curve;
+    r.direction = job.direction;
+    r.role = "sweep";
+    r.x = r.frequency = f;
+    r.start = job.start;
+    std::optional<ChainLink> next = evaluate(r, plan_.continuation ? link : ChainLink{});
+    if (!next) {
+      result.points.pop_back();
+      continue;
+    }
+    link = std::move(*next);
+  }
+  return result;
+}
+
+JobResult StudyExecution::runPeakSearch(const Job& job) {
   JobResult result;
   std::vector<StudyPointRecord>& records = result.points;
-  const auto finish = [&] {
-    result.busySeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    return std::move(result);
-  };
-  if (plan_.kind == StudyKind::FrequencyResponse) {
-    ChainLink link;
-    for (const double f : job.xs) {
-      StudyPointRecord& r = records.emplace_back();
-      r.curve = job.curve;
-      r.direction = job.direction;
-      r.role = "sweep";
-      r.x = r.frequency = f;
-      link = evaluate(r, plan_.continuation ? link : ChainLink{});
-    }
-    return finish();
-  }
   std::vector<double> coarse = plan_.frequency.coarse;
   if (job.direction == SweepDirection::Down) std::reverse(coarse.begin(), coarse.end());
-  std::vector<std::pair<double, ChainLink>> evaluated;  // frequency, its end state
+  // Each start keeps its own chain: frequency -> its end state there.
+  std::vector<std::vector<std::pair<double, ChainLink>>> evaluated(plan_.steadyState.starts);
+  std::vector<std::pair<double, PointOutcome>> pooled;  // frequency, its starts pooled
   bool failed = false;
   const auto response = [&](double f) {
     if (failed) return 0.0;  // the search is already void; run nothing more
-    StudyPointRecord& r = records.emplace_back();
-    r.curve = job.curve;
-    r.direction = job.direction;
-    r.role = evaluated.size() < coarse.size() ? "coarse" : "refine";
-    r.x = job.xs.front();
-    r.frequency = f;
-    // Continue from the nearest frequency done so far (the previous one in the sweep).
-    ChainLink start;
-    if (plan_.continuation && !evaluated.empty()) {
-      const auto nearest = std::min_element(
-          evaluated.begin(), evaluated.end(), [f](const auto& a, const auto& b) {
-            return std::abs(a.first - f) < std::abs(b.first - f);
-          });
-      start = nearest->second;
+    const std::string role = pooled.size() < coarse.size() ? "coarse" : "refine";
+    std::vector<PointOutcome> starts;
+    for (int j = 0; j < plan_.steadyState.starts && !failed; ++j) {
+      StudyPointRecord r;
+      r.curve = job.curve;
+      r.direction = job.direction;
+      r.role = role;
+      r.x = job.xs.front();
+      r.frequency = f;
+      r.start = j;
+      // Continue from the nearest frequency this start has done (the previous one).
+      ChainLink from;
+      if (plan_.continuation && !evaluated[j].empty()) {
+        from = std::min_element(evaluated[j].begin(), evaluated[j].end(),
+                                [f](const auto& a, const auto& b) {
+                                  return std::abs(a.first - f) < std::abs(b.first - f);
+                                })->second;
+      }
+      std::optional<ChainLink> end = evaluate(r, from);
+      if (!end) break;
+      failed = r.outcome.failed();
+      evaluated[j].emplace_back(f, std::move(*end));
+      starts.push_back(r.outcome);
+      records.push_back(std::move(r));
     }
-    ChainLink end = evaluate(r, start);
-    if (r.outcome.failed()) {
-      failed = true;
-      return 0.0;
-    }
-    evaluated.emplace_back(f, std::move(end));
-    return r.outcome.rmsDisplacement;
+    if (failed) return 0.0;
+    pooled.emplace_back(f, pooledOutcome(starts, plan_.steadyState.confidence));
+    return pooled.back().second.rmsDisplacement;
   };
   const PeakSearchResult found = findPeak(coarse, plan_.frequency.tolerance, response);
   StudyPeak& peak = result.peaks.emplace_back();
@@ -149,23 +177,41 @@ JobResult StudyExecution::runJob(const Job& job) {
   peak.x = job.xs.front();
   peak.found = !failed;
   peak.frequency = found.frequency;
+  peak.frequencyLow = found.bracketLow;
+  peak.frequencyHigh = found.bracketHigh;
   peak.rms = found.value;
   peak.bracketed = found.bracketed;
   peak.evaluations = found.evaluations;
-  for (const StudyPointRecord& r : records) {
-    if (!failed && r.frequency == found.frequency) peak.converged = r.outcome.converged;
+  for (const auto& [f, o] : pooled) {
+    if (failed || f != found.frequency) continue;
+    peak.converged = o.converged;
+    peak.rmsCiLow = o.rmsCiLow;
+    peak.rmsCiHigh = o.rmsCiHigh;
+    peak.multistable = o.multistable;
   }
-  return finish();
+  return result;
 }
 
-// Runs one point (or reuses its file) and returns where the next point may start.
-StudyExecution::ChainLink StudyExecution::evaluate(StudyPointRecord& record, ChainLink start) {
+// Runs one start of a point (or reuses its file) and returns where the next point may start.
+std::optional<StudyExecution::ChainLink> StudyExecution::evaluate(StudyPointRecord& record,
+                                                                  ChainLink start) {
   const StudyCurve& curve = plan_.curves[record.curve];
-  const LoadedCase loaded = resolveCase(pointCase(plan_, curve, record.x, record.frequency),
-                                        plan_.source + " (curve '" + curve.label + "')");
-  // Without particles the closed-form steady state is a better start than any neighbour.
-  if (startsOnClosedForm(loaded.scene)) start = ChainLink{};
-  const std::string key = pointKey(loaded.resolved, plan_.steadyState, start.key);
+  json document = pointCase(plan_, curve, record.x, record.frequency);
+  if (record.start > 0) {
+    json& particles = document["particles"];
+    particles["seed"] = particles.value("seed", 1) + record.start;
+  }
+  const LoadedCase loaded =
+      resolveCase(document, plan_.source + " (curve '" + curve.label + "')");
+  // Without particles the closed-form steady state is a better start than any neighbour,
+  // and the run is deterministic: one start is all there is.
+  if (startsOnClosedForm(loaded.scene)) {
+    if (record.start > 0) return std::nullopt;
+    start = ChainLink{};
+  }
+  const SteadyStateSettings settings = perStartSettings(
+      plan_.steadyState, loaded.derived.particleCount > 0 ? plan_.steadyState.starts : 1);
+  const std::string key = pointKey(loaded.resolved, settings, start.key);
   if (std::optional<PointOutcome> cached = store_.finished(key)) {
     record.outcome = std::move(*cached);
     record.reused = true;
@@ -179,8 +225,8 @@ StudyExecution::ChainLink StudyExecution::evaluate(StudyPointRecord& record, Cha
   ChainLink next;
   std::vector<unsigned char> endBytes;
   try {
-    const SteadyRun run = runSteadyState(loaded.scene, plan_.steadyState,
-                                         start.state ? &*start.state : nullptr);
+    const SteadyRun run =
+        runSteadyState(loaded.scene, settings, start.state ? &*start.state : nullptr);
     outcome = measuredOutcome(run, loaded);
     endBytes = run.end.toBytes();
     next = ChainLink{key, run.end};
@@ -203,14 +249,16 @@ StudyExecution::ChainLink StudyExecution::evaluate(StudyPointRecord& record, Cha
 std::string StudyExecution::describe(const StudyPointRecord& r) const {
   std::string text = "'" + plan_.curves[r.curve].label + "'";
   if (plan_.directions.size() > 1) text += std::string(" ") + directionName(r.direction);
+  if (plan_.steadyState.starts > 1) text += " start " + std::to_string(r.start + 1);
   if (plan_.kind == StudyKind::PeakOverFrequency) {
     text += ", " + plan_.xKey + " = " + formatValue(r.x, 4);
   }
   text += ", f = " + formatValue(r.frequency, 5) + " Hz: ";
   const PointOutcome& o = r.outcome;
   if (o.failed()) return text + "FAILED: " + *o.error;
-  text += "rms " + formatValue(1e3 * o.rmsDisplacement, 4) + " mm, " +
-          (o.converged ? "steady after " : "NOT steady after ") +
+  text += "rms " + formatValue(1e3 * o.rmsDisplacement, 4) + " mm +- " +
+          formatFixed(100.0 * o.rmsCiRel, 1) + "%, " +
+          (o.converged ? "precise after " : "NOT precise after ") +
           formatValue(o.excitedTime, 3) + " s (" + formatValue(o.wallSeconds, 3) + " s wall)";
   return text;
 }
@@ -224,17 +272,24 @@ std::vector<Job> planJobs(const StudyPlan& plan) {
                                                             : plan.xValues.front()),
         plan.source);
     const double particles = 10.0 + first.derived.particleCount;
+    // A curve without particles is deterministic: one start.
+    const int starts = first.derived.particleCount > 0 ? plan.steadyState.starts : 1;
     for (const SweepDirection d : plan.directions) {
       std::vector<double> xs = plan.xValues;
       if (d == SweepDirection::Down) std::reverse(xs.begin(), xs.end());
       if (plan.kind == StudyKind::PeakOverFrequency) {
-        for (const double x : xs) {
-          jobs.push_back(Job{c, d, {x}, particles * static_cast<double>(plan.frequency.coarse.size())});
+        const double cost = particles * static_cast<double>(plan.frequency.coarse.size() *
+                                                            plan.steadyState.starts);
+        for (const double x : xs) jobs.push_back(Job{c, d, {x}, cost});
+        continue;
+      }
+      // The starts of a sweep are chains of their own, run side by side.
+      for (int j = 0; j < starts; ++j) {
+        if (plan.continuation) {
+          jobs.push_back(Job{c, d, xs, particles * static_cast<double>(xs.size()), j});
+        } else {
+          for (const double f : xs) jobs.push_back(Job{c, d, {f}, particles, j});
         }
-      } else if (plan.continuation) {
-        jobs.push_back(Job{c, d, xs, particles * static_cast<double>(xs.size())});
-      } else {
-        for (const double f : xs) jobs.push_back(Job{c, d, {f}, particles});
       }
     }
   }
@@ -251,7 +306,8 @@ int expectedPoints(const StudyPlan& plan) {
                      (plan.frequency.coarse.back() - plan.frequency.coarse.front()) * 2.0 /
                          static_cast<double>(plan.frequency.coarse.size() - 1),
                      plan.frequency.tolerance));
-  return perCurve * static_cast<int>(plan.curves.size() * plan.directions.size());
+  return perCurve * static_cast<int>(plan.curves.size() * plan.directions.size()) *
+         plan.steadyState.starts;
 }
 
 std::vector<int> jobOrder(const std::vector<Job>& jobs) {
@@ -266,20 +322,41 @@ StudyOutcome assembleOutcome(const StudyPlan& plan, std::vector<JobResult> resul
                              const DirectoryStore& store, std::vector<RankLoad> ranks,
                              std::chrono::steady_clock::time_point begin) {
   StudyOutcome outcome;
+  // The starts of each point, in start order, by where the point's first start was seen.
+  std::vector<std::vector<StudyPointRecord>> starts;
   for (JobResult& job : results) {
     RankLoad& load = ranks.at(job.rank);
     ++load.jobs;
     load.points += static_cast<int>(job.points.size());
     load.busySeconds += job.busySeconds;
     for (StudyPointRecord& r : job.points) {
-      if (r.outcome.failed()) {
-        outcome.failures.push_back("curve '" + plan.curves[r.curve].label + "', " +
-                                   plan.xKey + " = " + formatValue(r.x) + ", f = " +
-                                   formatValue(r.frequency) + " Hz: " + *r.outcome.error);
-      }
-      outcome.points.push_back(std::move(r));
+      const auto same = std::find_if(starts.begin(), starts.end(), [&](const auto& point) {
+        const StudyPointRecord& p = point.front();
+        return p.curve == r.curve && p.direction == r.direction && p.x == r.x &&
+               p.frequency == r.frequency;
+      });
+      (same == starts.end() ? starts.emplace_back() : *same).push_back(std::move(r));
     }
     for (const StudyPeak& p : job.peaks) outcome.peaks.push_back(p);
+  }
+  for (std::vector<StudyPointRecord>& point : starts) {
+    std::sort(point.begin(), point.end(),
+              [](const auto& a, const auto& b) { return a.start < b.start; });
+    std::vector<PointOutcome> outcomes;
+    bool reused = true;
+    for (const StudyPointRecord& r : point) {
+      outcomes.push_back(r.outcome);
+      reused = reused && r.reused;
+    }
+    StudyPointRecord& r = outcome.points.emplace_back(std::move(point.front()));
+    r.start = 0;
+    r.reused = reused;
+    r.outcome = pooledOutcome(outcomes, plan.steadyState.confidence);
+    if (r.outcome.failed()) {
+      outcome.failures.push_back("curve '" + plan.curves[r.curve].label + "', " + plan.xKey +
+                                 " = " + formatValue(r.x) + ", f = " +
+                                 formatValue(r.frequency) + " Hz: " + *r.outcome.error);
+    }
   }
   outcome.ran = store.ran();
   outcome.reused = store.reused();

@@ -29,6 +29,7 @@ struct StudyPointRecord {
   SweepDirection direction = SweepDirection::Up;
   std::string role;  // "sweep", "coarse" or "refine"
   double x = 0.0, frequency = 0.0;
+  int start = 0;     // a job's record: which start; the outcome's: 0, its starts pooled
   PointOutcome outcome;
   bool reused = false;
 };
@@ -39,7 +40,9 @@ struct StudyPeak {  // peak studies: one per curve, direction and x
   double x = 0.0;
   bool found = false;  // false when a point of the search failed
   double frequency = 0.0, rms = 0.0;
-  bool bracketed = false, converged = false;
+  double frequencyLow = 0.0, frequencyHigh = 0.0;  // Hz, the search's last bracket
+  double rmsCiLow = 0.0, rmsCiHigh = 0.0;          // m, the peak point's interval
+  bool bracketed = false, converged = false, multistable = false;
   int evaluations = 0;
 };
 
@@ -61,6 +64,9 @@ struct StudyOutcome {
 
 // A 16-hex-digit FNV-1a hash of a JSON value with the code version added (cache file names).
 std::string contentKey(const nlohmann::json& identity);
+// The steady-state settings one start runs with: with S starts pooled, each stops at
+// precision * sqrt(S), so the pooled interval is about the precision asked for.
+SteadyStateSettings perStartSettings(const SteadyStateSettings& study, int starts);
 // A 16-hex-digit FNV-1a hash of everything a point's result depends on.
 std::string pointKey(const nlohmann::json& resolvedCase, const SteadyStateSettings& settings,
                      const std::string& startKey);

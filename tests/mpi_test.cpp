@@ -61,7 +61,8 @@ TEST_F(Cli, StudyOnThreeRanksWritesWhatOneProcessWrites) {
       granudamp("study " + study + " --jobs 1 --out " + (dir_ / "three").string(), "", ranks(3));
   ASSERT_EQ(three.exitCode, 0) << three.err;
   EXPECT_NE(three.err.find("3 ranks x 1 jobs"), std::string::npos) << three.err;
-  EXPECT_NE(three.out.find("6 points (6 run, 0 cached)"), std::string::npos) << three.out;
+  // Two starts a point: twelve runs.
+  EXPECT_NE(three.out.find("6 points (12 run, 0 cached)"), std::string::npos) << three.out;
 
   const json a = readJson(dir_ / "one" / "report.json");
   const json b = readJson(dir_ / "three" / "report.json");
@@ -84,10 +85,10 @@ TEST_F(Cli, StudyOnThreeRanksWritesWhatOneProcessWrites) {
     jobs += load[r]["jobs"].get<int>();
     points += load[r]["points"].get<int>();
   }
-  EXPECT_EQ(jobs, 6);
-  EXPECT_EQ(points, 6);
+  EXPECT_EQ(jobs, 12);    // a point's starts are jobs of their own without continuation
+  EXPECT_EQ(points, 12);  // runs: each start of each point
   ASSERT_EQ(a["summary"]["ranks"].size(), 1u);
-  EXPECT_EQ(a["summary"]["ranks"][0]["points"], 6);
+  EXPECT_EQ(a["summary"]["ranks"][0]["points"], 12);
 }
 
 TEST_F(Cli, PeakStudyOnThreeRanksWritesWhatOneProcessWrites) {
@@ -174,11 +175,11 @@ TEST_F(Cli, KilledJobResumesOnAnotherNumberOfRanks) {
     EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos);  // nothing half-written
   }
   EXPECT_GE(finished, 2);
-  EXPECT_LT(finished, 6);
+  EXPECT_LT(finished, 12);  // of 6 points x 2 starts
 
   const Outcome resumed = granudamp("study " + study + " --jobs 1 --out " + out, "", ranks(2));
   ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
-  EXPECT_NE(resumed.out.find("6 points (" + std::to_string(6 - finished) + " run, " +
+  EXPECT_NE(resumed.out.find("6 points (" + std::to_string(12 - finished) + " run, " +
                              std::to_string(finished) + " cached)"),
             std::string::npos)
       << resumed.out;

@@ -67,7 +67,8 @@ TEST_F(Cli, KilledStudyResumesRunningOnlyTheMissingPoints) {
 
   const Outcome resumed = granudamp("study " + study + " --out " + out);
   ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
-  EXPECT_NE(resumed.out.find("3 points (1 run, 2 cached)"), std::string::npos) << resumed.out;
+  // Two starts a point, each a chain: 6 runs, of which the kill left 2.
+  EXPECT_NE(resumed.out.find("3 points (4 run, 2 cached)"), std::string::npos) << resumed.out;
   const Outcome whole = granudamp("study " + study + " --out " + (dir_ / "whole").string());
   ASSERT_EQ(whole.exitCode, 0);
   const json a = readJson(fs::path(out) / "report.json");
@@ -76,14 +77,14 @@ TEST_F(Cli, KilledStudyResumesRunningOnlyTheMissingPoints) {
   EXPECT_EQ(a["curves"], b["curves"]);
 
   // A changed input invalidates only what depends on it: a fourth frequency at the end of
-  // the chain runs alone; a changed tolerance runs everything again.
+  // the chain runs alone; a changed precision runs everything again.
   const Outcome extended =
       granudamp("study " + study + " --set x.values=[10.5,11.0,11.5,12.0] --out " + out);
   ASSERT_EQ(extended.exitCode, 0) << extended.err;
-  EXPECT_NE(extended.out.find("4 points (1 run, 3 cached)"), std::string::npos) << extended.out;
+  EXPECT_NE(extended.out.find("4 points (2 run, 6 cached)"), std::string::npos) << extended.out;
   const Outcome retuned =
-      granudamp("study " + study + " --set steady_state.tolerance=0.05 --out " + out);
-  EXPECT_NE(retuned.out.find("3 points (3 run, 0 cached)"), std::string::npos) << retuned.out;
+      granudamp("study " + study + " --set steady_state.precision=0.2 --out " + out);
+  EXPECT_NE(retuned.out.find("3 points (6 run, 0 cached)"), std::string::npos) << retuned.out;
 }
 
 TEST_F(Cli, PeakStudyRefinesAroundTheCoarseMaximum) {

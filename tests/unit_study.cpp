@@ -5,9 +5,12 @@
 #include <cmath>
 #include <complex>
 #include <functional>
+#include <numeric>
+#include <random>
 #include <vector>
 
 #include "bench_ladders.hpp"
+#include "output_analysis.hpp"
 #include "peak_search.hpp"
 #include "scene_builders.hpp"
 #include "steady_state.hpp"
@@ -20,95 +23,137 @@ constexpr double kFrequency = 10.0;  // Hz, of the synthetic signals
 constexpr double kDt = 1.0e-4;       // s
 
 struct Verdict {
-  int blocks = 0;        // blocks seen when the criterion first held (or the maximum)
+  int blocks = 0;        // blocks seen when the rule first held (or the maximum)
   bool converged = false;
-  double rms = 0.0;      // over the last `settings.blocks` blocks, as a study measures
+  RmsEstimate estimate;  // over the blocks after the warm-up, as a study measures
+  std::vector<double> meanSquares;  // every block's
 };
 
-// Samples x(t) block by block, as runSteadyState does, until the criterion holds.
+// Samples x(t) block by block, as runSteadyState does, until the precision is reached.
 Verdict judge(const std::function<double(double)>& x, const SteadyStateSettings& settings,
               int maxBlocks) {
   const long blockSteps = std::lround(settings.blockPeriods / kFrequency / kDt);
-  std::vector<double> rms, squares;
   Verdict v;
-  for (int b = 0; b < maxBlocks; ++b) {
+  std::vector<double>& meanSquares = v.meanSquares;
+  for (int b = 0; b < maxBlocks && !v.converged; ++b) {
     double sum = 0.0;
     for (long s = 1; s <= blockSteps; ++s) {
       const double value = x(static_cast<double>(b * blockSteps + s) * kDt);
       sum += value * value;
     }
-    squares.push_back(sum);
-    rms.push_back(std::sqrt(sum / static_cast<double>(blockSteps)));
+    meanSquares.push_back(sum / static_cast<double>(blockSteps));
     v.blocks = b + 1;
-    if (isPeriodic(rms, settings)) {
-      v.converged = true;
-      break;
-    }
+    if (v.blocks < settings.blocks) continue;
+    v.estimate = estimateRms(meanSquares, settings.confidence, true);
+    v.converged = precisionReached(v.estimate, settings);
   }
-  double sum = 0.0;
-  const int k = std::min<int>(settings.blocks, v.blocks);
-  for (int b = v.blocks - k; b < v.blocks; ++b) sum += squares[b];
-  v.rms = std::sqrt(sum / static_cast<double>(k * blockSteps));
   return v;
 }
 
 SteadyStateSettings criterion() {
   SteadyStateSettings s;
-  s.blockPeriods = 5;
-  s.blocks = 3;
-  s.tolerance = 0.01;
+  s.blockPeriods = 1;
+  s.blocks = 10;
+  s.precision = 0.01;
   return s;
 }
 
 const double kOmega = 2.0 * M_PI * kFrequency;
 
-TEST(SteadyState, PureSineConvergesAfterTheRequiredBlocks) {
+TEST(SteadyState, PureSineStopsAtTheFewestBlocks) {
   const Verdict v = judge([](double t) { return std::sin(kOmega * t); }, criterion(), 100);
   EXPECT_TRUE(v.converged);
-  EXPECT_EQ(v.blocks, 6);  // the recent 3 and the 3 before them
-  EXPECT_NEAR(v.rms, std::sqrt(0.5), 1e-9);
+  EXPECT_EQ(v.blocks, 10);
+  EXPECT_EQ(v.estimate.blocksDeleted, 0);
+  EXPECT_NEAR(v.estimate.rms, std::sqrt(0.5), 1e-9);
+  EXPECT_LT(v.estimate.relativeHalfWidth, 1e-6);
 }
 
-TEST(SteadyState, SlowDecayIsWaitedOut) {
-  // A transient with a 5 s decay time (Table 1's bare 2M/c): it changes the block r.m.s. by
-  // under 1% per block long before it has died out. Agreement of the last three blocks
-  // alone stops after 4 blocks, 8.7% high; this criterion waits 12 blocks and ends 1.7%
-  // high, the tail of a decay its three windows cannot resolve better (docs/studies.md).
-  const double tau = 5.0;
-  const auto x = [tau](double t) {
-    return std::sin(kOmega * t) + 0.5 * std::exp(-t / tau) * std::sin(2.37 * kOmega * t);
+TEST(SteadyState, SlowDecayIsDeletedAsWarmUp) {
+  // A transient with a 2 s decay time on a response whose amplitude scatters by 3% from
+  // period to period (as a bed's does): MSER-5 cuts the transient off and the kept blocks'
+  // interval holds the steady r.m.s. (seeds 1 to 8 all stop within 70 blocks, covered).
+  std::mt19937_64 random(1);
+  std::normal_distribution<double> noise;
+  std::vector<double> amplitude(3000);
+  double meanSquare = 0.0;
+  for (double& a : amplitude) {
+    a = 1.0 + 0.03 * noise(random);
+    meanSquare += 0.5 * a * a / static_cast<double>(amplitude.size());
+  }
+  const double exact = std::sqrt(meanSquare);
+  const double tau = 2.0;
+  const auto x = [&](double t) {
+    const auto period = static_cast<std::size_t>(t * kFrequency);
+    return amplitude[period] * std::sin(kOmega * t) +
+           0.5 * std::exp(-t / tau) * std::sin(2.37 * kOmega * t);
   };
-  const Verdict v = judge(x, criterion(), 1000);
+  const SteadyStateSettings settings = criterion();
+  const Verdict v = judge(x, settings, 2000);
   ASSERT_TRUE(v.converged);
-  EXPECT_GE(v.blocks, 12);
-  EXPECT_NEAR(v.rms / std::sqrt(0.5), 1.0, 2.0 * criterion().tolerance);
+  EXPECT_GE(v.estimate.blocksDeleted, 10);  // a second of transient
+  EXPECT_LE(v.estimate.low, exact);
+  EXPECT_GE(v.estimate.high, exact);
+  // Kept, the first blocks would put the estimate off by more than the precision.
+  const double all = std::sqrt(std::accumulate(v.meanSquares.begin(), v.meanSquares.end(), 0.0) /
+                               static_cast<double>(v.meanSquares.size()));
+  EXPECT_GT(all / exact - 1.0, settings.precision);
 }
 
-TEST(SteadyState, LastingBeatNeverConverges) {
-  // Two tones 0.7 Hz apart: the block r.m.s. swings with the 1.4 s beat.
+TEST(SteadyState, LastingBeatIsAveragedOverWholeBeats) {
+  // Two tones 0.7 Hz apart: the block r.m.s. swings with the 1.4 s beat, 14 blocks long,
+  // so neighbouring blocks are correlated; the batches grow past the beat and the interval
+  // holds the r.m.s. of the two tones, sqrt((1 + 0.09) / 2). Batches of 4 blocks swing
+  // against each other (r1 < 0), so the interval is wider than the error: 1.2% after 3000.
   const auto x = [](double t) {
     return std::sin(kOmega * t) + 0.3 * std::sin(2.0 * M_PI * (kFrequency + 0.7) * t);
   };
-  EXPECT_FALSE(judge(x, criterion(), 60).converged);
+  SteadyStateSettings settings = criterion();
+  settings.precision = 0.05;
+  const Verdict v = judge(x, settings, 3000);
+  ASSERT_TRUE(v.converged);
+  EXPECT_GT(v.estimate.batchSize, 1);
+  EXPECT_GT(v.blocks, 28);  // at least two beats
+  const double exact = std::sqrt(1.09 / 2.0);
+  EXPECT_LE(v.estimate.low, exact);
+  EXPECT_GE(v.estimate.high, exact);
 }
 
-TEST(SteadyState, ChaoticAmplitudeNeverConverges) {
+TEST(SteadyState, ChaoticAmplitudeGetsAnIntervalThatHoldsItsMean) {
   // Each period's amplitude from the logistic map at r = 3.9 (chaotic; r = 4 can round
-  // onto 0 in floating point and stay there).
+  // onto 0 in floating point and stay there): a stationary but aperiodic response. Its
+  // long-run r.m.s. comes from 200,000 periods of the map.
   std::vector<double> amplitude{0.3};
-  for (int n = 0; n < 20000; ++n) {
+  for (int n = 0; n < 200000; ++n) {
     const double a = amplitude.back();
     amplitude.push_back(3.9 * a * (1.0 - a));
   }
+  double meanSquare = 0.0;
+  for (const double a : amplitude) meanSquare += 0.5 * (0.5 + a) * (0.5 + a);
+  const double exact = std::sqrt(meanSquare / static_cast<double>(amplitude.size()));
   const auto x = [&amplitude](double t) {
     const auto period = static_cast<std::size_t>(t * kFrequency);
     return (0.5 + amplitude[period]) * std::sin(kOmega * t);
   };
-  EXPECT_FALSE(judge(x, criterion(), 60).converged);  // 30 s, the paper preset's limit
+  SteadyStateSettings settings = criterion();
+  settings.precision = 0.02;
+  const Verdict v = judge(x, settings, 5000);
+  ASSERT_TRUE(v.converged);
+  EXPECT_GT(v.blocks, 40);  // a chaotic response needs many periods, unlike a sine
+  EXPECT_LE(v.estimate.low, exact);
+  EXPECT_GE(v.estimate.high, exact);
+}
+
+TEST(SteadyState, GrowingResponseNeverStops) {
+  // A response still growing (a transient longer than the run): MSER finds no end to it.
+  const auto x = [](double t) { return (1.0 + t) * std::sin(kOmega * t); };
+  EXPECT_FALSE(judge(x, criterion(), 300).converged);
 }
 
 TEST(SteadyState, AtRestIsSteady) {
-  EXPECT_TRUE(judge([](double) { return 0.0; }, criterion(), 10).converged);
+  const Verdict v = judge([](double) { return 0.0; }, criterion(), 100);
+  EXPECT_TRUE(v.converged);
+  EXPECT_EQ(v.estimate.rms, 0.0);
 }
 
 // The engine: a damper without particles starts on the closed-form steady state of eq. (1)
@@ -118,7 +163,7 @@ TEST(SteadyStateRun, BarePrimaryStartsOnItsSteadyState) {
     Scene scene = testing::table1Scene(0);
     scene.excitation.frequency = f;
     SteadyStateSettings settings = criterion();
-    settings.tolerance = 1e-4;
+    settings.precision = 1e-4;
     const SteadyRun run = runSteadyState(scene, settings);
     const PrimarySystem& p = scene.primary;
     const double w = 2.0 * M_PI * f;
@@ -127,33 +172,69 @@ TEST(SteadyStateRun, BarePrimaryStartsOnItsSteadyState) {
                                       std::complex<double>(p.stiffness - p.mass * w * w,
                                                            p.damping * w));
     EXPECT_TRUE(run.converged) << f;
-    EXPECT_EQ(run.blockRms.size(), 6u) << f;
+    // The integrator's steady state differs from the closed form in the last digits: near
+    // resonance MSER sees that tiny transient decay (35 blocks at 11.77 Hz), elsewhere it
+    // stops at 10 or 15 blocks.
+    EXPECT_LE(run.blockRms.size(), 40u) << f;
+    EXPECT_LT(run.run.rmsInterval.relativeHalfWidth, 1e-4) << f;
     EXPECT_NEAR(run.run.rmsDisplacement / (amplitude / std::sqrt(2.0)), 1.0, 1e-4) << f;
     EXPECT_LT(run.run.balance.relativeError, 1e-6) << f;
   }
 }
 
-TEST(SteadyStateRun, ContinuingFromASteadyStateNeedsNoTransient) {
+// Below resonance the bed moves with the cavity: started on the rigid system's closed-form
+// steady state (primary plus bed mass) the response is steady from its first blocks; started
+// from rest it carries the primary's free vibration, which decays over 2M/c = 5 s.
+Scene rigidScene() {
   Scene scene = testing::table1Scene(60);
   scene.time.step = 5.0e-6;
   scene.time.settle = 0.2;
-  // Below resonance the response is quiet and periodic; at 12.5 Hz this bed's blocks scatter
-  // by 5% (chaotic), and whether 2% is reached in 6 s turns on rounding.
   scene.excitation.frequency = 9.0;
+  return scene;
+}
+
+SteadyStateSettings rigidSettings() {
   SteadyStateSettings settings;
-  settings.blockPeriods = 4;
-  settings.tolerance = 0.02;
-  settings.maxTime = 6.0;
-  const SteadyRun fresh = runSteadyState(scene, settings);
+  settings.blocks = 10;
+  settings.precision = 0.01;
+  settings.maxTime = 4.0;
+  return settings;
+}
+
+TEST(SteadyStateRun, RigidStartCutsTheTransient) {
+  const Scene scene = rigidScene();
+  ASSERT_TRUE(startsOnRigidSteadyState(scene));
+  const SteadyRun rigid = runSteadyState(scene, rigidSettings());
+  SteadyStateSettings fromRest = rigidSettings();
+  fromRest.rigidStart = false;
+  const SteadyRun rest = runSteadyState(scene, fromRest);
+  EXPECT_TRUE(rigid.rigidStart);
+  EXPECT_FALSE(rest.rigidStart);
+  // From rest the free vibration is still there after 4 s; on the rigid steady state the
+  // run is precise to 1% after 3.3 s, a 1.1 s transient deleted (the bed is not quite rigid:
+  // it slides and rearranges as the cavity starts to move).
+  ASSERT_TRUE(rigid.converged);
+  EXPECT_FALSE(rest.converged);
+  EXPECT_LT(rigid.warmupTime, 1.5);
+  EXPECT_LT(rigid.excitedTime, rest.excitedTime);
+  // Both measure the same steady state.
+  EXPECT_LE(rest.run.rmsInterval.low, rigid.run.rmsInterval.high);
+  EXPECT_GE(rest.run.rmsInterval.high, rigid.run.rmsInterval.low);
+  EXPECT_LT(rigid.run.balance.relativeError, 1e-3);
+  EXPECT_EQ(rigid.run.particlesOutside, 0);
+}
+
+TEST(SteadyStateRun, ContinuingFromASteadyStateNeedsNoSettling) {
+  const Scene scene = rigidScene();
+  const SteadyRun fresh = runSteadyState(scene, rigidSettings());
   ASSERT_TRUE(fresh.converged);
   const ContinuationState handed =
       ContinuationState::fromBytes(fresh.end.toBytes());  // through the file format
-  const SteadyRun continued = runSteadyState(scene, settings, &handed);
+  const SteadyRun continued = runSteadyState(scene, rigidSettings(), &handed);
   EXPECT_TRUE(continued.converged);
   EXPECT_EQ(continued.run.settleSteps, 0);
-  EXPECT_LT(continued.excitedTime, fresh.excitedTime);
-  EXPECT_NEAR(continued.run.rmsDisplacement / fresh.run.rmsDisplacement, 1.0,
-              2.0 * settings.tolerance);
+  EXPECT_LE(continued.run.rmsInterval.low, fresh.run.rmsInterval.high);
+  EXPECT_GE(continued.run.rmsInterval.high, fresh.run.rmsInterval.low);
   EXPECT_EQ(continued.run.particlesOutside, 0);
   EXPECT_LT(continued.run.balance.relativeError, 1e-3);
 }
@@ -166,8 +247,7 @@ TEST(SteadyStateRun, PrescribedCavityContinuesToo) {
   scene.time.step = 5.0e-6;
   scene.time.settle = 0.2;
   SteadyStateSettings settings;
-  settings.blockPeriods = 3;
-  settings.blocks = 2;
+  settings.blocks = 10;
   settings.maxTime = 2.0;
   const SteadyRun first = runSteadyState(scene, settings);
   scene.excitation.frequency = 11.5;
@@ -354,16 +434,43 @@ TEST(StudyFile, UnknownKeyFarFromAnyListsTheKnownOnes) {
   study["steady_state"] = {{"convergence_window", 3}};
   EXPECT_EQ(studyProblems(study),
             "study.json: /steady_state/convergence_window: unknown key; steady_state has "
-            "block_periods, blocks, tolerance, max_time");
+            "block_periods, blocks, precision, confidence, starts, rigid_start, max_time");
 }
 
 TEST(StudyFile, StudyKeysKeepTheirOwnRules) {
   nlohmann::json study = smallStudy();
-  study["steady_state"] = {{"blocks", 2.0}};  // an integer written as one
+  study["steady_state"] = {{"blocks", 20.0}};  // an integer written as one
   study["fidelity"] = "fast";
   EXPECT_EQ(studyProblems(study),
             "study.json: /fidelity: must be \"preview\" or \"paper\", got \"fast\"\n"
-            "study.json: /steady_state/blocks: must be an integer from 2 to 100, got 2.0");
+            "study.json: /steady_state/blocks: must be an integer from 10 to 100000, got 20.0");
+}
+
+TEST(StudyFile, IntervalKeysAreCheckedAndTheOldCriterionIsNamed) {
+  const auto problem = [](const char* key, nlohmann::json value) {
+    nlohmann::json study = smallStudy();
+    study["steady_state"] = {{key, value}};
+    return studyProblems(study);
+  };
+  EXPECT_EQ(problem("precision", 0.0),
+            "study.json: /steady_state/precision: must be a number above 0 and at most 0.5, "
+            "got 0.0");
+  EXPECT_EQ(problem("precision", 0.6),
+            "study.json: /steady_state/precision: must be a number above 0 and at most 0.5, "
+            "got 0.6");
+  EXPECT_EQ(problem("precision", 0.5), "");
+  EXPECT_EQ(problem("confidence", 1.0),
+            "study.json: /steady_state/confidence: must be a number above 0.5 and below 1, "
+            "got 1.0");
+  EXPECT_EQ(problem("confidence", 0.5),
+            "study.json: /steady_state/confidence: must be a number above 0.5 and below 1, "
+            "got 0.5");
+  EXPECT_EQ(problem("starts", 0),
+            "study.json: /steady_state/starts: must be an integer from 1 to 64, got 0");
+  EXPECT_EQ(problem("tolerance", 0.01),
+            "study.json: /steady_state/tolerance: no longer a key: a point now stops when its "
+            "confidence interval is narrow enough; set steady_state.precision (relative "
+            "half-width, e.g. 0.03) instead");
 }
 
 }  // namespace

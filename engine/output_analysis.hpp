@@ -1,0 +1,84 @@
+#pragma once
+// Output analysis of a steady-state run (the textbook recipe for a simulated stationary
+// process): delete the warm-up by MSER, then a confidence interval for the mean by batch
+// means, batches grown until their lag-1 autocorrelation is not significant. The series
+// are per-block values (each already the mean of x^2 over whole excitation periods).
+#include <span>
+#include <vector>
+
+namespace granudamp {
+
+// The confidence level of every interval a run reports unless a study asks for another.
+inline constexpr double kConfidence = 0.95;
+
+// Quantiles: the standard normal's, and Student's t with `dof` degrees of freedom
+// (Hill's expansion, exact forms for 1 and 2; within 1e-3 of tables from 3 on).
+double normalQuantile(double p);
+double studentTQuantile(double p, int dof);
+
+// MSER-m: the number of leading observations to delete, a whole number of batches of m,
+// minimizing sum (Z_i - mean)^2 / (k - d)^2 over the k batch means Z_i kept (White 1997),
+// d in [0, k/2]. Batches of 5 (MSER-5) smooth a period-to-period swing that would hide a
+// slow decay from MSER on single blocks. A minimum at the cap d = k/2 means the transient
+// may not be over: see `warmupEnded`.
+inline constexpr int kMserBatch = 5;
+struct Truncation {
+  int deleted = 0;
+  bool warmupEnded = false;  // the minimum lies in the first half of the series
+};
+Truncation mserTruncation(std::span<const double> series, int batch = kMserBatch);
+
+struct MeanInterval {
+  double mean = 0.0, low = 0.0, high = 0.0;  // the confidence interval of the mean
+  int used = 0;        // observations in the estimate (after the warm-up)
+  int batchSize = 0;   // observations per batch
+  int batches = 0;
+  bool independentBatches = false;  // lag-1 autocorrelation of the batch means not significant
+  // The means of the first and second halves differ by at most twice the half-width (the
+  // standard error of their difference is twice that of the whole): no drift is left.
+  bool stationary = true;
+  double halfWidth() const { return 0.5 * (high - low); }
+};
+
+// Batch means over `series` (warm-up already deleted): batch sizes 1, 2, 4, ... while at
+// least `minBatches` batches remain; the first whose lag-1 autocorrelation r1 is at most
+// z_{0.95} / sqrt(k) (one-sided: positive correlation is what narrows an interval falsely)
+// is used; when none passes, the largest is, with independentBatches false. The interval is
+// mean +- t_{k-1} s / sqrt(k) at `confidence`, s^2 inflated by (1 + r) / (1 - r) for the
+// correlation r left between the batches. Fewer than 2 observations: a zero-width
+// interval at the value, not independent.
+MeanInterval batchMeansInterval(std::span<const double> series, double confidence,
+                                int minBatches = 10);
+
+// Warm-up deletion and the interval together: what a point's estimate is.
+struct SeriesEstimate {
+  Truncation warmup;
+  MeanInterval interval;
+};
+SeriesEstimate estimateMean(std::span<const double> series, double confidence,
+                            int minBatches = 10);
+
+// The r.m.s. of x from per-block mean squares of x (blocks of equal length): the interval
+// of the mean square, its square root (a monotone map keeps the confidence). With
+// `deleteWarmup` the leading blocks MSER names are dropped first.
+struct RmsEstimate {
+  double rms = 0.0, low = 0.0, high = 0.0;  // m
+  double relativeHalfWidth = 0.0;          // (high - low) / 2 / rms; 0 at rest
+  int blocksUsed = 0, blocksDeleted = 0, batchSize = 0, batches = 0;
+  bool independentBatches = false, warmupEnded = true, stationary = true;
+};
+RmsEstimate estimateRms(std::span<const double> blockMeanSquares, double confidence,
+                        bool deleteWarmup, int minBatches = 10);
+
+// Estimates of one quantity from independent starts, pooled: the mean of their means; an
+// interval from their combined standard errors (Welch-Satterthwaite degrees of freedom),
+// widened to hold every start's mean; `disagree` when two starts' own intervals are
+// disjoint, and then the interval spans all the starts' intervals (the value depends on
+// the state the damper sits in, which one run's interval cannot say).
+struct PooledInterval {
+  double mean = 0.0, low = 0.0, high = 0.0;
+  bool disagree = false;
+};
+PooledInterval poolStarts(std::span<const MeanInterval> starts, double confidence);
+
+}  // namespace granudamp

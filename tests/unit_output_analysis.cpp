@@ -1,0 +1,142 @@
+// The output analysis on series whose answers are known: quantiles against tables, the
+// interval's coverage on AR(1) series, MSER on a decay, and the pooling of starts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "output_analysis.hpp"
+
+namespace granudamp {
+namespace {
+
+TEST(Quantiles, MatchTheTables) {
+  EXPECT_NEAR(normalQuantile(0.975), 1.959964, 1e-6);
+  EXPECT_NEAR(normalQuantile(0.95), 1.644854, 1e-6);
+  EXPECT_NEAR(normalQuantile(0.5), 0.0, 1e-12);
+  EXPECT_NEAR(normalQuantile(0.001), -3.090232, 1e-6);
+  // Student's t, two-sided 95%: 12.706, 4.303, 2.571, 2.228, 2.042 (any table).
+  EXPECT_NEAR(studentTQuantile(0.975, 1), 12.7062, 1e-4);
+  EXPECT_NEAR(studentTQuantile(0.975, 2), 4.3027, 1e-4);
+  EXPECT_NEAR(studentTQuantile(0.975, 5), 2.5706, 1e-4);
+  EXPECT_NEAR(studentTQuantile(0.975, 10), 2.2281, 1e-4);
+  EXPECT_NEAR(studentTQuantile(0.975, 30), 2.0423, 1e-4);
+  EXPECT_NEAR(studentTQuantile(0.995, 4), 4.6041, 1e-4);
+  EXPECT_NEAR(studentTQuantile(0.025, 7), -2.3646, 1e-4);
+}
+
+// Fraction of `series` AR(1) series x_i = mean + phi x_{i-1} + e_i (stationary start) whose
+// 95% interval holds the mean.
+double coverage(double phi, int length, int series, unsigned seed) {
+  std::mt19937_64 random(seed);
+  std::normal_distribution<double> noise;
+  const double mean = 10.0;
+  int covered = 0;
+  std::vector<double> x(length);
+  for (int s = 0; s < series; ++s) {
+    double v = noise(random) / std::sqrt(1.0 - phi * phi);
+    for (double& xi : x) {
+      v = phi * v + noise(random);
+      xi = mean + v;
+    }
+    const MeanInterval m = batchMeansInterval(x, 0.95);
+    covered += m.low <= mean && mean <= m.high;
+  }
+  return static_cast<double>(covered) / series;
+}
+
+TEST(BatchMeans, CoversTheMeanOfIndependentSeriesAtTheirLevel) {
+  // 1,000 series: the binomial standard error of a 95% coverage is 0.7%.
+  EXPECT_NEAR(coverage(0.0, 100, 1000, 1), 0.95, 0.02);
+}
+
+TEST(BatchMeans, CoversTheMeanOfCorrelatedSeries) {
+  // Correlated blocks, as a lightly damped response gives: without growing the batches a
+  // phi = 0.8 series is covered some 60% of the time.
+  EXPECT_NEAR(coverage(0.5, 400, 1000, 2), 0.95, 0.02);
+  EXPECT_NEAR(coverage(0.8, 400, 1000, 3), 0.95, 0.025);
+}
+
+TEST(BatchMeans, GrowsBatchesUntilTheyAreIndependent) {
+  std::mt19937_64 random(4);
+  std::normal_distribution<double> noise;
+  std::vector<double> x(800);
+  double v = 0.0;
+  for (double& xi : x) xi = v = 0.9 * v + noise(random);
+  const MeanInterval m = batchMeansInterval(x, 0.95);
+  EXPECT_GE(m.batchSize, 4);  // correlation time (1 + phi) / (1 - phi) = 19
+  EXPECT_TRUE(m.independentBatches);
+  EXPECT_EQ(m.batches, 800 / m.batchSize);
+  // Too short to tell: no batch size passes, and the estimate says so.
+  const MeanInterval shortOne = batchMeansInterval(std::span(x).first(30), 0.95);
+  EXPECT_FALSE(shortOne.independentBatches);
+}
+
+TEST(Mser, DeletesADecayAndNothingOfASteadySeries) {
+  std::mt19937_64 random(5);
+  std::normal_distribution<double> noise;
+  std::vector<double> decay, steady;
+  for (int i = 0; i < 200; ++i) {
+    const double e = 0.05 * noise(random);
+    steady.push_back(1.0 + e);
+    decay.push_back(1.0 + 2.0 * std::exp(-i / 10.0) + e);
+  }
+  const Truncation cut = mserTruncation(decay);
+  EXPECT_TRUE(cut.warmupEnded);
+  // The transient is below the noise after ln(2 / 0.05) * 10 = 37 blocks.
+  EXPECT_GT(cut.deleted, 20);
+  EXPECT_LT(cut.deleted, 60);
+  EXPECT_LT(mserTruncation(steady).deleted, 10);
+  // A series still rising has its best cut at the cap: the warm-up is not over.
+  std::vector<double> rising;
+  for (int i = 0; i < 100; ++i) rising.push_back(1.0 + 0.01 * i);
+  EXPECT_FALSE(mserTruncation(rising).warmupEnded);
+}
+
+MeanInterval interval(double mean, double half, int batches) {
+  MeanInterval m;
+  m.mean = mean;
+  m.low = mean - half;
+  m.high = mean + half;
+  m.batches = batches;
+  return m;
+}
+
+TEST(PoolStarts, AgreeingStartsNarrowTheInterval) {
+  const std::vector<MeanInterval> starts = {interval(1.00, 0.04, 20), interval(1.02, 0.04, 20)};
+  const PooledInterval p = poolStarts(starts, 0.95);
+  EXPECT_FALSE(p.disagree);
+  EXPECT_NEAR(p.mean, 1.01, 1e-12);
+  // Two equal standard errors: the pooled one is 1/sqrt(2) of each (t barely changes).
+  EXPECT_NEAR(0.5 * (p.high - p.low), 0.04 / std::sqrt(2.0), 0.002);
+  EXPECT_LE(p.low, 1.00);
+  EXPECT_GE(p.high, 1.02);
+}
+
+TEST(PoolStarts, DisjointStartsAreFlaggedAndSpanned) {
+  // Two states of one damper (both sweep directions at 11.25 Hz: 5.92 against 4.56 mm).
+  const std::vector<MeanInterval> starts = {interval(5.92, 0.15, 20), interval(4.56, 0.12, 20)};
+  const PooledInterval p = poolStarts(starts, 0.95);
+  EXPECT_TRUE(p.disagree);
+  EXPECT_NEAR(p.low, 4.44, 1e-12);
+  EXPECT_NEAR(p.high, 6.07, 1e-12);
+}
+
+TEST(EstimateRms, IntervalOfTheRootFollowsFromTheMeanSquare) {
+  // Mean squares of a sine of amplitude 2 with a little noise: r.m.s. sqrt(2).
+  std::mt19937_64 random(6);
+  std::normal_distribution<double> noise;
+  std::vector<double> squares;
+  for (int i = 0; i < 100; ++i) squares.push_back(2.0 + 0.02 * noise(random));
+  const RmsEstimate e = estimateRms(squares, 0.95, true);
+  EXPECT_NEAR(e.rms, std::sqrt(2.0), 0.002);
+  EXPECT_LT(e.low, e.rms);
+  EXPECT_GT(e.high, e.rms);
+  EXPECT_NEAR(e.relativeHalfWidth, 0.5 * (e.high - e.low) / e.rms, 1e-15);
+  // The mean square's half-width h maps to about h / (2 rms^2) relative.
+  EXPECT_LT(e.relativeHalfWidth, 0.002);
+}
+
+}  // namespace
+}  // namespace granudamp
