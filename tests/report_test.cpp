@@ -133,6 +133,7 @@ struct SyntheticCurve {
   json parameters;  // e.g. {"particles.mass_ratio": 0.092}
   std::vector<double> x, y;
   int particles = 200;
+  double relative = 0.0;  // each point's interval: y (1 +- relative)
 };
 
 json report(const std::vector<SyntheticCurve>& curves) {
@@ -143,8 +144,13 @@ json report(const std::vector<SyntheticCurve>& curves) {
     point["direction"] = "up";
     point["particle_count"] = c.particles;
     r["points"].push_back(point);
+    std::vector<double> low, high;
+    for (const double y : c.y) {
+      low.push_back(y * (1.0 - c.relative));
+      high.push_back(y * (1.0 + c.relative));
+    }
     r["curves"].push_back({{"label", c.label}, {"curve", c.label}, {"direction", "up"},
-                           {"x", c.x}, {"y", c.y}});
+                           {"x", c.x}, {"y", c.y}, {"y_ci_low", low}, {"y_ci_high", high}});
   }
   return r;
 }
@@ -174,6 +180,48 @@ TEST(Claims, DampingLowersThePeak) {
   data.studies["fig3a"] = report({{"no damper", {}, kFrequencies, {1e-3, 5e-3, 2e-3}, 0},
                                   {"lead", {}, kFrequencies, {1e-3, 6e-3, 2e-3}}});
   EXPECT_EQ(verdict(data, 1), ClaimVerdict::Fail);  // one figure against it is enough
+}
+
+ClaimCheck finding(const ReproductionData& data, int number) {
+  for (const ClaimCheck& c : checkClaims(data)) {
+    if (c.number == number) return c;
+  }
+  return {};
+}
+
+TEST(Claims, OverlappingIntervalsLeaveAFindingUndecided) {
+  ReproductionData data;
+  // Damped peak 5.0 mm +-3% against the bare 5.5 mm: separated, PASS.
+  data.studies["fig5a"] = report({{"no damper", {}, kFrequencies, {1e-3, 5.5e-3, 2e-3}, 0},
+                                  {"lambda = 0.092", {}, kFrequencies, {1e-3, 5.0e-3, 2e-3}, 200,
+                                   0.03}});
+  EXPECT_EQ(verdict(data, 1), ClaimVerdict::Pass);
+  // +-12%: the damped interval reaches above 5.5 mm, so nothing is shown either way; it
+  // takes +-4.8% (0.5 / 10.5) to separate them.
+  data.studies["fig5a"] = report({{"no damper", {}, kFrequencies, {1e-3, 5.5e-3, 2e-3}, 0},
+                                  {"lambda = 0.092", {}, kFrequencies, {1e-3, 5.0e-3, 2e-3}, 200,
+                                   0.12}});
+  const ClaimCheck open = finding(data, 1);
+  EXPECT_EQ(open.verdict, ClaimVerdict::Undecided);
+  EXPECT_NEAR(open.neededPrecision, 0.5 / 10.5, 1e-12);
+  EXPECT_NE(open.evidence.find("+-4.8%"), std::string::npos) << open.evidence;
+  // Damped wholly above the bare peak, whatever the intervals: FAIL.
+  data.studies["fig5a"] = report({{"no damper", {}, kFrequencies, {1e-3, 5.5e-3, 2e-3}, 0},
+                                  {"lambda = 0.092", {}, kFrequencies, {1e-3, 7.0e-3, 2e-3}, 200,
+                                   0.05}});
+  EXPECT_EQ(verdict(data, 1), ClaimVerdict::Fail);
+}
+
+TEST(Claims, LittleInfluenceWithinTheIntervalsPasses) {
+  ReproductionData data;
+  // Spreads of 15% that the points' +-10% intervals cover: little by any measure.
+  data.studies["fig9a"] = report({{"H = 33", {}, kLengths, {5.0e-3, 4.0e-3, 4.5e-3}, 200, 0.1},
+                                  {"H = 48", {}, kLengths, {5.75e-3, 4.6e-3, 5.2e-3}, 200, 0.1}});
+  EXPECT_EQ(verdict(data, 5), ClaimVerdict::Pass);
+  // The same spread with +-1% intervals is surely above 10%: FAIL.
+  data.studies["fig9a"] = report({{"H = 33", {}, kLengths, {5.0e-3, 4.0e-3, 4.5e-3}, 200, 0.01},
+                                  {"H = 48", {}, kLengths, {5.75e-3, 4.6e-3, 5.2e-3}, 200, 0.01}});
+  EXPECT_EQ(verdict(data, 5), ClaimVerdict::Fail);
 }
 
 TEST(Claims, ResponseAndOptimumAgainstMassRatio) {

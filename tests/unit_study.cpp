@@ -12,6 +12,7 @@
 #include "bench_ladders.hpp"
 #include "output_analysis.hpp"
 #include "peak_search.hpp"
+#include "point_outcome.hpp"
 #include "scene_builders.hpp"
 #include "steady_state.hpp"
 #include "study_plan.hpp"
@@ -257,6 +258,46 @@ TEST(SteadyStateRun, PrescribedCavityContinuesToo) {
   EXPECT_NEAR(next.run.rmsDisplacement / (scene.excitation.amplitude / std::sqrt(2.0)), 1.0, 1e-3);
   EXPECT_EQ(next.run.particlesOutside, 0);
   EXPECT_LT(next.run.balance.relativeError, 1e-3);
+}
+
+PointOutcome start(double rms, double relative, bool converged) {
+  PointOutcome o;
+  o.rmsDisplacement = rms;
+  o.rmsCiLow = rms * (1.0 - relative);
+  o.rmsCiHigh = rms * (1.0 + relative);
+  o.rmsCiRel = relative;
+  o.batches = 20;
+  o.blocksUsed = 40;
+  o.converged = converged;
+  o.excitedTime = 2.0;
+  o.wallSeconds = 3.0;
+  return o;
+}
+
+TEST(PooledOutcome, TwoPreciseStartsThatDisagreeAreMultistable) {
+  // Both sweep directions at 11.25 Hz: 5.92 against 4.56 mm, each +-3%.
+  const PointOutcome p = pooledOutcome({start(5.92e-3, 0.03, true), start(4.56e-3, 0.03, true)}, 0.95);
+  EXPECT_TRUE(p.multistable);
+  EXPECT_EQ(p.starts, 2);
+  EXPECT_NEAR(p.rmsCiLow, 4.56e-3 * 0.97, 1e-15);  // the interval spans both starts'
+  EXPECT_NEAR(p.rmsCiHigh, 5.92e-3 * 1.03, 1e-15);
+  EXPECT_EQ(p.excitedTime, 4.0);
+  EXPECT_EQ(p.wallSeconds, 6.0);
+  ASSERT_EQ(p.startResults.size(), 2u);
+  EXPECT_EQ(p.startResults[1].rms, 4.56e-3);
+  // Still in their transient, they may disagree for that alone: spanned, not flagged.
+  const PointOutcome young =
+      pooledOutcome({start(5.92e-3, 0.03, false), start(4.56e-3, 0.03, true)}, 0.95);
+  EXPECT_FALSE(young.multistable);
+  EXPECT_FALSE(young.converged);
+  EXPECT_NEAR(young.rmsCiHigh, 5.92e-3 * 1.03, 1e-15);
+  // Agreeing starts: one estimate, a narrower interval than either.
+  const PointOutcome agree =
+      pooledOutcome({start(5.00e-3, 0.04, true), start(5.10e-3, 0.04, true)}, 0.95);
+  EXPECT_FALSE(agree.multistable);
+  EXPECT_NEAR(agree.rmsDisplacement, 5.05e-3, 1e-15);
+  EXPECT_LT(agree.rmsCiRel, 0.04);
+  EXPECT_TRUE(agree.converged);
 }
 
 TEST(ContinuationState, BytesRoundTripExactlyAndRejectDamage) {
