@@ -141,8 +141,8 @@ MeanInterval batchMeansInterval(std::span<const double> series, double confidenc
     if (out.independentBatches) break;
   }
   const std::size_t half = series.size() / 2;
-  const double drift = average(series.last(half)) - average(series.first(half));
-  out.stationary = std::abs(drift) <= 2.0 * out.halfWidth();
+  out.drift = average(series.last(half)) - average(series.first(half));
+  out.stationary = std::abs(out.drift) <= 2.0 * out.halfWidth();
   return out;
 }
 
@@ -176,6 +176,7 @@ RmsEstimate estimateRms(std::span<const double> blockMeanSquares, double confide
   r.independentBatches = e.interval.independentBatches;
   r.warmupEnded = e.warmup.warmupEnded;
   r.stationary = e.interval.stationary;
+  r.relativeDrift = e.interval.mean > 0.0 ? e.interval.drift / e.interval.mean : 0.0;
   return r;
 }
 

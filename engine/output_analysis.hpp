@@ -37,6 +37,7 @@ struct MeanInterval {
   // The means of the first and second halves differ by at most twice the half-width (the
   // standard error of their difference is twice that of the whole): no drift is left.
   bool stationary = true;
+  double drift = 0.0;  // second half's mean less the first's
   double halfWidth() const { return 0.5 * (high - low); }
 };
 
@@ -66,6 +67,7 @@ struct RmsEstimate {
   double relativeHalfWidth = 0.0;          // (high - low) / 2 / rms; 0 at rest
   int blocksUsed = 0, blocksDeleted = 0, batchSize = 0, batches = 0;
   bool independentBatches = false, warmupEnded = true, stationary = true;
+  double relativeDrift = 0.0;  // of the mean square, halves' difference over the mean
 };
 RmsEstimate estimateRms(std::span<const double> blockMeanSquares, double confidence,
                         bool deleteWarmup, int minBatches = 10);

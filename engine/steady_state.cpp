@@ -11,8 +11,16 @@
 
 namespace granudamp {
 
+int nextLookAt(int blocks) {
+  return std::max(blocks + 1, static_cast<int>(std::ceil(kLookGrowth * blocks)));
+}
+
 bool precisionReached(const RmsEstimate& estimate, const SteadyStateSettings& settings) {
-  return estimate.warmupEnded && estimate.independentBatches && estimate.stationary &&
+  // A drift far below the precision asked for is no reason to go on: it bounds what is left
+  // of the transient (a mean square's relative drift d moves the r.m.s. by about d / 2).
+  const bool settled =
+      estimate.stationary || std::abs(estimate.relativeDrift) <= settings.precision;
+  return estimate.warmupEnded && estimate.independentBatches && settled &&
          estimate.blocksUsed >= settings.blocks &&
          estimate.relativeHalfWidth <= settings.precision;
 }
@@ -114,13 +122,15 @@ SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings
     std::vector<DisplacementBlock> blocks;
     std::vector<double> meanSquares;
     RmsEstimate estimate;
+    int nextLook = settings.blocks;
     for (int b = 1; b <= maxBlocks && !out.converged; ++b) {
       const DisplacementBlock& block =
           blocks.emplace_back(run.measureTo(std::lround(b * blockTime / dt)));
       meanSquares.push_back(block.sumSquares /
                             static_cast<double>(block.lastStep - block.firstStep));
       out.blockRms.push_back(std::sqrt(meanSquares.back()));
-      if (b < settings.blocks && b < maxBlocks) continue;
+      if (b < nextLook && b < maxBlocks) continue;
+      nextLook = nextLookAt(b);
       estimate = estimateRms(meanSquares, settings.confidence, true);
       out.converged = precisionReached(estimate, settings);
     }

@@ -27,9 +27,18 @@ struct SteadyStateSettings {
 
 // True when the estimate of the blocks so far may stop the run: the warm-up is over (MSER's
 // cut lies in the first half), the batches are independent, the kept blocks show no drift
-// (their halves agree), at least settings.blocks blocks are kept, and the interval's
-// relative half-width is within settings.precision.
+// (their halves agree within their interval, or within the precision), at least
+// settings.blocks blocks are kept, and the interval's relative half-width is within
+// settings.precision.
 bool precisionReached(const RmsEstimate& estimate, const SteadyStateSettings& settings);
+
+// The rule is asked at settings.blocks blocks and then each time the series has grown by
+// 10%, not after every block: every look is a chance to stop on an interval that happens to
+// be narrow. On AR(1) series (phi = 0.5, 2% asked) looking after every block covers the mean
+// 91.6% of the time, looking at 10% growth 93.3%, for 18% more blocks (docs/studies.md).
+inline constexpr double kLookGrowth = 1.1;
+// The block count of the next look after one at `blocks`.
+int nextLookAt(int blocks);
 
 struct SteadyRun {
   RunResult run;  // its window: the blocks after the warm-up; rms and interval over them

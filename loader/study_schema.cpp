@@ -244,7 +244,7 @@ const std::vector<FidelityPreset>& fidelityPresets() {
       {"preview",
        {{"time.step", "auto"}, {"time.steps_per_contact", 12}, {"time.settle", 0.2}},
        // blocks, precision, starts, max_time: measured on fig5a and fig7 (docs/studies.md)
-       {1, 10, 0.05, kConfidence, 2, 4.0},
+       {1, 10, 0.05, kConfidence, 2, 3.0},
        0.2},
       {"paper",
        {{"time.step", "auto"}, {"time.steps_per_contact", 50}, {"time.settle", 0.5}},

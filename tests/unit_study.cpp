@@ -36,6 +36,7 @@ Verdict judge(const std::function<double(double)>& x, const SteadyStateSettings&
   const long blockSteps = std::lround(settings.blockPeriods / kFrequency / kDt);
   Verdict v;
   std::vector<double>& meanSquares = v.meanSquares;
+  int nextLook = settings.blocks;
   for (int b = 0; b < maxBlocks && !v.converged; ++b) {
     double sum = 0.0;
     for (long s = 1; s <= blockSteps; ++s) {
@@ -44,7 +45,8 @@ Verdict judge(const std::function<double(double)>& x, const SteadyStateSettings&
     }
     meanSquares.push_back(sum / static_cast<double>(blockSteps));
     v.blocks = b + 1;
-    if (v.blocks < settings.blocks) continue;
+    if (v.blocks < nextLook) continue;
+    nextLook = nextLookAt(v.blocks);
     v.estimate = estimateRms(meanSquares, settings.confidence, true);
     v.converged = precisionReached(v.estimate, settings);
   }
