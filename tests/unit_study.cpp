@@ -495,19 +495,22 @@ TEST(StudyFile, IntervalKeysAreCheckedAndTheOldCriterionIsNamed) {
     study["steady_state"] = {{key, value}};
     return studyProblems(study);
   };
-  EXPECT_EQ(problem("precision", 0.0),
-            "study.json: /steady_state/precision: must be a number above 0 and at most 0.5, "
-            "got 0.0");
-  EXPECT_EQ(problem("precision", 0.6),
-            "study.json: /steady_state/precision: must be a number above 0 and at most 0.5, "
-            "got 0.6");
-  EXPECT_EQ(problem("precision", 0.5), "");
-  EXPECT_EQ(problem("confidence", 1.0),
-            "study.json: /steady_state/confidence: must be a number above 0.5 and below 1, "
-            "got 1.0");
-  EXPECT_EQ(problem("confidence", 0.5),
-            "study.json: /steady_state/confidence: must be a number above 0.5 and below 1, "
-            "got 0.5");
+  const struct {
+    const char* key;
+    double value;
+    const char* rule;  // empty: accepted
+  } cases[] = {
+      {"precision", 0.0, "must be a number above 0 and at most 0.5, got 0.0"},
+      {"precision", 0.6, "must be a number above 0 and at most 0.5, got 0.6"},
+      {"precision", 0.5, ""},
+      {"confidence", 1.0, "must be a number above 0.5 and below 1, got 1.0"},
+      {"confidence", 0.5, "must be a number above 0.5 and below 1, got 0.5"},
+  };
+  for (const auto& c : cases) {
+    const std::string expected =
+        *c.rule ? "study.json: /steady_state/" + std::string(c.key) + ": " + c.rule : "";
+    EXPECT_EQ(problem(c.key, c.value), expected) << c.key << " " << c.value;
+  }
   EXPECT_EQ(problem("starts", 0),
             "study.json: /steady_state/starts: must be an integer from 1 to 64, got 0");
   EXPECT_EQ(problem("tolerance", 0.01),
