@@ -424,7 +424,7 @@ ClaimCheck acrylicPeaksLowest(const ReproductionData& data) {
   judgeEach(c, data, {"fig3a", "fig3b"},
             [](const std::vector<Curve>& curves) -> std::optional<FigureVerdict> {
               std::optional<Location> acrylic;
-              std::optional<Location> lowest;  // of the other materials
+              std::vector<Location> others;
               std::string evidence;
               for (const Curve& k : curves) {
                 if (k.bare) continue;
@@ -438,15 +438,18 @@ ClaimCheck acrylicPeaksLowest(const ReproductionData& data) {
                 std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
                 if (lower.find("acrylic") != std::string::npos) {
                   acrylic = peak;
-                } else if (!lowest || peak.low < lowest->low) {
-                  lowest = peak;
+                } else {
+                  others.push_back(peak);
                 }
               }
-              if (!acrylic || !lowest) return std::nullopt;
+              if (!acrylic || others.empty()) return std::nullopt;
+              // Below every other material: one it is surely not below is enough to fail.
               FigureVerdict v{{}, evidence};
-              v.tally.add(below(Estimate{acrylic->x, acrylic->low, acrylic->high},
-                                Estimate{lowest->x, lowest->low, lowest->high}),
-                          std::min(acrylic->runnerUp, lowest->runnerUp));
+              for (const Location& other : others) {
+                v.tally.add(below(Estimate{acrylic->x, acrylic->low, acrylic->high},
+                                  Estimate{other.x, other.low, other.high}),
+                            std::min(acrylic->runnerUp, other.runnerUp));
+              }
               return v;
             },
             "frequency of the largest r.m.s. (where the intervals allow it): ",

@@ -277,6 +277,12 @@ TEST(Claims, AcrylicPeaksAtTheLowestFrequency) {
   data.studies["fig3a"] = report({{"lead", {}, kFrequencies, {3e-3, 1e-3, 1e-3}},
                                   {"acrylic resin", {}, kFrequencies, {3e-3, 2e-3, 1e-3}}});
   EXPECT_EQ(verdict(data, 6), ClaimVerdict::Fail);  // a tie is not lower
+  // A tie with one metal fails it, even when another metal's peak may lie anywhere from 10
+  // to 12 Hz (judged against that one alone it would be undecided).
+  data.studies["fig3a"] = report({{"lead", {}, kFrequencies, {2.9e-3, 3e-3, 2.9e-3}, 200, 0.05},
+                                  {"steel", {}, kFrequencies, {1e-3, 3e-3, 1e-3}},
+                                  {"acrylic resin", {}, kFrequencies, {1e-3, 3e-3, 1e-3}}});
+  EXPECT_EQ(verdict(data, 6), ClaimVerdict::Fail);
 }
 
 TEST(Claims, FloorContactsGrowWithTheLength) {
