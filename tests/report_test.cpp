@@ -106,7 +106,10 @@ TEST(Plot, RelativeFolderWorks) {
   const std::string dir = "granudamp-plot-relative-" + std::to_string(::getpid());
   fs::create_directories(dir);
   PlotSpec spec;
-  spec.series = {PlotSeries{"a line", {0.0, 1.0}, {0.0, 1.0}, {}, false, false}};
+  PlotSeries line;
+  line.label = "a line";
+  line.x = line.y = {0.0, 1.0};
+  spec.series = {line};
   fitRanges(spec);
   renderPlot(spec, dir, "relative");
   EXPECT_TRUE(fs::exists(fs::path(dir) / "relative.png"));
