@@ -110,7 +110,9 @@ MeanInterval batchMeansInterval(std::span<const double> series, double confidenc
   if (series.size() < 2) return out;
   const int n = static_cast<int>(series.size());
   const int fewest = std::max(2, std::min(minBatches, n));
+  // The batch size: the first whose batch means pass the lag-1 test, or the largest tried.
   std::vector<double> means;
+  double grand = 0.0, r1 = 0.0;
   for (int size = 1; n / size >= fewest; size *= 2) {
     const int k = n / size;
     // The newest k batches: a remainder is dropped from the start, nearest the warm-up.
@@ -119,27 +121,28 @@ MeanInterval batchMeansInterval(std::span<const double> series, double confidenc
     for (int b = 0; b < k; ++b) {
       means[b] = average(tail.subspan(static_cast<std::size_t>(b * size), size));
     }
-    const double grand = average(means);
+    grand = average(means);
     double lagged = 0.0, spread = 0.0;
     for (int b = 0; b < k; ++b) {
       spread += (means[b] - grand) * (means[b] - grand);
       if (b > 0) lagged += (means[b] - grand) * (means[b - 1] - grand);
     }
-    const double r1 = spread > 0.0 ? lagged / spread : 0.0;
+    r1 = spread > 0.0 ? lagged / spread : 0.0;
     out.batchSize = size;
     out.batches = k;
     out.independentBatches = r1 <= normalQuantile(0.95) / std::sqrt(static_cast<double>(k));
-    // What correlation is left between batches (r1 less its small-sample bias, Marriott
-    // and Pope) inflates the variance of their mean as for AR(1): without it 1,000 AR(1)
-    // series of 400 at phi = 0.8 are covered 90% of the time, with it 94%.
-    const double residual = std::clamp(r1 + (1.0 + 4.0 * r1) / k, 0.0, 0.9);
-    const double standardError =
-        std::sqrt(sampleVariance(means, grand) / k * (1.0 + residual) / (1.0 - residual));
-    const double half = studentTQuantile(0.5 * (1.0 + confidence), k - 1) * standardError;
-    out.low = out.mean - half;
-    out.high = out.mean + half;
     if (out.independentBatches) break;
   }
+  const int k = out.batches;
+  // What correlation is left between batches (r1 less its small-sample bias, Marriott
+  // and Pope) inflates the variance of their mean as for AR(1): without it 1,000 AR(1)
+  // series of 400 at phi = 0.8 are covered 90% of the time, with it 94%.
+  const double residual = std::clamp(r1 + (1.0 + 4.0 * r1) / k, 0.0, 0.9);
+  const double standardError =
+      std::sqrt(sampleVariance(means, grand) / k * (1.0 + residual) / (1.0 - residual));
+  const double halfWidth = studentTQuantile(0.5 * (1.0 + confidence), k - 1) * standardError;
+  out.low = out.mean - halfWidth;
+  out.high = out.mean + halfWidth;
   const std::size_t half = series.size() / 2;
   out.drift = average(series.last(half)) - average(series.first(half));
   out.stationary = std::abs(out.drift) <= 2.0 * out.halfWidth();

@@ -11,8 +11,9 @@ namespace granudamp {
 // The confidence level of every interval a run reports unless a study asks for another.
 inline constexpr double kConfidence = 0.95;
 
-// Quantiles: the standard normal's, and Student's t with `dof` degrees of freedom
-// (Hill's expansion, exact forms for 1 and 2; within 1e-3 of tables from 3 on).
+// Quantiles: the standard normal's, and Student's t with `dof` degrees of freedom (its
+// distribution function by the incomplete beta's continued fraction, inverted by bisection;
+// within 1e-4 of tables).
 double normalQuantile(double p);
 double studentTQuantile(double p, int dof);
 

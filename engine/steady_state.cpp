@@ -54,16 +54,24 @@ bool startsOnRigidSteadyState(const Scene& scene) {
              kRigidStartAmplification;
 }
 
-std::pair<double, double> rigidSteadyStateStart(const Scene& scene) {
+namespace {
+
+// x and v at t = 0 of a linear primary system's steady state under the scene's excitation.
+std::pair<double, double> linearSteadyStateStart(const PrimarySystem& primary,
+                                                 const Excitation& excitation) {
   const std::complex<double> amplitude =
-      scene.excitation.amplitude * bareResponse(rigidSystem(scene), scene.excitation.frequency);
-  return {amplitude.imag(), 2.0 * M_PI * scene.excitation.frequency * amplitude.real()};
+      excitation.amplitude * bareResponse(primary, excitation.frequency);
+  return {amplitude.imag(), 2.0 * M_PI * excitation.frequency * amplitude.real()};
+}
+
+}  // namespace
+
+std::pair<double, double> rigidSteadyStateStart(const Scene& scene) {
+  return linearSteadyStateStart(rigidSystem(scene), scene.excitation);
 }
 
 std::pair<double, double> bareSteadyStateStart(const Scene& scene) {
-  const std::complex<double> amplitude =
-      scene.excitation.amplitude * bareResponse(scene.primary, scene.excitation.frequency);
-  return {amplitude.imag(), 2.0 * M_PI * scene.excitation.frequency * amplitude.real()};
+  return linearSteadyStateStart(scene.primary, scene.excitation);
 }
 
 namespace {
