@@ -34,6 +34,10 @@ std::string contentKey(const json& identity) {
   return hex;
 }
 
+int independentStarts(const StudyPlan& plan, const LoadedCase& point) {
+  return point.derived.particleCount > 0 ? plan.steadyState.starts : 1;
+}
+
 SteadyStateSettings perStartSettings(const SteadyStateSettings& study, int starts) {
   SteadyStateSettings one = study;
   one.precision = std::min(0.5, study.precision * std::sqrt(static_cast<double>(starts)));
@@ -203,14 +207,11 @@ std::optional<StudyExecution::ChainLink> StudyExecution::evaluate(StudyPointReco
   }
   const LoadedCase loaded =
       resolveCase(document, plan_.source + " (curve '" + curve.label + "')");
-  // Without particles the closed-form steady state is a better start than any neighbour,
-  // and the run is deterministic: one start is all there is.
-  if (startsOnClosedForm(loaded.scene)) {
-    if (record.start > 0) return std::nullopt;
-    start = ChainLink{};
-  }
-  const SteadyStateSettings settings = perStartSettings(
-      plan_.steadyState, loaded.derived.particleCount > 0 ? plan_.steadyState.starts : 1);
+  const int starts = independentStarts(plan_, loaded);
+  if (record.start >= starts) return std::nullopt;
+  // Without particles the closed-form steady state is a better start than any neighbour.
+  if (startsOnClosedForm(loaded.scene)) start = ChainLink{};
+  const SteadyStateSettings settings = perStartSettings(plan_.steadyState, starts);
   const std::string key = pointKey(loaded.resolved, settings, start.key);
   if (std::optional<PointOutcome> cached = store_.finished(key)) {
     record.outcome = std::move(*cached);
@@ -272,8 +273,7 @@ std::vector<Job> planJobs(const StudyPlan& plan) {
                                                             : plan.xValues.front()),
         plan.source);
     const double particles = 10.0 + first.derived.particleCount;
-    // A curve without particles is deterministic: one start.
-    const int starts = first.derived.particleCount > 0 ? plan.steadyState.starts : 1;
+    const int starts = independentStarts(plan, first);
     for (const SweepDirection d : plan.directions) {
       std::vector<double> xs = plan.xValues;
       if (d == SweepDirection::Down) std::reverse(xs.begin(), xs.end());

@@ -64,6 +64,9 @@ struct StudyOutcome {
 
 // A 16-hex-digit FNV-1a hash of a JSON value with the code version added (cache file names).
 std::string contentKey(const nlohmann::json& identity);
+// The starts a point pools: the study's, or one for a scene without particles, which is
+// deterministic (any mode): more starts would repeat one run and narrow its interval falsely.
+int independentStarts(const StudyPlan& plan, const LoadedCase& point);
 // The steady-state settings one start runs with: with S starts pooled, each stops at
 // precision * sqrt(S), so the pooled interval is about the precision asked for.
 SteadyStateSettings perStartSettings(const SteadyStateSettings& study, int starts);

@@ -38,6 +38,29 @@ TEST_F(Cli, StudyWritesReportWithContractKeys) {
   EXPECT_EQ(csv.rfind("curve,direction,role,excitation.frequency,rms_displacement", 0), 0u);
 }
 
+TEST_F(Cli, ScenesWithoutParticlesRunOneStart) {
+  // Deterministic in either mode: a second start would repeat the first and halve the
+  // interval's variance for nothing. A peak study runs its starts inside one job.
+  const std::string study = write("bare.json", std::string(R"({
+  "kind": "peak_over_frequency",
+  "base": ")") + GRANUDAMP_CASES + R"(/table1.json",
+  "set": { "particles.count": 0, "excitation.mode": "prescribed" },
+  "x": { "key": "excitation.amplitude", "values": [0.001] },
+  "frequency": { "from": 11.0, "to": 12.0, "step": 0.5, "tolerance": 0.5 },
+  "steady_state": { "max_time": 1.0 }
+}
+)");
+  const Outcome o = granudamp("study " + study + " --out " + (dir_ / "bare").string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const json report = readJson(dir_ / "bare" / "report.json");
+  ASSERT_FALSE(report["points"].empty());
+  for (const json& p : report["points"]) {
+    EXPECT_EQ(p["starts"], 1);
+    EXPECT_FALSE(p.contains("start_results"));
+  }
+  EXPECT_EQ(report["summary"]["ran"], report["points"].size());
+}
+
 TEST_F(Cli, StudyPointsDoNotDependOnTheJobCount) {
   // Without continuation every point is its own job, so two jobs really run side by side.
   const std::string study =
