@@ -25,9 +25,19 @@ json ladderJson(const BenchLadder& ladder) {
       if (!s.failure.empty()) {
         j["error"] = s.failure;
       } else if (ladder.x.empty()) {
-        j["rms_displacement"] = s.values.front();
+        j["rms_displacement"] = s.values.front().mean;
+        j["rms_ci_low"] = s.values.front().low;
+        j["rms_ci_high"] = s.values.front().high;
       } else {
-        j["rms_displacement"] = s.values;
+        json y = json::array(), low = json::array(), high = json::array();
+        for (const MeanInterval& v : s.values) {
+          y.push_back(v.mean);
+          low.push_back(v.low);
+          high.push_back(v.high);
+        }
+        j["rms_displacement"] = y;
+        j["rms_ci_low"] = low;
+        j["rms_ci_high"] = high;
         j["converged"] = s.converged;
       }
       samples.push_back(std::move(j));
@@ -43,7 +53,8 @@ json ladderJson(const BenchLadder& ladder) {
               {"judged", r.judged},
               {"error", r.judged ? json(r.error) : json()},
               {"uncertainty", r.judged ? json(r.uncertainty) : json()},
-              {"spread", r.spread},
+              {"resolved", r.judged && r.resolved},
+              {"relative_half_width", r.relativeHalfWidth},
               {"pareto", r.pareto},
               {"samples", samples}};
     if (ladder.x.empty()) {
@@ -70,7 +81,7 @@ json ladderJson(const BenchLadder& ladder) {
 namespace {
 
 void plotLadder(const BenchLadder& ladder, const std::string& title, const std::string& dir) {
-  constexpr double kFloor = 5e-4;  // errors below 0.05% sit on the axis (far below the spread)
+  constexpr double kFloor = 5e-4;  // errors below 0.05% sit on the axis (far below the intervals)
   PlotSpec spec;
   spec.title = title;
   spec.xLabel = ladder.x.empty() ? "simulation time per run [s, one core]"
@@ -98,6 +109,8 @@ void plotLadder(const BenchLadder& ladder, const std::string& title, const std::
       if (!r.judged || r.rung.group != g) continue;
       s.x.push_back(r.seconds);
       s.y.push_back(percent(r.error));
+      s.yLow.push_back(percent(r.error - r.uncertainty));
+      s.yHigh.push_back(percent(r.error + r.uncertainty));
       if (!r.rung.preset.empty()) spec.labels.push_back({r.seconds, percent(r.error), r.rung.preset + " preset"});
     }
     spec.series.push_back(std::move(s));
@@ -120,15 +133,16 @@ void plotLadder(const BenchLadder& ladder, const std::string& title, const std::
   spec.xMin = tMin / 1.5;
   spec.xMax = tMax * 1.5;
   PlotSeries noise;
-  noise.label = "reference spread";
+  noise.label = "reference's interval (95%, half-width)";
   noise.lineOnly = true;
   noise.dashed = true;
   noise.x = {spec.xMin, spec.xMax};
-  noise.y = {percent(ref.spread), percent(ref.spread)};
+  noise.y = {percent(ref.relativeHalfWidth), percent(ref.relativeHalfWidth)};
   spec.series.push_back(std::move(noise));
   spec.yMin = 100.0 * kFloor / 2.0;
-  spec.yMax = std::max(percent(eMax), percent(ref.spread)) * 2.0;
-  spec.note = "reference: " + ref.rung.label + "; errors below 0.05% drawn at 0.05%";
+  spec.yMax = std::max(percent(eMax), percent(ref.relativeHalfWidth)) * 2.0;
+  spec.note = "reference: " + ref.rung.label +
+              "; bars: the error's 95% interval; errors below 0.05% drawn at 0.05%";
   renderPlot(spec, dir, "bench_" + ladder.name);
 }
 
@@ -142,9 +156,9 @@ void printLadder(const BenchLadder& ladder) {
                   r.failed ? "failed" : "not judged (the reference failed)");
       continue;
     }
-    std::printf("  %-52s %10.2f %12.3g %9.2f %9.2f %s%s\n", r.rung.label.c_str(), r.seconds,
+    std::printf("  %-52s %10.2f %12.3g %9.2f %9.2f %s%s%s\n", r.rung.label.c_str(), r.seconds,
                 r.particleStepsPerSecond, 100.0 * r.error, 100.0 * r.uncertainty,
-                r.pareto ? "pareto " : "", r.rung.preset.empty() ? "" : ("[" + r.rung.preset + "]").c_str());
+                r.resolved ? "differs " : "", r.pareto ? "pareto " : "", r.rung.preset.empty() ? "" : ("[" + r.rung.preset + "]").c_str());
   }
   for (const double tol : {0.01, 0.05}) {
     const int k = cheapestWithin(ladder, tol);

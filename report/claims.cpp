@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "number_format.hpp"
+#include "output_analysis.hpp"
 #include "statistics.hpp"
 
 namespace granudamp {
@@ -215,6 +216,20 @@ struct FigureVerdict {
 };
 using FigureJudge = std::function<std::optional<FigureVerdict>(const std::vector<Curve>&)>;
 
+// The claim's verdict from its tally; an undecided one's evidence ends with what it needs.
+void setVerdict(ClaimCheck& c, const Tally& t) {
+  switch (t.verdict()) {
+    case Tri::Yes: c.verdict = ClaimVerdict::Pass; break;
+    case Tri::No: c.verdict = ClaimVerdict::Fail; break;
+    case Tri::Undecided:
+      c.verdict = ClaimVerdict::Undecided;
+      c.neededPrecision = t.needed;
+      c.evidence += "; the intervals overlap: deciding needs values within +-" +
+                    percent(t.needed, 1) + " (95%)";
+      break;
+  }
+}
+
 void judgeEach(ClaimCheck& c, const ReproductionData& data,
                std::initializer_list<const char*> names, const FigureJudge& judge,
                const std::string& preface, const std::string& needs) {
@@ -234,19 +249,8 @@ void judgeEach(ClaimCheck& c, const ReproductionData& data,
     c.evidence = needs + ", every point done";
     return;
   }
-  switch (all.verdict()) {
-    case Tri::Yes: c.verdict = ClaimVerdict::Pass; break;
-    case Tri::No: c.verdict = ClaimVerdict::Fail; break;
-    case Tri::Undecided:
-      c.verdict = ClaimVerdict::Undecided;
-      c.neededPrecision = all.needed;
-      break;
-  }
   c.evidence = preface + list(parts);
-  if (c.verdict == ClaimVerdict::Undecided) {
-    c.evidence += "; the intervals overlap: deciding needs points within +-" +
-                  percent(all.needed, 1) + " (95%)";
-  }
+  setVerdict(c, all);
 }
 
 ClaimCheck dampingLowersPeak(const ReproductionData& data) {
@@ -464,13 +468,54 @@ ClaimCheck floorContactsGrowWithLength(const ReproductionData& data) {
     c.evidence = "needs fig6a and fig6b";
     return c;
   }
-  c.verdict = a->second > b->second ? ClaimVerdict::Pass : ClaimVerdict::Fail;
-  c.evidence = "particles on the floor, mean over the recorded frames: L = 78 mm (6a) " +
-               formatFixed(a->second, 1) + ", L = 58 mm (6b) " + formatFixed(b->second, 1);
+  const FloorCount& longer = a->second;
+  const FloorCount& shorter = b->second;
+  Tally t;
+  t.add(below(Estimate{shorter.mean, shorter.low, shorter.high},
+              Estimate{longer.mean, longer.low, longer.high}),
+        separatingPrecision(shorter.mean, longer.mean));
+  const auto count = [](const FloorCount& f) {
+    return formatFixed(f.mean, 1) + " [" + formatFixed(f.low, 1) + ", " + formatFixed(f.high, 1) +
+           "] over " + std::to_string(f.periods) + " periods";
+  };
+  c.evidence = "particles on the floor over the recorded frames [95% interval, a period a "
+               "batch]: L = 78 mm (6a) " + count(longer) + ", L = 58 mm (6b) " + count(shorter);
+  setVerdict(c, t);
   return c;
 }
 
 }  // namespace
+
+FloorCount floorCount(std::span<const double> frameTimes, std::span<const int> counts,
+                      double frequency) {
+  FloorCount f;
+  if (frameTimes.empty() || frequency <= 0.0) return f;
+  // Frames grouped by whole periods from the first; a last, partial period is left out.
+  std::vector<double> sums, frames;
+  for (std::size_t i = 0; i < frameTimes.size(); ++i) {
+    const auto period =
+        static_cast<std::size_t>(std::floor((frameTimes[i] - frameTimes[0]) * frequency + 1e-6));
+    if (period >= sums.size()) sums.resize(period + 1, 0.0), frames.resize(period + 1, 0.0);
+    sums[period] += counts[i];
+    frames[period] += 1.0;
+  }
+  std::vector<double> means;
+  for (std::size_t p = 0; p < sums.size(); ++p) {
+    if (frames[p] == frames[0]) means.push_back(sums[p] / frames[p]);
+  }
+  f.periods = static_cast<int>(means.size());
+  f.mean = mean(means);
+  f.low = f.high = f.mean;
+  if (f.periods < 2) return f;
+  double var = 0.0;
+  for (const double m : means) var += (m - f.mean) * (m - f.mean);
+  const double n = static_cast<double>(f.periods);
+  const double half =
+      studentTQuantile(0.5 * (1.0 + kConfidence), f.periods - 1) * std::sqrt(var / (n - 1.0) / n);
+  f.low = f.mean - half;
+  f.high = f.mean + half;
+  return f;
+}
 
 const char* verdictName(ClaimVerdict v) {
   switch (v) {

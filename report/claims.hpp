@@ -5,6 +5,7 @@
 // "not run" when the figures it needs are missing. Each check reads
 // report.json documents (and Figure 6's floor counts), so synthetic reports test it.
 #include <map>
+#include <span>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -22,9 +23,19 @@ struct ClaimCheck {
   double neededPrecision = 0.0;  // UNDECIDED: the relative half-width that would decide it
 };
 
+// Particles on the floor over a run's recorded frames: the mean, and its 95% interval with
+// one excitation period a batch (the count swings with the phase, so only whole periods are
+// independent samples of it).
+struct FloorCount {
+  double mean = 0.0, low = 0.0, high = 0.0;
+  int periods = 0;  // whole periods recorded; fewer than 2: a zero-width interval
+};
+FloorCount floorCount(std::span<const double> frameTimes, std::span<const int> counts,
+                      double frequency);
+
 struct ReproductionData {
   std::map<std::string, nlohmann::json> studies;  // figure name ("fig7") -> report.json
-  std::map<std::string, double> floorContacts;    // "fig6a" -> mean particles on the floor
+  std::map<std::string, FloorCount> floorContacts;  // "fig6a" -> particles on the floor
 };
 
 // Thresholds a finding is judged by (docs/reproduce.md gives the reasons).

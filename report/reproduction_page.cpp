@@ -60,9 +60,13 @@ ReproductionData readReproduction(const std::string& dir) {
       }
     } else if (fs::exists(folder / "trajectory.json")) {
       const Trajectory t = readTrajectory(folder.string(), false);
-      double sum = 0.0;
-      for (const TrajectoryFrame& frame : t.frames) sum += frame.floorContacts;
-      if (!t.frames.empty()) data.floorContacts[f.name] = sum / static_cast<double>(t.frames.size());
+      std::vector<double> times;
+      std::vector<int> counts;
+      for (const TrajectoryFrame& frame : t.frames) {
+        times.push_back(frame.time);
+        counts.push_back(frame.floorContacts);
+      }
+      if (!t.frames.empty()) data.floorContacts[f.name] = floorCount(times, counts, t.frequency);
     }
   }
   return data;
@@ -245,8 +249,10 @@ std::string writeReproductionPage(const std::string& dir, const ReproductionData
       html << "<p>r.m.s. displacement "
            << std::round(result.value("rms_displacement", 0.0) * 1e5) / 100.0 << " mm; wall time " << seconds(result.value("wall_seconds", 0.0));
       if (floor != data.floorContacts.end()) {
-        html << "; on average " << std::round(floor->second * 10.0) / 10.0
-             << " particles on the floor over the recorded frames";
+        const FloorCount& n = floor->second;
+        html << "; on average " << formatFixed(n.mean, 1) << " particles on the floor over the "
+             << "recorded frames [" << formatFixed(n.low, 1) << ", " << formatFixed(n.high, 1)
+             << "] (95%, over " << n.periods << " periods)";
       }
       html << ". One period, 0 to 315 degrees of the excitation phase:</p>\n";
       if (fs::exists(folder / "frames" / "contact_sheet.png")) {
@@ -290,7 +296,9 @@ std::string writeReproductionReport(const std::string& dir, const ReproductionDa
     if (c.verdict == ClaimVerdict::Undecided) findings.back()["needed_precision"] = c.neededPrecision;
   }
   json floor = json::object();
-  for (const auto& [name, mean] : data.floorContacts) floor[name] = mean;
+  for (const auto& [name, n] : data.floorContacts) {
+    floor[name] = {{"mean", n.mean}, {"ci_low", n.low}, {"ci_high", n.high}, {"periods", n.periods}};
+  }
   const json report = {{"points", points},      {"curves", curves},
                        {"findings", findings},  {"floor_contacts", floor},
                        {"figures", figures}};

@@ -64,7 +64,7 @@ json curvesJson(const StudyPlan& plan, const StudyOutcome& outcome, const StudyP
           multistable.push_back(o.multistable);
         }
       } else {
-        json frequency = json::array(), bracketed = json::array();
+        json frequency = json::array(), bracketed = json::array(), candidates = json::array();
         json frequencyLow = json::array(), frequencyHigh = json::array();
         const auto found = [](const StudyPeak& p, double v) {
           return p.found ? json(v) : json(nullptr);
@@ -80,12 +80,14 @@ json curvesJson(const StudyPlan& plan, const StudyOutcome& outcome, const StudyP
           converged.push_back(p.found && p.converged);
           multistable.push_back(p.found && p.multistable);
           bracketed.push_back(p.found && p.bracketed);
+          candidates.push_back(p.found ? json(p.candidates) : json(nullptr));
         }
         curve["peak_frequency"] = frequency;
         curve["peak_frequency_low"] = frequencyLow;
         curve["peak_frequency_high"] = frequencyHigh;
         curve["peak_frequency_png"] = plots.peakFrequency;
         curve["peak_bracketed"] = bracketed;
+        curve["peak_candidates"] = candidates;
       }
       curve["x"] = x;
       curve["y"] = y;

@@ -11,6 +11,7 @@
 #include "parallel_for.hpp"
 #include "record_cache.hpp"
 #include "simulation.hpp"
+#include "output_analysis.hpp"
 #include "simulation_error.hpp"
 #include "statistics.hpp"
 #include "study_runner.hpp"
@@ -136,11 +137,16 @@ const std::vector<const char*> kQuickResponse = {"x.values=[11.25]", "steady_sta
 // One scene run as the cache keeps it (DIR/scene/KEY.json).
 struct SceneRecord {
   double rmsDisplacement = 0.0, wallSeconds = 0.0, particleSteps = 0.0;
+  double rmsCiLow = 0.0, rmsCiHigh = 0.0;  // the window's interval (95%)
+  int batches = 0;
   double timeStep = 0.0, energyBalanceError = 0.0, maxOverlapRatio = 0.0;  // for a reader
 };
 
 json sceneRecordJson(const SceneRecord& r) {
   return {{"rms_displacement", r.rmsDisplacement},
+          {"rms_ci_low", r.rmsCiLow},
+          {"rms_ci_high", r.rmsCiHigh},
+          {"interval_batches", r.batches},
           {"wall_seconds", r.wallSeconds},
           {"particle_steps", r.particleSteps},
           {"time_step", r.timeStep},
@@ -152,14 +158,27 @@ json sceneRecordJson(const SceneRecord& r) {
 std::optional<SceneRecord> cachedSceneRecord(const RecordCache& cache, const std::string& key) {
   const std::optional<json> j = cache.record(key);
   if (!j) return std::nullopt;
-  for (const char* field : {"rms_displacement", "wall_seconds", "particle_steps"}) {
+  for (const char* field : {"rms_displacement", "wall_seconds", "particle_steps", "rms_ci_low",
+                            "rms_ci_high", "interval_batches"}) {
     if (!j->contains(field) || !(*j)[field].is_number()) return std::nullopt;
   }
   SceneRecord r;
   r.rmsDisplacement = (*j)["rms_displacement"].get<double>();
+  r.rmsCiLow = (*j)["rms_ci_low"].get<double>();
+  r.rmsCiHigh = (*j)["rms_ci_high"].get<double>();
+  r.batches = (*j)["interval_batches"].get<int>();
   r.wallSeconds = (*j)["wall_seconds"].get<double>();
   r.particleSteps = (*j)["particle_steps"].get<double>();
   return r;
+}
+
+MeanInterval estimate(double value, double low, double high, int batches) {
+  MeanInterval m;
+  m.mean = value;
+  m.low = low;
+  m.high = high;
+  m.batches = batches;
+  return m;
 }
 
 BenchSample runSceneSample(const BenchOptions& options, const LoadedCase& loaded, int seed) {
@@ -171,10 +190,16 @@ BenchSample runSceneSample(const BenchOptions& options, const LoadedCase& loaded
   if (!record) {
     try {
       const RunResult r = runSimulation(loaded.scene);
-      record = SceneRecord{r.rmsDisplacement, r.wallSeconds,
+      record = SceneRecord{r.rmsDisplacement,
+                           r.wallSeconds,
                            static_cast<double>(r.particleCount) *
                                static_cast<double>(r.settleSteps + r.excitedSteps),
-                           r.timeStep, r.balance.relativeError, r.maxOverlapRatio};
+                           r.rmsInterval.low,
+                           r.rmsInterval.high,
+                           r.rmsInterval.batches,
+                           r.timeStep,
+                           r.balance.relativeError,
+                           r.maxOverlapRatio};
       cache.writeRecord(key, sceneRecordJson(*record));
       s.simulated = 1;
     } catch (const SimulationError& e) {
@@ -182,7 +207,8 @@ BenchSample runSceneSample(const BenchOptions& options, const LoadedCase& loaded
       return s;
     }
   }
-  s.values = {record->rmsDisplacement};
+  s.values = {estimate(record->rmsDisplacement, record->rmsCiLow, record->rmsCiHigh,
+                       record->batches)};
   s.seconds = record->wallSeconds;
   s.particleSteps = record->particleSteps;
   return s;
@@ -205,7 +231,7 @@ BenchSample runResponseSample(const BenchOptions& options, const StudyPlan& plan
   for (const StudyPointRecord* p : sortedPoints(outcome, 0, SweepDirection::Up)) {
     x.push_back(p->x);
     const PointOutcome& r = p->outcome;
-    s.values.push_back(r.rmsDisplacement);
+    s.values.push_back(estimate(r.rmsDisplacement, r.rmsCiLow, r.rmsCiHigh, r.batches));
     s.seconds += r.wallSeconds;
     s.particleSteps += static_cast<double>(r.particleCount) * static_cast<double>(r.steps);
     s.converged = s.converged && r.converged;
@@ -214,7 +240,8 @@ BenchSample runResponseSample(const BenchOptions& options, const StudyPlan& plan
 }
 
 
-// Per value: mean over the seeds that ran, and the relative standard error of that mean.
+// Per value: the seeds' estimates pooled as a study pools starts (the mean of their means,
+// an interval from their combined standard errors that holds every seed's mean).
 void summarize(BenchResult& r) {
   std::vector<const BenchSample*> ok;
   for (const BenchSample& s : r.samples) {
@@ -227,18 +254,17 @@ void summarize(BenchResult& r) {
   r.failed = ok.empty() || ok.size() < r.samples.size() || !sameLength || values == 0;
   if (r.failed) return;
   r.mean.assign(values, 0.0);
-  std::vector<double> spreads;
+  r.halfWidth.assign(values, 0.0);
+  std::vector<double> relative;
   for (std::size_t v = 0; v < values; ++v) {
-    std::vector<double> column;
+    std::vector<MeanInterval> column;
     for (const BenchSample* s : ok) column.push_back(s->values[v]);
-    const double m = mean(column);
-    double var = 0.0;
-    for (const double c : column) var += (c - m) * (c - m);
-    const double n = static_cast<double>(column.size());
-    r.mean[v] = m;
-    spreads.push_back(n > 1 && m > 0.0 ? std::sqrt(var / (n - 1.0) / n) / m : 0.0);
+    const PooledInterval p = poolStarts(column, kConfidence);
+    r.mean[v] = p.mean;
+    r.halfWidth[v] = 0.5 * (p.high - p.low);
+    relative.push_back(p.mean > 0.0 ? r.halfWidth[v] / p.mean : 0.0);
   }
-  r.spread = mean(spreads);
+  r.relativeHalfWidth = mean(relative);
   double seconds = 0.0, steps = 0.0;
   for (const BenchSample* s : ok) {
     seconds += s->seconds;
@@ -257,20 +283,31 @@ void judgeLadder(BenchLadder& ladder) {
     r.judged = !r.failed && !ref.failed && r.mean.size() == ref.mean.size() &&
                (ladder.x.empty() || ladder.x.size() == ref.mean.size());
     if (!r.judged) continue;
-    std::vector<double> deviations;
+    // Each deviation's uncertainty: the rung's and the reference's half-widths combined
+    // (independent runs), relative to the reference.
+    const auto combined = [&](std::size_t v, std::size_t refV) {
+      return (&r == &ref ? r.halfWidth[v] : std::hypot(r.halfWidth[v], ref.halfWidth[refV])) /
+             ref.mean[refV];
+    };
+    std::vector<double> deviations, uncertainties;
     for (std::size_t v = 0; v < r.mean.size(); ++v) {
       deviations.push_back(std::abs(r.mean[v] - ref.mean[v]) / ref.mean[v]);
+      uncertainties.push_back(combined(v, v));
     }
     r.curveError = mean(deviations);
+    const double curveUncertainty = mean(uncertainties);
     const std::size_t peak = argMax(r.mean), refPeak = argMax(ref.mean);
     r.peakError = std::abs(r.mean[peak] - ref.mean[refPeak]) / ref.mean[refPeak];
+    const double peakUncertainty = combined(peak, refPeak);
     if (!ladder.x.empty()) {
       r.peakFrequency = ladder.x[peak];
       r.peakFrequencyError = std::abs(ladder.x[peak] - ladder.x[refPeak]);
     }
     // The response's figures of merit are its peaks (Figs. 7-9), so the peak counts too.
-    r.error = ladder.x.empty() ? r.curveError : std::max(r.curveError, r.peakError);
-    r.uncertainty = &r == &ref ? r.spread : std::hypot(r.spread, ref.spread);
+    const bool peakRules = !ladder.x.empty() && r.peakError > r.curveError;
+    r.error = peakRules ? r.peakError : r.curveError;
+    r.uncertainty = peakRules ? peakUncertainty : curveUncertainty;
+    r.resolved = r.error > r.uncertainty;
   }
   for (BenchResult& r : ladder.results) {
     if (!r.judged) continue;

@@ -1,6 +1,7 @@
 #pragma once
 // The speed-against-error report (`granudamp bench`): two ladders of fidelity options, each
-// rung run on several seeds and compared with the finest rung (the reference).
+// rung run on several seeds and compared with the finest rung (the reference), its error
+// judged against the combined confidence interval of rung and reference.
 //  - scene: fixed-time runs of one case (cases/bench_scene.json: Table 1 near resonance), so
 //    that rungs differ only in integration and model (time step, stiffness, tangential law,
 //    rotation, neighbour skin); the error is that of the measured r.m.s.
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "case_loader.hpp"
+#include "output_analysis.hpp"
 #include "study_plan.hpp"
 
 namespace granudamp {
@@ -40,7 +42,9 @@ const std::vector<BenchRung>& responseRungs();
 
 struct BenchSample {  // one seed of one rung
   int seed = 0;
-  std::vector<double> values;  // scene: {r.m.s.}; response: the curve's r.m.s. at each x
+  // scene: {the r.m.s. over the window}; response: the curve's r.m.s. at each x; each with
+  // its 95% interval and batch count, as the run reported it
+  std::vector<MeanInterval> values;
   double seconds = 0.0;        // simulation time on one core (response: sum over its points)
   double particleSteps = 0.0;
   bool converged = true;       // response: every point steady
@@ -51,10 +55,14 @@ struct BenchSample {  // one seed of one rung
 struct BenchResult {
   BenchRung rung;
   std::vector<BenchSample> samples;
-  std::vector<double> mean;     // per value, over seeds
-  double spread = 0.0;          // relative standard error of the mean (mean over values)
+  std::vector<double> mean;       // per value, the seeds pooled
+  std::vector<double> halfWidth;  // per value, of the pooled 95% interval (m)
+  double relativeHalfWidth = 0.0; // over the mean, averaged over values
   double error = 0.0;           // relative, against the reference (see the file comment)
-  double uncertainty = 0.0;     // relative, from both spreads: error +- this
+  // Relative, of the error at 95%: the rung's and the reference's half-widths combined
+  // in quadrature (for the curve, averaged over its values like the error).
+  double uncertainty = 0.0;
+  bool resolved = false;        // error > uncertainty: the rung differs from the reference
   double curveError = 0.0, peakError = 0.0, peakFrequencyError = 0.0;  // response only (Hz)
   double peakFrequency = 0.0;   // response: where the mean curve peaks
   double seconds = 0.0;         // mean over seeds

@@ -3,12 +3,38 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 namespace granudamp {
 
 namespace {
 constexpr double kGolden = 0.38196601125010515;  // (3 - sqrt 5) / 2
+
+struct Evaluated {
+  double frequency;
+  IntervalValue estimate;
+};
+
+// The value and frequency intervals from every point evaluated.
+void widenToCandidates(const std::vector<Evaluated>& points, PeakSearchResult& result) {
+  const IntervalValue* best = nullptr;
+  for (const Evaluated& p : points) {
+    if (p.frequency == result.frequency) best = &p.estimate;
+  }
+  result.valueLow = result.valueHigh = -INFINITY;
+  for (const Evaluated& p : points) {
+    result.valueLow = std::max(result.valueLow, p.estimate.low);
+    result.valueHigh = std::max(result.valueHigh, p.estimate.high);
+  }
+  result.candidates = 0;
+  for (const Evaluated& p : points) {
+    if (&p.estimate != best && !(p.estimate.high > best->low)) continue;
+    ++result.candidates;
+    result.bracketLow = std::min(result.bracketLow, p.frequency);
+    result.bracketHigh = std::max(result.bracketHigh, p.frequency);
+  }
 }
+}  // namespace
 
 int refinementEvaluations(double width, double tolerance) {
   // A bracket with its best point in the middle shrinks by about 1 - kGolden per step.
@@ -17,44 +43,49 @@ int refinementEvaluations(double width, double tolerance) {
 }
 
 PeakSearchResult findPeak(std::span<const double> coarse, double tolerance,
-                          const std::function<double(double)>& response) {
+                          const std::function<IntervalValue(double)>& response) {
   PeakSearchResult result;
-  std::vector<std::pair<double, double>> points;  // (frequency, value), then sorted
-  for (const double f : coarse) points.emplace_back(f, response(f));
+  std::vector<Evaluated> points;  // coarse ones sorted by frequency, then refinements
+  for (const double f : coarse) points.push_back({f, response(f)});
   result.evaluations = static_cast<int>(coarse.size());
-  std::sort(points.begin(), points.end());
+  std::sort(points.begin(), points.end(),
+            [](const Evaluated& a, const Evaluated& b) { return a.frequency < b.frequency; });
   const std::size_t best = static_cast<std::size_t>(
       std::max_element(points.begin(), points.end(),
-                       [](const auto& a, const auto& b) { return a.second < b.second; }) -
+                       [](const Evaluated& a, const Evaluated& b) {
+                         return a.estimate.value < b.estimate.value;
+                       }) -
       points.begin());
-  result.frequency = points[best].first;
-  result.value = points[best].second;
-  result.bracketLow = points[best == 0 ? 0 : best - 1].first;
-  result.bracketHigh = points[std::min(best + 1, points.size() - 1)].first;
-  if (best == 0 || best + 1 == points.size()) return result;
-  result.bracketed = true;
-
-  // Bracket low < middle < high with f(middle) the largest seen.
-  double low = points[best - 1].first, middle = points[best].first;
-  double high = points[best + 1].first, atMiddle = points[best].second;
-  while (high - low > tolerance) {
-    const bool upper = high - middle > middle - low;
-    const double probe = upper ? middle + kGolden * (high - middle)
-                               : middle - kGolden * (middle - low);
-    const double atProbe = response(probe);
-    ++result.evaluations;
-    if (atProbe > atMiddle) {
-      (upper ? low : high) = middle;
-      middle = probe;
-      atMiddle = atProbe;
-    } else {
-      (upper ? high : low) = probe;
+  result.frequency = points[best].frequency;
+  result.value = points[best].estimate.value;
+  result.bracketLow = points[best == 0 ? 0 : best - 1].frequency;
+  result.bracketHigh = points[std::min(best + 1, points.size() - 1)].frequency;
+  result.bracketed = best != 0 && best + 1 != points.size();
+  if (result.bracketed) {
+    // Bracket low < middle < high with the middle's value the largest seen.
+    double low = points[best - 1].frequency, middle = points[best].frequency;
+    double high = points[best + 1].frequency, atMiddle = points[best].estimate.value;
+    while (high - low > tolerance) {
+      const bool upper = high - middle > middle - low;
+      const double probe = upper ? middle + kGolden * (high - middle)
+                                 : middle - kGolden * (middle - low);
+      points.push_back({probe, response(probe)});
+      ++result.evaluations;
+      const double atProbe = points.back().estimate.value;
+      if (atProbe > atMiddle) {
+        (upper ? low : high) = middle;
+        middle = probe;
+        atMiddle = atProbe;
+      } else {
+        (upper ? high : low) = probe;
+      }
     }
+    result.frequency = middle;
+    result.value = atMiddle;
+    result.bracketLow = low;
+    result.bracketHigh = high;
   }
-  result.frequency = middle;
-  result.value = atMiddle;
-  result.bracketLow = low;
-  result.bracketHigh = high;
+  widenToCandidates(points, result);
   return result;
 }
 

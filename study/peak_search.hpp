@@ -1,28 +1,40 @@
 #pragma once
 // The maximum of a response over frequency: a coarse pass, then a golden-section search in
 // the bracket around the coarse maximum. Only evaluated points are reported, so the peak is
-// always a simulated point.
+// always a simulated point. Each value comes with its confidence interval, and a noisy
+// maximum is not a maximum: every point whose interval reaches the best one's may be the
+// peak, and the peak's frequency and value intervals hold them all.
 #include <functional>
 #include <span>
 
 namespace granudamp {
 
+struct IntervalValue {  // an estimate and its confidence interval
+  double value = 0.0, low = 0.0, high = 0.0;
+};
+
 struct PeakSearchResult {
   double frequency = 0.0;  // Hz, of the largest value evaluated
   double value = 0.0;
+  // Where the largest value lies, [largest low end, largest high end] over the points: the
+  // true maximum of the points simulated is in it when each point's interval holds its own.
+  double valueLow = 0.0, valueHigh = 0.0;
   bool bracketed = false;  // false: the coarse maximum is at an end of the range, not refined
-  // Hz, where the maximum lies: the search's last bracket; unbracketed, the coarse
-  // neighbours of the end it lies at.
+  // Hz, where the maximum lies: the search's last bracket (unbracketed, the coarse
+  // neighbours of the end it lies at), widened to every candidate.
   double bracketLow = 0.0, bracketHigh = 0.0;
+  // Points whose interval reaches above the best one's low end (the best included): more
+  // than one means the search could not single out the maximum at this precision.
+  int candidates = 1;
   int evaluations = 0;
 };
 
 // Evaluates `response` at each coarse frequency in the order given (a sweep up or down),
-// then, when the
-// maximum is inside, narrows the bracket [f(i-1), f(i+1)] by golden sections until it is at
-// most `tolerance` wide.
+// then, when the maximum is inside, narrows the bracket [f(i-1), f(i+1)] by golden sections
+// until it is at most `tolerance` wide. The search follows the estimates (its best guess);
+// the intervals decide what is reported.
 PeakSearchResult findPeak(std::span<const double> coarse, double tolerance,
-                          const std::function<double(double)>& response);
+                          const std::function<IntervalValue(double)>& response);
 
 // Evaluations the refinement needs from a bracket of `width` (for progress estimates).
 int refinementEvaluations(double width, double tolerance);

@@ -30,7 +30,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPointRecord, curve, direction, role, x, 
                                    outcome, reused)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPeak, curve, direction, x, found, frequency, rms,
                                    frequencyLow, frequencyHigh, rmsCiLow, rmsCiHigh, bracketed,
-                                   converged, multistable, evaluations)
+                                   converged, multistable, evaluations, candidates)
 
 namespace {
 

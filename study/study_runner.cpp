@@ -144,7 +144,7 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
   std::vector<std::pair<double, PointOutcome>> pooled;  // frequency, its starts pooled
   bool failed = false;
   const auto response = [&](double f) {
-    if (failed) return 0.0;  // the search is already void; run nothing more
+    if (failed) return IntervalValue{};  // the search is already void; run nothing more
     const std::string role = pooled.size() < coarse.size() ? "coarse" : "refine";
     std::vector<PointOutcome> starts;
     for (int j = 0; j < plan_.steadyState.starts && !failed; ++j) {
@@ -170,9 +170,10 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
       starts.push_back(r.outcome);
       records.push_back(std::move(r));
     }
-    if (failed) return 0.0;
+    if (failed) return IntervalValue{};
     pooled.emplace_back(f, pooledOutcome(starts, plan_.steadyState.confidence));
-    return pooled.back().second.rmsDisplacement;
+    const PointOutcome& o = pooled.back().second;
+    return IntervalValue{o.rmsDisplacement, o.rmsCiLow, o.rmsCiHigh};
   };
   const PeakSearchResult found = findPeak(coarse, plan_.frequency.tolerance, response);
   StudyPeak& peak = result.peaks.emplace_back();
@@ -184,13 +185,14 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
   peak.frequencyLow = found.bracketLow;
   peak.frequencyHigh = found.bracketHigh;
   peak.rms = found.value;
+  peak.rmsCiLow = found.valueLow;
+  peak.rmsCiHigh = found.valueHigh;
   peak.bracketed = found.bracketed;
+  peak.candidates = found.candidates;
   peak.evaluations = found.evaluations;
   for (const auto& [f, o] : pooled) {
     if (failed || f != found.frequency) continue;
     peak.converged = o.converged;
-    peak.rmsCiLow = o.rmsCiLow;
-    peak.rmsCiHigh = o.rmsCiHigh;
     peak.multistable = o.multistable;
   }
   return result;

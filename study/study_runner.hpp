@@ -40,10 +40,12 @@ struct StudyPeak {  // peak studies: one per curve, direction and x
   double x = 0.0;
   bool found = false;  // false when a point of the search failed
   double frequency = 0.0, rms = 0.0;
-  double frequencyLow = 0.0, frequencyHigh = 0.0;  // Hz, the search's last bracket
-  double rmsCiLow = 0.0, rmsCiHigh = 0.0;          // m, the peak point's interval
+  // Hz and m: where the peak may lie, every candidate held (see PeakSearchResult)
+  double frequencyLow = 0.0, frequencyHigh = 0.0;
+  double rmsCiLow = 0.0, rmsCiHigh = 0.0;
   bool bracketed = false, converged = false, multistable = false;
   int evaluations = 0;
+  int candidates = 1;  // points the intervals cannot tell from the maximum
 };
 
 struct RankLoad {  // what one process did, for the load balance

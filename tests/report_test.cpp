@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "claims.hpp"
+#include "output_analysis.hpp"
 #include "plot.hpp"
 #include "png_io.hpp"
 
@@ -288,13 +289,30 @@ TEST(Claims, AcrylicPeaksAtTheLowestFrequency) {
   EXPECT_EQ(verdict(data, 6), ClaimVerdict::Fail);
 }
 
+// Counts at 4 frames a period: the interval comes from the periods' means (t with
+// periods - 1 degrees of freedom), not from the frames, which swing with the phase.
+TEST(Claims, FloorCountIsJudgedOverWholePeriods) {
+  const std::vector<double> times = {0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0};
+  const std::vector<int> counts = {10, 50, 10, 50, 20, 60, 20, 60, 99};  // last: partial
+  const FloorCount f = floorCount(times, counts, 1.0);
+  EXPECT_EQ(f.periods, 2);
+  EXPECT_DOUBLE_EQ(f.mean, 35.0);  // periods' means 30 and 40
+  const double half = studentTQuantile(0.975, 1) * 5.0;  // s / sqrt(2) = 5
+  EXPECT_NEAR(f.low, 35.0 - half, 1e-9);
+  EXPECT_NEAR(f.high, 35.0 + half, 1e-9);
+}
+
+FloorCount count(double mean, double half) { return {mean, mean - half, mean + half, 4}; }
+
 TEST(Claims, FloorContactsGrowWithTheLength) {
   ReproductionData data;
-  data.floorContacts = {{"fig6a", 37.0}, {"fig6b", 31.9}};
+  data.floorContacts = {{"fig6a", count(37.0, 2.0)}, {"fig6b", count(31.9, 2.0)}};
   EXPECT_EQ(verdict(data, 7), ClaimVerdict::Pass);
-  data.floorContacts = {{"fig6a", 30.0}, {"fig6b", 31.9}};
+  data.floorContacts = {{"fig6a", count(30.0, 0.5)}, {"fig6b", count(31.9, 0.5)}};
   EXPECT_EQ(verdict(data, 7), ClaimVerdict::Fail);
-  data.floorContacts = {{"fig6a", 30.0}};
+  data.floorContacts = {{"fig6a", count(37.0, 4.0)}, {"fig6b", count(31.9, 4.0)}};
+  EXPECT_EQ(verdict(data, 7), ClaimVerdict::Undecided);
+  data.floorContacts = {{"fig6a", count(30.0, 0.5)}};
   EXPECT_EQ(verdict(data, 7), ClaimVerdict::NotRun);
 }
 

@@ -330,6 +330,13 @@ double resonance(double f) {
   const double fn = kNatural, zeta = kZeta, r = f / fn;
   return 1.0 / std::sqrt((1.0 - r * r) * (1.0 - r * r) + (2.0 * zeta * r) * (2.0 * zeta * r));
 }
+// The resonance measured to within +-`relative` (a zero-width interval when 0).
+std::function<IntervalValue(double)> measured(double relative) {
+  return [relative](double f) {
+    const double v = resonance(f);
+    return IntervalValue{v, v * (1.0 - relative), v * (1.0 + relative)};
+  };
+}
 
 TEST(PeakSearch, RefinesToTheTrueMaximum) {
   const double fPeak = kNatural * std::sqrt(1.0 - 2.0 * kZeta * kZeta);
@@ -338,7 +345,7 @@ TEST(PeakSearch, RefinesToTheTrueMaximum) {
   int calls = 0;
   const PeakSearchResult r = findPeak(coarse, 0.01, [&calls](double f) {
     ++calls;
-    return resonance(f);
+    return measured(0.0)(f);
   });
   EXPECT_TRUE(r.bracketed);
   EXPECT_NEAR(r.frequency / fPeak, 1.0, 0.01);
@@ -352,18 +359,76 @@ TEST(PeakSearch, RefinesToTheTrueMaximum) {
 TEST(PeakSearch, SweepOrderDoesNotChangeThePeak) {
   const std::vector<double> up = {9.5, 10.0, 10.5, 11.0, 11.5, 12.0};
   const std::vector<double> down(up.rbegin(), up.rend());
-  const PeakSearchResult a = findPeak(up, 0.02, resonance);
-  const PeakSearchResult b = findPeak(down, 0.02, resonance);
+  const PeakSearchResult a = findPeak(up, 0.02, measured(0.0));
+  const PeakSearchResult b = findPeak(down, 0.02, measured(0.0));
   EXPECT_EQ(a.frequency, b.frequency);
   EXPECT_EQ(a.value, b.value);
 }
 
 TEST(PeakSearch, MaximumAtTheEndOfTheRangeIsReportedUnbracketed) {
   const std::vector<double> coarse = {8.0, 8.5, 9.0, 9.5};
-  const PeakSearchResult r = findPeak(coarse, 0.02, resonance);
+  const PeakSearchResult r = findPeak(coarse, 0.02, measured(0.0));
   EXPECT_FALSE(r.bracketed);
   EXPECT_EQ(r.frequency, 9.5);
   EXPECT_EQ(r.evaluations, 4);
+  EXPECT_EQ(r.bracketLow, 9.0);
+  EXPECT_EQ(r.bracketHigh, 9.5);
+}
+
+TEST(PeakSearch, SharpPeakWithNarrowIntervalsKeepsTheBracket) {
+  const std::vector<double> coarse = {9.5, 10.0, 10.5, 11.0, 11.5, 12.0, 12.5};
+  const PeakSearchResult r = findPeak(coarse, 0.01, measured(1e-6));
+  EXPECT_EQ(r.candidates, 1);
+  EXPECT_LE(r.bracketHigh - r.bracketLow, 0.01);
+  EXPECT_LE(r.valueLow, r.value);
+  EXPECT_GE(r.valueHigh, r.value);
+  EXPECT_NEAR(r.valueHigh / r.value, 1.0 + 1e-6, 1e-12);
+}
+
+// At +-5% the points within 5% of the maximum cannot be told from it: the frequency
+// interval holds every one of them and the value interval their largest ends.
+TEST(PeakSearch, NoisyMaximumWidensTheFrequencyIntervalToEveryCandidate) {
+  const std::vector<double> coarse = {9.5, 10.0, 10.5, 11.0, 11.5, 12.0, 12.5};
+  std::vector<std::pair<double, IntervalValue>> seen;
+  const auto response = [&seen](double f) {
+    seen.emplace_back(f, measured(0.05)(f));
+    return seen.back().second;
+  };
+  const PeakSearchResult r = findPeak(coarse, 0.01, response);
+  const IntervalValue best = measured(0.05)(r.frequency);
+  double low = r.frequency, high = r.frequency, valueHigh = 0.0;
+  int candidates = 0;
+  for (const auto& [f, e] : seen) {
+    valueHigh = std::max(valueHigh, e.high);
+    if (e.high <= best.low) continue;
+    ++candidates;
+    low = std::min(low, f);
+    high = std::max(high, f);
+  }
+  EXPECT_GT(candidates, 1);
+  EXPECT_EQ(r.candidates, candidates);
+  EXPECT_EQ(r.bracketLow, low);
+  EXPECT_EQ(r.bracketHigh, high);
+  EXPECT_GT(r.bracketHigh - r.bracketLow, 0.05);  // wider than the 0.01 Hz tolerance
+  EXPECT_EQ(r.valueHigh, valueHigh);
+  EXPECT_EQ(r.valueLow, best.low);  // the best point has the largest low end
+}
+
+// Two equal maxima a grid step apart (a flat top): both are candidates, whichever the
+// search settles on, and the frequency interval spans both.
+TEST(PeakSearch, TiedCoarseMaximaAreBothCandidates) {
+  const std::vector<double> coarse = {10.0, 10.5, 11.0, 11.5, 12.0};
+  const auto flatTop = [](double f) {
+    const double v = f >= 10.5 && f <= 11.0 ? 2.0 : 1.0;
+    return IntervalValue{v, v - 0.1, v + 0.1};
+  };
+  const PeakSearchResult r = findPeak(coarse, 0.01, flatTop);
+  EXPECT_EQ(r.value, 2.0);
+  EXPECT_LE(r.bracketLow, 10.5);
+  EXPECT_GE(r.bracketHigh, 11.0);
+  EXPECT_GE(r.candidates, 2);
+  EXPECT_EQ(r.valueLow, 1.9);
+  EXPECT_EQ(r.valueHigh, 2.1);
 }
 
 }  // namespace
@@ -372,16 +437,23 @@ TEST(PeakSearch, MaximumAtTheEndOfTheRangeIsReportedUnbracketed) {
 namespace granudamp {
 namespace {
 
-BenchResult rung(const std::string& label, std::vector<std::vector<double>> seedValues,
-                 double seconds) {
+// Seeds' values, each measured to within +-`relative` (95%, 20 batches).
+BenchResult rung(const std::string& label, const std::vector<std::vector<double>>& seedValues,
+                 double seconds, double relative = 0.0) {
   BenchResult r;
   r.rung.label = label;
   r.rung.reference = label == "reference";
   int seed = 1;
-  for (std::vector<double>& v : seedValues) {
+  for (const std::vector<double>& v : seedValues) {
     BenchSample s;
     s.seed = seed++;
-    s.values = std::move(v);
+    for (const double value : v) {
+      MeanInterval& m = s.values.emplace_back();
+      m.mean = value;
+      m.low = value * (1.0 - relative);
+      m.high = value * (1.0 + relative);
+      m.batches = 20;
+    }
     s.seconds = seconds;
     s.particleSteps = 1e6 * seconds;
     r.samples.push_back(std::move(s));
@@ -389,19 +461,21 @@ BenchResult rung(const std::string& label, std::vector<std::vector<double>> seed
   return r;
 }
 
-// The ladder's arithmetic on made-up samples: means, relative standard errors, errors
-// against the reference, the Pareto front, the cheapest rung within a tolerance.
-TEST(BenchLadder, ErrorsSpreadsAndParetoFront) {
+// The ladder's arithmetic on made-up samples: pooled seeds, errors against the reference,
+// the Pareto front, the cheapest rung within a tolerance. Runs with zero-width intervals
+// pool into the interval that just holds their means.
+TEST(BenchLadder, ErrorsIntervalsAndParetoFront) {
   BenchLadder l;
   l.name = "scene";
-  l.results.push_back(rung("reference", {{1.00}, {1.02}}, 10.0));  // mean 1.01, se 0.01
+  l.results.push_back(rung("reference", {{1.00}, {1.02}}, 10.0));  // 1.01 in [1.00, 1.02]
   l.results.push_back(rung("close", {{1.03}, {1.03}}, 5.0));       // 2% off, no spread
   l.results.push_back(rung("far", {{1.21}, {1.21}}, 1.0));         // 19.8% off, cheapest
   l.results.push_back(rung("dominated", {{1.11}, {1.11}}, 6.0));   // slower and worse than close
   judgeLadder(l);
-  EXPECT_NEAR(l.results[0].spread, 0.01 / 1.01, 1e-12);
+  EXPECT_NEAR(l.results[0].relativeHalfWidth, 0.01 / 1.01, 1e-12);
   EXPECT_NEAR(l.results[1].error, 0.02 / 1.01, 1e-12);
-  EXPECT_NEAR(l.results[1].uncertainty, 0.01 / 1.01, 1e-12);  // hypot(0, reference spread)
+  EXPECT_NEAR(l.results[1].uncertainty, 0.01 / 1.01, 1e-12);  // hypot(0, reference's)
+  EXPECT_TRUE(l.results[1].resolved);
   EXPECT_NEAR(l.results[2].error, 0.20 / 1.01, 1e-12);
   EXPECT_TRUE(l.results[0].pareto);
   EXPECT_TRUE(l.results[1].pareto);
@@ -411,6 +485,27 @@ TEST(BenchLadder, ErrorsSpreadsAndParetoFront) {
   EXPECT_EQ(cheapestWithin(l, 0.025), 0);  // only the reference (0 + 0.99%)
   EXPECT_EQ(cheapestWithin(l, 0.005), -1);
   EXPECT_DOUBLE_EQ(l.results[1].particleStepsPerSecond, 1e6);
+}
+
+// The points' own intervals decide: a rung 2% off the reference, each seed known to +-3%, is
+// not told from it (two seeds pooled: hypot(2.1%, 0.7%) = 2.2% > 2%); known to +-1%, it is.
+TEST(BenchLadder, ErrorIsJudgedAgainstTheCombinedIntervals) {
+  BenchLadder l;
+  l.name = "scene";
+  l.results.push_back(rung("reference", {{1.0}, {1.0}}, 10.0, 0.01));
+  l.results.push_back(rung("noisy", {{1.02}, {1.02}}, 1.0, 0.03));
+  l.results.push_back(rung("precise", {{1.02}, {1.02}}, 2.0, 0.01));
+  judgeLadder(l);
+  // Two seeds of +-1% (dof 19 each) pool to about +-1% / sqrt 2 (Welch: dof 38).
+  const double t19 = studentTQuantile(0.975, 19), t38 = studentTQuantile(0.975, 38);
+  const double refHalf = t38 * std::sqrt(2.0) * (0.01 / t19) / 2.0;
+  EXPECT_NEAR(l.results[0].relativeHalfWidth, refHalf, 1e-9);
+  EXPECT_NEAR(l.results[1].error, 0.02, 1e-12);
+  EXPECT_NEAR(l.results[1].uncertainty, std::hypot(3.0 * 1.02 * refHalf, refHalf), 1e-9);
+  EXPECT_FALSE(l.results[1].resolved);
+  EXPECT_NEAR(l.results[2].uncertainty, std::hypot(1.02 * refHalf, refHalf), 1e-9);
+  EXPECT_TRUE(l.results[2].resolved);
+  EXPECT_EQ(cheapestWithin(l, 0.04), 2);  // noisy: 2% + 2.2% > 4%; precise: 2% + 1% <= 4%
 }
 
 // A response: the error is the larger of the curve's mean deviation and the peak's, and the
