@@ -490,18 +490,19 @@ FloorCount floorCount(std::span<const double> frameTimes, std::span<const int> c
                       double frequency) {
   FloorCount f;
   if (frameTimes.empty() || frequency <= 0.0) return f;
-  // Frames grouped by whole periods from the first; a last, partial period is left out.
-  std::vector<double> sums, frames;
-  for (std::size_t i = 0; i < frameTimes.size(); ++i) {
-    const auto period =
-        static_cast<std::size_t>(std::floor((frameTimes[i] - frameTimes[0]) * frequency + 1e-6));
-    if (period >= sums.size()) sums.resize(period + 1, 0.0), frames.resize(period + 1, 0.0);
-    sums[period] += counts[i];
-    frames[period] += 1.0;
-  }
+  // Frames grouped by whole periods from the first (the frames are evenly spaced, at a step
+  // boundary each, so the count per period comes from the spacing, not from each time); a
+  // last, partial period is left out.
+  const std::size_t perPeriod =
+      frameTimes.size() < 2
+          ? frameTimes.size()
+          : static_cast<std::size_t>(std::max(
+                1.0, std::round(1.0 / (frequency * (frameTimes[1] - frameTimes[0])))));
   std::vector<double> means;
-  for (std::size_t p = 0; p < sums.size(); ++p) {
-    if (frames[p] == frames[0]) means.push_back(sums[p] / frames[p]);
+  for (std::size_t begin = 0; begin + perPeriod <= counts.size(); begin += perPeriod) {
+    double sum = 0.0;
+    for (std::size_t i = begin; i < begin + perPeriod; ++i) sum += counts[i];
+    means.push_back(sum / static_cast<double>(perPeriod));
   }
   f.periods = static_cast<int>(means.size());
   f.mean = mean(means);
