@@ -135,6 +135,13 @@ int executeStudy(const StudyPlan& plan, const std::string& stem, const StudyOpti
               outcome.points.size(), outcome.ran, outcome.reused, converged,
               formatValue(100.0 * plan.steadyState.precision, 3).c_str(), multistable,
               outcome.failures.size(), outcome.wallSeconds, (dir / "report.json").c_str());
+  if (!outcome.peaks.empty()) {
+    const auto unresolved = std::count_if(outcome.peaks.begin(), outcome.peaks.end(),
+                                          [](const StudyPeak& p) { return p.candidates > 1; });
+    std::printf("%zu peaks, %td with several candidates (points the intervals cannot tell from "
+                "the maximum: their frequencies widen the peak's interval)\n",
+                outcome.peaks.size(), unresolved);
+  }
   if (options.ranks) {  // the load balance: each rank's threads' time in jobs over the wall time
     std::cerr << "ranks busy:";
     for (const RankLoad& r : outcome.ranks) {

@@ -141,6 +141,8 @@ json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
     if (!r.outcome.failed()) relative.push_back(r.outcome.rmsCiRel);
   }
   std::sort(relative.begin(), relative.end());
+  const auto unresolvedPeaks = std::count_if(outcome.peaks.begin(), outcome.peaks.end(),
+                                             [](const StudyPeak& p) { return p.candidates > 1; });
   const json medianRelative =
       relative.empty() ? json(nullptr) : json(relative[relative.size() / 2]);
   const json worstRelative = relative.empty() ? json(nullptr) : json(relative.back());
@@ -174,6 +176,8 @@ json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
         {"confidence", plan.steadyState.confidence},
         {"median_rms_ci_rel", medianRelative},
         {"worst_rms_ci_rel", worstRelative},
+        {"peaks", outcome.peaks.size()},
+        {"peaks_with_candidates", unresolvedPeaks},
         {"failed", outcome.failures.size()},
         {"ran", outcome.ran},
         {"reused", outcome.reused},

@@ -18,7 +18,8 @@ for name in ("scene", "response"):
             continue
         marks = " ".join(m for m in ("reference" if r["reference"] else "",
                                      f"{r['preset']} preset" if r["preset"] else "",
-                                     "Pareto" if r["pareto"] else "") if m)
+                                     "Pareto" if r["pareto"] else "",
+                                     "differs" if r.get("resolved") else "") if m)
         row = (f"| {r['label']} | {r['seconds']:.1f} | {r['particle_steps_per_second']:.3g} | "
                f"{100 * r['error']:.2f}% | {100 * r['uncertainty']:.2f}% | ")
         if response:

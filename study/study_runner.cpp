@@ -266,22 +266,29 @@ std::string StudyExecution::describe(const StudyPointRecord& r) const {
   return text;
 }
 
+namespace {
+// A curve's first point, resolved: what its particle count and starts are judged by.
+LoadedCase firstPoint(const StudyPlan& plan, int curve) {
+  return resolveCase(
+      pointCase(plan, plan.curves[curve], plan.xValues.front(),
+                plan.kind == StudyKind::PeakOverFrequency ? plan.frequency.coarse.front()
+                                                          : plan.xValues.front()),
+      plan.source);
+}
+}  // namespace
+
 std::vector<Job> planJobs(const StudyPlan& plan) {
   std::vector<Job> jobs;
   for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
-    const LoadedCase first = resolveCase(
-        pointCase(plan, plan.curves[c], plan.xValues.front(),
-                  plan.kind == StudyKind::PeakOverFrequency ? plan.frequency.coarse.front()
-                                                            : plan.xValues.front()),
-        plan.source);
+    const LoadedCase first = firstPoint(plan, c);
     const double particles = 10.0 + first.derived.particleCount;
     const int starts = independentStarts(plan, first);
     for (const SweepDirection d : plan.directions) {
       std::vector<double> xs = plan.xValues;
       if (d == SweepDirection::Down) std::reverse(xs.begin(), xs.end());
       if (plan.kind == StudyKind::PeakOverFrequency) {
-        const double cost = particles * static_cast<double>(plan.frequency.coarse.size() *
-                                                            plan.steadyState.starts);
+        const double cost =
+            particles * static_cast<double>(plan.frequency.coarse.size()) * starts;
         for (const double x : xs) jobs.push_back(Job{c, d, {x}, cost});
         continue;
       }
@@ -308,8 +315,12 @@ int expectedPoints(const StudyPlan& plan) {
                      (plan.frequency.coarse.back() - plan.frequency.coarse.front()) * 2.0 /
                          static_cast<double>(plan.frequency.coarse.size() - 1),
                      plan.frequency.tolerance));
-  return perCurve * static_cast<int>(plan.curves.size() * plan.directions.size()) *
-         plan.steadyState.starts;
+  int runs = 0;  // a point of S starts is S runs
+  for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
+    runs += perCurve * static_cast<int>(plan.directions.size()) *
+            independentStarts(plan, firstPoint(plan, c));
+  }
+  return runs;
 }
 
 std::vector<int> jobOrder(const std::vector<Job>& jobs) {
