@@ -136,11 +136,9 @@ int executeStudy(const StudyPlan& plan, const std::string& stem, const StudyOpti
               formatValue(100.0 * plan.steadyState.precision, 3).c_str(), multistable,
               outcome.failures.size(), outcome.wallSeconds, (dir / "report.json").c_str());
   if (!outcome.peaks.empty()) {
-    const auto unresolved = std::count_if(outcome.peaks.begin(), outcome.peaks.end(),
-                                          [](const StudyPeak& p) { return p.candidates > 1; });
-    std::printf("%zu peaks, %td with several candidates (points the intervals cannot tell from "
-                "the maximum: their frequencies widen the peak's interval)\n",
-                outcome.peaks.size(), unresolved);
+    std::printf("%zu peaks, %d placed by the intervals more widely than the search's bracket "
+                "(points the intervals cannot tell from the maximum lie outside it)\n",
+                outcome.peaks.size(), widenedPeaks(outcome));
   }
   if (options.ranks) {  // the load balance: each rank's threads' time in jobs over the wall time
     std::cerr << "ranks busy:";

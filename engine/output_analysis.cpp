@@ -208,9 +208,12 @@ PooledInterval poolStarts(std::span<const MeanInterval> starts, double confidenc
     out.high = highest;
     return out;
   }
-  const int dof =
-      dofDenominator > 0.0 ? std::max(1, static_cast<int>(variance * variance / dofDenominator))
-                           : 1;
+  // Welch-Satterthwaite degrees of freedom, rounded down (conservative); the 1e-9 keeps a
+  // whole number that rounding left a hair below it (one start of k batches: k - 1).
+  const int dof = dofDenominator > 0.0
+                      ? std::max(1, static_cast<int>(std::floor(
+                                        variance * variance / dofDenominator + 1e-9)))
+                      : 1;
   const double half = studentTQuantile(0.5 * (1.0 + confidence), dof) * std::sqrt(variance);
   out.low = out.mean - half;
   out.high = out.mean + half;

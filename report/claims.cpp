@@ -475,6 +475,7 @@ ClaimCheck floorContactsGrowWithLength(const ReproductionData& data) {
               Estimate{longer.mean, longer.low, longer.high}),
         separatingPrecision(shorter.mean, longer.mean));
   const auto count = [](const FloorCount& f) {
+    if (f.periods < 2) return formatFixed(f.mean, 1) + " (no interval: fewer than 2 whole periods)";
     return formatFixed(f.mean, 1) + " [" + formatFixed(f.low, 1) + ", " + formatFixed(f.high, 1) +
            "] over " + std::to_string(f.periods) + " periods";
   };
@@ -489,32 +490,30 @@ ClaimCheck floorContactsGrowWithLength(const ReproductionData& data) {
 FloorCount floorCount(std::span<const double> frameTimes, std::span<const int> counts,
                       double frequency) {
   FloorCount f;
-  if (frameTimes.empty() || frequency <= 0.0) return f;
-  // Frames grouped by whole periods from the first (the frames are evenly spaced, at a step
-  // boundary each, so the count per period comes from the spacing, not from each time); a
+  const std::size_t frames = std::min(frameTimes.size(), counts.size());
+  f.low = -INFINITY;
+  f.high = INFINITY;
+  if (frames < 2 || !(frequency > 0.0)) return f;
+  // Frames grouped by whole periods from the first (the frames are evenly spaced, each at a
+  // step boundary, so the frames per period come from the spacing, not from each time); a
   // last, partial period is left out.
-  const std::size_t perPeriod =
-      frameTimes.size() < 2
-          ? frameTimes.size()
-          : static_cast<std::size_t>(std::max(
-                1.0, std::round(1.0 / (frequency * (frameTimes[1] - frameTimes[0])))));
+  const double perPeriodExact = 1.0 / (frequency * (frameTimes[1] - frameTimes[0]));
+  if (!std::isfinite(perPeriodExact) || perPeriodExact < 1.0) return f;
+  const auto perPeriod = static_cast<std::size_t>(std::round(perPeriodExact));
   std::vector<double> means;
-  for (std::size_t begin = 0; begin + perPeriod <= counts.size(); begin += perPeriod) {
+  for (std::size_t begin = 0; begin + perPeriod <= frames; begin += perPeriod) {
     double sum = 0.0;
     for (std::size_t i = begin; i < begin + perPeriod; ++i) sum += counts[i];
     means.push_back(sum / static_cast<double>(perPeriod));
   }
   f.periods = static_cast<int>(means.size());
-  f.mean = mean(means);
-  f.low = f.high = f.mean;
-  if (f.periods < 2) return f;
-  double var = 0.0;
-  for (const double m : means) var += (m - f.mean) * (m - f.mean);
-  const double n = static_cast<double>(f.periods);
-  const double half =
-      studentTQuantile(0.5 * (1.0 + kConfidence), f.periods - 1) * std::sqrt(var / (n - 1.0) / n);
-  f.low = f.mean - half;
-  f.high = f.mean + half;
+  if (!means.empty()) f.mean = mean(means);
+  if (f.periods < 2) return f;  // no interval from one period: open both ways
+  // The periods' means as batches, grown as a point's are when neighbours correlate.
+  const MeanInterval m = batchMeansInterval(means, kConfidence, 2);
+  f.mean = m.mean;
+  f.low = m.low;
+  f.high = m.high;
   return f;
 }
 

@@ -28,7 +28,7 @@ struct ClaimCheck {
 // independent samples of it).
 struct FloorCount {
   double mean = 0.0, low = 0.0, high = 0.0;
-  int periods = 0;  // whole periods recorded; fewer than 2: a zero-width interval
+  int periods = 0;  // whole periods recorded; fewer than 2: no interval (-inf, inf)
 };
 FloorCount floorCount(std::span<const double> frameTimes, std::span<const int> counts,
                       double frequency);

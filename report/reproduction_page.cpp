@@ -250,9 +250,13 @@ std::string writeReproductionPage(const std::string& dir, const ReproductionData
            << std::round(result.value("rms_displacement", 0.0) * 1e5) / 100.0 << " mm; wall time " << seconds(result.value("wall_seconds", 0.0));
       if (floor != data.floorContacts.end()) {
         const FloorCount& n = floor->second;
-        html << "; on average " << formatFixed(n.mean, 1) << " particles on the floor over the "
-             << "recorded frames [" << formatFixed(n.low, 1) << ", " << formatFixed(n.high, 1)
-             << "] (95%, over " << n.periods << " periods)";
+        html << "; " << formatFixed(n.mean, 1) << " particles on the floor over the recorded frames";
+        if (n.periods >= 2) {
+          html << " [" << formatFixed(n.low, 1) << ", " << formatFixed(n.high, 1) << "] (95%, over "
+               << n.periods << " periods)";
+        } else {
+          html << " (no interval: fewer than 2 whole periods recorded)";
+        }
       }
       html << ". One period, 0 to 315 degrees of the excitation phase:</p>\n";
       if (fs::exists(folder / "frames" / "contact_sheet.png")) {

@@ -65,6 +65,7 @@ json curvesJson(const StudyPlan& plan, const StudyOutcome& outcome, const StudyP
         }
       } else {
         json frequency = json::array(), bracketed = json::array(), candidates = json::array();
+        json widened = json::array();
         json frequencyLow = json::array(), frequencyHigh = json::array();
         const auto found = [](const StudyPeak& p, double v) {
           return p.found ? json(v) : json(nullptr);
@@ -81,6 +82,7 @@ json curvesJson(const StudyPlan& plan, const StudyOutcome& outcome, const StudyP
           multistable.push_back(p.found && p.multistable);
           bracketed.push_back(p.found && p.bracketed);
           candidates.push_back(p.found ? json(p.candidates) : json(nullptr));
+          widened.push_back(p.found && p.widened);
         }
         curve["peak_frequency"] = frequency;
         curve["peak_frequency_low"] = frequencyLow;
@@ -88,6 +90,7 @@ json curvesJson(const StudyPlan& plan, const StudyOutcome& outcome, const StudyP
         curve["peak_frequency_png"] = plots.peakFrequency;
         curve["peak_bracketed"] = bracketed;
         curve["peak_candidates"] = candidates;
+        curve["peak_widened"] = widened;
       }
       curve["x"] = x;
       curve["y"] = y;
@@ -141,8 +144,6 @@ json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
     if (!r.outcome.failed()) relative.push_back(r.outcome.rmsCiRel);
   }
   std::sort(relative.begin(), relative.end());
-  const auto unresolvedPeaks = std::count_if(outcome.peaks.begin(), outcome.peaks.end(),
-                                             [](const StudyPeak& p) { return p.candidates > 1; });
   const json medianRelative =
       relative.empty() ? json(nullptr) : json(relative[relative.size() / 2]);
   const json worstRelative = relative.empty() ? json(nullptr) : json(relative.back());
@@ -177,7 +178,7 @@ json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
         {"median_rms_ci_rel", medianRelative},
         {"worst_rms_ci_rel", worstRelative},
         {"peaks", outcome.peaks.size()},
-        {"peaks_with_candidates", unresolvedPeaks},
+        {"peaks_widened", widenedPeaks(outcome)},
         {"failed", outcome.failures.size()},
         {"ran", outcome.ran},
         {"reused", outcome.reused},

@@ -283,8 +283,9 @@ void judgeLadder(BenchLadder& ladder) {
     r.judged = !r.failed && !ref.failed && r.mean.size() == ref.mean.size() &&
                (ladder.x.empty() || ladder.x.size() == ref.mean.size());
     if (!r.judged) continue;
-    // Each deviation's uncertainty: the rung's and the reference's half-widths combined
-    // (independent runs), relative to the reference.
+    // Each deviation's uncertainty: the rung's and the reference's half-widths in quadrature,
+    // relative to the reference. Rung and reference run the same seeds, so their errors may
+    // be correlated: quadrature then overstates the uncertainty (errs on the safe side).
     const auto combined = [&](std::size_t v, std::size_t refV) {
       return (&r == &ref ? r.halfWidth[v] : std::hypot(r.halfWidth[v], ref.halfWidth[refV])) /
              ref.mean[refV];
@@ -303,11 +304,17 @@ void judgeLadder(BenchLadder& ladder) {
       r.peakFrequency = ladder.x[peak];
       r.peakFrequencyError = std::abs(ladder.x[peak] - ladder.x[refPeak]);
     }
-    // The response's figures of merit are its peaks (Figs. 7-9), so the peak counts too.
-    const bool peakRules = !ladder.x.empty() && r.peakError > r.curveError;
-    r.error = peakRules ? r.peakError : r.curveError;
-    r.uncertainty = peakRules ? peakUncertainty : curveUncertainty;
-    r.resolved = r.error > r.uncertainty;
+    // The response's figures of merit are its peaks (Figs. 7-9), so the peak counts too:
+    // the error is the larger of the two, its bound (error + uncertainty) the larger bound.
+    r.error = r.curveError;
+    r.uncertainty = curveUncertainty;
+    r.resolved = r.curveError > curveUncertainty;
+    if (!ladder.x.empty()) {
+      const double bound = std::max(r.curveError + curveUncertainty, r.peakError + peakUncertainty);
+      r.error = std::max(r.curveError, r.peakError);
+      r.uncertainty = bound - r.error;
+      r.resolved = r.resolved || r.peakError > peakUncertainty;
+    }
   }
   for (BenchResult& r : ladder.results) {
     if (!r.judged) continue;

@@ -60,9 +60,11 @@ struct BenchResult {
   double relativeHalfWidth = 0.0; // over the mean, averaged over values
   double error = 0.0;           // relative, against the reference (see the file comment)
   // Relative, of the error at 95%: the rung's and the reference's half-widths combined
-  // in quadrature (for the curve, averaged over its values like the error).
+  // in quadrature (for the curve, averaged over its values like the error). A response's
+  // error is the larger of curve and peak error, and error + uncertainty the larger of their
+  // bounds.
   double uncertainty = 0.0;
-  bool resolved = false;        // error > uncertainty: the rung differs from the reference
+  bool resolved = false;  // the curve's or the peak's error exceeds its uncertainty
   double curveError = 0.0, peakError = 0.0, peakFrequencyError = 0.0;  // response only (Hz)
   double peakFrequency = 0.0;   // response: where the mean curve peaks
   double seconds = 0.0;         // mean over seeds

@@ -15,24 +15,25 @@ struct Evaluated {
   IntervalValue estimate;
 };
 
-// The value and frequency intervals from every point evaluated.
-void widenToCandidates(const std::vector<Evaluated>& points, PeakSearchResult& result) {
-  const IntervalValue* best = nullptr;
-  for (const Evaluated& p : points) {
-    if (p.frequency == result.frequency) best = &p.estimate;
-  }
+// The value and frequency intervals from every point evaluated; `best` is the reported one.
+void widenToCandidates(const std::vector<Evaluated>& points, std::size_t best,
+                       PeakSearchResult& result) {
   result.valueLow = result.valueHigh = -INFINITY;
   for (const Evaluated& p : points) {
     result.valueLow = std::max(result.valueLow, p.estimate.low);
     result.valueHigh = std::max(result.valueHigh, p.estimate.high);
   }
+  // A point whose high end is below some point's low end cannot be the maximum.
+  const double searchLow = result.bracketLow, searchHigh = result.bracketHigh;
   result.candidates = 0;
-  for (const Evaluated& p : points) {
-    if (&p.estimate != best && !(p.estimate.high > best->low)) continue;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Evaluated& p = points[k];
+    if (k != best && !(p.estimate.high > result.valueLow)) continue;
     ++result.candidates;
     result.bracketLow = std::min(result.bracketLow, p.frequency);
     result.bracketHigh = std::max(result.bracketHigh, p.frequency);
   }
+  result.widened = result.bracketLow < searchLow || result.bracketHigh > searchHigh;
 }
 }  // namespace
 
@@ -45,47 +46,45 @@ int refinementEvaluations(double width, double tolerance) {
 PeakSearchResult findPeak(std::span<const double> coarse, double tolerance,
                           const std::function<IntervalValue(double)>& response) {
   PeakSearchResult result;
+  if (coarse.empty()) return result;
   std::vector<Evaluated> points;  // coarse ones sorted by frequency, then refinements
   for (const double f : coarse) points.push_back({f, response(f)});
   result.evaluations = static_cast<int>(coarse.size());
   std::sort(points.begin(), points.end(),
             [](const Evaluated& a, const Evaluated& b) { return a.frequency < b.frequency; });
-  const std::size_t best = static_cast<std::size_t>(
+  std::size_t best = static_cast<std::size_t>(
       std::max_element(points.begin(), points.end(),
                        [](const Evaluated& a, const Evaluated& b) {
                          return a.estimate.value < b.estimate.value;
                        }) -
       points.begin());
-  result.frequency = points[best].frequency;
-  result.value = points[best].estimate.value;
   result.bracketLow = points[best == 0 ? 0 : best - 1].frequency;
   result.bracketHigh = points[std::min(best + 1, points.size() - 1)].frequency;
   result.bracketed = best != 0 && best + 1 != points.size();
   if (result.bracketed) {
     // Bracket low < middle < high with the middle's value the largest seen.
     double low = points[best - 1].frequency, middle = points[best].frequency;
-    double high = points[best + 1].frequency, atMiddle = points[best].estimate.value;
+    double high = points[best + 1].frequency;
     while (high - low > tolerance) {
       const bool upper = high - middle > middle - low;
       const double probe = upper ? middle + kGolden * (high - middle)
                                  : middle - kGolden * (middle - low);
       points.push_back({probe, response(probe)});
       ++result.evaluations;
-      const double atProbe = points.back().estimate.value;
-      if (atProbe > atMiddle) {
+      if (points.back().estimate.value > points[best].estimate.value) {
         (upper ? low : high) = middle;
         middle = probe;
-        atMiddle = atProbe;
+        best = points.size() - 1;
       } else {
         (upper ? high : low) = probe;
       }
     }
-    result.frequency = middle;
-    result.value = atMiddle;
     result.bracketLow = low;
     result.bracketHigh = high;
   }
-  widenToCandidates(points, result);
+  result.frequency = points[best].frequency;
+  result.value = points[best].estimate.value;
+  widenToCandidates(points, best, result);
   return result;
 }
 

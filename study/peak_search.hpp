@@ -21,11 +21,15 @@ struct PeakSearchResult {
   double valueLow = 0.0, valueHigh = 0.0;
   bool bracketed = false;  // false: the coarse maximum is at an end of the range, not refined
   // Hz, where the maximum lies: the search's last bracket (unbracketed, the coarse
-  // neighbours of the end it lies at), widened to every candidate.
+  // neighbours of the end it lies at), widened to every candidate. Empty `coarse`: all zero.
   double bracketLow = 0.0, bracketHigh = 0.0;
-  // Points whose interval reaches above the best one's low end (the best included): more
-  // than one means the search could not single out the maximum at this precision.
+  // The best point and every point whose interval reaches above valueLow (the largest low
+  // end): those the intervals cannot tell from the maximum. The last bracket's own probes
+  // are usually among them (they lie within the tolerance of the best).
   int candidates = 1;
+  // A candidate lies outside the search's last bracket: the intervals, not the tolerance,
+  // limit where the peak is known to be.
+  bool widened = false;
   int evaluations = 0;
 };
 

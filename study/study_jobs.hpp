@@ -90,9 +90,10 @@ class StudyExecution {
 std::vector<Job> planJobs(const StudyPlan& plan);
 // Job indices, costliest first, so that the last jobs to finish are short ones.
 std::vector<int> jobOrder(const std::vector<Job>& jobs);
-// Runs expected (a point of S starts is S runs; peak searches may take a few more or fewer),
+// Runs expected (a point of S starts is S runs, S judged by the curve's first point; peak
+// searches may take a few more or fewer),
 // for the progress log.
-int expectedPoints(const StudyPlan& plan);
+int expectedRuns(const StudyPlan& plan);
 // The jobs' results in job order, which is the plan's order, the starts of each point pooled
 // into one record; failed points listed; each rank's load (ranks: rank, host and threads
 // filled in) summed from the jobs it ran.

@@ -30,7 +30,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPointRecord, curve, direction, role, x, 
                                    outcome, reused)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPeak, curve, direction, x, found, frequency, rms,
                                    frequencyLow, frequencyHigh, rmsCiLow, rmsCiHigh, bracketed,
-                                   converged, multistable, evaluations, candidates)
+                                   converged, multistable, evaluations, candidates, widened)
 
 namespace {
 
@@ -363,7 +363,7 @@ void Ranks::abortAll(int code) const {
 StudyOutcome runStudyOverRanks(const StudyPlan& plan, const StudyOptions& options) {
   const auto begin = std::chrono::steady_clock::now();
   const std::vector<Job> jobs = planJobs(plan);
-  Progress progress(expectedPoints(plan), options.progressBar);
+  Progress progress(expectedRuns(plan), options.progressBar);
   Dispatcher dispatcher(plan, jobs, options.ranks->size());
   dispatcher.setRank(0, hostName(), options.jobs);
   std::optional<DirectoryStore> store;

@@ -189,6 +189,7 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
   peak.rmsCiHigh = found.valueHigh;
   peak.bracketed = found.bracketed;
   peak.candidates = found.candidates;
+  peak.widened = found.widened;
   peak.evaluations = found.evaluations;
   for (const auto& [f, o] : pooled) {
     if (failed || f != found.frequency) continue;
@@ -305,7 +306,7 @@ std::vector<Job> planJobs(const StudyPlan& plan) {
   return jobs;
 }
 
-int expectedPoints(const StudyPlan& plan) {
+int expectedRuns(const StudyPlan& plan) {
   const int perCurve =
       plan.kind == StudyKind::FrequencyResponse
           ? static_cast<int>(plan.xValues.size())
@@ -396,6 +397,11 @@ std::vector<const StudyPointRecord*> sortedPoints(const StudyOutcome& outcome, i
   return points;
 }
 
+int widenedPeaks(const StudyOutcome& outcome) {
+  return static_cast<int>(std::count_if(outcome.peaks.begin(), outcome.peaks.end(),
+                                        [](const StudyPeak& p) { return p.widened; }));
+}
+
 std::vector<StudyPeak> sortedPeaks(const StudyOutcome& outcome, int curve,
                                    SweepDirection direction) {
   std::vector<StudyPeak> peaks;
@@ -411,7 +417,7 @@ StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options) {
   if (options.ranks && options.ranks->size() > 1) return runStudyOverRanks(plan, options);
   const auto begin = std::chrono::steady_clock::now();
   const std::vector<Job> jobs = planJobs(plan);
-  Progress progress(expectedPoints(plan), options.progressBar);
+  Progress progress(expectedRuns(plan), options.progressBar);
   DirectoryStore store(options.outDir, progress);
   StudyExecution execution(plan, store, options.stopAfterRuns);
   const std::vector<int> order = jobOrder(jobs);

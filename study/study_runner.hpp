@@ -46,7 +46,12 @@ struct StudyPeak {  // peak studies: one per curve, direction and x
   bool bracketed = false, converged = false, multistable = false;
   int evaluations = 0;
   int candidates = 1;  // points the intervals cannot tell from the maximum
+  bool widened = false;  // some lie outside the search's last bracket
 };
+
+struct StudyOutcome;
+// Peaks whose frequency interval the candidates widened beyond the search's last bracket.
+int widenedPeaks(const StudyOutcome& outcome);
 
 struct RankLoad {  // what one process did, for the load balance
   int rank = 0;

@@ -289,17 +289,42 @@ TEST(Claims, AcrylicPeaksAtTheLowestFrequency) {
   EXPECT_EQ(verdict(data, 6), ClaimVerdict::Fail);
 }
 
-// Counts at 4 frames a period: the interval comes from the periods' means (t with
-// periods - 1 degrees of freedom), not from the frames, which swing with the phase.
+// Counts at 4 frames a period, the times a rounding off the grid (frames sit on step
+// boundaries): the interval comes from the periods' means, not from the frames, which swing
+// with the phase. Periods' means 30, 40, 30, 40: lag-1 autocorrelation -0.75, so no
+// inflation, and the interval is mean +- t(3) s / 2 with s = 5.77.
 TEST(Claims, FloorCountIsJudgedOverWholePeriods) {
-  const std::vector<double> times = {0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0};
-  const std::vector<int> counts = {10, 50, 10, 50, 20, 60, 20, 60, 99};  // last: partial
+  std::vector<double> times;
+  std::vector<int> counts;
+  const int pattern[] = {10, 50, 20, 60};  // per period: 10, 50, 10, 50 then 20, 60, 20, 60
+  for (int i = 0; i < 17; ++i) {
+    times.push_back(0.25 * i + (i % 3 == 1 ? 1e-9 : -1e-9));
+    counts.push_back(i == 16 ? 99 : pattern[(i / 4) % 2 * 2 + i % 2]);  // the last: partial
+  }
   const FloorCount f = floorCount(times, counts, 1.0);
-  EXPECT_EQ(f.periods, 2);
-  EXPECT_DOUBLE_EQ(f.mean, 35.0);  // periods' means 30 and 40
-  const double half = studentTQuantile(0.975, 1) * 5.0;  // s / sqrt(2) = 5
+  EXPECT_EQ(f.periods, 4);
+  EXPECT_DOUBLE_EQ(f.mean, 35.0);
+  const double s = std::sqrt(4.0 * 25.0 / 3.0);
+  const double half = studentTQuantile(0.975, 3) * s / 2.0;
   EXPECT_NEAR(f.low, 35.0 - half, 1e-9);
   EXPECT_NEAR(f.high, 35.0 + half, 1e-9);
+}
+
+// Less than two whole periods, or frames with no spacing: no interval, so no verdict.
+TEST(Claims, FloorCountWithoutTwoPeriodsDecidesNothing) {
+  const std::vector<double> times = {0.0, 0.25, 0.5, 0.75, 1.0, 1.25};
+  const std::vector<int> counts = {10, 50, 10, 50, 20, 60};
+  const FloorCount one = floorCount(times, counts, 1.0);
+  EXPECT_EQ(one.periods, 1);
+  EXPECT_DOUBLE_EQ(one.mean, 30.0);
+  EXPECT_EQ(one.low, -INFINITY);
+  EXPECT_EQ(one.high, INFINITY);
+  const std::vector<double> same = {0.5, 0.5, 0.5};
+  const std::vector<int> three = {1, 2, 3};
+  EXPECT_EQ(floorCount(same, three, 1.0).periods, 0);
+  ReproductionData data;
+  data.floorContacts = {{"fig6a", one}, {"fig6b", floorCount(same, three, 1.0)}};
+  EXPECT_EQ(verdict(data, 7), ClaimVerdict::Undecided);
 }
 
 FloorCount count(double mean, double half) { return {mean, mean - half, mean + half, 4}; }

@@ -414,6 +414,62 @@ TEST(PeakSearch, NoisyMaximumWidensTheFrequencyIntervalToEveryCandidate) {
   EXPECT_EQ(r.valueLow, best.low);  // the best point has the largest low end
 }
 
+// Hand-made values on a coarse grid of 4 with a tolerance wider than the grid (no
+// refinement), so every number is known: 11 Hz is the best estimate, but 12 Hz has the larger
+// low end (a narrower interval), so valueLow is 12 Hz's and 10 Hz, whose high end is below
+// it, cannot be the maximum, although it reaches above 11 Hz's own low end.
+TEST(PeakSearch, CandidatesAreJudgedAgainstTheLargestLowEnd) {
+  const std::vector<double> coarse = {9.0, 10.0, 11.0, 12.0};
+  const auto response = [](double f) {
+    if (f == 10.0) return IntervalValue{4.5, 3.0, 5.5};
+    if (f == 11.0) return IntervalValue{6.0, 4.0, 8.0};
+    if (f == 12.0) return IntervalValue{5.9, 5.7, 6.1};
+    return IntervalValue{1.0, 0.9, 1.1};
+  };
+  const PeakSearchResult r = findPeak(coarse, 5.0, response);
+  EXPECT_TRUE(r.bracketed);
+  EXPECT_EQ(r.evaluations, 4);
+  EXPECT_EQ(r.frequency, 11.0);
+  EXPECT_EQ(r.value, 6.0);
+  EXPECT_EQ(r.valueLow, 5.7);
+  EXPECT_EQ(r.valueHigh, 8.0);
+  EXPECT_EQ(r.candidates, 2);  // 11 and 12 Hz
+  EXPECT_EQ(r.bracketLow, 10.0);  // the bracket itself, [f(i-1), f(i+1)]
+  EXPECT_EQ(r.bracketHigh, 12.0);
+  EXPECT_FALSE(r.widened);
+}
+
+// An unbracketed noisy maximum: the coarse maximum at the upper end, a point two steps
+// below reaching it, so the interval is widened beyond the end's neighbours.
+TEST(PeakSearch, UnbracketedNoisyMaximumIsWidened) {
+  const std::vector<double> coarse = {9.0, 10.0, 11.0, 12.0};
+  const auto response = [](double f) {
+    if (f == 12.0) return IntervalValue{6.0, 5.0, 7.0};
+    if (f == 10.0) return IntervalValue{5.5, 4.5, 6.5};
+    return IntervalValue{2.0, 1.8, 2.2};
+  };
+  const PeakSearchResult r = findPeak(coarse, 0.01, response);
+  EXPECT_FALSE(r.bracketed);
+  EXPECT_EQ(r.evaluations, 4);
+  EXPECT_EQ(r.frequency, 12.0);
+  EXPECT_EQ(r.candidates, 2);
+  EXPECT_EQ(r.bracketLow, 10.0);
+  EXPECT_EQ(r.bracketHigh, 12.0);
+  EXPECT_TRUE(r.widened);
+}
+
+TEST(PeakSearch, OnePointAndNoPoints) {
+  const std::vector<double> one = {11.0};
+  const PeakSearchResult r = findPeak(one, 0.01, measured(0.05));
+  EXPECT_FALSE(r.bracketed);
+  EXPECT_EQ(r.frequency, 11.0);
+  EXPECT_EQ(r.candidates, 1);
+  EXPECT_EQ(r.bracketLow, 11.0);
+  EXPECT_EQ(r.bracketHigh, 11.0);
+  const PeakSearchResult none = findPeak({}, 0.01, measured(0.05));
+  EXPECT_EQ(none.evaluations, 0);
+}
+
 // Two equal maxima a grid step apart (a flat top): both are candidates, whichever the
 // search settles on, and the frequency interval spans both.
 TEST(PeakSearch, TiedCoarseMaximaAreBothCandidates) {
@@ -523,6 +579,26 @@ TEST(BenchLadder, ResponseCountsThePeak) {
   EXPECT_NEAR(r.error, r.curveError, 1e-12);
   EXPECT_DOUBLE_EQ(r.peakFrequency, 12.0);
   EXPECT_DOUBLE_EQ(r.peakFrequencyError, 0.5);
+}
+
+// The peak's error larger than the curve's: the error is the peak's, and the bound the larger
+// of the two bounds. Curve: deviations 0, 5%, 0 (mean 1.67%) at +-1% per point; peak: 5% off,
+// where the points are known to +-1% too, so the peak's bound (5% + 1.41%) rules.
+TEST(BenchLadder, ResponseBoundIsTheLargerOfCurveAndPeak) {
+  BenchLadder l;
+  l.name = "response";
+  l.x = {11.0, 11.5, 12.0};
+  l.results.push_back(rung("reference", {{1.0, 2.0, 1.0}}, 10.0, 0.01));
+  l.results.push_back(rung("low peak", {{1.0, 1.9, 1.0}}, 1.0, 0.01));
+  judgeLadder(l);
+  const BenchResult& r = l.results[1];
+  EXPECT_NEAR(r.curveError, 0.05 / 3.0, 1e-12);
+  EXPECT_NEAR(r.peakError, 0.05, 1e-12);
+  EXPECT_NEAR(r.error, 0.05, 1e-12);
+  const double peakUncertainty = std::hypot(0.019, 0.02) / 2.0;  // half-widths over ref. peak
+  EXPECT_NEAR(r.error + r.uncertainty, 0.05 + peakUncertainty, 1e-12);
+  EXPECT_TRUE(r.resolved);
+  EXPECT_EQ(cheapestWithin(l, 0.06), 0);  // 5% + 1.4% > 6%: only the reference
 }
 
 // A rung with a failed seed is failed: never on the front, never chosen.
