@@ -487,23 +487,21 @@ ClaimCheck floorContactsGrowWithLength(const ReproductionData& data) {
 
 }  // namespace
 
-FloorCount floorCount(std::span<const double> frameTimes, std::span<const int> counts,
-                      double frequency) {
+FloorCount floorCount(std::span<const TrajectoryFrame> frames, double frequency) {
   FloorCount f;
-  const std::size_t frames = std::min(frameTimes.size(), counts.size());
   f.low = -INFINITY;
   f.high = INFINITY;
-  if (frames < 2 || !(frequency > 0.0)) return f;
+  if (frames.size() < 2 || !(frequency > 0.0)) return f;
   // Frames grouped by whole periods from the first (the frames are evenly spaced, each at a
   // step boundary, so the frames per period come from the spacing, not from each time); a
   // last, partial period is left out.
-  const double perPeriodExact = 1.0 / (frequency * (frameTimes[1] - frameTimes[0]));
+  const double perPeriodExact = 1.0 / (frequency * (frames[1].time - frames[0].time));
   if (!std::isfinite(perPeriodExact) || perPeriodExact < 1.0) return f;
   const auto perPeriod = static_cast<std::size_t>(std::round(perPeriodExact));
   std::vector<double> means;
-  for (std::size_t begin = 0; begin + perPeriod <= frames; begin += perPeriod) {
+  for (std::size_t begin = 0; begin + perPeriod <= frames.size(); begin += perPeriod) {
     double sum = 0.0;
-    for (std::size_t i = begin; i < begin + perPeriod; ++i) sum += counts[i];
+    for (std::size_t i = begin; i < begin + perPeriod; ++i) sum += frames[i].floorContacts;
     means.push_back(sum / static_cast<double>(perPeriod));
   }
   f.periods = static_cast<int>(means.size());

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "trajectory_file.hpp"
+
 namespace granudamp {
 
 enum class ClaimVerdict { Pass, Fail, Undecided, NotRun };
@@ -30,8 +32,7 @@ struct FloorCount {
   double mean = 0.0, low = 0.0, high = 0.0;
   int periods = 0;  // whole periods recorded; fewer than 2: no interval (-inf, inf)
 };
-FloorCount floorCount(std::span<const double> frameTimes, std::span<const int> counts,
-                      double frequency);
+FloorCount floorCount(std::span<const TrajectoryFrame> frames, double frequency);
 
 struct ReproductionData {
   std::map<std::string, nlohmann::json> studies;  // figure name ("fig7") -> report.json

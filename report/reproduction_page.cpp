@@ -60,13 +60,7 @@ ReproductionData readReproduction(const std::string& dir) {
       }
     } else if (fs::exists(folder / "trajectory.json")) {
       const Trajectory t = readTrajectory(folder.string(), false);
-      std::vector<double> times;
-      std::vector<int> counts;
-      for (const TrajectoryFrame& frame : t.frames) {
-        times.push_back(frame.time);
-        counts.push_back(frame.floorContacts);
-      }
-      if (!t.frames.empty()) data.floorContacts[f.name] = floorCount(times, counts, t.frequency);
+      if (!t.frames.empty()) data.floorContacts[f.name] = floorCount(t.frames, t.frequency);
     }
   }
   return data;

@@ -172,15 +172,6 @@ std::optional<SceneRecord> cachedSceneRecord(const RecordCache& cache, const std
   return r;
 }
 
-MeanInterval estimate(double value, double low, double high, int batches) {
-  MeanInterval m;
-  m.mean = value;
-  m.low = low;
-  m.high = high;
-  m.batches = batches;
-  return m;
-}
-
 BenchSample runSceneSample(const BenchOptions& options, const LoadedCase& loaded, int seed) {
   BenchSample s;
   s.seed = seed;
@@ -207,8 +198,10 @@ BenchSample runSceneSample(const BenchOptions& options, const LoadedCase& loaded
       return s;
     }
   }
-  s.values = {estimate(record->rmsDisplacement, record->rmsCiLow, record->rmsCiHigh,
-                       record->batches)};
+  s.values = {MeanInterval{.mean = record->rmsDisplacement,
+                           .low = record->rmsCiLow,
+                           .high = record->rmsCiHigh,
+                           .batches = record->batches}};
   s.seconds = record->wallSeconds;
   s.particleSteps = record->particleSteps;
   return s;
@@ -231,7 +224,8 @@ BenchSample runResponseSample(const BenchOptions& options, const StudyPlan& plan
   for (const StudyPointRecord* p : sortedPoints(outcome, 0, SweepDirection::Up)) {
     x.push_back(p->x);
     const PointOutcome& r = p->outcome;
-    s.values.push_back(estimate(r.rmsDisplacement, r.rmsCiLow, r.rmsCiHigh, r.batches));
+    s.values.push_back(MeanInterval{
+        .mean = r.rmsDisplacement, .low = r.rmsCiLow, .high = r.rmsCiHigh, .batches = r.batches});
     s.seconds += r.wallSeconds;
     s.particleSteps += static_cast<double>(r.particleCount) * static_cast<double>(r.steps);
     s.converged = s.converged && r.converged;

@@ -52,11 +52,8 @@ PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts, double confi
   const double n = static_cast<double>(starts.size());
   for (std::size_t j = 0; j < starts.size(); ++j) {
     const PointOutcome& o = starts[j];
-    MeanInterval& m = intervals.emplace_back();
-    m.mean = o.rmsDisplacement;
-    m.low = o.rmsCiLow;
-    m.high = o.rmsCiHigh;
-    m.batches = o.batches;
+    intervals.push_back(MeanInterval{
+        .mean = o.rmsDisplacement, .low = o.rmsCiLow, .high = o.rmsCiHigh, .batches = o.batches});
     pooled.startResults.push_back(StartSummary{static_cast<int>(j), o.rmsDisplacement,
                                                o.rmsCiLow, o.rmsCiHigh, o.batches,
                                                o.converged, o.excitedTime, o.key});

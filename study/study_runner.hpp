@@ -49,10 +49,6 @@ struct StudyPeak {  // peak studies: one per curve, direction and x
   bool widened = false;  // some lie outside the search's last bracket
 };
 
-struct StudyOutcome;
-// Peaks whose frequency interval the candidates widened beyond the search's last bracket.
-int widenedPeaks(const StudyOutcome& outcome);
-
 struct RankLoad {  // what one process did, for the load balance
   int rank = 0;
   std::string host;
@@ -96,5 +92,7 @@ std::vector<const StudyPointRecord*> sortedPoints(const StudyOutcome& outcome, i
 // decreasing x).
 std::vector<StudyPeak> sortedPeaks(const StudyOutcome& outcome, int curve,
                                    SweepDirection direction);
+// Peaks whose frequency interval the candidates widened beyond the search's last bracket.
+int widenedPeaks(const StudyOutcome& outcome);
 
 }  // namespace granudamp

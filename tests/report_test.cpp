@@ -293,6 +293,18 @@ TEST(Claims, AcrylicPeaksAtTheLowestFrequency) {
 // boundaries): the interval comes from the periods' means, not from the frames, which swing
 // with the phase. Periods' means 30, 40, 30, 40: lag-1 autocorrelation -0.75, so no
 // inflation, and the interval is mean +- t(3) s / 2 with s = 5.77.
+// Frames at the given times with the given floor counts.
+std::vector<TrajectoryFrame> frames(const std::vector<double>& times,
+                                    const std::vector<int>& counts) {
+  std::vector<TrajectoryFrame> out;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    TrajectoryFrame& f = out.emplace_back();
+    f.time = times[i];
+    f.floorContacts = counts[i];
+  }
+  return out;
+}
+
 TEST(Claims, FloorCountIsJudgedOverWholePeriods) {
   std::vector<double> times;
   std::vector<int> counts;
@@ -301,7 +313,7 @@ TEST(Claims, FloorCountIsJudgedOverWholePeriods) {
     times.push_back(0.25 * i + (i % 3 == 1 ? 1e-9 : -1e-9));
     counts.push_back(i == 16 ? 99 : pattern[(i / 4) % 2 * 2 + i % 2]);  // the last: partial
   }
-  const FloorCount f = floorCount(times, counts, 1.0);
+  const FloorCount f = floorCount(frames(times, counts), 1.0);
   EXPECT_EQ(f.periods, 4);
   EXPECT_DOUBLE_EQ(f.mean, 35.0);
   const double s = std::sqrt(4.0 * 25.0 / 3.0);
@@ -314,16 +326,17 @@ TEST(Claims, FloorCountIsJudgedOverWholePeriods) {
 TEST(Claims, FloorCountWithoutTwoPeriodsDecidesNothing) {
   const std::vector<double> times = {0.0, 0.25, 0.5, 0.75, 1.0, 1.25};
   const std::vector<int> counts = {10, 50, 10, 50, 20, 60};
-  const FloorCount one = floorCount(times, counts, 1.0);
+  const FloorCount one = floorCount(frames(times, counts), 1.0);
   EXPECT_EQ(one.periods, 1);
   EXPECT_DOUBLE_EQ(one.mean, 30.0);
   EXPECT_EQ(one.low, -INFINITY);
   EXPECT_EQ(one.high, INFINITY);
   const std::vector<double> same = {0.5, 0.5, 0.5};
   const std::vector<int> three = {1, 2, 3};
-  EXPECT_EQ(floorCount(same, three, 1.0).periods, 0);
+  const FloorCount none = floorCount(frames(same, three), 1.0);
+  EXPECT_EQ(none.periods, 0);
   ReproductionData data;
-  data.floorContacts = {{"fig6a", one}, {"fig6b", floorCount(same, three, 1.0)}};
+  data.floorContacts = {{"fig6a", one}, {"fig6b", none}};
   EXPECT_EQ(verdict(data, 7), ClaimVerdict::Undecided);
 }
 

@@ -414,19 +414,28 @@ TEST(PeakSearch, NoisyMaximumWidensTheFrequencyIntervalToEveryCandidate) {
   EXPECT_EQ(r.valueLow, best.low);  // the best point has the largest low end
 }
 
+// A response read from a table of frequencies, `otherwise` elsewhere.
+std::function<IntervalValue(double)> tabled(std::vector<std::pair<double, IntervalValue>> table,
+                                            IntervalValue otherwise) {
+  return [table = std::move(table), otherwise](double f) {
+    for (const auto& [at, value] : table) {
+      if (at == f) return value;
+    }
+    return otherwise;
+  };
+}
+
 // Hand-made values on a coarse grid of 4 with a tolerance wider than the grid (no
 // refinement), so every number is known: 11 Hz is the best estimate, but 12 Hz has the larger
 // low end (a narrower interval), so valueLow is 12 Hz's and 10 Hz, whose high end is below
 // it, cannot be the maximum, although it reaches above 11 Hz's own low end.
 TEST(PeakSearch, CandidatesAreJudgedAgainstTheLargestLowEnd) {
   const std::vector<double> coarse = {9.0, 10.0, 11.0, 12.0};
-  const auto response = [](double f) {
-    if (f == 10.0) return IntervalValue{4.5, 3.0, 5.5};
-    if (f == 11.0) return IntervalValue{6.0, 4.0, 8.0};
-    if (f == 12.0) return IntervalValue{5.9, 5.7, 6.1};
-    return IntervalValue{1.0, 0.9, 1.1};
-  };
-  const PeakSearchResult r = findPeak(coarse, 5.0, response);
+  const PeakSearchResult r = findPeak(coarse, 5.0,
+                                      tabled({{10.0, {4.5, 3.0, 5.5}},
+                                              {11.0, {6.0, 4.0, 8.0}},
+                                              {12.0, {5.9, 5.7, 6.1}}},
+                                             {1.0, 0.9, 1.1}));
   EXPECT_TRUE(r.bracketed);
   EXPECT_EQ(r.evaluations, 4);
   EXPECT_EQ(r.frequency, 11.0);
@@ -443,12 +452,9 @@ TEST(PeakSearch, CandidatesAreJudgedAgainstTheLargestLowEnd) {
 // below reaching it, so the interval is widened beyond the end's neighbours.
 TEST(PeakSearch, UnbracketedNoisyMaximumIsWidened) {
   const std::vector<double> coarse = {9.0, 10.0, 11.0, 12.0};
-  const auto response = [](double f) {
-    if (f == 12.0) return IntervalValue{6.0, 5.0, 7.0};
-    if (f == 10.0) return IntervalValue{5.5, 4.5, 6.5};
-    return IntervalValue{2.0, 1.8, 2.2};
-  };
-  const PeakSearchResult r = findPeak(coarse, 0.01, response);
+  const PeakSearchResult r = findPeak(
+      coarse, 0.01,
+      tabled({{12.0, {6.0, 5.0, 7.0}}, {10.0, {5.5, 4.5, 6.5}}}, {2.0, 1.8, 2.2}));
   EXPECT_FALSE(r.bracketed);
   EXPECT_EQ(r.evaluations, 4);
   EXPECT_EQ(r.frequency, 12.0);
