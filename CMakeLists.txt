@@ -14,6 +14,16 @@ option(GRANUDAMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # docs/testing.md).
 option(GRANUDAMP_FUZZ "Build the libFuzzer target of the case and study loaders" OFF)
 # Studies over MPI ranks (mpirun, srun). AUTO: when an MPI library is installed.
+# A second contact kernel for AVX-512, chosen at run time (x86-64 with a compiler that has it);
+# the portable kernel stays in every build, so the binary runs on any x86-64.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mavx512f -mavx512dq -mavx512vl" GRANUDAMP_COMPILER_HAS_AVX512)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND GRANUDAMP_COMPILER_HAS_AVX512)
+  set(avx512_default ON)
+else()
+  set(avx512_default OFF)
+endif()
+option(GRANUDAMP_AVX512 "Build the AVX-512 contact kernel (dispatched at run time)" ${avx512_default})
 set(GRANUDAMP_MPI AUTO CACHE STRING "Build with MPI: AUTO, ON or OFF")
 set_property(CACHE GRANUDAMP_MPI PROPERTY STRINGS AUTO ON OFF)
 

@@ -1,6 +1,8 @@
 # The DEM engine: Eigen only; knows nothing of JSON, rendering or reports.
 add_library(granudamp_engine STATIC
   contact_forces.cpp
+  contact_lanes.cpp
+  contact_lanes_portable.cpp
   contact_law.cpp
   continuation_state.cpp
   diagnostics.cpp
@@ -16,3 +18,15 @@ add_library(granudamp_engine STATIC
 target_include_directories(granudamp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granudamp_engine PUBLIC Eigen3::Eigen)
 target_compile_options(granudamp_engine PRIVATE ${GRANUDAMP_WARNINGS})
+
+# The contact law's lanes: vectorized (OpenMP's simd pragma, no threads), and compiled without
+# fused multiply-adds so that every instruction set gives the same bits; square roots without
+# errno (the same roots, as instructions the vectorizer can use).
+set(GRANUDAMP_LANE_FLAGS -fopenmp-simd -ffp-contract=off -fno-math-errno)
+set_source_files_properties(contact_lanes_portable.cpp PROPERTIES COMPILE_OPTIONS "${GRANUDAMP_LANE_FLAGS}")
+if(GRANUDAMP_AVX512)
+  target_sources(granudamp_engine PRIVATE contact_lanes_avx512.cpp)
+  set_source_files_properties(contact_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS
+    "${GRANUDAMP_LANE_FLAGS};-mavx512f;-mavx512dq;-mavx512vl;-mprefer-vector-width=512")
+  target_compile_definitions(granudamp_engine PRIVATE GRANUDAMP_HAVE_AVX512)
+endif()

@@ -8,17 +8,6 @@
 
 namespace granudamp {
 
-using AnyContactModel = std::variant<ContactModel<false, TangentialModel::None>,
-                                     ContactModel<true, TangentialModel::None>,
-                                     ContactModel<false, TangentialModel::Mindlin>,
-                                     ContactModel<true, TangentialModel::Mindlin>,
-                                     ContactModel<false, TangentialModel::Sliding>,
-                                     ContactModel<true, TangentialModel::Sliding>,
-                                     ContactModel<false, TangentialModel::Mindlin, false>,
-                                     ContactModel<true, TangentialModel::Mindlin, false>,
-                                     ContactModel<false, TangentialModel::Sliding, false>,
-                                     ContactModel<true, TangentialModel::Sliding, false>>;
-
 // The model the settings call for: friction 0 means no tangential force and no rotation.
 AnyContactModel selectContactModel(const ContactSettings& contact);
 bool rotates(const AnyContactModel& model);

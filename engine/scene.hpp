@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "contact_model.hpp"
 #include "material.hpp"
 #include "types.hpp"
 
@@ -46,12 +47,6 @@ struct Species {
 inline double sphereMass(const Species& s) {
   return s.material.density * 4.0 / 3.0 * M_PI * std::pow(s.radius, 3);
 }
-
-enum class TangentialModel {
-  None,     // frictionless: no tangential force, no rotation integrated
-  Mindlin,  // history spring (Mindlin no-slip stiffness) capped by Coulomb, eq. (9) made well-posed
-  Sliding,  // the paper's eq. (9), regularized below slipVelocity
-};
 
 struct ContactSettings {
   double friction = 0.52;  // mu, particle-particle and particle-wall

@@ -49,6 +49,7 @@ struct StepContext {
   const PrimaryState& primary;  // the cavity's position and (half-step) velocity
   double slipVelocity;          // m/s, ContactSettings::slipVelocity
   EnergyLedger& ledger;
+  ContactLanes& lanes;  // the contact stages' batch (scratch)
 
   // Produced by the contact stages, read by the primary stage and the checks.
   WorstOverlap worst;

@@ -117,7 +117,7 @@ void World::step() {
 StepContext World::stepContext(double dt) {
   return StepContext{dt,      particles_,    neighbors_,    walls_,
                      coefficients_,  scene_.cavity, primary_,      scene_.contact.slipVelocity,
-                     ledger_, WorstOverlap{}, 0.0};
+                     ledger_, lanes_, WorstOverlap{}, 0.0};
 }
 
 void World::kick() {

@@ -112,6 +112,7 @@ class World {
 
   double maxOverlapRatio_ = 0.0;  // over the run
   EnergyLedger ledger_;
+  ContactLanes lanes_;  // scratch of the contact stages
   StageTimer timer_;
 };
 

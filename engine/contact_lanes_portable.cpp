@@ -1,0 +1,7 @@
+// The contact law's lanes for any processor of the target (SSE2 on x86-64).
+#define GRANUDAMP_LANE_ISA portable_isa
+#include "contact_lanes_kernel.hpp"
+
+namespace granudamp::lane_isa {
+const KernelTable& portable() { return portable_isa::kKernels; }
+}  // namespace granudamp::lane_isa
