@@ -56,6 +56,10 @@ if(MPI_CXX_FOUND)
 endif()
 
 granudamp_test(unit_contact unit unit_contact.cpp)
+granudamp_test(unit_lanes unit unit_lanes.cpp)
+if(GRANUDAMP_AVX512)
+  target_compile_definitions(unit_lanes PRIVATE GRANUDAMP_HAVE_AVX512)
+endif()
 granudamp_test(unit_neighbor unit unit_neighbor.cpp)
 granudamp_test(unit_allocation unit unit_allocation.cpp)
 
