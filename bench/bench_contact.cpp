@@ -1,6 +1,7 @@
-// The contact kernel alone: evaluateContact for each compiled model on a stream of
+// The contact kernel alone: the lanes' kernel for each compiled model on a stream of
 // contacts (overlaps, normals and relative velocities as in a shaken Table-1 bed), in
-// contacts per second (items_per_second).
+// contacts per second (items_per_second), on this machine's kernel (GRANUDAMP_ISA=portable:
+// the portable one). The histories are loaded once; the kernel carries them from pass to pass.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -39,21 +40,23 @@ void BM_Contact(benchmark::State& state) {
   const PairCoefficients c = makePairCoefficients(s.radius, mass, s.material, s.radius, mass,
                                                   s.material, scene.contact,
                                                   scene.contact.stiffnessParticle);
-  const std::vector<ContactSample> contacts = samples(4096);  // 4096 histories: in L2
-  std::vector<ContactHistory> history(contacts.size());
-  EnergyLedger ledger;
-  Vec3 total = Vec3::Zero();
-  for (auto _ : state) {
-    for (std::size_t k = 0; k < contacts.size(); ++k) {
-      const ContactSample& x = contacts[k];
-      total += evaluateContact<Model>(c, scene.contact.slipVelocity, x.normal, x.overlap,
-                                      x.relativeVelocity, scene.time.step, history[k], ledger)
-                   .force;
-    }
+  // 4096 contacts in 64 batches: 900 KiB, in L2 like a bed's contacts.
+  const std::vector<ContactSample> contacts = samples(4096);
+  std::vector<ContactLanes> batches(contacts.size() / ContactLanes::kWidth);
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const ContactSample& x = contacts[k];
+    loadLane(batches[k / ContactLanes::kWidth], static_cast<int>(k % ContactLanes::kWidth),
+             x.normal, x.overlap, x.relativeVelocity, c, ContactHistory{});
   }
-  benchmark::DoNotOptimize(total);
-  benchmark::DoNotOptimize(ledger);
+  const LaneKernel kernel = laneKernel(AnyContactModel{Model{}});
+  for (auto _ : state) {
+    for (ContactLanes& batch : batches) {
+      kernel(batch, ContactLanes::kWidth, scene.time.step, scene.contact.slipVelocity);
+    }
+    benchmark::ClobberMemory();
+  }
   state.SetItemsProcessed(state.iterations() * static_cast<long>(contacts.size()));
+  state.SetLabel(laneIsa());
 }
 
 }  // namespace

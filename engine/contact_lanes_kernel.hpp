@@ -2,10 +2,11 @@
 // The contact law on lanes. Included only by the kernel's translation units, each compiled
 // for one instruction set and naming its own namespace (GRANUDAMP_LANE_ISA), so that the
 // instantiations of the two never meet. Branches are selects: every lane computes both sides
-// of a choice, so that no lane may divide by zero or take the root of a negative number (the
-// tests trap those), the operands are guarded by arithmetic (x + !c, x * c), not by selects:
-// the vectorizer moved a select past the root it guarded. The chosen side's arithmetic is
-// exactly that of a contact-by-contact evaluation. Nothing here may be an out-of-line inline function (no
+// of a choice. So that no lane divides by zero or takes the root of a negative number (the
+// tests trap those), a guarded operand is safe on both sides of its select (x + (c ? 0 : 1)
+// with x > 0 where c holds, or max(x, 0) as 0.5 (x + |x|)): the compiler may move a select
+// past the operation it guards (it did: sqrt(c ? x : 0) became c ? sqrt(x) : 0). The chosen
+// side's arithmetic is exactly that of a contact-by-contact evaluation. Nothing here may be an out-of-line inline function (no
 // std::max, no Eigen): the linker could keep this instruction set's copy for every caller.
 #include <cmath>
 #include <cstddef>
@@ -27,7 +28,7 @@ void evaluateLanes(ContactLanes& b, int count, double dt, double slipVelocity) {
     const double nx = b.nx[l], ny = b.ny[l], nz = b.nz[l];
     const double vx = b.vx[l], vy = b.vy[l], vz = b.vz[l];
     const bool live = b.delta[l] > 0.0;  // otherwise the contact ended this step
-    const double delta = b.delta[l] * static_cast<double>(live);  // -0 or +0 when ended
+    const double delta = 0.5 * (b.delta[l] + std::fabs(b.delta[l]));  // max(delta, 0), exactly
     const double rootDelta = std::sqrt(delta);
     const double deltaDot = vx * nx + vy * ny + vz * nz;  // > 0 while approaching
     const double elastic = b.kn[l] * delta * rootDelta;  // eq. (3), Hertz spring
@@ -61,7 +62,7 @@ void evaluateLanes(ContactLanes& b, int count, double dt, double slipVelocity) {
         sz -= along * nz;
         const double projected2 = sx * sx + sy * sy + sz * sz;
         const bool turns = projected2 > 0.0;
-        const double ratio = std::sqrt(length2 / (projected2 + static_cast<double>(!turns)));
+        const double ratio = std::sqrt(length2 / (projected2 + (turns ? 0.0 : 1.0)));
         const double stretch = turns ? ratio : 1.0;
         sx = sx * stretch + vtx * dt;
         sy = sy * stretch + vty * dt;
@@ -81,8 +82,8 @@ void evaluateLanes(ContactLanes& b, int count, double dt, double slipVelocity) {
         const double ft2 = tx * tx + ty * ty + tz * tz;
         // Slip: the Coulomb force; the spring is reset to hold the limit.
         const bool slips = live & (ft2 > cap * cap);
-        const double scale = cap / std::sqrt(ft2 + static_cast<double>(!slips));
-        const double ktSafe = kt + static_cast<double>(!slips);
+        const double scale = cap / std::sqrt(ft2 + (slips ? 0.0 : 1.0));
+        const double ktSafe = kt + (slips ? 0.0 : 1.0);
         tx = slips ? tx * scale : tx;
         ty = slips ? ty * scale : ty;
         tz = slips ? tz * scale : tz;
