@@ -24,6 +24,7 @@ struct Arguments {
   std::string casePath, outDir, figure, runDir;
   std::vector<std::string> overrides;
   int jobs = 0;
+  int threads = 0;
   BenchOptions bench;
   std::string view = kViews[0].name, colour = kColours[0].name;
   RenderSettings rendering;
@@ -54,6 +55,10 @@ CLI::App* addRun(CLI::App& app, Arguments& a) {
   CLI::App* run = app.add_subcommand("run", "one simulation; writes DIR/result.json");
   addCaseOptions(run, a);
   run->add_option("--out", a.outDir, "output directory")->required();
+  run->add_option("--threads", a.threads,
+                  "threads of the one simulation (default: all cores from 4,000 particles, "
+                  "else 1; any count gives the same results)")
+      ->check(CLI::Range(1, 1024));
   return run;
 }
 
@@ -116,7 +121,7 @@ CLI::App* addRender(CLI::App& app, Arguments& a) {
 }
 
 int dispatch(const Verbs& verbs, Arguments& a, const Ranks& ranks) {
-  if (verbs.run->parsed()) return runCommand(a.casePath, a.outDir, a.overrides);
+  if (verbs.run->parsed()) return runCommand(a.casePath, a.outDir, a.overrides, a.threads);
   if (verbs.validate->parsed()) return validateCommand(a.casePath, a.overrides);
   if (verbs.study->parsed()) return studyCommand(ranks, a.casePath, a.outDir, a.overrides, a.jobs);
   if (verbs.reproduce->parsed()) {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bench_report.hpp"
@@ -160,9 +161,16 @@ std::string casesDirectory() {
 
 }  // namespace
 
+// From this many particles a run uses every core by default: below it, a step is too short
+// (under ~0.2 ms) for a team's two barriers a stage to pay.
+constexpr int kThreadedRunMinimum = 4000;
+
 int runCommand(const std::string& casePath, const std::string& outDir,
-               const std::vector<std::string>& overrides) {
-  const LoadedCase loaded = loadCase(casePath, overrides);
+               const std::vector<std::string>& overrides, int threads) {
+  LoadedCase loaded = loadCase(casePath, overrides);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  loaded.scene.threads =
+      threads > 0 ? threads : (loaded.derived.particleCount >= kThreadedRunMinimum ? cores : 1);
   prepareOutputDirectory(outDir);
   return executeRun(loaded, outDir);
 }

@@ -17,7 +17,7 @@ struct BadInput : std::runtime_error {
 };
 
 int runCommand(const std::string& casePath, const std::string& outDir,
-               const std::vector<std::string>& overrides);
+               const std::vector<std::string>& overrides, int threads);
 int validateCommand(const std::string& casePath, const std::vector<std::string>& overrides);
 // jobs 0: the ranks' default threads.
 int studyCommand(const Ranks& ranks, const std::string& studyPath, const std::string& outDir,

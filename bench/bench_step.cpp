@@ -92,6 +92,31 @@ void BM_ScaledBedStep(benchmark::State& state) {
       1e9 * total / static_cast<double>(state.iterations()) / std::max(contacts, 1.0);
 }
 
+// One large bed on 1 and 2 threads (the same bits either way): the dense 20,000-sphere bed of
+// BM_ScaledBedStep, settled once (0.1 s) and shaken 0.02 s, then copied for each run.
+void BM_LargeBedThreads(benchmark::State& state) {
+  static const World settled = [] {
+    const int count = 20'000;
+    Scene scene = granudamp::testing::table1Scene(count);
+    scene.excitation.mode = ExcitationMode::Prescribed;
+    scene.cavity.length *= 10.0;
+    scene.cavity.width *= 10.0;
+    World world(scene, placeParticles(scene));
+    world.setDrive(CavityDrive::Held);
+    for (int s = 0; s < 50'000; ++s) world.step();
+    world.setDrive(CavityDrive::Harmonic);
+    for (int s = 0; s < 10'000; ++s) world.step();
+    return world;
+  }();
+  World world = settled;
+  world.setThreads(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    world.step();
+  }
+  state.SetItemsProcessed(state.iterations() * world.particles().size());
+  state.counters["threads"] = world.threads();
+}
+
 void BM_Table1Step(benchmark::State& state) { runSteps(state, 1.0); }
 void BM_Table1StepFrictionless(benchmark::State& state) { runSteps(state, 0.0); }
 
@@ -99,6 +124,7 @@ void BM_Table1StepFrictionless(benchmark::State& state) { runSteps(state, 0.0); 
 
 BENCHMARK(BM_Table1Step)->Arg(200)->Arg(300)->MinTime(2.0);
 BENCHMARK(BM_Table1StepFrictionless)->Arg(200)->MinTime(2.0);
+BENCHMARK(BM_LargeBedThreads)->Arg(1)->Arg(2)->MinTime(3.0)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ScaledBedStep)
     ->ArgNames({"N", "sort"})
     ->Args({200, 10})->Args({2000, 10})->Args({20000, 10})

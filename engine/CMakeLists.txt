@@ -17,6 +17,10 @@ add_library(granudamp_engine STATIC
 )
 target_include_directories(granudamp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granudamp_engine PUBLIC Eigen3::Eigen)
+# Threads over one large bed (World's team); without OpenMP a world runs on one thread.
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(granudamp_engine PUBLIC OpenMP::OpenMP_CXX)
+endif()
 target_compile_options(granudamp_engine PRIVATE ${GRANUDAMP_WARNINGS})
 
 # The contact law's lanes: vectorized (OpenMP's simd pragma, no threads), and compiled without

@@ -4,9 +4,21 @@
 #include <array>
 #include <cmath>
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 namespace granudamp {
 
 namespace {
+
+int threadIndex() {
+#if defined(_OPENMP)
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
 
 template <TangentialModel T, bool R>
 AnyContactModel modelWith(bool damping) {
@@ -29,57 +41,23 @@ struct RunningSum {
   Vec3 torque = Vec3::Zero();
 };
 
-template <class Model>
-void pairForces(StepContext& c, LaneKernel kernel) {
-  ParticleStore& p = c.particles;
-  NeighborList& list = c.neighbors;
-  ContactLanes& lanes = c.lanes;
-  const int n = p.size();
+struct Range {
+  int begin, end;  // [begin, end)
+};
+
+// Rows [rows.begin, rows.end): every pair in contact, or in contact at the previous step,
+// goes into a lane; flush(count) takes each full batch and the last one.
+template <class Model, class Flush>
+void gatherPairs(StepContext& c, Range rows, ContactLanes& lanes, LaneSources& source,
+                 Flush&& flush) {
+  const ParticleStore& p = c.particles;
+  const NeighborList& list = c.neighbors;
   const int speciesCount = c.coefficients.speciesCount;
-  Matrix3X& force = p.force;
-  Matrix3X& torque = p.torque;
   const Matrix3X& position = p.position;
   const Matrix3X& velocity = p.velocity;
   const Matrix3X& spin = p.angularVelocity;
-  WorstOverlap worst = c.worst;  // a local: the force writes cannot alias it
-  LaneSources source;
   int count = 0;
-  RunningSum row;
-  const auto commit = [&] {
-    if (row.particle < 0) return;
-    force.col(row.particle) += row.force;
-    if constexpr (Model::kRotation) torque.col(row.particle) += row.torque;
-  };
-  const auto scatter = [&] {
-    kernel(lanes, count, c.dt, c.slipVelocity);
-    for (int l = 0; l < count; ++l) {
-      const auto [k, i, j] = source[l];
-      lanes.book<Model>(l, c.ledger);
-      list.history[k] = laneHistory(lanes, l);
-      const double delta = lanes.delta[l];
-      list.touching[k] = delta > 0.0;
-      if (!(delta > 0.0)) continue;
-      if (i != row.particle) {
-        commit();
-        row = RunningSum{i};
-      }
-      const Vec3 f = laneForce(lanes, l);
-      row.force += f;
-      force.col(j) -= f;
-      const double ri = p.radius[i], rj = p.radius[j];
-      if constexpr (Model::kRotation) {
-        const Vec3 arm = laneNormal(lanes, l).cross(laneTangential(lanes, l));  // eq. (11): r n x f_T, same sign on both
-        row.torque += ri * arm;
-        torque.col(j) += rj * arm;
-      }
-      const double smaller = std::min(ri, rj);
-      if (delta > worst.ratio * smaller) {  // a division only for a new worst contact
-        worst = WorstOverlap{delta / smaller, i, j};
-      }
-    }
-    count = 0;
-  };
-  for (int i = 0; i < n; ++i) {
+  for (int i = rows.begin; i < rows.end; ++i) {
     const Vec3 pi = position.col(i);
     const Vec3 vi = velocity.col(i);
     const Vec3 wi = Model::kRotation ? Vec3(spin.col(i)) : Vec3::Zero();
@@ -99,27 +77,156 @@ void pairForces(StepContext& c, LaneKernel kernel) {
         vRel += wi.cross(ri * normal) + Vec3(spin.col(j)).cross(rj * normal);
       }
       // reach - dist <= 0: the contact has just ended; the kernel releases its history.
-      loadLane(lanes, count, normal, reach - dist, vRel, coefficients[p.species[j]], list.history[k]);
+      loadLane(lanes, count, normal, reach - dist, vRel, coefficients[p.species[j]],
+               list.history[k]);
       source[count] = LaneSource{k, i, j};
-      if (++count == ContactLanes::kWidth) scatter();
+      if (++count == ContactLanes::kWidth) {
+        flush(count);
+        count = 0;
+      }
     }
   }
-  scatter();
+  flush(count);
+}
+
+void addTo(ParticleStore& p, const ParticleAddition& a, bool rotation) {
+  p.force.col(a.particle) += a.force;
+  if (rotation) p.torque.col(a.particle) += a.torque;
+}
+
+// Thread t's rows. Every force and torque reaches a particle in a one-thread loop's order:
+// a pair adds to j (> i) at once and to i through i's running sum, added after i's row. A
+// particle of this thread that no earlier thread's row lists gets its additions at once;
+// one that an earlier thread's row lists gets them after that thread's (`deferred`), and a
+// particle of a later thread gets them from that thread (`outgoing`). So the bits are those
+// of one thread, for any count.
+template <class Model>
+void pairForcesOf(StepContext& c, int t, LaneKernel kernel) {
+  ParticleStore& p = c.particles;
+  NeighborList& list = c.neighbors;
+  ContactScratch& s = c.team[t];
+  const Range rows{c.bounds[t], c.bounds[t + 1]};
+  const bool alone = c.team.size() == 1;
+  s.outgoing.clear();
+  s.deferred.clear();
+  s.pairTerms.clear();
+  WorstOverlap worst = alone ? c.worst : WorstOverlap{};
+  double worstDelta = 0.0;
+  const auto add = [&](const ParticleAddition& a) {
+    if (a.particle >= rows.end) {
+      s.outgoing.push_back(a);
+    } else if (list.firstRow[a.particle] < rows.begin) {
+      s.deferred.push_back(a);
+    } else {
+      addTo(p, a, Model::kRotation);
+    }
+  };
+  RunningSum row;
+  const auto commit = [&] {
+    if (row.particle >= 0) add(ParticleAddition{row.particle, row.force, row.torque});
+  };
+  LaneSources source;
+  gatherPairs<Model>(c, rows, s.lanes, source, [&](int count) {
+    ContactLanes& lanes = s.lanes;
+    kernel(lanes, count, c.dt, c.slipVelocity);
+    for (int l = 0; l < count; ++l) {
+      const auto [k, i, j] = source[l];
+      list.history[k] = laneHistory(lanes, l);
+      if (alone) {
+        lanes.book<Model>(l, c.ledger);
+      } else {
+        s.pairTerms.push_back(DissipationTerms{lanes.dampingWork[l], lanes.frictionWork[l]});
+      }
+      const double delta = lanes.delta[l];
+      list.touching[k] = delta > 0.0;
+      if (!(delta > 0.0)) continue;
+      if (i != row.particle) {
+        commit();
+        row = RunningSum{i};
+      }
+      const Vec3 f = laneForce(lanes, l);
+      const double ri = p.radius[i], rj = p.radius[j];
+      Vec3 arm = Vec3::Zero();
+      if constexpr (Model::kRotation) {
+        arm = laneNormal(lanes, l).cross(laneTangential(lanes, l));  // eq. (11): r n x f_T
+        row.torque += ri * arm;
+      }
+      row.force += f;
+      add(ParticleAddition{j, -f, rj * arm});
+      const double smaller = std::min(ri, rj);
+      if (delta > worst.ratio * smaller) {  // a division only for a new worst contact
+        worst = WorstOverlap{delta / smaller, i, j};
+        worstDelta = delta;
+      }
+    }
+  });
   commit();
+  s.worst = worst;
+  s.worstDelta = worstDelta;
+  if (alone) c.worst = worst;
+}
+
+// After every thread's rows: the additions that waited for earlier threads.
+void addDeferred(StepContext& c, int t, bool rotation) {
+  ParticleStore& p = c.particles;
+  const Range rows{c.bounds[t], c.bounds[t + 1]};
+  for (int earlier = 0; earlier < t; ++earlier) {
+    for (const ParticleAddition& a : c.team[earlier].outgoing) {
+      if (a.particle >= rows.begin && a.particle < rows.end) addTo(p, a, rotation);
+    }
+  }
+  for (const ParticleAddition& a : c.team[t].deferred) addTo(p, a, rotation);
+}
+
+// The ledger in contact order, and the overlap record: each thread's, in thread order, by
+// the loop's own rule.
+template <class Model>
+void foldPairTerms(StepContext& c) {
+  WorstOverlap worst = c.worst;
+  for (const ContactScratch& s : c.team) {
+    for (const DissipationTerms& d : s.pairTerms) {
+      if constexpr (Model::kDamping) c.ledger.normalDamping += d.damping;
+      if constexpr (Model::kTangential != TangentialModel::None) c.ledger.friction += d.friction;
+    }
+    if (s.worst.i >= 0) {
+      const double smaller =
+          std::min(c.particles.radius[s.worst.i], c.particles.radius[s.worst.j]);
+      if (s.worstDelta > worst.ratio * smaller) worst = s.worst;
+    }
+  }
   c.worst = worst;
 }
 
 template <class Model>
-void wallForces(StepContext& c, LaneKernel kernel) {
+void pairForces(StepContext& c, LaneKernel kernel) {
+  const int threads = static_cast<int>(c.team.size());
+  if (threads == 1) {
+    pairForcesOf<Model>(c, 0, kernel);
+    return;
+  }
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = threadIndex();
+    pairForcesOf<Model>(c, t, kernel);
+#pragma omp barrier
+    addDeferred(c, t, Model::kRotation);
+  }
+  foldPairTerms<Model>(c);
+}
+
+// Particles [owned.begin, owned.end) against the walls: each thread evaluates its particles'
+// wall contacts and adds their forces (a wall contact touches one particle); the ledger, the
+// overlap record and the walls' force on the cavity are folded after, in particle order.
+template <class Model>
+void wallForcesOf(StepContext& c, Range owned, LaneKernel kernel, ContactScratch& scratch) {
   ParticleStore& p = c.particles;
   WallContacts& walls = c.walls;
-  ContactLanes& lanes = c.lanes;
-  const int n = p.size();
+  ContactLanes& lanes = scratch.lanes;
+  scratch.walls.clear();
+  scratch.wallForceX.clear();
   const double extent[3] = {c.cavity.length, c.cavity.height, c.cavity.width};
   const double cavityX = c.primary.position;
   const Vec3 wallVelocity(c.primary.velocity, 0.0, 0.0);  // half step, like the particles'
-  WorstOverlap worst = c.worst;
-  double wallForceX = 0.0;
   LaneSources source;
   int count = 0;
   RunningSum particle;
@@ -127,15 +234,16 @@ void wallForces(StepContext& c, LaneKernel kernel) {
     if (particle.particle < 0) return;
     p.force.col(particle.particle) += particle.force;
     if constexpr (Model::kRotation) p.torque.col(particle.particle) += particle.torque;
-    wallForceX += particle.force.x();
+    scratch.wallForceX.push_back(particle.force.x());
   };
   const auto scatter = [&] {
     kernel(lanes, count, c.dt, c.slipVelocity);
     for (int l = 0; l < count; ++l) {
       const auto [k, i, wall] = source[l];
-      lanes.book<Model>(l, c.ledger);
       walls.history[k] = laneHistory(lanes, l);
       const double delta = lanes.delta[l];
+      scratch.walls.push_back(
+          WallResult{i, wall, delta, lanes.dampingWork[l], lanes.frictionWork[l]});
       const auto bit = static_cast<unsigned char>(1u << wall);
       unsigned char& touching = walls.touching[i];
       if (!(delta > 0.0)) {
@@ -143,21 +251,18 @@ void wallForces(StepContext& c, LaneKernel kernel) {
         continue;
       }
       touching |= bit;
-      walls.touched |= bit;
       if (i != particle.particle) {
         commit();
         particle = RunningSum{i};
       }
       particle.force += laneForce(lanes, l);
-      const double r = p.radius[i];
       if constexpr (Model::kRotation) {
-        particle.torque += r * laneNormal(lanes, l).cross(laneTangential(lanes, l));
+        particle.torque += p.radius[i] * laneNormal(lanes, l).cross(laneTangential(lanes, l));
       }
-      if (delta > worst.ratio * r) worst = WorstOverlap{delta / r, i, -(wall + 1)};
     }
     count = 0;
   };
-  for (int i = 0; i < n; ++i) {
+  for (int i = owned.begin; i < owned.end; ++i) {
     Vec3 at = p.position.col(i);
     at.x() -= cavityX;
     const double r = p.radius[i];
@@ -187,6 +292,29 @@ void wallForces(StepContext& c, LaneKernel kernel) {
   }
   scatter();
   commit();
+}
+
+template <class Model>
+void wallForces(StepContext& c, LaneKernel kernel) {
+  const int threads = static_cast<int>(c.team.size());
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    const int t = threadIndex();
+    wallForcesOf<Model>(c, Range{c.bounds[t], c.bounds[t + 1]}, kernel, c.team[t]);
+  }
+  WorstOverlap worst = c.worst;
+  double wallForceX = 0.0;
+  for (const ContactScratch& part : c.team) {
+    for (const WallResult& r : part.walls) {
+      if constexpr (Model::kDamping) c.ledger.normalDamping += r.dampingWork;
+      if constexpr (Model::kTangential != TangentialModel::None) c.ledger.friction += r.frictionWork;
+      if (!(r.delta > 0.0)) continue;
+      c.walls.touched |= 1u << r.wall;
+      const double radius = c.particles.radius[r.i];
+      if (r.delta > worst.ratio * radius) worst = WorstOverlap{r.delta / radius, r.i, -(r.wall + 1)};
+    }
+    for (const double fx : part.wallForceX) wallForceX += fx;
+  }
   c.worst = worst;
   c.wallForceX = wallForceX;
 }

@@ -89,18 +89,28 @@ std::string describeRemedy(const Remedy& r, const SettingNames& names) {
          names.overlapLimit + " (" + formatNumber(r.overlapLimit) + ")";
 }
 
-void checkFinite(const CheckPoint& at, const PrimaryState& primary,
-                 const ParticleStore& particles, bool rotation, const SettingNames& names) {
+bool particlesFinite(const ParticleStore& particles, bool rotation, int begin, int end) {
+  // Three sums find any NaN or infinity (before the overlaps: an infinite position makes an
+  // infinite overlap): a non-finite velocity has made its position non-finite in the drift;
+  // a spin shows only here until it touches something.
+  const int count = end - begin;
+  const double sum = particles.position.middleCols(begin, count).sum() +
+                     particles.force.middleCols(begin, count).sum() +
+                     (rotation ? particles.angularVelocity.middleCols(begin, count).sum() : 0.0);
+  return std::isfinite(sum);
+}
+
+void checkPrimaryFinite(const CheckPoint& at, const PrimaryState& primary,
+                        const SettingNames& names) {
   if (!std::isfinite(primary.position) || !std::isfinite(primary.velocity) ||
       !std::isfinite(primary.force)) {
     failNonFinite(at, "primary", "primary displacement", primary.position, names);
   }
-  // Three sums find any NaN or infinity (before the overlaps: an infinite position makes an
-  // infinite overlap): a non-finite velocity has made its position non-finite in the drift;
-  // a spin shows only here until it touches something.
-  const double sum = particles.position.sum() + particles.force.sum() +
-                     (rotation ? particles.angularVelocity.sum() : 0.0);
-  if (std::isfinite(sum)) return;
+}
+
+void checkParticlesFinite(const CheckPoint& at, const ParticleStore& particles, bool rotation,
+                          const SettingNames& names) {
+  if (particlesFinite(particles, rotation, 0, particles.size())) return;
   // It spreads to the forces of the particles it touches: name the particle whose own
   // state holds it first, then a force that went non-finite by itself.
   const struct {

@@ -17,9 +17,16 @@ struct CheckPoint {
   double time;        // s since the phase began
 };
 
-// Throws SimulationError when the primary or a particle holds a non-finite value.
-void checkFinite(const CheckPoint& at, const PrimaryState& primary,
-                 const ParticleStore& particles, bool rotation, const SettingNames& names);
+// Whether particles [begin, end) hold only finite positions, forces (and spins): three sums,
+// so that a whole step's check costs three passes (threads check by parts).
+bool particlesFinite(const ParticleStore& particles, bool rotation, int begin, int end);
+
+// Throw SimulationError when the primary, or a particle, holds a non-finite value; the
+// second names the particle whose own state holds it first.
+void checkPrimaryFinite(const CheckPoint& at, const PrimaryState& primary,
+                        const SettingNames& names);
+void checkParticlesFinite(const CheckPoint& at, const ParticleStore& particles, bool rotation,
+                          const SettingNames& names);
 
 // Throws SimulationError when the evaluation's worst overlap is above the scene's limit.
 void checkOverlap(const CheckPoint& at, const StepContext& context, const Scene& scene);

@@ -17,11 +17,21 @@ void NeighborList::configure(const CavityGeometry& cavity, double maxRadius, dou
 }
 
 bool NeighborList::needsRebuild(const Matrix3X& position, double cavityX) const {
+  return needsRebuild(position, cavityX, 0, static_cast<int>(position.cols()));
+}
+
+bool NeighborList::needsRebuild(const Matrix3X& position, double cavityX, int begin,
+                                int end) const {
   if (stale_ || position.cols() != positionAtBuild_.cols()) return true;
   const double limit = 0.25 * skin_ * skin_;  // (skin / 2)^2
   const Vec3 shift(cavityX - cavityXAtBuild_, 0.0, 0.0);
-  return (((position - positionAtBuild_).colwise() - shift).colwise().squaredNorm().array() >
-          limit)
+  const int count = end - begin;
+  return (((position.middleCols(begin, count) - positionAtBuild_.middleCols(begin, count))
+               .colwise() -
+           shift)
+              .colwise()
+              .squaredNorm()
+              .array() > limit)
       .any();
 }
 
@@ -136,6 +146,11 @@ void NeighborList::rebuild(const ParticleStore& particles, double cavityX) {
     }
     std::sort(neighbors.begin() + static_cast<long>(rowStart), neighbors.end());
     offsets[i + 1] = static_cast<int>(neighbors.size());
+  }
+  firstRow.resize(n);
+  for (int i = 0; i < n; ++i) firstRow[i] = i;
+  for (int i = n - 1; i >= 0; --i) {  // from the last row: the first row's write is left
+    for (int k = offsets[i]; k < offsets[i + 1]; ++k) firstRow[neighbors[k]] = i;
   }
 
   // Carry contact history over: both rows are sorted by j, so a merge finds the survivors.

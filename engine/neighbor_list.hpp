@@ -18,6 +18,8 @@ class NeighborList {
   // Displacements count in the cavity frame: moving everything with the cavity changes no
   // distance, so the box's own oscillation does not force rebuilds.
   bool needsRebuild(const Matrix3X& position, double cavityX) const;
+  // Whether a rebuild is due as far as particles [begin, end) tell (threads ask by parts).
+  bool needsRebuild(const Matrix3X& position, double cavityX, int begin, int end) const;
   // cavityX: the cavity's x offset in the lab frame (the grid moves with it).
   void rebuild(const ParticleStore& particles, double cavityX);
   // The particles in cell order (cells x fastest, then y, z; by index within a cell):
@@ -35,6 +37,9 @@ class NeighborList {
   std::vector<int> neighbors;
   std::vector<ContactHistory> history;
   std::vector<unsigned char> touching;  // 1 while the pair is in contact (compact, hot)
+  // The first row that lists each particle as a neighbour (its own index when none does): a
+  // team's thread knows which of its particles an earlier thread's rows reach.
+  std::vector<int> firstRow;
   long rebuildCount = 0;
 
  private:

@@ -83,6 +83,8 @@ RunResult driveRun(const Scene& scene, const RunStart& start, const Excite& exci
   world.trackOrientation(start.recorder != nullptr);
   RunResult r;
   r.particleCount = world.particles().size();
+  r.threads = std::max(1, scene.threads);
+  r.contactKernel = laneIsa();
   r.timeStep = scene.time.step;
   if (start.settle) {
     r.initialEnergy = world.energyState();

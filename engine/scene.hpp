@@ -95,6 +95,9 @@ struct Scene {
   int sortInterval = 10;
   Limits limits;
   std::uint64_t seed = 1;  // initial placement
+  // Threads of one world's step (not a case key: `granudamp run --threads`). Any count gives
+  // the same bits; studies run their points side by side instead, one thread each.
+  int threads = 1;
   SettingNames settingNames;
 };
 

@@ -43,6 +43,8 @@ struct RunResult {
   EnergyLedger ledger;
   EnergyState initialEnergy, finalEnergy;
   int particleCount = 0;
+  int threads = 1;                  // of the world's step (Scene::threads)
+  const char* contactKernel = "";  // laneIsa(): the contact law's instruction set
   long settleSteps = 0, excitedSteps = 0;
   double timeStep = 0.0;
   double wallSeconds = 0.0, excitedWallSeconds = 0.0;

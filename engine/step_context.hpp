@@ -39,6 +39,38 @@ struct WorstOverlap {
   int j = -1;  // the other particle; j < 0: wall -(j + 1)
 };
 
+// A force and torque to add to one particle, kept in contact order until the additions that
+// come before it in a one-thread loop are made (threads > 1).
+struct ParticleAddition {
+  int particle;
+  Vec3 force, torque;
+};
+
+// A pair contact's dissipation this step (J), kept for the fold in contact order.
+struct DissipationTerms {
+  double damping, friction;
+};
+
+// One wall contact, evaluated: what the fold after the threads needs.
+struct WallResult {
+  int i, wall;
+  double delta;
+  double dampingWork, frictionWork;
+};
+
+// What one thread of the contact stages works in.
+struct ContactScratch {
+  ContactLanes lanes;
+  std::vector<ParticleAddition> outgoing;   // to particles of later threads
+  std::vector<ParticleAddition> deferred;   // to own particles that earlier threads reach too
+  std::vector<DissipationTerms> pairTerms;  // threads > 1: the pairs' dissipation
+  WorstOverlap worst;                       // threads > 1: the thread's own record,
+  double worstDelta = 0.0;                  // and its overlap (m)
+  std::vector<WallResult> walls;            // in contact order
+  std::vector<double> wallForceX;  // N, each particle's wall force along x, in particle order
+  bool flag = false;               // a per-thread answer of the world's stages
+};
+
 struct StepContext {
   double dt;  // s; 0: forces of the present state only (no spring advanced, no work booked)
   ParticleStore& particles;
@@ -49,7 +81,9 @@ struct StepContext {
   const PrimaryState& primary;  // the cavity's position and (half-step) velocity
   double slipVelocity;          // m/s, ContactSettings::slipVelocity
   EnergyLedger& ledger;
-  ContactLanes& lanes;  // the contact stages' batch (scratch)
+  std::vector<ContactScratch>& team;  // one a thread: the contact stages run on team.size()
+  // Thread t owns particles (and neighbour-list rows) [bounds[t], bounds[t + 1]).
+  const std::vector<int>& bounds;
 
   // Produced by the contact stages, read by the primary stage and the checks.
   WorstOverlap worst;

@@ -1,5 +1,9 @@
 #include "world.hpp"
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -47,7 +51,8 @@ World::World(const Scene& scene, ParticleStore particles)
       model_(selectContactModel(scene.contact)),
       rotation_(rotates(model_)),
       dt_(scene.time.step),
-      excitation_{scene.excitation.amplitude, 2.0 * M_PI * scene.excitation.frequency} {
+      excitation_{scene.excitation.amplitude, 2.0 * M_PI * scene.excitation.frequency},
+      team_(static_cast<std::size_t>(std::max(1, scene.threads))) {
   double maxRadius = 0.0;
   for (const Species& s : scene_.species) maxRadius = std::max(maxRadius, s.radius);
   const int n = particles_.size();
@@ -58,9 +63,49 @@ World::World(const Scene& scene, ParticleStore particles)
   refreshForces();
 }
 
+void World::setThreads(int threads) {
+  team_.resize(static_cast<std::size_t>(std::max(1, threads)));
+  partition();
+}
+
+void World::partition() {
+  const int threads = static_cast<int>(team_.size());
+  const int n = particles_.size();
+  const std::vector<int>& offsets = neighbors_.offsets;
+  bounds_.assign(threads + 1, n);
+  bounds_[0] = 0;
+  if (static_cast<int>(offsets.size()) != n + 1) return;  // no list yet: thread 0 owns all
+  const long entries = offsets[n];
+  for (int t = 1; t < threads; ++t) {
+    const long target = entries * t / threads;
+    bounds_[t] = static_cast<int>(
+        std::lower_bound(offsets.begin(), offsets.begin() + n, target) - offsets.begin());
+    bounds_[t] = std::max(bounds_[t], bounds_[t - 1]);
+  }
+}
+
+template <class Stage>
+void World::forEachShare(const Stage& f) const {
+  const int threads = static_cast<int>(team_.size());
+  if (threads == 1) {
+    f(0, 0, particles_.size());
+    return;
+  }
+#pragma omp parallel num_threads(threads)
+  {
+#if defined(_OPENMP)
+    const int t = omp_get_thread_num();
+#else
+    const int t = 0;
+#endif
+    f(t, bounds_[t], bounds_[t + 1]);
+  }
+}
+
 void World::refreshForces() {
   // dt = 0: forces of the present state, without advancing springs or booking work.
   if (particles_.size() > 0) neighbors_.rebuild(particles_, primary_.position);
+  partition();
   StepContext context = stepContext(0.0);
   computeForces(context);
 }
@@ -117,21 +162,30 @@ void World::step() {
 StepContext World::stepContext(double dt) {
   return StepContext{dt,      particles_,    neighbors_,    walls_,
                      coefficients_,  scene_.cavity, primary_,      scene_.contact.slipVelocity,
-                     ledger_, lanes_, WorstOverlap{}, 0.0};
+                     ledger_, team_, bounds_, WorstOverlap{}, 0.0};
 }
 
 void World::kick() {
   const double half = 0.5 * dt_;
-  particles_.velocity.noalias() += half * (particles_.force * particles_.invMass.asDiagonal());
-  if (rotation_) {
-    particles_.angularVelocity.noalias() +=
-        half * (particles_.torque * particles_.invInertia.asDiagonal());
-  }
+  ParticleStore& p = particles_;
+  forEachShare([&](int, int begin, int end) {
+    const int count = end - begin;
+    p.velocity.middleCols(begin, count).noalias() +=
+        half * (p.force.middleCols(begin, count) * p.invMass.segment(begin, count).asDiagonal());
+    if (rotation_) {
+      p.angularVelocity.middleCols(begin, count).noalias() +=
+          half * (p.torque.middleCols(begin, count) *
+                  p.invInertia.segment(begin, count).asDiagonal());
+    }
+  });
   kickPrimary(primary_, scene_.primary, half);
 }
 
 void World::drift() {
-  particles_.position += dt_ * particles_.velocity;
+  ParticleStore& p = particles_;
+  forEachShare([&](int, int begin, int end) {
+    p.position.middleCols(begin, end - begin) += dt_ * p.velocity.middleCols(begin, end - begin);
+  });
   // For the eye only: every kOrientationInterval steps, turn by the current (half-step)
   // angular velocity over that interval; 1% of the step's cost instead of 15%.
   constexpr int kOrientationInterval = 8;
@@ -155,7 +209,12 @@ void World::rotateOrientations(double interval) {
 }
 
 void World::updateNeighbors() {
-  if (particles_.size() == 0 || !neighbors_.needsRebuild(particles_.position, primary_.position)) {
+  if (particles_.size() == 0) return;
+  for (ContactScratch& s : team_) s.flag = false;
+  forEachShare([&](int t, int begin, int end) {
+    team_[t].flag = neighbors_.needsRebuild(particles_.position, primary_.position, begin, end);
+  });
+  if (std::none_of(team_.begin(), team_.end(), [](const ContactScratch& s) { return s.flag; })) {
     return;
   }
   const int interval = scene_.sortInterval;
@@ -164,11 +223,17 @@ void World::updateNeighbors() {
     sortByCell();
   }
   neighbors_.rebuild(particles_, primary_.position);
+  partition();
 }
 
 void World::computeForces(StepContext& context) {
-  particles_.force.noalias() = scene_.gravity * particles_.mass.transpose();
-  particles_.torque.setZero();
+  ParticleStore& p = particles_;
+  forEachShare([&](int, int begin, int end) {
+    const int count = end - begin;
+    p.force.middleCols(begin, count).noalias() =
+        scene_.gravity * p.mass.segment(begin, count).transpose();
+    p.torque.middleCols(begin, count).setZero();
+  });
   timer_.lap(&StageTimes::gravity);
   addPairForces(model_, context);
   timer_.lap(&StageTimes::pairContacts);
@@ -180,7 +245,14 @@ void World::computeForces(StepContext& context) {
 
 void World::checkState(const StepContext& context) {
   const CheckPoint at{primary_.drive == CavityDrive::Held, "contact forces", step_, driveTime()};
-  checkFinite(at, primary_, particles_, rotation_, scene_.settingNames);
+  checkPrimaryFinite(at, primary_, scene_.settingNames);
+  forEachShare([&](int t, int begin, int end) {
+    team_[t].flag = particlesFinite(particles_, rotation_, begin, end);
+  });
+  // Only a failed part needs the whole check: it finds and names what went wrong.
+  if (!std::all_of(team_.begin(), team_.end(), [](const ContactScratch& s) { return s.flag; })) {
+    checkParticlesFinite(at, particles_, rotation_, scene_.settingNames);
+  }
   maxOverlapRatio_ = std::max(maxOverlapRatio_, context.worst.ratio);
   checkOverlap(at, context, scene_);
 }

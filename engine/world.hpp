@@ -45,6 +45,10 @@ class World {
   void sortByCell();
   // Orientations are integrated only when asked (they feed trajectories, not the dynamics).
   void trackOrientation(bool on) { trackOrientation_ = on; }
+  // Runs the step on `threads` threads from now on (Scene::threads at construction); any
+  // count gives the same bits.
+  void setThreads(int threads);
+  int threads() const { return static_cast<int>(team_.size()); }
 
   EnergyState energyState() const;
   const EnergyLedger& ledger() const { return ledger_; }
@@ -79,6 +83,10 @@ class World {
   void checkState(const StepContext& context);
 
   StepContext stepContext(double dt);
+  void partition();
+  // f(t, begin, end) for each thread t's particles, on the team.
+  template <class Stage>
+  void forEachShare(const Stage& f) const;
   void rotateOrientations(double interval);
   void addContactEnergy(int i, EnergyState& e) const;
 
@@ -112,7 +120,10 @@ class World {
 
   double maxOverlapRatio_ = 0.0;  // over the run
   EnergyLedger ledger_;
-  ContactLanes lanes_;  // scratch of the contact stages
+  std::vector<ContactScratch> team_;  // the step's threads, one scratch each
+  // Thread t owns particles [bounds_[t], bounds_[t + 1]), as many list entries each; set at
+  // each neighbour rebuild (the list's rows are the pair stage's work).
+  std::vector<int> bounds_;
   StageTimer timer_;
 };
 

@@ -67,6 +67,8 @@ json runResultToJson(const RunResult& r, const LoadedCase& loaded) {
       {"wall_seconds", r.wallSeconds},
       {"excited_wall_seconds", r.excitedWallSeconds},
       {"particle_steps_per_second", r.particleStepsPerSecond},
+      {"threads", r.threads},
+      {"contact_kernel", r.contactKernel},
       {"max_overlap_ratio", r.maxOverlapRatio},
       {"particles_outside", r.particlesOutside},
       {"neighbor_rebuilds", r.neighborRebuilds},

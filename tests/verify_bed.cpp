@@ -67,5 +67,60 @@ TEST(Determinism, SameInputSameResultBitForBit) {
   EXPECT_NE(runSimulation(scene).stateHash, a.stateHash);
 }
 
+// One bed on a team of threads gives the one-thread bits for any team: the particles'
+// state, the energy ledger and the overlap record, for every model (spins or not, each
+// tangential law) and for beds of two radii, through renumbering and neighbour rebuilds.
+// Three threads on 600 spheres put contacts across every part's border: the additions that
+// wait for an earlier thread (and those sent to a later one) are exercised every step.
+TEST(Determinism, AnyThreadCountGivesTheOneThreadBits) {
+  FloatingPointTraps traps;
+  struct Variant {
+    const char* name;
+    TangentialModel tangential;
+    bool rotation;
+    bool twoSizes;
+  };
+  for (const Variant& v : {Variant{"mindlin", TangentialModel::Mindlin, true, false},
+                           Variant{"sliding", TangentialModel::Sliding, true, false},
+                           Variant{"no rotation", TangentialModel::Mindlin, false, false},
+                           Variant{"two radii", TangentialModel::Mindlin, true, true}}) {
+    Scene scene = testing::table1Scene(600);
+    scene.cavity.length *= 2.0;
+    scene.cavity.width *= 1.5;
+    scene.contact.tangential = v.tangential;
+    scene.contact.rotation = v.rotation;
+    scene.excitation.mode = ExcitationMode::Prescribed;
+    if (v.twoSizes) {
+      scene.species = {Species{0.003, scene.species[0].material, 400},
+                       Species{0.002, scene.species[0].material, 200}};
+    }
+    scene.sortInterval = 2;  // renumber often
+    const World start(scene, placeParticles(scene));
+    std::vector<World> worlds;
+    for (const int threads : {1, 2, 3}) {
+      World world = start;
+      world.setThreads(threads);
+      world.setDrive(CavityDrive::Held);
+      for (int s = 0; s < 12'000; ++s) world.step();  // falling and landing
+      world.setDrive(CavityDrive::Harmonic);
+      for (int s = 0; s < 2'000; ++s) world.step();
+      worlds.push_back(std::move(world));
+    }
+    const World& one = worlds[0];
+    ASSERT_GT(one.contactCount(), 150) << v.name;  // landed: contacts to split
+    ASSERT_GT(one.neighborRebuilds(), 3) << v.name;
+    for (std::size_t k = 1; k < worlds.size(); ++k) {
+      const World& team = worlds[k];
+      EXPECT_EQ(stateHash(team), stateHash(one)) << v.name << ", " << team.threads() << " threads";
+      EXPECT_TRUE(team.particles().angularVelocity == one.particles().angularVelocity) << v.name;
+      EXPECT_EQ(team.ledger().friction, one.ledger().friction) << v.name;
+      EXPECT_EQ(team.ledger().normalDamping, one.ledger().normalDamping) << v.name;
+      EXPECT_EQ(team.ledger().wallWork, one.ledger().wallWork) << v.name;
+      EXPECT_EQ(team.maxOverlapRatio(), one.maxOverlapRatio()) << v.name;
+      EXPECT_EQ(team.energyState().total(), one.energyState().total()) << v.name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace granudamp
