@@ -13,7 +13,7 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRANUDAMP_BUILD
 # cases run (float-cast-overflow: GCC's undefined leaves out the NaN-to-int conversion they
 # reach). unit_allocation is left out: it counts allocations by replacing malloc, which ASan owns.
 targets=(verify_impact verify_energy verify_friction verify_primary verify_bed
-         unit_contact unit_neighbor unit_output_analysis unit_schema unit_study report_test fuzz_replay
+         unit_contact unit_lanes unit_neighbor unit_output_analysis unit_schema unit_study report_test fuzz_replay
          stability_test granudamp)
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
 # libOSMesa keeps what it allocates when it creates a context (report_test draws nothing, but
