@@ -89,7 +89,8 @@ void gatherPairs(StepContext& c, Range rows, ContactLanes& lanes, LaneSources& s
   flush(count);
 }
 
-void addTo(ParticleStore& p, const ParticleAddition& a, bool rotation) {
+[[gnu::always_inline]] inline void addTo(ParticleStore& p, const ParticleAddition& a,
+                                         bool rotation) {
   p.force.col(a.particle) += a.force;
   if (rotation) p.torque.col(a.particle) += a.torque;
 }
@@ -297,10 +298,14 @@ void wallForcesOf(StepContext& c, Range owned, LaneKernel kernel, ContactScratch
 template <class Model>
 void wallForces(StepContext& c, LaneKernel kernel) {
   const int threads = static_cast<int>(c.team.size());
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
-    const int t = threadIndex();
-    wallForcesOf<Model>(c, Range{c.bounds[t], c.bounds[t + 1]}, kernel, c.team[t]);
+  if (threads == 1) {  // not even a team of one: entering one costs a microsecond
+    wallForcesOf<Model>(c, Range{0, c.particles.size()}, kernel, c.team[0]);
+  } else {
+#pragma omp parallel num_threads(threads)
+    {
+      const int t = threadIndex();
+      wallForcesOf<Model>(c, Range{c.bounds[t], c.bounds[t + 1]}, kernel, c.team[t]);
+    }
   }
   WorstOverlap worst = c.worst;
   double wallForceX = 0.0;
