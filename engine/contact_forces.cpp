@@ -4,21 +4,11 @@
 #include <array>
 #include <cmath>
 
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
+#include "team.hpp"
 
 namespace granudamp {
 
 namespace {
-
-int threadIndex() {
-#if defined(_OPENMP)
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
 
 template <TangentialModel T, bool R>
 AnyContactModel modelWith(bool damping) {
@@ -186,8 +176,7 @@ void foldPairTerms(StepContext& c) {
   WorstOverlap worst = c.worst;
   for (const ContactScratch& s : c.team) {
     for (const DissipationTerms& d : s.pairTerms) {
-      if constexpr (Model::kDamping) c.ledger.normalDamping += d.damping;
-      if constexpr (Model::kTangential != TangentialModel::None) c.ledger.friction += d.friction;
+      bookDissipation<Model>(c.ledger, d.damping, d.friction);
     }
     if (s.worst.i >= 0) {
       const double smaller =
@@ -200,18 +189,15 @@ void foldPairTerms(StepContext& c) {
 
 template <class Model>
 void pairForces(StepContext& c, LaneKernel kernel) {
-  const int threads = static_cast<int>(c.team.size());
-  if (threads == 1) {
+  if (c.team.size() == 1) {
     pairForcesOf<Model>(c, 0, kernel);
     return;
   }
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = threadIndex();
+  onTeam(static_cast<int>(c.team.size()), [&](int t) {
     pairForcesOf<Model>(c, t, kernel);
 #pragma omp barrier
     addDeferred(c, t, Model::kRotation);
-  }
+  });
   foldPairTerms<Model>(c);
 }
 
@@ -297,22 +283,14 @@ void wallForcesOf(StepContext& c, Range owned, LaneKernel kernel, ContactScratch
 
 template <class Model>
 void wallForces(StepContext& c, LaneKernel kernel) {
-  const int threads = static_cast<int>(c.team.size());
-  if (threads == 1) {  // not even a team of one: entering one costs a microsecond
-    wallForcesOf<Model>(c, Range{0, c.particles.size()}, kernel, c.team[0]);
-  } else {
-#pragma omp parallel num_threads(threads)
-    {
-      const int t = threadIndex();
-      wallForcesOf<Model>(c, Range{c.bounds[t], c.bounds[t + 1]}, kernel, c.team[t]);
-    }
-  }
+  onTeam(static_cast<int>(c.team.size()), [&](int t) {
+    wallForcesOf<Model>(c, Range{c.bounds[t], c.bounds[t + 1]}, kernel, c.team[t]);
+  });
   WorstOverlap worst = c.worst;
   double wallForceX = 0.0;
   for (const ContactScratch& part : c.team) {
     for (const WallResult& r : part.walls) {
-      if constexpr (Model::kDamping) c.ledger.normalDamping += r.dampingWork;
-      if constexpr (Model::kTangential != TangentialModel::None) c.ledger.friction += r.frictionWork;
+      bookDissipation<Model>(c.ledger, r.dampingWork, r.frictionWork);
       if (!(r.delta > 0.0)) continue;
       c.walls.touched |= 1u << r.wall;
       const double radius = c.particles.radius[r.i];

@@ -32,13 +32,23 @@ struct ContactLanes {
   alignas(64) double forceX[kWidth], forceY[kWidth], forceZ[kWidth], dampingWork[kWidth],
       frictionWork[kWidth];
 
-  // Adds lane l's dissipation to the ledger (only the terms the model has).
+  // Adds lane l's dissipation to the ledger.
   template <class Model>
-  void book(int l, EnergyLedger& ledger) const {
-    if constexpr (Model::kDamping) ledger.normalDamping += dampingWork[l];
-    if constexpr (Model::kTangential != TangentialModel::None) ledger.friction += frictionWork[l];
-  }
+  void book(int l, EnergyLedger& ledger) const;
 };
+
+// Adds one contact's dissipation to the ledger: only the terms the model has (the others
+// were never computed).
+template <class Model>
+void bookDissipation(EnergyLedger& ledger, double dampingWork, double frictionWork) {
+  if constexpr (Model::kDamping) ledger.normalDamping += dampingWork;
+  if constexpr (Model::kTangential != TangentialModel::None) ledger.friction += frictionWork;
+}
+
+template <class Model>
+void ContactLanes::book(int l, EnergyLedger& ledger) const {
+  bookDissipation<Model>(ledger, dampingWork[l], frictionWork[l]);
+}
 
 // The contact law over lanes [0, count): dt is the step (0: present forces, no work booked),
 // slipVelocity the sliding model's regularization (ContactSettings::slipVelocity).

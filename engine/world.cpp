@@ -1,14 +1,11 @@
 #include "world.hpp"
 
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "diagnostics.hpp"
+#include "team.hpp"
 
 namespace granudamp {
 
@@ -86,20 +83,7 @@ void World::partition() {
 
 template <class Stage>
 void World::forEachShare(const Stage& f) const {
-  const int threads = static_cast<int>(team_.size());
-  if (threads == 1) {
-    f(0, 0, particles_.size());
-    return;
-  }
-#pragma omp parallel num_threads(threads)
-  {
-#if defined(_OPENMP)
-    const int t = omp_get_thread_num();
-#else
-    const int t = 0;
-#endif
-    f(t, bounds_[t], bounds_[t + 1]);
-  }
+  onTeam(static_cast<int>(team_.size()), [&](int t) { f(t, bounds_[t], bounds_[t + 1]); });
 }
 
 void World::refreshForces() {
