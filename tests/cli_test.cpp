@@ -22,10 +22,12 @@ TEST_F(Cli, RunWritesResultWithContractKeys) {
   for (const char* key :
        {"rms_displacement", "max_displacement", "measurement_window", "power_input",
         "energy_balance_error", "particle_count", "steps", "time_step", "wall_seconds",
-        "particle_steps_per_second", "max_overlap_ratio", "particles_outside", "active_terms"}) {
+        "particle_steps_per_second", "max_overlap_ratio", "particles_outside", "active_terms",
+        "threads", "contact_kernel"}) {
     EXPECT_TRUE(r.contains(key)) << key;
   }
   EXPECT_EQ(r["particle_count"], 20);
+  EXPECT_EQ(r["threads"], 1);  // below 4,000 particles a run keeps one thread
   EXPECT_EQ(r["particles_outside"], 0);
   EXPECT_EQ(r["steps"], 110000);
   EXPECT_GT(r["rms_displacement"].get<double>(), 0.0);
@@ -114,6 +116,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"DottedKeyName", R"({"cavity.length": 0.5})", "",
                 "FILE: /cavity.length: a key name cannot hold '.'; nest objects instead"},
         BadCase{"NonPositiveStep", "{}", "--set time.step=0", "FILE: /time/step: must be > 0, got 0"},
+        BadCase{"NoThreads", "{}", "--threads 0", "--threads: Value 0 not in range 1 to 1024"},
         BadCase{"RestitutionBeyondAlphaRange", "{}", "--set contact.restitution=1e-3",
                 "FILE: /contact/restitution: implies alpha = "},
         BadCase{"DefaultWindowTooShort", R"({"time": {"duration": 0.1}})", "",
