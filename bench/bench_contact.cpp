@@ -32,8 +32,10 @@ std::vector<ContactSample> samples(std::size_t count) {
   return out;
 }
 
+// Argument: the ForcePrecision (0 double, 1 single).
 template <class Model>
 void BM_Contact(benchmark::State& state) {
+  const auto precision = static_cast<ForcePrecision>(state.range(0));
   const Scene scene = granudamp::testing::table1Scene(2);
   const Species& s = scene.species[0];
   const double mass = sphereMass(s);
@@ -48,7 +50,7 @@ void BM_Contact(benchmark::State& state) {
     loadLane(batches[k / ContactLanes::kWidth], static_cast<int>(k % ContactLanes::kWidth),
              x.normal, x.overlap, x.relativeVelocity, c, ContactHistory{});
   }
-  const LaneKernel kernel = laneKernel(AnyContactModel{Model{}});
+  const LaneKernel kernel = laneKernel(AnyContactModel{Model{}}, precision);
   for (auto _ : state) {
     for (ContactLanes& batch : batches) {
       kernel(batch, ContactLanes::kWidth, scene.time.step, scene.contact.slipVelocity);
@@ -56,15 +58,18 @@ void BM_Contact(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long>(contacts.size()));
-  state.SetLabel(laneIsa());
+  state.SetLabel(std::string(laneIsa()) +
+                 (precision == ForcePrecision::Single ? ", single" : ", double"));
 }
 
 }  // namespace
 
-BENCHMARK(BM_Contact<ContactModel<false, TangentialModel::None>>)->Name("BM_Contact/elastic");
-BENCHMARK(BM_Contact<ContactModel<true, TangentialModel::None>>)->Name("BM_Contact/damped");
+BENCHMARK(BM_Contact<ContactModel<false, TangentialModel::None>>)
+    ->Name("BM_Contact/elastic")->ArgName("single")->Arg(0)->Arg(1);
+BENCHMARK(BM_Contact<ContactModel<true, TangentialModel::None>>)
+    ->Name("BM_Contact/damped")->ArgName("single")->Arg(0)->Arg(1);
 BENCHMARK(BM_Contact<ContactModel<true, TangentialModel::Mindlin>>)
-    ->Name("BM_Contact/damped_mindlin");
+    ->Name("BM_Contact/damped_mindlin")->ArgName("single")->Arg(0)->Arg(1);
 BENCHMARK(BM_Contact<ContactModel<true, TangentialModel::Sliding>>)
-    ->Name("BM_Contact/damped_sliding");
+    ->Name("BM_Contact/damped_sliding")->ArgName("single")->Arg(0)->Arg(1);
 BENCHMARK_MAIN();

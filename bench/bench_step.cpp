@@ -44,8 +44,9 @@ void runSteps(benchmark::State& state, double frictionScale) {
 // prescribed shaking at a = 1 mm, 11.2 Hz, 0.5 g: a dense bed that sloshes but never
 // fluidizes) with the cavity scaled in plan (length and width by sqrt(N / 200), the height
 // kept), so every bed is as deep as Table 1's. Each is placed, settled with the cavity held
-// for 0.3 s (as the side-by-side run) and shaken for 0.05 s before the timed steps. Second
-// argument: scene.sortInterval.
+// (0.3 s, as the side-by-side run) and shaken (0.05 s) before the timed steps. Arguments: N,
+// scene.sortInterval, the settling and shaking times (ms), the threads. 200,000 spheres are a
+// short run (20 ms settling, 5 ms shaking, 2 threads: the bed is still landing).
 // Counters: contacts a particle (mean over the timed steps, one in 256 counted: the beds'
 // state, which should not change with N), the time a contact (all stages), the stages' shares.
 void BM_ScaledBedStep(benchmark::State& state) {
@@ -56,11 +57,13 @@ void BM_ScaledBedStep(benchmark::State& state) {
   scene.cavity.length *= std::sqrt(scale);
   scene.cavity.width *= std::sqrt(scale);
   scene.sortInterval = static_cast<int>(state.range(1));
+  scene.threads = static_cast<int>(state.range(4));
   World world(scene, placeParticles(scene));
+  const auto stepsOf = [&](long ms) { return std::lround(1e-3 * ms / world.timeStep()); };
   world.setDrive(CavityDrive::Held);
-  for (int s = 0; s < 150'000; ++s) world.step();
+  for (long s = 0; s < stepsOf(state.range(2)); ++s) world.step();
   world.setDrive(CavityDrive::Harmonic);
-  for (int s = 0; s < 25'000; ++s) world.step();
+  for (long s = 0; s < stepsOf(state.range(3)); ++s) world.step();
   const long rebuildsBefore = world.neighborRebuilds();
   const StageTimes before = world.stageTimes();
   long steps = 0;
@@ -126,7 +129,8 @@ BENCHMARK(BM_Table1Step)->Arg(200)->Arg(300)->MinTime(2.0);
 BENCHMARK(BM_Table1StepFrictionless)->Arg(200)->MinTime(2.0);
 BENCHMARK(BM_LargeBedThreads)->Arg(1)->Arg(2)->MinTime(3.0)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ScaledBedStep)
-    ->ArgNames({"N", "sort"})
-    ->Args({200, 10})->Args({2000, 10})->Args({20000, 10})
+    ->ArgNames({"N", "sort", "settle_ms", "shake_ms", "threads"})
+    ->Args({200, 10, 300, 50, 1})->Args({2000, 10, 300, 50, 1})->Args({20000, 10, 300, 50, 1})
+    ->Args({200000, 10, 20, 5, 2})
     ->MinTime(2.0)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

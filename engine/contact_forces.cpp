@@ -36,13 +36,16 @@ struct Range {
 };
 
 // Rows [rows.begin, rows.end): every pair in contact, or in contact at the previous step,
-// goes into a lane; flush(count) takes each full batch and the last one.
+// goes into a lane; flush(count) takes each full batch and the last one. With one species
+// the lanes' coefficients are filled once.
 template <class Model, class Flush>
 void gatherPairs(StepContext& c, Range rows, ContactLanes& lanes, LaneSources& source,
                  Flush&& flush) {
   const ParticleStore& p = c.particles;
   const NeighborList& list = c.neighbors;
   const int speciesCount = c.coefficients.speciesCount;
+  const bool oneSpecies = speciesCount == 1;
+  if (oneSpecies) fillCoefficients(lanes, c.coefficients.pair[0]);
   const Matrix3X& position = p.position;
   const Matrix3X& velocity = p.velocity;
   const Matrix3X& spin = p.angularVelocity;
@@ -67,8 +70,8 @@ void gatherPairs(StepContext& c, Range rows, ContactLanes& lanes, LaneSources& s
         vRel += wi.cross(ri * normal) + Vec3(spin.col(j)).cross(rj * normal);
       }
       // reach - dist <= 0: the contact has just ended; the kernel releases its history.
-      loadLane(lanes, count, normal, reach - dist, vRel, coefficients[p.species[j]],
-               list.history[k]);
+      if (!oneSpecies) loadCoefficients(lanes, count, coefficients[p.species[j]]);
+      loadLane(lanes, count, normal, reach - dist, vRel, list.history[k]);
       source[count] = LaneSource{k, i, j};
       if (++count == ContactLanes::kWidth) {
         flush(count);
@@ -83,6 +86,32 @@ void gatherPairs(StepContext& c, Range rows, ContactLanes& lanes, LaneSources& s
                                          bool rotation) {
   p.force.col(a.particle) += a.force;
   if (rotation) p.torque.col(a.particle) += a.torque;
+}
+
+// The ledger blocks of particles [owned.begin, owned.end), zeroed for a stage's sums.
+DissipationSums* clearedBlocks(StepContext& c, Range owned) {
+  DissipationSums* blocks = c.blockSums.data();
+  for (int b = owned.begin / kLedgerBlock; b < ledgerBlocks(owned.end); ++b) blocks[b] = {};
+  return blocks;
+}
+
+// The stage's dissipation into the ledger, block by block.
+template <class Model>
+void bookBlocks(StepContext& c) {
+  for (const DissipationSums& b : c.blockSums) {
+    bookDissipation<Model>(c.ledger, b.normalDamping, b.friction);
+  }
+}
+
+// The overlap records of the threads, in thread order by the loop's own rule; `size` is the
+// length the record's ratio was taken against.
+template <class Size>
+void foldWorst(StepContext& c, const Size& size) {
+  WorstOverlap worst = c.worst;
+  for (const ContactScratch& s : c.team) {
+    if (s.worst.i >= 0 && s.worstDelta > worst.ratio * size(s.worst)) worst = s.worst;
+  }
+  c.worst = worst;
 }
 
 // Thread t's rows. Every force and torque reaches a particle in a one-thread loop's order:
@@ -100,11 +129,13 @@ void pairForcesOf(StepContext& c, int t, LaneKernel kernel) {
   const bool alone = c.team.size() == 1;
   s.outgoing.clear();
   s.deferred.clear();
-  s.pairTerms.clear();
+  DissipationSums* blocks = clearedBlocks(c, rows);
   WorstOverlap worst = alone ? c.worst : WorstOverlap{};
   double worstDelta = 0.0;
   const auto add = [&](const ParticleAddition& a) {
-    if (a.particle >= rows.end) {
+    if (alone) {
+      addTo(p, a, Model::kRotation);
+    } else if (a.particle >= rows.end) {
       s.outgoing.push_back(a);
     } else if (list.firstRow[a.particle] < rows.begin) {
       s.deferred.push_back(a);
@@ -123,11 +154,7 @@ void pairForcesOf(StepContext& c, int t, LaneKernel kernel) {
     for (int l = 0; l < count; ++l) {
       const auto [k, i, j] = source[l];
       list.history[k] = laneHistory(lanes, l);
-      if (alone) {
-        lanes.book<Model>(l, c.ledger);
-      } else {
-        s.pairTerms.push_back(DissipationTerms{lanes.dampingWork[l], lanes.frictionWork[l]});
-      }
+      lanes.book<Model>(l, blocks[i / kLedgerBlock]);
       const double delta = lanes.delta[l];
       list.touching[k] = delta > 0.0;
       if (!(delta > 0.0)) continue;
@@ -169,48 +196,37 @@ void addDeferred(StepContext& c, int t, bool rotation) {
   for (const ParticleAddition& a : c.team[t].deferred) addTo(p, a, rotation);
 }
 
-// The ledger in contact order, and the overlap record: each thread's, in thread order, by
-// the loop's own rule.
-template <class Model>
-void foldPairTerms(StepContext& c) {
-  WorstOverlap worst = c.worst;
-  for (const ContactScratch& s : c.team) {
-    for (const DissipationTerms& d : s.pairTerms) {
-      bookDissipation<Model>(c.ledger, d.damping, d.friction);
-    }
-    if (s.worst.i >= 0) {
-      const double smaller =
-          std::min(c.particles.radius[s.worst.i], c.particles.radius[s.worst.j]);
-      if (s.worstDelta > worst.ratio * smaller) worst = s.worst;
-    }
-  }
-  c.worst = worst;
-}
-
 template <class Model>
 void pairForces(StepContext& c, LaneKernel kernel) {
   if (c.team.size() == 1) {
     pairForcesOf<Model>(c, 0, kernel);
-    return;
-  }
-  onTeam(static_cast<int>(c.team.size()), [&](int t) {
-    pairForcesOf<Model>(c, t, kernel);
+  } else {
+    onTeam(static_cast<int>(c.team.size()), [&](int t) {
+      pairForcesOf<Model>(c, t, kernel);
 #pragma omp barrier
-    addDeferred(c, t, Model::kRotation);
-  });
-  foldPairTerms<Model>(c);
+      addDeferred(c, t, Model::kRotation);
+    });
+    const ParticleStore& p = c.particles;
+    foldWorst(c, [&](const WorstOverlap& w) { return std::min(p.radius[w.i], p.radius[w.j]); });
+  }
+  bookBlocks<Model>(c);
 }
 
 // Particles [owned.begin, owned.end) against the walls: each thread evaluates its particles'
-// wall contacts and adds their forces (a wall contact touches one particle); the ledger, the
-// overlap record and the walls' force on the cavity are folded after, in particle order.
+// wall contacts and adds their forces (a wall contact touches one particle); the overlap
+// record and the walls' force on the cavity are folded after, in particle order.
 template <class Model>
 void wallForcesOf(StepContext& c, Range owned, LaneKernel kernel, ContactScratch& scratch) {
   ParticleStore& p = c.particles;
   WallContacts& walls = c.walls;
-  ContactLanes& lanes = scratch.lanes;
-  scratch.walls.clear();
+  ContactLanes& lanes = scratch.wallLanes;
+  const bool oneSpecies = c.coefficients.speciesCount == 1;
+  if (oneSpecies) fillCoefficients(lanes, c.coefficients.wall[0]);
   scratch.wallForceX.clear();
+  DissipationSums* blocks = clearedBlocks(c, owned);
+  WorstOverlap worst;
+  double worstDelta = 0.0;
+  unsigned touched = 0;
   const double extent[3] = {c.cavity.length, c.cavity.height, c.cavity.width};
   const double cavityX = c.primary.position;
   const Vec3 wallVelocity(c.primary.velocity, 0.0, 0.0);  // half step, like the particles'
@@ -228,9 +244,8 @@ void wallForcesOf(StepContext& c, Range owned, LaneKernel kernel, ContactScratch
     for (int l = 0; l < count; ++l) {
       const auto [k, i, wall] = source[l];
       walls.history[k] = laneHistory(lanes, l);
+      lanes.book<Model>(l, blocks[i / kLedgerBlock]);
       const double delta = lanes.delta[l];
-      scratch.walls.push_back(
-          WallResult{i, wall, delta, lanes.dampingWork[l], lanes.frictionWork[l]});
       const auto bit = static_cast<unsigned char>(1u << wall);
       unsigned char& touching = walls.touching[i];
       if (!(delta > 0.0)) {
@@ -238,13 +253,19 @@ void wallForcesOf(StepContext& c, Range owned, LaneKernel kernel, ContactScratch
         continue;
       }
       touching |= bit;
+      touched |= bit;
+      const double radius = p.radius[i];
+      if (delta > worst.ratio * radius) {
+        worst = WorstOverlap{delta / radius, i, -(wall + 1)};
+        worstDelta = delta;
+      }
       if (i != particle.particle) {
         commit();
         particle = RunningSum{i};
       }
       particle.force += laneForce(lanes, l);
       if constexpr (Model::kRotation) {
-        particle.torque += p.radius[i] * laneNormal(lanes, l).cross(laneTangential(lanes, l));
+        particle.torque += radius * laneNormal(lanes, l).cross(laneTangential(lanes, l));
       }
     }
     count = 0;
@@ -260,7 +281,8 @@ void wallForcesOf(StepContext& c, Range owned, LaneKernel kernel, ContactScratch
     }
     const Vec3 v = p.velocity.col(i) - wallVelocity;
     const Vec3 w = Model::kRotation ? Vec3(p.angularVelocity.col(i)) : Vec3::Zero();
-    const PairCoefficients& coefficients = c.coefficients.wall[p.species[i]];
+    const PairCoefficients* coefficients =
+        oneSpecies ? nullptr : &c.coefficients.wall[p.species[i]];
     for (int wall = 0; wall < 6; ++wall) {
       const int axis = wall / 2;
       const bool high = wall % 2 == 1;
@@ -272,13 +294,17 @@ void wallForcesOf(StepContext& c, Range owned, LaneKernel kernel, ContactScratch
       Vec3 vRel = v;
       if constexpr (Model::kRotation) vRel += w.cross(r * normal);
       // r - gap <= 0: the contact has just ended; the kernel releases its history.
-      loadLane(lanes, count, normal, r - gap, vRel, coefficients, walls.history[6 * i + wall]);
+      if (!oneSpecies) loadCoefficients(lanes, count, *coefficients);
+      loadLane(lanes, count, normal, r - gap, vRel, walls.history[6 * i + wall]);
       source[count] = LaneSource{6 * i + wall, i, wall};
       if (++count == ContactLanes::kWidth) scatter();
     }
   }
   scatter();
   commit();
+  scratch.worst = worst;
+  scratch.worstDelta = worstDelta;
+  scratch.wallsTouched = touched;
 }
 
 template <class Model>
@@ -286,20 +312,14 @@ void wallForces(StepContext& c, LaneKernel kernel) {
   onTeam(static_cast<int>(c.team.size()), [&](int t) {
     wallForcesOf<Model>(c, Range{c.bounds[t], c.bounds[t + 1]}, kernel, c.team[t]);
   });
-  WorstOverlap worst = c.worst;
+  foldWorst(c, [&](const WorstOverlap& w) { return c.particles.radius[w.i]; });
   double wallForceX = 0.0;
   for (const ContactScratch& part : c.team) {
-    for (const WallResult& r : part.walls) {
-      bookDissipation<Model>(c.ledger, r.dampingWork, r.frictionWork);
-      if (!(r.delta > 0.0)) continue;
-      c.walls.touched |= 1u << r.wall;
-      const double radius = c.particles.radius[r.i];
-      if (r.delta > worst.ratio * radius) worst = WorstOverlap{r.delta / radius, r.i, -(r.wall + 1)};
-    }
+    c.walls.touched |= part.wallsTouched;
     for (const double fx : part.wallForceX) wallForceX += fx;
   }
-  c.worst = worst;
   c.wallForceX = wallForceX;
+  bookBlocks<Model>(c);
 }
 
 }  // namespace
@@ -326,13 +346,11 @@ bool rotates(const AnyContactModel& model) {
   return std::visit([](auto m) { return decltype(m)::kRotation; }, model);
 }
 
-void addPairForces(const AnyContactModel& model, StepContext& context) {
-  const LaneKernel kernel = laneKernel(model);
+void addPairForces(const AnyContactModel& model, LaneKernel kernel, StepContext& context) {
   std::visit([&](auto m) { pairForces<decltype(m)>(context, kernel); }, model);
 }
 
-void addWallForces(const AnyContactModel& model, StepContext& context) {
-  const LaneKernel kernel = laneKernel(model);
+void addWallForces(const AnyContactModel& model, LaneKernel kernel, StepContext& context) {
   std::visit([&](auto m) { wallForces<decltype(m)>(context, kernel); }, model);
 }
 

@@ -12,10 +12,11 @@ namespace granudamp {
 AnyContactModel selectContactModel(const ContactSettings& contact);
 bool rotates(const AnyContactModel& model);
 
-// Adds the particle-particle contact forces and torques; raises context.worst.
-void addPairForces(const AnyContactModel& model, StepContext& context);
+// Adds the particle-particle contact forces and torques with `kernel` (laneKernel of
+// `model`); raises context.worst.
+void addPairForces(const AnyContactModel& model, LaneKernel kernel, StepContext& context);
 // Adds the particle-wall contact forces and torques; raises context.worst and sets
 // context.wallForceX.
-void addWallForces(const AnyContactModel& model, StepContext& context);
+void addWallForces(const AnyContactModel& model, LaneKernel kernel, StepContext& context);
 
 }  // namespace granudamp

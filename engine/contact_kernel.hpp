@@ -19,10 +19,25 @@ struct ContactHistory {
   double dampingForce = 0.0;            // N, normal dissipative force at the previous step
 };
 
-// Lane l of `lanes` gets one contact: its geometry, coefficients and history.
+// Lane l of `lanes` gets a contact's coefficients.
+inline void loadCoefficients(ContactLanes& lanes, int l, const PairCoefficients& c) {
+  lanes.kn[l] = c.kn;
+  lanes.dampN[l] = c.dampN;
+  lanes.kt[l] = c.kt;
+  lanes.dampT[l] = c.dampT;
+  lanes.mu[l] = c.mu;
+  lanes.slipDashpot[l] = c.slipDashpot;
+}
+
+// Every lane gets the same coefficients: a stage over contacts of one pair of species fills
+// them once and gathers only geometry and history.
+inline void fillCoefficients(ContactLanes& lanes, const PairCoefficients& c) {
+  for (int l = 0; l < ContactLanes::kWidth; ++l) loadCoefficients(lanes, l, c);
+}
+
+// Lane l of `lanes` gets one contact's geometry and history (its coefficients apart).
 inline void loadLane(ContactLanes& lanes, int l, const Vec3& normal, double overlap,
-                     const Vec3& relativeVelocity, const PairCoefficients& c,
-                     const ContactHistory& h) {
+                     const Vec3& relativeVelocity, const ContactHistory& h) {
   lanes.nx[l] = normal.x();
   lanes.ny[l] = normal.y();
   lanes.nz[l] = normal.z();
@@ -30,12 +45,6 @@ inline void loadLane(ContactLanes& lanes, int l, const Vec3& normal, double over
   lanes.vx[l] = relativeVelocity.x();
   lanes.vy[l] = relativeVelocity.y();
   lanes.vz[l] = relativeVelocity.z();
-  lanes.kn[l] = c.kn;
-  lanes.dampN[l] = c.dampN;
-  lanes.kt[l] = c.kt;
-  lanes.dampT[l] = c.dampT;
-  lanes.mu[l] = c.mu;
-  lanes.slipDashpot[l] = c.slipDashpot;
   lanes.springX[l] = h.spring.x();
   lanes.springY[l] = h.spring.y();
   lanes.springZ[l] = h.spring.z();
@@ -44,6 +53,14 @@ inline void loadLane(ContactLanes& lanes, int l, const Vec3& normal, double over
   lanes.tangentialZ[l] = h.tangentialForce.z();
   lanes.springEnergy[l] = h.springEnergy;
   lanes.dampingForce[l] = h.dampingForce;
+}
+
+// Lane l gets one contact: its geometry, coefficients and history.
+inline void loadLane(ContactLanes& lanes, int l, const Vec3& normal, double overlap,
+                     const Vec3& relativeVelocity, const PairCoefficients& c,
+                     const ContactHistory& h) {
+  loadCoefficients(lanes, l, c);
+  loadLane(lanes, l, normal, overlap, relativeVelocity, h);
 }
 
 // After the kernel: lane l's history, its force on i, and the force's tangential part.

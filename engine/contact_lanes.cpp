@@ -1,5 +1,6 @@
 #include "contact_lanes.hpp"
 
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 
@@ -19,18 +20,21 @@ bool useAvx512() {
 #endif
 }
 
-const lane_isa::KernelTable& kernels() {
+const lane_isa::KernelTables& kernels() {
 #if defined(GRANUDAMP_HAVE_AVX512)
-  static const lane_isa::KernelTable& table = useAvx512() ? lane_isa::avx512() : lane_isa::portable();
+  static const lane_isa::KernelTables& tables =
+      useAvx512() ? lane_isa::avx512() : lane_isa::portable();
 #else
-  static const lane_isa::KernelTable& table = lane_isa::portable();
+  static const lane_isa::KernelTables& tables = lane_isa::portable();
 #endif
-  return table;
+  return tables;
 }
 
 }  // namespace
 
-LaneKernel laneKernel(const AnyContactModel& model) { return kernels()[model.index()]; }
+LaneKernel laneKernel(const AnyContactModel& model, ForcePrecision precision) {
+  return kernels()[static_cast<std::size_t>(precision)][model.index()];
+}
 
 const char* laneIsa() { return &kernels() == &lane_isa::portable() ? "portable" : "avx512"; }
 

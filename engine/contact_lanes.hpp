@@ -32,22 +32,27 @@ struct ContactLanes {
   alignas(64) double forceX[kWidth], forceY[kWidth], forceZ[kWidth], dampingWork[kWidth],
       frictionWork[kWidth];
 
-  // Adds lane l's dissipation to the ledger.
-  template <class Model>
-  void book(int l, EnergyLedger& ledger) const;
+  // Adds lane l's dissipation to `sums` (an EnergyLedger or a DissipationSums).
+  template <class Model, class Sums>
+  void book(int l, Sums& sums) const;
 };
 
-// Adds one contact's dissipation to the ledger: only the terms the model has (the others
-// were never computed).
-template <class Model>
-void bookDissipation(EnergyLedger& ledger, double dampingWork, double frictionWork) {
-  if constexpr (Model::kDamping) ledger.normalDamping += dampingWork;
-  if constexpr (Model::kTangential != TangentialModel::None) ledger.friction += frictionWork;
+// Dissipation (J) summed over some contacts: one block of particles' contacts of a step.
+struct DissipationSums {
+  double normalDamping = 0.0, friction = 0.0;
+};
+
+// Adds one contact's dissipation to `sums` (an EnergyLedger or a DissipationSums): only the
+// terms the model has (the others were never computed).
+template <class Model, class Sums>
+void bookDissipation(Sums& sums, double dampingWork, double frictionWork) {
+  if constexpr (Model::kDamping) sums.normalDamping += dampingWork;
+  if constexpr (Model::kTangential != TangentialModel::None) sums.friction += frictionWork;
 }
 
-template <class Model>
-void ContactLanes::book(int l, EnergyLedger& ledger) const {
-  bookDissipation<Model>(ledger, dampingWork[l], frictionWork[l]);
+template <class Model, class Sums>
+void ContactLanes::book(int l, Sums& sums) const {
+  bookDissipation<Model>(sums, dampingWork[l], frictionWork[l]);
 }
 
 // The contact law over lanes [0, count): dt is the step (0: present forces, no work booked),
@@ -58,15 +63,18 @@ using LaneKernel = void (*)(ContactLanes& lanes, int count, double dt, double sl
 // (any x86-64, or any other target); an x86-64 build also has an AVX-512 one, chosen at run
 // time when the processor has it, unless GRANUDAMP_ISA=portable. Both give the same bits:
 // no contraction into fused multiply-adds, and IEEE square roots and divisions in either.
-LaneKernel laneKernel(const AnyContactModel& model);
+LaneKernel laneKernel(const AnyContactModel& model,
+                      ForcePrecision precision = ForcePrecision::Double);
 // "avx512" or "portable": the kernel laneKernel returns.
 const char* laneIsa();
 
 }  // namespace granudamp
 
 namespace granudamp::lane_isa {
-// The kernels of each model (AnyContactModel's order), one table an instruction set.
+// The kernels of each model (AnyContactModel's order), a table a precision (ForcePrecision's
+// order), one pair of tables an instruction set.
 using KernelTable = std::array<LaneKernel, std::variant_size_v<AnyContactModel>>;
-const KernelTable& portable();
-const KernelTable& avx512();  // only in builds with GRANUDAMP_HAVE_AVX512
+using KernelTables = std::array<KernelTable, 2>;
+const KernelTables& portable();
+const KernelTables& avx512();  // only in builds with GRANUDAMP_HAVE_AVX512
 }  // namespace granudamp::lane_isa

@@ -4,5 +4,5 @@
 #include "contact_lanes_kernel.hpp"
 
 namespace granudamp::lane_isa {
-const KernelTable& avx512() { return avx512_isa::kKernels; }
+const KernelTables& avx512() { return avx512_isa::kKernels; }
 }  // namespace granudamp::lane_isa

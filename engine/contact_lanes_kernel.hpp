@@ -10,6 +10,7 @@
 // std::max, no Eigen): the linker could keep this instruction set's copy for every caller.
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 #include <utility>
 
 #include "contact_lanes.hpp"
@@ -20,77 +21,105 @@
 
 namespace granudamp::GRANUDAMP_LANE_ISA {
 
-template <class Model>
+// Real: the arithmetic's type. double is the reference; float (ForcePrecision::Single) reads
+// the lanes' doubles, computes in single precision on twice as many lanes a vector, and
+// writes doubles back (positions, velocities and the sums stay double).
+template <class Model, class Real>
 void evaluateLanes(ContactLanes& b, int count, double dt, double slipVelocity) {
-  [[maybe_unused]] const double slip = slipVelocity;
+  [[maybe_unused]] const Real slip = static_cast<Real>(slipVelocity);
+  const Real h = static_cast<Real>(dt);
+  const Real half = 0.5f, zero = 0.0f, one = 1.0f;
 #pragma omp simd
   for (int l = 0; l < count; ++l) {
-    const double nx = b.nx[l], ny = b.ny[l], nz = b.nz[l];
-    const double vx = b.vx[l], vy = b.vy[l], vz = b.vz[l];
-    const bool live = b.delta[l] > 0.0;  // otherwise the contact ended this step
-    const double delta = 0.5 * (b.delta[l] + std::fabs(b.delta[l]));  // max(delta, 0), exactly
-    const double rootDelta = std::sqrt(delta);
-    const double deltaDot = vx * nx + vy * ny + vz * nz;  // > 0 while approaching
-    const double elastic = b.kn[l] * delta * rootDelta;  // eq. (3), Hertz spring
-    double normal = elastic;
-    [[maybe_unused]] double quarterDelta = 0.0;
+    const Real nx = static_cast<Real>(b.nx[l]), ny = static_cast<Real>(b.ny[l]),
+               nz = static_cast<Real>(b.nz[l]);
+    const Real vx = static_cast<Real>(b.vx[l]), vy = static_cast<Real>(b.vy[l]),
+               vz = static_cast<Real>(b.vz[l]);
+    const Real overlap = static_cast<Real>(b.delta[l]);
+    const bool live = overlap > zero;  // otherwise the contact ended this step
+    // What a live contact stores, 0 for an ended one. In single precision as a product, so
+    // that every lane's conversions are used whatever the lane: the compiler would move a
+    // conversion (which may trap) under the condition, and that keeps the loop scalar.
+    const double liveScale = live ? 1.0 : 0.0;
+    const auto keep = [live, liveScale](Real x) {
+      if constexpr (std::is_same_v<Real, double>) {
+        return live ? x : 0.0;
+      } else {
+        return static_cast<double>(x) * liveScale;
+      }
+    };
+    const Real delta = half * (overlap + std::fabs(overlap));  // max(delta, 0), exactly
+    const Real rootDelta = std::sqrt(delta);
+    const Real deltaDot = vx * nx + vy * ny + vz * nz;  // > 0 while approaching
+    const Real elastic = static_cast<Real>(b.kn[l]) * delta * rootDelta;  // eq. (3), Hertz
+    Real normal = elastic;
+    [[maybe_unused]] Real quarterDelta = zero;
     if constexpr (Model::kDamping) {
       quarterDelta = std::sqrt(rootDelta);
-      const double viscous = b.dampN[l] * quarterDelta * deltaDot;  // eq. (8), Tsuji et al.
+      const Real viscous = static_cast<Real>(b.dampN[l]) * quarterDelta * deltaDot;  // eq. (8)
       // No adhesion: the total is clipped at zero.
-      const double damping = elastic + viscous < 0.0 ? -elastic : viscous;
+      const Real damping = elastic + viscous < zero ? -elastic : viscous;
+      const Real before = static_cast<Real>(b.dampingForce[l]);
       // Trapezoid over the step; an ended contact's force falls to zero.
-      b.dampingWork[l] = live ? 0.5 * (b.dampingForce[l] + damping) * deltaDot * dt
-                              : 0.5 * b.dampingForce[l] * deltaDot * dt;
-      b.dampingForce[l] = live ? damping : 0.0;
+      const Real dampingWork = live ? half * (before + damping) * deltaDot * h
+                                    : half * before * deltaDot * h;
+      b.dampingWork[l] = dampingWork;
+      b.dampingForce[l] = keep(damping);
       normal = elastic + damping;
     }
-    double fx = -normal * nx, fy = -normal * ny, fz = -normal * nz;
+    Real fx = -normal * nx, fy = -normal * ny, fz = -normal * nz;
     if constexpr (Model::kTangential != TangentialModel::None) {
-      const double tx0 = b.tangentialX[l], ty0 = b.tangentialY[l], tz0 = b.tangentialZ[l];
-      const double vtx = vx - deltaDot * nx, vty = vy - deltaDot * ny, vtz = vz - deltaDot * nz;
-      double tx, ty, tz;
-      double springEnergy = 0.0;
+      const Real tx0 = static_cast<Real>(b.tangentialX[l]),
+                 ty0 = static_cast<Real>(b.tangentialY[l]),
+                 tz0 = static_cast<Real>(b.tangentialZ[l]);
+      const Real vtx = vx - deltaDot * nx, vty = vy - deltaDot * ny, vtz = vz - deltaDot * nz;
+      Real tx, ty, tz;
+      Real springEnergy = zero;
       if constexpr (Model::kTangential == TangentialModel::Mindlin) {
         // Carry the spring into the current tangent plane, keeping its length (LAMMPS): one
         // square root of the squared-length ratio instead of two norms.
-        double sx = b.springX[l], sy = b.springY[l], sz = b.springZ[l];
-        const double length2 = sx * sx + sy * sy + sz * sz;
-        const double along = sx * nx + sy * ny + sz * nz;
+        Real sx = static_cast<Real>(b.springX[l]), sy = static_cast<Real>(b.springY[l]),
+             sz = static_cast<Real>(b.springZ[l]);
+        const Real length2 = sx * sx + sy * sy + sz * sz;
+        const Real along = sx * nx + sy * ny + sz * nz;
         sx -= along * nx;
         sy -= along * ny;
         sz -= along * nz;
-        const double projected2 = sx * sx + sy * sy + sz * sz;
-        const bool turns = projected2 > 0.0;
-        const double ratio = std::sqrt(length2 / (projected2 + (turns ? 0.0 : 1.0)));
-        const double stretch = turns ? ratio : 1.0;
-        sx = sx * stretch + vtx * dt;
-        sy = sy * stretch + vty * dt;
-        sz = sz * stretch + vtz * dt;
-        const double kt = b.kt[l] * rootDelta;  // Mindlin no-slip stiffness 8 G* sqrt(R* delta)
+        const Real projected2 = sx * sx + sy * sy + sz * sz;
+        const bool turns = projected2 > zero;
+        const Real ratio = std::sqrt(length2 / (projected2 + (turns ? zero : one)));
+        const Real stretch = turns ? ratio : one;
+        sx = sx * stretch + vtx * h;
+        sy = sy * stretch + vty * h;
+        sz = sz * stretch + vtz * h;
+        // Mindlin no-slip stiffness 8 G* sqrt(R* delta)
+        const Real kt = static_cast<Real>(b.kt[l]) * rootDelta;
         tx = -kt * sx;
         ty = -kt * sy;
         tz = -kt * sz;
-        [[maybe_unused]] double eta = 0.0;
+        [[maybe_unused]] Real eta = zero;
         if constexpr (Model::kDamping) {
-          eta = b.dampT[l] * quarterDelta;
+          eta = static_cast<Real>(b.dampT[l]) * quarterDelta;
           tx -= eta * vtx;
           ty -= eta * vty;
           tz -= eta * vtz;
         }
-        const double cap = b.mu[l] * normal;
-        const double ft2 = tx * tx + ty * ty + tz * tz;
+        const Real cap = static_cast<Real>(b.mu[l]) * normal;
+        const Real ft2 = tx * tx + ty * ty + tz * tz;
         // Slip: the Coulomb force; the spring is reset to hold the limit.
         const bool slips = live & (ft2 > cap * cap);
-        const double scale = cap / std::sqrt(ft2 + (slips ? 0.0 : 1.0));
-        const double ktSafe = kt + (slips ? 0.0 : 1.0);
+        const Real scale = cap / std::sqrt(ft2 + (slips ? zero : one));
+        const Real ktSafe = kt + (slips ? zero : one);
         tx = slips ? tx * scale : tx;
         ty = slips ? ty * scale : ty;
         tz = slips ? tz * scale : tz;
-        double rx = -tx / ktSafe, ry = -ty / ktSafe, rz = -tz / ktSafe;
+        Real rx = -tx / ktSafe, ry = -ty / ktSafe, rz = -tz / ktSafe;
         if constexpr (Model::kDamping) {
           // LAMMPS's rule (slipDashpot = 1): spring and dashpot together hold the limit.
-          const double reset = b.slipDashpot[l] * b.dampT[l] * quarterDelta / ktSafe;
+          // (A test, not a product with slipDashpot: only the slip side uses it, and a
+          // conversion there would keep the single-precision loop scalar.)
+          const bool lessDashpot = b.slipDashpot[l] != 0.0;
+          const Real reset = lessDashpot ? eta / ktSafe : zero;
           rx -= reset * vtx;
           ry -= reset * vty;
           rz -= reset * vtz;
@@ -98,44 +127,47 @@ void evaluateLanes(ContactLanes& b, int count, double dt, double slipVelocity) {
         sx = slips ? rx : sx;
         sy = slips ? ry : sy;
         sz = slips ? rz : sz;
-        springEnergy = 0.5 * kt * (sx * sx + sy * sy + sz * sz);
-        b.springX[l] = live ? sx : 0.0;
-        b.springY[l] = live ? sy : 0.0;
-        b.springZ[l] = live ? sz : 0.0;
+        springEnergy = half * kt * (sx * sx + sy * sy + sz * sz);
+        b.springX[l] = keep(sx);
+        b.springY[l] = keep(sy);
+        b.springZ[l] = keep(sz);
       } else {
         // Eq. (9), -mu F_N vt/|vt|, made linear below slip so it is defined at zero slip.
-        const double speed = std::sqrt(vtx * vtx + vty * vty + vtz * vtz);
-        const double factor = -b.mu[l] * normal / (speed < slip ? slip : speed);
+        const Real speed = std::sqrt(vtx * vtx + vty * vty + vtz * vtz);
+        const Real factor = -static_cast<Real>(b.mu[l]) * normal / (speed < slip ? slip : speed);
         tx = factor * vtx;
         ty = factor * vty;
         tz = factor * vtz;
       }
       // Tangential work on the pair not stored in the spring is dissipated (slip, dashpot,
       // and the history spring's stiffness change); an ended contact releases its spring.
-      const double work = live ? (tx0 + tx) * vx + (ty0 + ty) * vy + (tz0 + tz) * vz
-                               : tx0 * vx + ty0 * vy + tz0 * vz;
-      b.frictionWork[l] = live ? -0.5 * work * dt - (springEnergy - b.springEnergy[l])
-                               : -0.5 * work * dt + b.springEnergy[l];
-      b.springEnergy[l] = live ? springEnergy : 0.0;
-      b.tangentialX[l] = live ? tx : 0.0;
-      b.tangentialY[l] = live ? ty : 0.0;
-      b.tangentialZ[l] = live ? tz : 0.0;
+      const Real storedBefore = static_cast<Real>(b.springEnergy[l]);
+      const Real work = live ? (tx0 + tx) * vx + (ty0 + ty) * vy + (tz0 + tz) * vz
+                             : tx0 * vx + ty0 * vy + tz0 * vz;
+      const Real frictionWork = live ? -half * work * h - (springEnergy - storedBefore)
+                                     : -half * work * h + storedBefore;
+      b.frictionWork[l] = frictionWork;
+      b.springEnergy[l] = keep(springEnergy);
+      b.tangentialX[l] = keep(tx);
+      b.tangentialY[l] = keep(ty);
+      b.tangentialZ[l] = keep(tz);
       fx += tx;
       fy += ty;
       fz += tz;
     }
-    b.forceX[l] = live ? fx : 0.0;
-    b.forceY[l] = live ? fy : 0.0;
-    b.forceZ[l] = live ? fz : 0.0;
+    b.forceX[l] = keep(fx);
+    b.forceY[l] = keep(fy);
+    b.forceZ[l] = keep(fz);
   }
 }
 
-// One kernel a model, in AnyContactModel's order.
-template <std::size_t... I>
-constexpr std::array<LaneKernel, sizeof...(I)> kernelTable(std::index_sequence<I...>) {
-  return {&evaluateLanes<std::variant_alternative_t<I, AnyContactModel>>...};
+// One kernel a model, in AnyContactModel's order, a table a precision.
+template <class Real, std::size_t... I>
+constexpr lane_isa::KernelTable kernelTable(std::index_sequence<I...>) {
+  return {&evaluateLanes<std::variant_alternative_t<I, AnyContactModel>, Real>...};
 }
-inline constexpr auto kKernels =
-    kernelTable(std::make_index_sequence<std::variant_size_v<AnyContactModel>>{});
+inline constexpr lane_isa::KernelTables kKernels = {
+    kernelTable<double>(std::make_index_sequence<std::variant_size_v<AnyContactModel>>{}),
+    kernelTable<float>(std::make_index_sequence<std::variant_size_v<AnyContactModel>>{})};
 
 }  // namespace granudamp::GRANUDAMP_LANE_ISA

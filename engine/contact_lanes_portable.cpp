@@ -3,5 +3,5 @@
 #include "contact_lanes_kernel.hpp"
 
 namespace granudamp::lane_isa {
-const KernelTable& portable() { return portable_isa::kKernels; }
+const KernelTables& portable() { return portable_isa::kKernels; }
 }  // namespace granudamp::lane_isa

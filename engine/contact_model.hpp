@@ -11,6 +11,11 @@ enum class TangentialModel {
   Sliding,  // the paper's eq. (9), regularized below slipVelocity
 };
 
+// The contact law's arithmetic: double (the reference), or single precision for the kernel
+// with double positions, velocities, histories and sums (GPU DEM codes' split; a rung of
+// the speed-against-error ladder, contact.precision).
+enum class ForcePrecision { Double, Single };
+
 // Compile-time model: which terms a scene uses (specialized at setup, no per-contact branch).
 // Rotation needs a tangential force to drive it; without rotation the tangential force still
 // acts on the centres (a cheaper, rougher model, for the speed-against-error ladder).

@@ -59,6 +59,7 @@ struct ContactSettings {
   // Coulomb force less the tangential dashpot's part (true: LAMMPS's granular, Luding 2008).
   bool slipSpringLessDashpot = false;
   double slipVelocity = 1.0e-3;  // m/s, regularization speed of the Sliding model
+  ForcePrecision precision = ForcePrecision::Double;  // the contact law's arithmetic
 };
 
 struct TimeSettings {

@@ -46,27 +46,22 @@ struct ParticleAddition {
   Vec3 force, torque;
 };
 
-// A pair contact's dissipation this step (J), kept for the fold in contact order.
-struct DissipationTerms {
-  double damping, friction;
-};
-
-// One wall contact, evaluated: what the fold after the threads needs.
-struct WallResult {
-  int i, wall;
-  double delta;
-  double dampingWork, frictionWork;
-};
+// The contact stages sum their dissipation by blocks of this many particles (each block's
+// contacts in contact order), and the ledger adds the blocks' sums in block order: the same
+// sums for any thread count (a thread's particles are whole blocks), without a serial pass
+// over every contact.
+inline constexpr int kLedgerBlock = 64;
+inline int ledgerBlocks(int particles) { return (particles + kLedgerBlock - 1) / kLedgerBlock; }
 
 // What one thread of the contact stages works in.
 struct ContactScratch {
-  ContactLanes lanes;
+  ContactLanes lanes;      // the pair stage's
+  ContactLanes wallLanes;  // the wall stage's
   std::vector<ParticleAddition> outgoing;   // to particles of later threads
   std::vector<ParticleAddition> deferred;   // to own particles that earlier threads reach too
-  std::vector<DissipationTerms> pairTerms;  // threads > 1: the pairs' dissipation
   WorstOverlap worst;                       // threads > 1: the thread's own record,
   double worstDelta = 0.0;                  // and its overlap (m)
-  std::vector<WallResult> walls;            // in contact order
+  unsigned wallsTouched = 0;                // bit w: the thread's particles touch wall w
   std::vector<double> wallForceX;  // N, each particle's wall force along x, in particle order
   bool flag = false;               // a per-thread answer of the world's stages
 };
@@ -82,8 +77,11 @@ struct StepContext {
   double slipVelocity;          // m/s, ContactSettings::slipVelocity
   EnergyLedger& ledger;
   std::vector<ContactScratch>& team;  // one a thread: the contact stages run on team.size()
-  // Thread t owns particles (and neighbour-list rows) [bounds[t], bounds[t + 1]).
+  // Thread t owns particles (and neighbour-list rows) [bounds[t], bounds[t + 1]): whole
+  // ledger blocks but the last.
   const std::vector<int>& bounds;
+  // A stage's dissipation by ledger block (ledgerBlocks(particles) of them).
+  std::vector<DissipationSums>& blockSums;
 
   // Produced by the contact stages, read by the primary stage and the checks.
   WorstOverlap worst;

@@ -46,6 +46,7 @@ World::World(const Scene& scene, ParticleStore particles)
       particles_(std::move(particles)),
       coefficients_(contactCoefficients(scene)),
       model_(selectContactModel(scene.contact)),
+      kernel_(laneKernel(model_, scene.contact.precision)),
       rotation_(rotates(model_)),
       dt_(scene.time.step),
       excitation_{scene.excitation.amplitude, 2.0 * M_PI * scene.excitation.frequency},
@@ -56,6 +57,7 @@ World::World(const Scene& scene, ParticleStore particles)
   walls_.history.assign(static_cast<std::size_t>(6 * n), ContactHistory{});
   walls_.touching.assign(static_cast<std::size_t>(n), 0);
   walls_.outside.assign(static_cast<std::size_t>(n), 0);
+  blockSums_.assign(static_cast<std::size_t>(ledgerBlocks(n)), DissipationSums{});
   if (n > 0) neighbors_.configure(scene_.cavity, maxRadius, scene_.skinRatio * maxRadius);
   refreshForces();
 }
@@ -71,13 +73,25 @@ void World::partition() {
   const std::vector<int>& offsets = neighbors_.offsets;
   bounds_.assign(threads + 1, n);
   bounds_[0] = 0;
-  if (static_cast<int>(offsets.size()) != n + 1) return;  // no list yet: thread 0 owns all
-  const long entries = offsets[n];
+  if (threads == 1 || static_cast<int>(offsets.size()) != n + 1) return;  // thread 0 owns all
+  // Estimated cost, in ns of this machine's one-core step: a particle's own stages, a list
+  // entry's distance test, a contact's law (gather, kernel, scatter; touching at the rebuild).
+  constexpr long kParticleCost = 10, kEntryCost = 3, kContactCost = 25;
+  const int blocks = ledgerBlocks(n);
+  blockWork_.assign(static_cast<std::size_t>(blocks) + 1, 0);
+  for (int b = 0; b < blocks; ++b) {
+    const int begin = b * kLedgerBlock, end = std::min(n, begin + kLedgerBlock);
+    long contacts = 0;
+    for (int k = offsets[begin]; k < offsets[end]; ++k) contacts += neighbors_.touching[k];
+    for (int i = begin; i < end; ++i) contacts += __builtin_popcount(walls_.touching[i]);
+    blockWork_[b + 1] = blockWork_[b] + kParticleCost * (end - begin) +
+                        kEntryCost * (offsets[end] - offsets[begin]) + kContactCost * contacts;
+  }
   for (int t = 1; t < threads; ++t) {
-    const long target = entries * t / threads;
-    bounds_[t] = static_cast<int>(
-        std::lower_bound(offsets.begin(), offsets.begin() + n, target) - offsets.begin());
-    bounds_[t] = std::max(bounds_[t], bounds_[t - 1]);
+    const long target = blockWork_[blocks] * t / threads;
+    const auto block = std::lower_bound(blockWork_.begin(), blockWork_.end(), target) -
+                       blockWork_.begin();
+    bounds_[t] = std::max(bounds_[t - 1], std::min(n, static_cast<int>(block) * kLedgerBlock));
   }
 }
 
@@ -146,7 +160,7 @@ void World::step() {
 StepContext World::stepContext(double dt) {
   return StepContext{dt,      particles_,    neighbors_,    walls_,
                      coefficients_,  scene_.cavity, primary_,      scene_.contact.slipVelocity,
-                     ledger_, team_, bounds_, WorstOverlap{}, 0.0};
+                     ledger_, team_, bounds_, blockSums_, WorstOverlap{}, 0.0};
 }
 
 void World::kick() {
@@ -219,9 +233,9 @@ void World::computeForces(StepContext& context) {
     p.torque.middleCols(begin, count).setZero();
   });
   timer_.lap(&StageTimes::gravity);
-  addPairForces(model_, context);
+  addPairForces(model_, kernel_, context);
   timer_.lap(&StageTimes::pairContacts);
-  addWallForces(model_, context);
+  addWallForces(model_, kernel_, context);
   timer_.lap(&StageTimes::wallContacts);
   applyWallForce(primary_, scene_.primary, context.wallForceX, context.dt, ledger_);
   timer_.lap(&StageTimes::primary);

@@ -108,6 +108,7 @@ class World {
   WallContacts walls_;
   ContactCoefficients coefficients_;
   AnyContactModel model_;
+  LaneKernel kernel_;      // the model's contact law at the scene's precision
   bool rotation_ = false;  // the model integrates spins
   bool trackOrientation_ = false;
   SortScratch sortScratch_;
@@ -121,9 +122,11 @@ class World {
   double maxOverlapRatio_ = 0.0;  // over the run
   EnergyLedger ledger_;
   std::vector<ContactScratch> team_;  // the step's threads, one scratch each
-  // Thread t owns particles [bounds_[t], bounds_[t + 1]), as many list entries each; set at
-  // each neighbour rebuild (the list's rows are the pair stage's work).
+  // Thread t owns particles [bounds_[t], bounds_[t + 1]), whole ledger blocks with about as
+  // much work each; set at each neighbour rebuild.
   std::vector<int> bounds_;
+  std::vector<long> blockWork_;  // partition's scratch: estimated work up to each block
+  std::vector<DissipationSums> blockSums_;  // the contact stages' dissipation by ledger block
   StageTimer timer_;
 };
 

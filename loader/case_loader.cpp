@@ -287,6 +287,7 @@ void readContact(const CaseReader& r, Scene& s, DerivedValues& d, Validator& v) 
   c.rotation = r.get("contact.rotation").get<bool>();
   c.slipSpringLessDashpot =
       valueNamed(kSlipSprings, r.get("contact.slip_spring").get<std::string>());
+  c.precision = valueNamed(kForcePrecisions, r.get("contact.precision").get<std::string>());
 }
 
 // The particles fit in the cavity; the measurement window fits in the excited time.

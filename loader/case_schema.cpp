@@ -96,6 +96,10 @@ Schema buildSchema() {
                 choiceNames(kSlipSprings),
                 "Mindlin in slip: the spring holds the Coulomb force, or that less the dashpot's "
                 "force (LAMMPS)"),
+      choiceKey("contact.precision", nameOf(kForcePrecisions, scene.contact.precision),
+                choiceNames(kForcePrecisions),
+                "the contact law's arithmetic: double, or single with double positions and "
+                "sums (a bench rung)"),
       KeySpec{"contact.rotation", KeyType::Boolean, scene.contact.rotation, "",
               "integrate the spins (eq. 11); false: friction acts on the centres only"},
       numberKey("contact.slip_velocity", scene.contact.slipVelocity, "m/s",

@@ -30,6 +30,8 @@ inline constexpr NamedChoice<TangentialModel> kTangentialModels[] = {
 // ContactSettings::slipSpringLessDashpot.
 inline constexpr NamedChoice<bool> kSlipSprings[] = {{"coulomb", false},
                                                      {"coulomb_less_dashpot", true}};
+inline constexpr NamedChoice<ForcePrecision> kForcePrecisions[] = {
+    {"double", ForcePrecision::Double}, {"single", ForcePrecision::Single}};
 inline constexpr NamedChoice<ViewChoice> kViews[] = {
     {"perspective", ViewChoice::Perspective}, {"side", ViewChoice::Side}, {"top", ViewChoice::Top}};
 inline constexpr NamedChoice<ColourChoice> kColours[] = {{"speed", ColourChoice::Speed},

@@ -62,6 +62,8 @@ const std::vector<BenchRung>& sceneRungs() {
     r.push_back(rung("model terms", "sliding law (eq. 9)", withPaper({{"contact.tangential", "sliding"}})));
     r.push_back(rung("model terms", "frictionless", withPaper({{"contact.friction", 0.0}})));
     r.push_back(rung("model terms", "no normal damping (e = 1)", withPaper({{"contact.alpha", 0.0}})));
+    r.push_back(rung("precision", "single-precision contact law",
+                 withPaper({{"contact.precision", "single"}})));
     for (const double skin : {0.05, 0.5, 1.0}) {
       char label[48];
       std::snprintf(label, sizeof label, "skin %g r", skin);

@@ -40,14 +40,17 @@ ContactLanes randomLanes(unsigned seed) {
 
 template <class Model>
 void expectAvx512MatchesPortable(std::size_t index) {
-  for (const int count : {1, 7, 63, ContactLanes::kWidth}) {
-    ContactLanes portable = randomLanes(static_cast<unsigned>(index * 100 + count));
-    ContactLanes avx512 = portable;
-    testing::FloatingPointTraps traps;
-    lane_isa::portable()[index](portable, count, 2e-6, 1e-3);
-    lane_isa::avx512()[index](avx512, count, 2e-6, 1e-3);
-    EXPECT_EQ(std::memcmp(&portable, &avx512, sizeof(ContactLanes)), 0)
-        << "model " << index << ", " << count << " lanes";
+  for (const ForcePrecision precision : {ForcePrecision::Double, ForcePrecision::Single}) {
+    for (const int count : {1, 7, 63, ContactLanes::kWidth}) {
+      ContactLanes portable = randomLanes(static_cast<unsigned>(index * 100 + count));
+      ContactLanes avx512 = portable;
+      testing::FloatingPointTraps traps;
+      const auto table = static_cast<std::size_t>(precision);
+      lane_isa::portable()[table][index](portable, count, 2e-6, 1e-3);
+      lane_isa::avx512()[table][index](avx512, count, 2e-6, 1e-3);
+      EXPECT_EQ(std::memcmp(&portable, &avx512, sizeof(ContactLanes)), 0)
+          << "model " << index << ", precision " << table << ", " << count << " lanes";
+    }
   }
 }
 
@@ -89,6 +92,35 @@ TEST(ContactLanes, ABatchGivesEachContactWhatItGivesAlone) {
   // The 64th lane was not evaluated: its input is still there.
   EXPECT_EQ(std::memcmp(batch.forceX + 63, loaded.forceX + 63, sizeof(double)), 0);
   EXPECT_EQ(batch.springX[63], loaded.springX[63]);
+}
+
+// The single-precision law is the double one rounded: forces, springs and works agree to a
+// few float roundings (float's epsilon is 6e-8; a wrong term would be off by far more).
+TEST(ContactLanes, SinglePrecisionIsTheDoubleLawRounded) {
+  using Model = ContactModel<true, TangentialModel::Mindlin>;
+  const ContactLanes loaded = randomLanes(5);
+  ContactLanes reference = loaded, single = loaded;
+  testing::FloatingPointTraps traps;
+  laneKernel(AnyContactModel{Model{}}, ForcePrecision::Double)(reference, 64, 2e-6, 1e-3);
+  laneKernel(AnyContactModel{Model{}}, ForcePrecision::Single)(single, 64, 2e-6, 1e-3);
+  int live = 0;
+  for (int l = 0; l < ContactLanes::kWidth; ++l) {
+    // A spring along the normal (randomLanes) keeps only its rounding error in the tangent
+    // plane, which the turn stretches to the spring's length: a direction each precision
+    // draws from its own rounding.
+    if (l % 7 == 2) continue;
+    const Vec3 f = laneForce(reference, l);
+    EXPECT_LE((laneForce(single, l) - f).norm(), 1e-5 * f.norm()) << l;
+    const Vec3 spring = laneHistory(reference, l).spring;
+    EXPECT_LE((laneHistory(single, l).spring - spring).norm(), 1e-5 * spring.norm()) << l;
+    EXPECT_NEAR(single.springEnergy[l], reference.springEnergy[l],
+                1e-5 * reference.springEnergy[l]) << l;
+    // A work is a difference of nearly equal energies: compared against what it is made of.
+    EXPECT_NEAR(single.frictionWork[l], reference.frictionWork[l],
+                1e-5 * (loaded.springEnergy[l] + reference.springEnergy[l])) << l;
+    live += reference.delta[l] > 0.0 && f.norm() > 0.0;
+  }
+  EXPECT_GT(live, 40);
 }
 
 // A contact that has ended (overlap <= 0) gives no force, releases its history, and books the

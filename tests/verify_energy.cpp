@@ -46,13 +46,16 @@ TEST(EnergyConservation, ElasticFrictionlessBoxKeepsTotalEnergy) {
 }
 
 // Everything on (Tsuji damping, Mindlin friction with rotation, primary damper, base
-// excitation): work in = stored change + dissipated within 1e-4 over settling and shaking.
-TEST(EnergyBalance, ClosesWithAllDissipationOn) {
+// excitation): work in = stored change + dissipated within 1e-4 over settling and shaking,
+// with the contact law in double and in single precision (its roundings, 6e-8 a force, must
+// not open the balance).
+void expectBalanceClosesWithAllDissipationOn(ForcePrecision precision) {
   FloatingPointTraps traps;
   Scene scene = testing::table1Scene(100);
   scene.time.settle = 0.1;
   scene.time.duration = 0.3;
   scene.time.window = 0.1;
+  scene.contact.precision = precision;
   const RunResult r = runSimulation(scene);
   EXPECT_LT(r.balance.relativeError, 1e-4);
   // Each dissipative channel took part, so each is checked by the balance.
@@ -60,6 +63,14 @@ TEST(EnergyBalance, ClosesWithAllDissipationOn) {
   EXPECT_GT(r.ledger.friction, 0.01 * r.balance.dissipated);
   EXPECT_GT(r.ledger.primaryDamping, 0.01 * r.balance.dissipated);
   EXPECT_GT(r.balance.workIn, 0.0);
+}
+
+TEST(EnergyBalance, ClosesWithAllDissipationOn) {
+  expectBalanceClosesWithAllDissipationOn(ForcePrecision::Double);
+}
+
+TEST(EnergyBalance, ClosesWithAllDissipationOnInSinglePrecision) {
+  expectBalanceClosesWithAllDissipationOn(ForcePrecision::Single);
 }
 
 // The same balance in the prescribed (shaker) mode, where the walls put the work in. What is
