@@ -85,6 +85,7 @@ endif()
 granudamp_library_test(unit_schema unit granudamp_loader unit_schema.cpp)
 target_compile_definitions(unit_schema PRIVATE GRANUDAMP_DOCS="${PROJECT_SOURCE_DIR}/docs")
 granudamp_library_test(unit_study unit granudamp_study unit_study.cpp COST 100)
+granudamp_library_test(unit_design unit granudamp_study unit_design.cpp)
 granudamp_library_test(unit_output_analysis unit granudamp_engine unit_output_analysis.cpp)
 
 granudamp_library_test(report_test unit granudamp_report report_test.cpp)

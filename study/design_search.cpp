@@ -1,0 +1,238 @@
+#include "design_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace granudamp {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// The k-th point (k >= 1) of the Halton sequence in the given prime base, in [0, 1).
+double halton(long k, int base) {
+  double value = 0.0, fraction = 1.0;
+  while (k > 0) {
+    fraction /= base;
+    value += fraction * static_cast<double>(k % base);
+    k /= base;
+  }
+  return value;
+}
+
+constexpr int kPrimes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37};
+
+std::size_t levelCombinations(const std::vector<DesignAxis>& axes) {
+  std::size_t count = 1;
+  for (const DesignAxis& a : axes) count *= a.discrete() ? a.levels.size() : 1;
+  return count;
+}
+
+// The design of continuous Halton point k (k >= 1) and discrete combination c.
+std::vector<double> design(const std::vector<DesignAxis>& axes, long k, std::size_t c) {
+  std::vector<double> x(axes.size());
+  int continuous = 0;
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    const DesignAxis& axis = axes[a];
+    if (axis.discrete()) {
+      x[a] = axis.levels[c % axis.levels.size()];
+      c /= axis.levels.size();
+    } else {
+      x[a] = axis.low + (axis.high - axis.low) * halton(k, kPrimes[continuous++ % 12]);
+    }
+  }
+  return x;
+}
+
+double normalPdf(double z) { return std::exp(-0.5 * z * z) / std::sqrt(2.0 * M_PI); }
+double normalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+
+}  // namespace
+
+Surrogate::Surrogate(std::vector<DesignAxis> axes, std::vector<Observation> data)
+    : axes_(std::move(axes)), data_(std::move(data)), lengthScales_(axes_.size(), 0.3) {
+  if (data_.empty()) throw std::invalid_argument("a surrogate needs at least one evaluation");
+  double sum = 0.0;
+  for (const Observation& o : data_) sum += o.value;
+  offset_ = sum / static_cast<double>(data_.size());
+  double square = 0.0;
+  for (const Observation& o : data_) square += (o.value - offset_) * (o.value - offset_);
+  const double spread = std::sqrt(square / static_cast<double>(data_.size()));
+  double noise = 0.0;
+  for (const Observation& o : data_) noise = std::max(noise, o.sigma);
+  // Flat data: the noise sets the scale (a scale of 0 would divide by zero).
+  scale_ = spread > 0.0 ? spread : (noise > 0.0 ? noise : 1.0);
+  for (const Observation& o : data_) inputs_.push_back(scaled(o.x));
+  // Coordinate search for the hyperparameters: each length scale, then the signal
+  // variance, over a grid, twice round; ties keep the earlier (shorter) value.
+  const double grid[] = {0.05, 0.1, 0.2, 0.3, 0.5, 0.8, 1.5};
+  const double variances[] = {0.25, 0.5, 1.0, 2.0, 4.0};
+  double best = fit();
+  for (int sweep = 0; sweep < 2; ++sweep) {
+    for (std::size_t a = 0; a < axes_.size(); ++a) {
+      double chosen = lengthScales_[a];
+      for (const double l : grid) {
+        lengthScales_[a] = l;
+        const double value = fit();
+        if (value > best) {
+          best = value;
+          chosen = l;
+        }
+      }
+      lengthScales_[a] = chosen;
+    }
+    double chosen = signalVariance_;
+    for (const double v : variances) {
+      signalVariance_ = v;
+      const double value = fit();
+      if (value > best) {
+        best = value;
+        chosen = v;
+      }
+    }
+    signalVariance_ = chosen;
+  }
+  logLikelihood_ = fit();
+}
+
+std::vector<double> Surrogate::scaled(const std::vector<double>& x) const {
+  std::vector<double> u(axes_.size());
+  for (std::size_t a = 0; a < axes_.size(); ++a) {
+    const DesignAxis& axis = axes_[a];
+    if (axis.categorical) {
+      u[a] = x[a];  // compared for equality only
+      continue;
+    }
+    double low = axis.low, high = axis.high;
+    if (axis.discrete()) {
+      low = *std::min_element(axis.levels.begin(), axis.levels.end());
+      high = *std::max_element(axis.levels.begin(), axis.levels.end());
+    }
+    u[a] = high > low ? (x[a] - low) / (high - low) : 0.0;
+  }
+  return u;
+}
+
+double Surrogate::kernel(const std::vector<double>& a, const std::vector<double>& b) const {
+  double r2 = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const double d = axes_[k].categorical ? (a[k] == b[k] ? 0.0 : 1.0) : a[k] - b[k];
+    r2 += d * d / (lengthScales_[k] * lengthScales_[k]);
+  }
+  return signalVariance_ * std::exp(-0.5 * r2);
+}
+
+double Surrogate::fit() {
+  const auto n = static_cast<Eigen::Index>(data_.size());
+  Eigen::MatrixXd k(n, n);
+  Eigen::VectorXd y(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    y[i] = (data_[i].value - offset_) / scale_;
+    for (Eigen::Index j = 0; j <= i; ++j) k(i, j) = k(j, i) = kernel(inputs_[i], inputs_[j]);
+    const double noise = data_[i].sigma / scale_;
+    // A small jitter keeps two evaluations of one design factorizable.
+    k(i, i) += noise * noise + 1e-8 * signalVariance_;
+  }
+  covariance_.compute(k);
+  if (covariance_.info() != Eigen::Success) return -kInfinity;
+  weights_ = covariance_.solve(y);
+  const Eigen::MatrixXd l = covariance_.matrixL();
+  return -0.5 * y.dot(weights_) - l.diagonal().array().log().sum() -
+         0.5 * static_cast<double>(n) * std::log(2.0 * M_PI);
+}
+
+Prediction Surrogate::predict(const std::vector<double>& x) const {
+  const std::vector<double> u = scaled(x);
+  const auto n = static_cast<Eigen::Index>(data_.size());
+  Eigen::VectorXd cross(n);
+  for (Eigen::Index i = 0; i < n; ++i) cross[i] = kernel(u, inputs_[i]);
+  const double mean = cross.dot(weights_);
+  const Eigen::VectorXd v = covariance_.matrixL().solve(cross);
+  const double variance = std::max(0.0, signalVariance_ - v.squaredNorm());
+  return Prediction{offset_ + scale_ * mean, scale_ * std::sqrt(variance)};
+}
+
+double expectedImprovement(const Prediction& p, double best) {
+  const double gain = best - p.mean;
+  if (!(p.sd > 0.0)) return std::max(gain, 0.0);
+  const double z = gain / p.sd;
+  return gain * normalCdf(z) + p.sd * normalPdf(z);
+}
+
+std::vector<std::vector<double>> spaceFillingDesigns(const std::vector<DesignAxis>& axes,
+                                                     int count) {
+  std::vector<std::vector<double>> out;
+  const std::size_t combinations = levelCombinations(axes);
+  for (int k = 0; k < count; ++k) {
+    out.push_back(design(axes, k + 1, static_cast<std::size_t>(k) % combinations));
+  }
+  return out;
+}
+
+namespace {
+
+BestDesign bestOf(const Surrogate& surrogate, const std::vector<Observation>& evaluations) {
+  BestDesign best;
+  best.prediction.mean = kInfinity;
+  for (std::size_t i = 0; i < evaluations.size(); ++i) {
+    const Prediction p = surrogate.predict(evaluations[i].x);
+    if (p.mean < best.prediction.mean) best = BestDesign{i, p};
+  }
+  return best;
+}
+
+}  // namespace
+
+BestDesign bestDesign(const std::vector<DesignAxis>& axes,
+                      const std::vector<Observation>& evaluations) {
+  return bestOf(Surrogate(axes, evaluations), evaluations);
+}
+
+SearchStep proposeDesign(const std::vector<DesignAxis>& axes,
+                         const std::vector<Observation>& evaluations,
+                         const SearchSettings& settings) {
+  const int done = static_cast<int>(evaluations.size());
+  if (done >= settings.budget) return {};
+  if (done < settings.initialDesigns) {
+    return SearchStep{spaceFillingDesigns(axes, done + 1).back(), kInfinity};
+  }
+  const Surrogate surrogate(axes, evaluations);
+  const BestDesign best = bestOf(surrogate, evaluations);
+  const std::size_t combinations = levelCombinations(axes);
+  SearchStep chosen;
+  double largest = -1.0;
+  // Halton points after the space-filling ones, so that no candidate repeats one exactly.
+  for (int k = 0; k < settings.candidates; ++k) {
+    for (std::size_t c = 0; c < combinations; ++c) {
+      std::vector<double> x = design(axes, settings.initialDesigns + 1 + k, c);
+      const double ei = expectedImprovement(surrogate.predict(x), best.prediction.mean);
+      if (ei > largest) {
+        largest = ei;
+        chosen = SearchStep{std::move(x), ei};
+      }
+    }
+  }
+  const double sigma = evaluations[best.index].sigma;
+  if (largest < settings.stopFraction * sigma) return {};
+  return chosen;
+}
+
+SearchResult minimize(const std::vector<DesignAxis>& axes,
+                      const std::function<Observation(const std::vector<double>&)>& evaluate,
+                      const SearchSettings& settings) {
+  SearchResult result;
+  for (;;) {
+    const SearchStep step = proposeDesign(axes, result.evaluations, settings);
+    if (step.x.empty()) {
+      result.converged = static_cast<int>(result.evaluations.size()) < settings.budget;
+      break;
+    }
+    result.evaluations.push_back(evaluate(step.x));
+  }
+  if (!result.evaluations.empty()) result.best = bestDesign(axes, result.evaluations);
+  return result;
+}
+
+}  // namespace granudamp

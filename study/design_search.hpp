@@ -1,0 +1,116 @@
+#pragma once
+// The search behind `granudamp design` (issue 17): Bayesian optimization of an objective that
+// is costly (a peak search of simulations) and noisy (every value comes with an interval).
+// A Gaussian-process surrogate takes each evaluation's own noise; the next design is the one
+// of largest expected improvement; the search stops when no candidate is expected to improve
+// on the best by more than the objective's own uncertainty, or when the budget is spent.
+// Deterministic: no random numbers (candidates from a Halton sequence), so a rerun with the
+// same evaluations proposes the same designs.
+#include <Eigen/Dense>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace granudamp {
+
+// One design variable: a continuous range [low, high], or a list of levels (discrete). A
+// categorical axis (a material) has levels that are only labels: designs differ or not.
+struct DesignAxis {
+  std::string key;  // dotted case key, e.g. "cavity.length"
+  double low = 0.0, high = 0.0;
+  std::vector<double> levels;  // non-empty: discrete
+  bool categorical = false;
+
+  bool discrete() const { return !levels.empty(); }
+};
+
+// One evaluated design: its variables (one value an axis, in the axis's units), the
+// objective (smaller is better) and the objective's standard error (> 0).
+struct Observation {
+  std::vector<double> x;
+  double value = 0.0;
+  double sigma = 0.0;
+};
+
+struct Prediction {
+  double mean = 0.0, sd = 0.0;
+};
+
+// Zero-mean Gaussian process on the standardized objective: squared-exponential kernel over
+// the axes scaled to [0, 1] (categorical: distance 0 or 1), one length scale an axis and a
+// signal variance chosen by the largest marginal likelihood (coordinate search on a grid),
+// each observation's sigma^2 as its noise.
+class Surrogate {
+ public:
+  Surrogate(std::vector<DesignAxis> axes, std::vector<Observation> data);
+  Prediction predict(const std::vector<double>& x) const;
+  double lengthScale(std::size_t axis) const { return lengthScales_[axis]; }
+  double logMarginalLikelihood() const { return logLikelihood_; }
+
+ private:
+  std::vector<double> scaled(const std::vector<double>& x) const;
+  double kernel(const std::vector<double>& a, const std::vector<double>& b) const;
+  // Factorizes the covariance for the current hyperparameters; the log marginal likelihood.
+  double fit();
+
+  std::vector<DesignAxis> axes_;
+  std::vector<Observation> data_;
+  std::vector<std::vector<double>> inputs_;  // scaled
+  double offset_ = 0.0, scale_ = 1.0;        // value = offset + scale * standardized
+  std::vector<double> lengthScales_;
+  double signalVariance_ = 1.0;
+  Eigen::LLT<Eigen::MatrixXd> covariance_;  // of the standardized observations
+  Eigen::VectorXd weights_;                 // covariance^-1 standardized values
+  double logLikelihood_ = 0.0;
+};
+
+// Expected improvement below `best` of a normal prediction (minimization).
+double expectedImprovement(const Prediction& p, double best);
+
+// `count` designs that fill the space: a Halton sequence over the continuous axes, the
+// discrete axes' levels taken in turn.
+std::vector<std::vector<double>> spaceFillingDesigns(const std::vector<DesignAxis>& axes,
+                                                     int count);
+
+struct SearchSettings {
+  int initialDesigns = 5;  // space-filling evaluations before the surrogate leads
+  int budget = 30;         // evaluations in all
+  int candidates = 512;    // continuous candidates a proposal (Halton), times the levels
+  // Stop when the largest expected improvement is below this fraction of the best design's
+  // standard error: the gain would not be seen through the noise.
+  double stopFraction = 0.1;
+};
+
+struct SearchStep {
+  std::vector<double> x;
+  double expectedImprovement = 0.0;  // of this proposal; infinity for a space-filling design
+};
+
+// The next design to evaluate given the evaluations so far (space-filling while there are
+// fewer than settings.initialDesigns); empty x: converged (the expected improvement is below
+// the stop) or the budget is spent.
+SearchStep proposeDesign(const std::vector<DesignAxis>& axes,
+                         const std::vector<Observation>& evaluations,
+                         const SearchSettings& settings);
+
+// The best design: the evaluation of lowest surrogate mean (not of lowest noisy value), with
+// the surrogate's prediction there.
+struct BestDesign {
+  std::size_t index = 0;
+  Prediction prediction;
+};
+BestDesign bestDesign(const std::vector<DesignAxis>& axes,
+                      const std::vector<Observation>& evaluations);
+
+// The whole loop against `evaluate` (tests; the verb runs the steps itself so that each
+// evaluation is cached): evaluations in order, and whether it converged before the budget.
+struct SearchResult {
+  std::vector<Observation> evaluations;
+  BestDesign best;
+  bool converged = false;
+};
+SearchResult minimize(const std::vector<DesignAxis>& axes,
+                      const std::function<Observation(const std::vector<double>&)>& evaluate,
+                      const SearchSettings& settings);
+
+}  // namespace granudamp
