@@ -32,7 +32,7 @@ struct Arguments {
 };
 
 struct Verbs {
-  CLI::App *run, *validate, *study, *reproduce, *bench, *render;
+  CLI::App *run, *validate, *study, *design, *reproduce, *bench, *render;
 };
 
 void addOverrides(CLI::App* verb, Arguments& a) {
@@ -76,6 +76,17 @@ CLI::App* addStudy(CLI::App& app, Arguments& a) {
       ->required();
   addJobs(study, a, "points run at once (default: all cores)");
   return study;
+}
+
+CLI::App* addDesign(CLI::App& app, Arguments& a) {
+  CLI::App* design = app.add_subcommand(
+      "design", "the best damper for a structure, by Bayesian optimization; writes DIR/design.json");
+  design->add_option("DESIGN", a.casePath, "design file (JSON, kind \"design\")")->required();
+  addOverrides(design, a);
+  design->add_option("--out", a.outDir, "output directory (finished points there are reused)")
+      ->required();
+  addJobs(design, a, "points of a design's peak search run at once (default: all cores)");
+  return design;
 }
 
 CLI::App* addReproduce(CLI::App& app, Arguments& a) {
@@ -124,6 +135,7 @@ int dispatch(const Verbs& verbs, Arguments& a, const Ranks& ranks) {
   if (verbs.run->parsed()) return runCommand(a.casePath, a.outDir, a.overrides, a.threads);
   if (verbs.validate->parsed()) return validateCommand(a.casePath, a.overrides);
   if (verbs.study->parsed()) return studyCommand(ranks, a.casePath, a.outDir, a.overrides, a.jobs);
+  if (verbs.design->parsed()) return designCommand(ranks, a.casePath, a.outDir, a.overrides, a.jobs);
   if (verbs.reproduce->parsed()) {
     return reproduceCommand(ranks, a.figure, a.outDir, a.overrides, a.jobs);
   }
@@ -180,7 +192,8 @@ int main(int argc, char** argv) {
   Arguments arguments;
   // In the order --help lists them.
   const Verbs verbs{addRun(app, arguments),   addValidate(app, arguments),
-                    addStudy(app, arguments), addReproduce(app, arguments),
+                    addStudy(app, arguments), addDesign(app, arguments),
+                    addReproduce(app, arguments),
                     addBench(app, arguments), addRender(app, arguments)};
   try {
     app.parse(argc, argv);

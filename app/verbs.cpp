@@ -15,6 +15,8 @@
 #include "bench_report.hpp"
 #include "case_loader.hpp"
 #include "claims.hpp"
+#include "design_plan.hpp"
+#include "design_report.hpp"
 #include "file_io.hpp"
 #include "reproduction_page.hpp"
 #include "result_json.hpp"
@@ -176,7 +178,14 @@ int runCommand(const std::string& casePath, const std::string& outDir,
 }
 
 int validateCommand(const std::string& casePath, const std::vector<std::string>& overrides) {
-  if (const nlohmann::json document = readJsonFile(casePath); isStudyDocument(document)) {
+  const nlohmann::json document = readJsonFile(casePath);
+  if (isDesignDocument(document)) {
+    const DesignPlan plan = loadDesign(casePath, overrides);
+    std::cout << plan.resolved.dump(2) << "\n";
+    std::cerr << casePath << ": valid design of " << plan.axes.size() << " variables\n";
+    return 0;
+  }
+  if (isStudyDocument(document)) {
     const StudyPlan plan = resolveStudy(document, casePath,
                                         fs::path(casePath).parent_path().string(), overrides);
     std::cout << plan.resolved.dump(2) << "\n";
@@ -211,6 +220,34 @@ int studyCommand(const Ranks& ranks, const std::string& studyPath, const std::st
   const StudyPlan plan = loadStudy(studyPath, overrides);
   prepareOutputDirectory(outDir);
   return executeStudy(plan, stem, options);
+}
+
+int designCommand(const Ranks& ranks, const std::string& designPath, const std::string& outDir,
+                  const std::vector<std::string>& overrides, int jobs) {
+  const StudyOptions options = studyOptions(ranks, outDir, jobs);
+  const DesignPlan plan = loadDesign(designPath, overrides);
+  prepareOutputDirectory(outDir);
+  std::cerr << "granudamp design " << fs::path(designPath).stem().string() << ": "
+            << plan.axes.size() << " variables, budget " << plan.budgetPoints << " points, "
+            << options.jobs << " jobs\n";
+  const fs::path report = fs::path(outDir) / "design.json";
+  const DesignOutcome outcome = runDesign(plan, options, [&](const DesignOutcome& so_far) {
+    writeFileAtomically(report.string(), designReportJson(plan, so_far).dump(1) + "\n");
+    const DesignEvaluation& e = so_far.evaluations.back();
+    std::fprintf(stderr, "design %zu: %s: peak %s m [%s, %s] at %.3f Hz (%d points, %d cached)\n",
+                 so_far.evaluations.size(), e.settings.dump().c_str(),
+                 formatValue(e.peak.rms, 4).c_str(), formatValue(e.peak.rmsCiLow, 4).c_str(),
+                 formatValue(e.peak.rmsCiHigh, 4).c_str(), e.peak.frequency, e.points, e.reused);
+  });
+  const nlohmann::json j = designReportJson(plan, outcome);
+  writeFileAtomically(report.string(), j.dump(1) + "\n");
+  if (j.contains("best")) {
+    std::printf("best of %zu designs: %s; %d points simulated, %d cached; stopped: %s; wrote %s\n",
+                outcome.evaluations.size(), j["best"].dump().c_str(), outcome.ran,
+                outcome.reused, j["stopped"].get<std::string>().c_str(), report.c_str());
+  }
+  for (const std::string& line : outcome.failures) std::cerr << "failed point: " << line << "\n";
+  return outcome.failures.empty() ? 0 : kExitFailure;
 }
 
 int reproduceCommand(const Ranks& ranks, const std::string& figure, const std::string& outDir,

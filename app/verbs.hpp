@@ -22,6 +22,8 @@ int validateCommand(const std::string& casePath, const std::vector<std::string>&
 // jobs 0: the ranks' default threads.
 int studyCommand(const Ranks& ranks, const std::string& studyPath, const std::string& outDir,
                  const std::vector<std::string>& overrides, int jobs);
+int designCommand(const Ranks& ranks, const std::string& designPath, const std::string& outDir,
+                  const std::vector<std::string>& overrides, int jobs);
 int reproduceCommand(const Ranks& ranks, const std::string& figure, const std::string& outDir,
                      const std::vector<std::string>& overrides, int jobs);
 int benchCommand(const Ranks& ranks, BenchOptions options, int jobs);

@@ -7,6 +7,7 @@ if(MPI_CXX_FOUND)
 endif()
 add_library(granudamp_study STATIC
   bench_ladders.cpp
+  design_plan.cpp
   design_search.cpp
   launch_environment.cpp
   peak_search.cpp

@@ -192,31 +192,44 @@ BestDesign bestDesign(const std::vector<DesignAxis>& axes,
 
 SearchStep proposeDesign(const std::vector<DesignAxis>& axes,
                          const std::vector<Observation>& evaluations,
-                         const SearchSettings& settings) {
+                         const SearchSettings& settings,
+                         const std::function<bool(const std::vector<double>&)>& feasible) {
+  const auto allowed = [&](const std::vector<double>& x) { return !feasible || feasible(x); };
   const int done = static_cast<int>(evaluations.size());
   if (done >= settings.budget) return {};
   if (done < settings.initialDesigns) {
-    return SearchStep{spaceFillingDesigns(axes, done + 1).back(), kInfinity};
+    // Space-filling designs, skipping those that cannot be evaluated.
+    for (int k = done + 1; k <= done + settings.candidates; ++k) {
+      std::vector<double> x = spaceFillingDesigns(axes, k).back();
+      const bool seen = std::any_of(evaluations.begin(), evaluations.end(),
+                                    [&](const Observation& o) { return o.x == x; });
+      if (!seen && allowed(x)) return SearchStep{std::move(x), kInfinity};
+    }
+    return {};
   }
   const Surrogate surrogate(axes, evaluations);
   const BestDesign best = bestOf(surrogate, evaluations);
   const std::size_t combinations = levelCombinations(axes);
-  SearchStep chosen;
-  double largest = -1.0;
+  std::vector<SearchStep> candidates;
   // Halton points after the space-filling ones, so that no candidate repeats one exactly.
   for (int k = 0; k < settings.candidates; ++k) {
     for (std::size_t c = 0; c < combinations; ++c) {
       std::vector<double> x = design(axes, settings.initialDesigns + 1 + k, c);
       const double ei = expectedImprovement(surrogate.predict(x), best.prediction.mean);
-      if (ei > largest) {
-        largest = ei;
-        chosen = SearchStep{std::move(x), ei};
-      }
+      candidates.push_back(SearchStep{std::move(x), ei});
     }
   }
-  const double sigma = evaluations[best.index].sigma;
-  if (largest < settings.stopFraction * sigma) return {};
-  return chosen;
+  // Largest first; equal ones in candidate order.
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const SearchStep& a, const SearchStep& b) {
+                     return a.expectedImprovement > b.expectedImprovement;
+                   });
+  const double stop = settings.stopFraction * evaluations[best.index].sigma;
+  for (SearchStep& c : candidates) {
+    if (c.expectedImprovement < stop) break;
+    if (allowed(c.x)) return std::move(c);
+  }
+  return {};
 }
 
 SearchResult minimize(const std::vector<DesignAxis>& axes,

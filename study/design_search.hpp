@@ -89,9 +89,12 @@ struct SearchStep {
 // The next design to evaluate given the evaluations so far (space-filling while there are
 // fewer than settings.initialDesigns); empty x: converged (the expected improvement is below
 // the stop) or the budget is spent.
+// `feasible` (optional) is asked of the best candidates in turn until one passes (a design
+// whose particles do not fit its cavity cannot be evaluated).
 SearchStep proposeDesign(const std::vector<DesignAxis>& axes,
                          const std::vector<Observation>& evaluations,
-                         const SearchSettings& settings);
+                         const SearchSettings& settings,
+                         const std::function<bool(const std::vector<double>&)>& feasible = {});
 
 // The best design: the evaluation of lowest surrogate mean (not of lowest noisy value), with
 // the surrogate's prediction there.

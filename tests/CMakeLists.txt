@@ -41,6 +41,7 @@ granudamp_test(verify_bed verification verify_bed.cpp COST 200)
 granudamp_cli_test(cli_test cli cli_test.cpp)
 granudamp_cli_test(study_test study study_test.cpp)
 granudamp_cli_test(bench_test study bench_test.cpp)
+granudamp_cli_test(design_test study design_test.cpp)
 if(MPI_CXX_FOUND)
   # Three ranks on any machine: OpenMPI wants leave to put more ranks than cores (and to run
   # as root, as CI does); MPICH needs neither.

@@ -1,0 +1,115 @@
+#include "design_report.hpp"
+
+#include <algorithm>
+
+namespace granudamp {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr int kSurrogateGrid = 41;
+// "Within this of the best": the designs the surrogate cannot tell from it by more.
+constexpr double kNearBest = 0.03;
+
+json evaluationJson(const DesignEvaluation& e) {
+  json j = e.settings;
+  j["objective"] = e.peak.rms;
+  j["objective_ci_low"] = e.peak.rmsCiLow;
+  j["objective_ci_high"] = e.peak.rmsCiHigh;
+  j["peak_frequency"] = e.peak.frequency;
+  j["peak_frequency_low"] = e.peak.frequencyLow;
+  j["peak_frequency_high"] = e.peak.frequencyHigh;
+  j["converged"] = e.peak.converged;
+  j["multistable"] = e.peak.multistable;
+  j["points"] = e.points;
+  j["points_reused"] = e.reused;
+  return j;
+}
+
+// The surrogate along axis a (the others at the best design), and the range of that axis
+// whose predicted objective is within kNearBest of the best's (continuous axes).
+json surrogateAlong(const DesignPlan& plan, const Surrogate& s, const std::vector<double>& best,
+                    std::size_t a, double bestMean, json& nearBest) {
+  const DesignAxis& axis = plan.axes[a];
+  std::vector<double> values = axis.levels;
+  if (!axis.discrete()) {
+    for (int k = 0; k < kSurrogateGrid; ++k) {
+      values.push_back(axis.low + (axis.high - axis.low) * k / (kSurrogateGrid - 1));
+    }
+  }
+  json out = {{"x", json::array()}, {"mean", json::array()}, {"sd", json::array()}};
+  std::vector<bool> near;
+  for (const double v : values) {
+    std::vector<double> x = best;
+    x[a] = v;
+    const Prediction p = s.predict(x);
+    out["x"].push_back(axis.categorical ? json(plan.labels[a][static_cast<std::size_t>(v)]) : json(v));
+    out["mean"].push_back(p.mean);
+    out["sd"].push_back(p.sd);
+    near.push_back(p.mean <= bestMean * (1.0 + kNearBest));
+  }
+  if (!axis.discrete()) {
+    // The contiguous run of near points around the grid point closest to the best.
+    std::size_t at = 0;
+    for (std::size_t k = 1; k < values.size(); ++k) {
+      if (std::abs(values[k] - best[a]) < std::abs(values[at] - best[a])) at = k;
+    }
+    std::size_t low = at, high = at;
+    while (low > 0 && near[low - 1]) --low;
+    while (high + 1 < values.size() && near[high + 1]) ++high;
+    nearBest[axis.key] = {values[low], values[high]};
+  }
+  return out;
+}
+
+}  // namespace
+
+json designReportJson(const DesignPlan& plan, const DesignOutcome& outcome) {
+  json j;
+  j["title"] = plan.title;
+  j["design_file"] = plan.source;
+  j["variables"] = json::array();
+  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+    const DesignAxis& axis = plan.axes[a];
+    json v = {{"key", axis.key}};
+    if (axis.categorical) {
+      v["levels"] = plan.labels[a];
+    } else if (axis.discrete()) {
+      v["levels"] = axis.levels;
+    } else {
+      v["from"] = axis.low;
+      v["to"] = axis.high;
+    }
+    j["variables"].push_back(v);
+  }
+  j["fixed"] = plan.fixed;
+  j["evaluations"] = json::array();
+  for (const DesignEvaluation& e : outcome.evaluations) j["evaluations"].push_back(evaluationJson(e));
+  j["points_simulated"] = outcome.ran;
+  j["points_reused"] = outcome.reused;
+  j["budget"] = {{"points", plan.budgetPoints}, {"points_used", outcome.points}};
+  j["stopped"] = outcome.converged ? "expected improvement below the objective's uncertainty"
+                 : outcome.failures.empty() ? "budget spent"
+                                            : "a point failed";
+  j["failures"] = outcome.failures;
+  j["wall_seconds"] = outcome.wallSeconds;
+  if (outcome.evaluations.empty()) return j;
+  const DesignEvaluation& best = outcome.evaluations[outcome.best.index];
+  json b = evaluationJson(best);
+  b["surrogate_mean"] = outcome.best.prediction.mean;
+  b["surrogate_sd"] = outcome.best.prediction.sd;
+  const Surrogate surrogate(plan.axes, outcome.observations);
+  json nearBest = json::object();
+  json along = json::object();
+  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+    along[plan.axes[a].key] =
+        surrogateAlong(plan, surrogate, best.x, a, outcome.best.prediction.mean, nearBest);
+  }
+  b["within_3_percent"] = nearBest;
+  j["best"] = b;
+  j["surrogate"] = along;
+  return j;
+}
+
+}  // namespace granudamp

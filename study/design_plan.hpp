@@ -1,0 +1,64 @@
+#pragma once
+// Design files (JSON, `kind: "design"`) into a plan, and the search over it: each evaluation
+// of a design is a peak study of one point (its peak r.m.s. over the frequency band, found by
+// the peak search), run through the study runner so that its points land in the study cache:
+// a killed design run resumes, and a rerun with a larger budget continues.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "design_search.hpp"
+#include "study_runner.hpp"
+
+namespace granudamp {
+
+struct DesignPlan {
+  std::string source;  // the design file (for messages)
+  std::string title;
+  // The peak study of one design without its x and curves: base, set, frequency, fidelity,
+  // steady_state, continuation (a design's search runs at one x, so it does not continue).
+  nlohmann::json studyTemplate;
+  std::string directory;  // the design file's folder (a relative base is relative to it)
+  std::vector<std::string> studyOverrides;  // --set of study and case keys, for every design
+  std::vector<DesignAxis> axes;
+  std::vector<std::vector<std::string>> labels;  // a categorical axis's level names, by axis
+  nlohmann::json fixed;    // design variables fixed by --set: key -> value
+  double maxMassRatio = 0.0;  // 0: no mass budget
+  int budgetPoints = 0;       // simulated points, cached or not, over all evaluations
+  SearchSettings search;
+  nlohmann::json resolved;  // the design file with defaults filled in
+};
+
+bool isDesignDocument(const nlohmann::json& document);
+
+// Reads and validates (every problem at once, CaseError). --set on a design variable fixes
+// it; other paths are study or case keys, as for a study.
+DesignPlan loadDesign(const std::string& path, const std::vector<std::string>& overrides);
+
+// The design variables of x as case keys (a categorical level by its name), with the fixed.
+nlohmann::json designSettings(const DesignPlan& plan, const std::vector<double>& x);
+
+struct DesignEvaluation {
+  std::vector<double> x;
+  nlohmann::json settings;  // designSettings(plan, x)
+  StudyPeak peak;
+  int points = 0, ran = 0, reused = 0;
+  std::vector<StudyPointRecord> records;  // the peak search's points (the response around it)
+};
+
+struct DesignOutcome {
+  std::vector<DesignEvaluation> evaluations;
+  std::vector<Observation> observations;  // objective (m) and its standard error
+  BestDesign best;
+  bool converged = false;  // stopped on the expected improvement, not the budget
+  int points = 0, ran = 0, reused = 0;
+  std::vector<std::string> failures;
+  double wallSeconds = 0.0;
+};
+
+// The search; `afterEach` sees the outcome after every evaluation (design.json is written
+// there, so a kill keeps what is finished).
+DesignOutcome runDesign(const DesignPlan& plan, const StudyOptions& options,
+                        const std::function<void(const DesignOutcome&)>& afterEach);
+
+}  // namespace granudamp

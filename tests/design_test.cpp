@@ -1,0 +1,140 @@
+// `granudamp design` as a user meets it: design.json's contract keys, a fixed variable,
+// resuming after a kill, and bad design files refused before anything is written.
+#include <nlohmann/json.hpp>
+
+#include "study_fixture.hpp"
+
+namespace {
+
+using namespace granudamp_test;
+using nlohmann::json;
+
+// A design of a small bed's cavity length: 20 spheres, three coarse frequencies, short
+// steady states (about a second in all); `extra` adds or replaces top-level keys.
+std::string smallDesign(const std::string& extra = "") {
+  return std::string(R"({
+  "kind": "design",
+  "base": ")") + GRANUDAMP_CASES + R"(/table1.json",
+  "set": { "particles.count": 20, "time.settle": 0.05 },
+  "frequency": { "from": 11.0, "to": 12.0, "step": 0.5, "tolerance": 0.5 },
+  "steady_state": { "max_time": 0.5, "starts": 1 },
+  "variables": { "cavity.length": { "from": 0.03, "to": 0.09 },
+                 "particles.radius": { "levels": [0.003, 0.0035] } },
+  "budget": { "points": 15 },
+  "search": { "initial_designs": 4, "stop_fraction": 1e-6 })" +
+         extra + "\n}\n";
+}
+
+// design.json without what depends on the machine's speed.
+json comparableDesign(json d) {
+  d.erase("wall_seconds");
+  return d;
+}
+
+TEST_F(Cli, DesignWritesItsEvaluationsAndTheBestWithItsInterval) {
+  const std::string design = write("design.json", smallDesign());
+  const Outcome o = granudamp("design " + design + " --out " + (dir_ / "out").string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const json d = readJson(dir_ / "out" / "design.json");
+  ASSERT_GE(d["evaluations"].size(), 4u);
+  for (const json& e : d["evaluations"]) {
+    for (const char* key : {"cavity.length", "particles.radius", "objective", "objective_ci_low",
+                            "objective_ci_high", "peak_frequency", "points"}) {
+      EXPECT_TRUE(e.contains(key)) << key;
+    }
+    EXPECT_LE(e["objective_ci_low"].get<double>(), e["objective"].get<double>());
+    EXPECT_GE(e["objective_ci_high"].get<double>(), e["objective"].get<double>());
+    EXPECT_GE(e["cavity.length"].get<double>(), 0.03);
+    EXPECT_LE(e["cavity.length"].get<double>(), 0.09);
+  }
+  // The budget: the evaluation that crosses it is the last.
+  EXPECT_GE(d["budget"]["points_used"].get<int>(), 15);
+  EXPECT_LT(d["budget"]["points_used"].get<int>() - d["evaluations"].back()["points"].get<int>(),
+            15);
+  EXPECT_EQ(d["points_simulated"], d["budget"]["points_used"]);
+  const json& best = d["best"];
+  for (const char* key : {"cavity.length", "particles.radius", "objective", "objective_ci_low",
+                          "objective_ci_high", "surrogate_mean", "surrogate_sd"}) {
+    EXPECT_TRUE(best.contains(key)) << key;
+  }
+  // The best is one of the evaluations, and the surrogate runs along each variable.
+  bool found = false;
+  for (const json& e : d["evaluations"]) found |= e["cavity.length"] == best["cavity.length"];
+  EXPECT_TRUE(found);
+  EXPECT_EQ(d["surrogate"]["cavity.length"]["x"].size(), 41u);
+  EXPECT_EQ(d["surrogate"]["particles.radius"]["x"], json::parse("[0.003, 0.0035]"));
+  const json& range = best["within_3_percent"]["cavity.length"];
+  EXPECT_LE(range[0].get<double>(), best["cavity.length"].get<double>() + 0.0015);
+  EXPECT_GE(range[1].get<double>(), best["cavity.length"].get<double>() - 0.0015);
+}
+
+TEST_F(Cli, SetOnADesignVariableFixesIt) {
+  const std::string design = write("design.json", smallDesign());
+  const Outcome o = granudamp("design " + design + " --set particles.radius=0.0035 --set budget.points=6 --out " +
+                              (dir_ / "fixed").string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const json d = readJson(dir_ / "fixed" / "design.json");
+  EXPECT_EQ(d["fixed"]["particles.radius"], 0.0035);
+  ASSERT_EQ(d["variables"].size(), 1u);
+  for (const json& e : d["evaluations"]) EXPECT_EQ(e["particles.radius"], 0.0035);
+}
+
+TEST_F(Cli, KilledDesignResumesAndEndsAsAnUninterruptedOne) {
+  const std::string design = write("design.json", smallDesign());
+  const std::string out = (dir_ / "resumed").string();
+  const Outcome killed =
+      granudamp("design " + design + " --out " + out, "GRANUDAMP_TEST_STOP_AFTER_RUNS=7");
+  EXPECT_EQ(killed.exitCode, 3);
+  // What finished is kept: the designs before the kill in design.json, their points cached.
+  const json partial = readJson(fs::path(out) / "design.json");
+  EXPECT_EQ(partial["evaluations"].size(), 2u);
+  const Outcome resumed = granudamp("design " + design + " --out " + out);
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  const Outcome whole = granudamp("design " + design + " --out " + (dir_ / "whole").string());
+  ASSERT_EQ(whole.exitCode, 0) << whole.err;
+  json a = readJson(fs::path(out) / "design.json");
+  json b = readJson(dir_ / "whole" / "design.json");
+  EXPECT_EQ(a["points_reused"], 7);
+  EXPECT_EQ(a["points_simulated"].get<int>() + 7, b["points_simulated"].get<int>());
+  for (json* d : {&a, &b}) {
+    d->erase("points_simulated");
+    d->erase("points_reused");
+    for (json& e : (*d)["evaluations"]) e.erase("points_reused");
+    (*d)["best"].erase("points_reused");
+  }
+  EXPECT_EQ(comparableDesign(a), comparableDesign(b));
+}
+
+TEST_F(Cli, BadDesignFilesAreRefusedWithNothingWritten) {
+  struct Bad {
+    const char* name;
+    std::string extra;
+    const char* message;
+  };
+  const Bad cases[] = {
+      {"unknown key", R"(, "colour": 1)", "/colour: unknown key"},
+      {"empty range", R"(, "variables": { "cavity.length": { "from": 0.09, "to": 0.03 } })",
+       "/variables/cavity.length: empty range"},
+      {"not a design variable", R"(, "variables": { "primary.mass": { "from": 0.1, "to": 0.2 } })",
+       "/variables/primary.mass: not a design variable"},
+      {"budget of 0", R"(, "budget": { "points": 0 })", "/budget/points: must be an integer >= 1"},
+      {"constraint nobody meets",
+       R"(, "variables": { "particles.mass_ratio": { "from": 0.1, "to": 0.2 } }, "constraints": { "max_mass_ratio": 0.05 })",
+       "/constraints/max_mass_ratio: below the smallest particles.mass_ratio"},
+      {"bad study key", R"(, "frequency": { "from": 11.0, "to": 12.0, "stepp": 0.5 })",
+       "/frequency/stepp"},
+  };
+  for (const Bad& c : cases) {
+    // A later key replaces the earlier one of the same name (the last one wins in JSON here).
+    std::string text = smallDesign(c.extra);
+    const std::string design = write("bad.json", text);
+    const fs::path out = dir_ / "bad";
+    const Outcome o = granudamp("design " + design + " --out " + out.string());
+    EXPECT_EQ(o.exitCode, 2) << c.name;
+    EXPECT_NE(o.err.find(c.message), std::string::npos) << c.name << ": " << o.err;
+    EXPECT_NE(o.err.find("bad.json"), std::string::npos) << c.name;
+    EXPECT_FALSE(fs::exists(out)) << c.name;
+  }
+}
+
+}  // namespace
