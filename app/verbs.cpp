@@ -16,6 +16,7 @@
 #include "case_loader.hpp"
 #include "claims.hpp"
 #include "design_plan.hpp"
+#include "design_page.hpp"
 #include "design_report.hpp"
 #include "file_io.hpp"
 #include "reproduction_page.hpp"
@@ -241,6 +242,7 @@ int designCommand(const Ranks& ranks, const std::string& designPath, const std::
   });
   const nlohmann::json j = designReportJson(plan, outcome);
   writeFileAtomically(report.string(), j.dump(1) + "\n");
+  writeDesignPage(plan, outcome, j, outDir);
   if (j.contains("best")) {
     std::printf("best of %zu designs: %s; %d points simulated, %d cached; stopped: %s; wrote %s\n",
                 outcome.evaluations.size(), j["best"].dump().c_str(), outcome.ran,

@@ -1,6 +1,8 @@
 #include "design_report.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace granudamp {
 
@@ -65,6 +67,26 @@ json surrogateAlong(const DesignPlan& plan, const Surrogate& s, const std::vecto
 
 }  // namespace
 
+double equivalentDampingRatio(double peakRms, double amplitude) {
+  // Base excitation: |X/U|^2 = (1 + (2 z r)^2) / ((1 - r^2)^2 + (2 z r)^2), largest at
+  // r^2 = (sqrt(1 + 8 z^2) - 1) / (4 z^2); it falls as z grows, so bisect on z.
+  const auto peakTransmissibility = [](double z) {
+    const double r2 = (std::sqrt(1.0 + 8.0 * z * z) - 1.0) / (4.0 * z * z);
+    const double d = 4.0 * z * z * r2;
+    return std::sqrt((1.0 + d) / ((1.0 - r2) * (1.0 - r2) + d));
+  };
+  const double target = std::sqrt(2.0) * peakRms / amplitude;
+  double low = 1e-6, high = 10.0;
+  if (!(target < peakTransmissibility(low)) || !(target > peakTransmissibility(high))) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  for (int k = 0; k < 100; ++k) {
+    const double mid = 0.5 * (low + high);
+    (peakTransmissibility(mid) > target ? low : high) = mid;
+  }
+  return 0.5 * (low + high);
+}
+
 json designReportJson(const DesignPlan& plan, const DesignOutcome& outcome) {
   json j;
   j["title"] = plan.title;
@@ -107,6 +129,13 @@ json designReportJson(const DesignPlan& plan, const DesignOutcome& outcome) {
         surrogateAlong(plan, surrogate, best.x, a, outcome.best.prediction.mean, nearBest);
   }
   b["within_3_percent"] = nearBest;
+  const json& base = plan.baseCase;
+  const bool baseMode = base.value("/excitation/mode"_json_pointer, std::string("base")) == "base";
+  if (baseMode && base.contains("/excitation/amplitude"_json_pointer)) {
+    const double zeta = equivalentDampingRatio(
+        best.peak.rms, base["/excitation/amplitude"_json_pointer].get<double>());
+    b["equivalent_damping_ratio"] = std::isnan(zeta) ? json() : json(zeta);
+  }
   j["best"] = b;
   j["surrogate"] = along;
   return j;

@@ -8,6 +8,7 @@
 
 #include "case_loader.hpp"
 #include "file_io.hpp"
+#include "html.hpp"
 #include "number_format.hpp"
 #include "trajectory_file.hpp"
 
@@ -68,20 +69,6 @@ ReproductionData readReproduction(const std::string& dir) {
 
 namespace {
 
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string seconds(double s) { return formatValue(s, s < 100.0 ? 3 : 4) + " s"; }
 
 std::string value(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
@@ -132,27 +119,6 @@ std::string runParameters(const json& result) {
   return out.str();
 }
 
-std::string image(const std::string& path, const std::string& alt) {
-  return "<figure><img src=\"" + escaped(path) + "\" alt=\"" + escaped(alt) + "\"></figure>";
-}
-
-const char* const kStyle = R"(
-body { font-family: "DejaVu Sans", sans-serif; max-width: 1100px; margin: 0 auto; padding: 1em;
-       color: #222; }
-h1 { font-size: 1.6em; } h2 { font-size: 1.25em; margin-top: 2em; border-bottom: 1px solid #ccc; }
-.caption { font-style: italic; }
-table { border-collapse: collapse; margin: 0.5em 0; table-layout: fixed; width: 100%; }
-th, td { border: 1px solid #ddd; padding: 0.25em 0.5em; text-align: left; vertical-align: top;
-         overflow-wrap: anywhere; font-size: 0.85em; }
-th { background: #f4f4f4; width: 22%; }
-img { max-width: 100%; height: auto; border: 1px solid #eee; }
-figure { margin: 0.5em 0; }
-.PASS { color: #fff; background: #2a7f2a; padding: 0 0.4em; font-weight: bold; }
-.FAIL { color: #fff; background: #b22222; padding: 0 0.4em; font-weight: bold; }
-.UNDECIDED { color: #000; background: #f0c040; padding: 0 0.4em; font-weight: bold; }
-.notrun { color: #555; background: #e4e4e4; padding: 0 0.4em; }
-)";
-
 // Records for tests whether every image decoded and whether the page is wider than the view.
 const char* const kSelfCheck = R"(
 window.addEventListener("load", function () {
@@ -170,7 +136,7 @@ std::string writeReproductionPage(const std::string& dir, const ReproductionData
                                   const std::vector<ClaimCheck>& claims) {
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-       << "<title>granudamp: reproduction of Saeki (2002)</title>\n<style>" << kStyle
+       << "<title>granudamp: reproduction of Saeki (2002)</title>\n<style>" << kPageStyle
        << "</style>\n<script>" << kSelfCheck << "</script>\n</head>\n<body>\n";
   html << "<h1>Impact damping with granular materials: reproduction of Saeki (2002)</h1>\n";
   html << "<p>Made by granudamp. Each figure below is our simulation of the paper's; the "

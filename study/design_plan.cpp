@@ -256,7 +256,9 @@ DesignPlan loadDesign(const std::string& path, const std::vector<std::string>& o
   }
   // The study and case keys of --set, checked by (and kept in) the study of the first design.
   // Every problem of the base, set, frequency and study keys, from the first design's study.
-  json first = evaluationPlan(plan, spaceFillingDesigns(plan.axes, 1).front()).resolved;
+  const StudyPlan firstPlan = evaluationPlan(plan, spaceFillingDesigns(plan.axes, 1).front());
+  plan.baseCase = firstPlan.baseCase;
+  json first = firstPlan.resolved;
   for (const char* k : {"x", "curves", "grid"}) first.erase(k);
   plan.resolved = document;
   plan.resolved["study"] = first;
@@ -276,7 +278,12 @@ DesignOutcome runDesign(const DesignPlan& plan, const StudyOptions& options,
       return false;  // e.g. the particles do not fit the cavity
     }
   };
-  while (outcome.points < plan.budgetPoints) {
+  // The budget is a cap: a design is run only when a design of the mean cost so far fits.
+  const auto fits = [&] {
+    const auto done = static_cast<int>(outcome.evaluations.size());
+    return done == 0 || outcome.points + (outcome.points + done - 1) / done <= plan.budgetPoints;
+  };
+  while (fits()) {
     const SearchStep step = proposeDesign(plan.axes, outcome.observations, plan.search, feasible);
     if (step.x.empty()) {
       outcome.converged = true;

@@ -24,9 +24,12 @@ struct DesignPlan {
   std::vector<std::vector<std::string>> labels;  // a categorical axis's level names, by axis
   nlohmann::json fixed;    // design variables fixed by --set: key -> value
   double maxMassRatio = 0.0;  // 0: no mass budget
-  int budgetPoints = 0;       // simulated points, cached or not, over all evaluations
+  // Simulated points, cached or not, over all evaluations: a design runs only when one of the
+  // mean cost so far fits in what is left (the first always runs).
+  int budgetPoints = 0;
   SearchSettings search;
   nlohmann::json resolved;  // the design file with defaults filled in
+  nlohmann::json baseCase;  // the first design's base case, resolved (the primary system)
 };
 
 bool isDesignDocument(const nlohmann::json& document);

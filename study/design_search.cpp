@@ -10,6 +10,10 @@ namespace granudamp {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// The prior variance of the objective's mean level (standardized): a constant term of the
+// kernel, so that the data's mean is itself uncertain (with few or noisy evaluations the
+// band does not collapse onto it).
+constexpr double kMeanVariance = 1.0;
 
 // The k-th point (k >= 1) of the Halton sequence in the given prime base, in [0, 1).
 double halton(long k, int base) {
@@ -61,9 +65,11 @@ Surrogate::Surrogate(std::vector<DesignAxis> axes, std::vector<Observation> data
   for (const Observation& o : data_) square += (o.value - offset_) * (o.value - offset_);
   const double spread = std::sqrt(square / static_cast<double>(data_.size()));
   double noise = 0.0;
-  for (const Observation& o : data_) noise = std::max(noise, o.sigma);
-  // Flat data: the noise sets the scale (a scale of 0 would divide by zero).
-  scale_ = spread > 0.0 ? spread : (noise > 0.0 ? noise : 1.0);
+  for (const Observation& o : data_) noise += o.sigma / static_cast<double>(data_.size());
+  // The prior's scale: the data's spread, or their noise where that is larger (values within
+  // their noise of each other say little about how far the objective may range).
+  scale_ = std::max(spread, noise);
+  if (!(scale_ > 0.0)) scale_ = 1.0;
   for (const Observation& o : data_) inputs_.push_back(scaled(o.x));
   // Coordinate search for the hyperparameters: each length scale, then the signal
   // variance, over a grid, twice round; ties keep the earlier (shorter) value.
@@ -121,7 +127,7 @@ double Surrogate::kernel(const std::vector<double>& a, const std::vector<double>
     const double d = axes_[k].categorical ? (a[k] == b[k] ? 0.0 : 1.0) : a[k] - b[k];
     r2 += d * d / (lengthScales_[k] * lengthScales_[k]);
   }
-  return signalVariance_ * std::exp(-0.5 * r2);
+  return signalVariance_ * std::exp(-0.5 * r2) + kMeanVariance;
 }
 
 double Surrogate::fit() {
@@ -150,7 +156,7 @@ Prediction Surrogate::predict(const std::vector<double>& x) const {
   for (Eigen::Index i = 0; i < n; ++i) cross[i] = kernel(u, inputs_[i]);
   const double mean = cross.dot(weights_);
   const Eigen::VectorXd v = covariance_.matrixL().solve(cross);
-  const double variance = std::max(0.0, signalVariance_ - v.squaredNorm());
+  const double variance = std::max(0.0, signalVariance_ + kMeanVariance - v.squaredNorm());
   return Prediction{offset_ + scale_ * mean, scale_ * std::sqrt(variance)};
 }
 

@@ -36,7 +36,8 @@ struct Prediction {
   double mean = 0.0, sd = 0.0;
 };
 
-// Zero-mean Gaussian process on the standardized objective: squared-exponential kernel over
+// Gaussian process on the standardized objective, its mean level uncertain (a constant term
+// of the kernel): squared-exponential kernel over
 // the axes scaled to [0, 1] (categorical: distance 0 or 1), one length scale an axis and a
 // signal variance chosen by the largest marginal likelihood (coordinate search on a grid),
 // each observation's sigma^2 as its noise.

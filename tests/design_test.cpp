@@ -47,10 +47,11 @@ TEST_F(Cli, DesignWritesItsEvaluationsAndTheBestWithItsInterval) {
     EXPECT_GE(e["cavity.length"].get<double>(), 0.03);
     EXPECT_LE(e["cavity.length"].get<double>(), 0.09);
   }
-  // The budget: the evaluation that crosses it is the last.
-  EXPECT_GE(d["budget"]["points_used"].get<int>(), 15);
-  EXPECT_LT(d["budget"]["points_used"].get<int>() - d["evaluations"].back()["points"].get<int>(),
-            15);
+  // The budget: no design of the mean cost so far fits in what is left.
+  const int used = d["budget"]["points_used"].get<int>();
+  EXPECT_LE(used, 15 + 2);  // a design may cost more than the mean (its refinement)
+  const auto designs = static_cast<int>(d["evaluations"].size());
+  EXPECT_GT(used + (used + designs - 1) / designs, 15);
   EXPECT_EQ(d["points_simulated"], d["budget"]["points_used"]);
   const json& best = d["best"];
   for (const char* key : {"cavity.length", "particles.radius", "objective", "objective_ci_low",
@@ -63,6 +64,14 @@ TEST_F(Cli, DesignWritesItsEvaluationsAndTheBestWithItsInterval) {
   EXPECT_TRUE(found);
   EXPECT_EQ(d["surrogate"]["cavity.length"]["x"].size(), 41u);
   EXPECT_EQ(d["surrogate"]["particles.radius"]["x"], json::parse("[0.003, 0.0035]"));
+  // The page: the response of the best and the runners-up, the objective along the length.
+  const std::string page = slurp(dir_ / "out" / "index.html");
+  EXPECT_NE(page.find("response.png"), std::string::npos);
+  EXPECT_NE(page.find("objective_length.png"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "response.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "objective_length.png"));
+  EXPECT_NE(page.find("equivalent viscous damping"), std::string::npos);
+  EXPECT_GT(best["equivalent_damping_ratio"].get<double>(), 0.0);
   const json& range = best["within_3_percent"]["cavity.length"];
   EXPECT_LE(range[0].get<double>(), best["cavity.length"].get<double>() + 0.0015);
   EXPECT_GE(range[1].get<double>(), best["cavity.length"].get<double>() - 0.0015);

@@ -1,0 +1,202 @@
+#include "design_page.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+#include <sstream>
+
+#include "file_io.hpp"
+#include "html.hpp"
+#include "number_format.hpp"
+#include "plot.hpp"
+
+namespace granudamp {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::size_t kRunnersUp = 3;
+
+std::string mm(double metres) { return formatValue(1e3 * metres, 4); }
+
+std::string shortKey(const std::string& key) { return key.substr(key.find('.') + 1); }
+
+std::string designLabel(const DesignPlan& plan, const json& settings) {
+  std::string label;
+  for (const DesignAxis& a : plan.axes) {
+    const json& v = settings[a.key];
+    label += (label.empty() ? "" : ", ") + shortKey(a.key) + " " +
+             (v.is_string() ? v.get<std::string>() : formatValue(v.get<double>(), 4));
+  }
+  return label;
+}
+
+// The best design first, then the runners-up: the lowest surrogate means among the other
+// designs (a design evaluated twice counts once).
+std::vector<std::size_t> shownDesigns(const DesignPlan& plan, const DesignOutcome& outcome) {
+  const Surrogate s(plan.axes, outcome.observations);
+  std::vector<std::size_t> order(outcome.evaluations.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::vector<double> mean;
+  for (const DesignEvaluation& e : outcome.evaluations) mean.push_back(s.predict(e.x).mean);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return mean[a] < mean[b]; });
+  std::vector<std::size_t> shown = {outcome.best.index};
+  for (const std::size_t k : order) {
+    if (shown.size() > kRunnersUp) break;
+    const bool seen = std::any_of(shown.begin(), shown.end(), [&](std::size_t j) {
+      return outcome.evaluations[j].x == outcome.evaluations[k].x;
+    });
+    if (!seen) shown.push_back(k);
+  }
+  return shown;
+}
+
+// One design's response around its peak: the peak search's points, by frequency, in mm.
+PlotSeries responseSeries(const std::string& label, const DesignEvaluation& e) {
+  std::vector<const StudyPointRecord*> points;
+  for (const StudyPointRecord& r : e.records) points.push_back(&r);
+  std::sort(points.begin(), points.end(), [](const StudyPointRecord* a, const StudyPointRecord* b) {
+    return a->frequency < b->frequency;
+  });
+  PlotSeries s;
+  s.label = label;
+  for (const StudyPointRecord* r : points) {
+    s.x.push_back(r->frequency);
+    s.y.push_back(1e3 * r->outcome.rmsDisplacement);
+    s.yLow.push_back(1e3 * r->outcome.rmsCiLow);
+    s.yHigh.push_back(1e3 * r->outcome.rmsCiHigh);
+    s.converged.push_back(r->outcome.converged);
+  }
+  return s;
+}
+
+// The objective against continuous axis a: every evaluation (whatever its other variables)
+// with its interval, and the surrogate through the best design with its 95% band.
+PlotSpec objectivePlot(const DesignPlan& plan, const DesignOutcome& outcome, const json& report,
+                       std::size_t a) {
+  const DesignAxis& axis = plan.axes[a];
+  PlotSpec spec;
+  spec.title = "peak r.m.s. against " + axis.key;
+  spec.xLabel = axis.key;
+  spec.yLabel = "peak r.m.s. of x (mm)";
+  PlotSeries evaluations;
+  evaluations.label = "evaluations (95% intervals)";
+  evaluations.pointsOnly = true;
+  for (const DesignEvaluation& e : outcome.evaluations) {
+    evaluations.x.push_back(e.x[a]);
+    evaluations.y.push_back(1e3 * e.peak.rms);
+    evaluations.yLow.push_back(1e3 * e.peak.rmsCiLow);
+    evaluations.yHigh.push_back(1e3 * e.peak.rmsCiHigh);
+  }
+  const json& along = report["surrogate"][axis.key];
+  PlotSeries mean, low, high;
+  mean.label = "surrogate, the others at the best design";
+  low.label = "surrogate's 95% band";
+  high.label = "";
+  mean.lineOnly = low.lineOnly = high.lineOnly = true;
+  low.dashed = high.dashed = true;
+  for (std::size_t k = 0; k < along["x"].size(); ++k) {
+    const double x = along["x"][k].get<double>();
+    const double m = along["mean"][k].get<double>(), sd = along["sd"][k].get<double>();
+    for (PlotSeries* s : {&mean, &low, &high}) s->x.push_back(x);
+    mean.y.push_back(1e3 * m);
+    low.y.push_back(1e3 * (m - 1.96 * sd));
+    high.y.push_back(1e3 * (m + 1.96 * sd));
+  }
+  spec.series = {evaluations, mean, low, high};
+  fitRanges(spec);
+  spec.xMin = axis.low;
+  spec.xMax = axis.high;
+  spec.yMin = 0.0;
+  return spec;
+}
+
+std::string interval(double low, double high) { return "[" + mm(low) + ", " + mm(high) + "]"; }
+
+}  // namespace
+
+std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome,
+                            const json& report, const std::string& dir) {
+  std::ostringstream html;
+  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+       << "<title>granudamp design: " << escaped(plan.title) << "</title>\n<style>"
+       << kPageStyle << "</style>\n</head>\n<body>\n<h1>" << escaped(plan.title) << "</h1>\n";
+  html << "<p>" << outcome.evaluations.size() << " designs, " << outcome.points
+       << " points (" << outcome.ran << " simulated now, " << outcome.reused
+       << " from the cache) of a budget of " << plan.budgetPoints << "; stopped: "
+       << escaped(report.value("stopped", std::string())) << ".</p>\n";
+  if (outcome.evaluations.empty()) {
+    html << "<p>No design was evaluated.</p>\n</body>\n</html>\n";
+    const std::string path = (fs::path(dir) / "index.html").string();
+    writeFileAtomically(path, html.str());
+    return path;
+  }
+  const json& best = report["best"];
+  html << "<h2>The best design</h2>\n<p>" << escaped(designLabel(plan, best))
+       << ": peak r.m.s. " << mm(best["objective"].get<double>()) << " mm "
+       << interval(best["objective_ci_low"].get<double>(), best["objective_ci_high"].get<double>())
+       << " (95%) at " << formatValue(best["peak_frequency"].get<double>(), 4) << " Hz";
+  if (best.contains("equivalent_damping_ratio") && best["equivalent_damping_ratio"].is_number()) {
+    html << "; the primary system alone would need a damping ratio of "
+         << formatValue(best["equivalent_damping_ratio"].get<double>(), 3)
+         << " for the same peak (equivalent viscous damping)";
+  }
+  html << ".</p>\n<ul>\n";
+  for (const auto& [key, range] : best["within_3_percent"].items()) {
+    html << "<li>" << escaped(key) << " between " << formatValue(range[0].get<double>(), 4)
+         << " and " << formatValue(range[1].get<double>(), 4)
+         << " gives a peak within 3% of the best (the surrogate, the others at the best)</li>\n";
+  }
+  html << "</ul>\n";
+  std::vector<std::string> problems;
+  const auto draw = [&](const PlotSpec& spec, const std::string& stem, const std::string& alt) {
+    try {
+      renderPlot(spec, dir, stem);
+      html << image(stem + ".png", alt) << "\n";
+    } catch (const PlotError& e) {
+      problems.push_back(e.what());
+    }
+  };
+  PlotSpec response;
+  response.title = "frequency response around the peak: the best design and the runners-up";
+  response.xLabel = "excitation frequency (Hz)";
+  response.yLabel = "r.m.s. of x (mm)";
+  const std::vector<std::size_t> shown = shownDesigns(plan, outcome);
+  for (std::size_t k = 0; k < shown.size(); ++k) {
+    const DesignEvaluation& e = outcome.evaluations[shown[k]];
+    response.series.push_back(
+        responseSeries((k == 0 ? "best: " : "") + designLabel(plan, e.settings), e));
+  }
+  fitRanges(response);
+  draw(response, "response", "frequency response of the best design and the runners-up");
+  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+    if (plan.axes[a].discrete()) continue;
+    draw(objectivePlot(plan, outcome, report, a), "objective_" + shortKey(plan.axes[a].key),
+         "peak r.m.s. against " + plan.axes[a].key);
+  }
+  for (const std::string& p : problems) html << "<p>No plot: " << escaped(p) << "</p>\n";
+  html << "<h2>Evaluations</h2>\n<table>\n<tr><th>#</th>";
+  for (const DesignAxis& a : plan.axes) html << "<th>" << escaped(a.key) << "</th>";
+  html << "<th>peak r.m.s. (mm, 95%)</th><th>peak frequency (Hz)</th><th>points</th></tr>\n";
+  for (std::size_t k = 0; k < outcome.evaluations.size(); ++k) {
+    const DesignEvaluation& e = outcome.evaluations[k];
+    html << "<tr><td>" << k + 1 << (k == outcome.best.index ? " (best)" : "") << "</td>";
+    for (const DesignAxis& a : plan.axes) {
+      const json& v = e.settings[a.key];
+      html << "<td>" << escaped(v.is_string() ? v.get<std::string>() : formatValue(v.get<double>(), 4)) << "</td>";
+    }
+    html << "<td>" << mm(e.peak.rms) << " " << interval(e.peak.rmsCiLow, e.peak.rmsCiHigh)
+         << "</td><td>" << formatValue(e.peak.frequency, 4) << "</td><td>" << e.points
+         << "</td></tr>\n";
+  }
+  html << "</table>\n</body>\n</html>\n";
+  const std::string path = (fs::path(dir) / "index.html").string();
+  writeFileAtomically(path, html.str());
+  return path;
+}
+
+}  // namespace granudamp
