@@ -270,7 +270,13 @@ DesignOutcome runDesign(const DesignPlan& plan, const StudyOptions& options,
                         const std::function<void(const DesignOutcome&)>& afterEach) {
   const auto started = std::chrono::steady_clock::now();
   DesignOutcome outcome;
-  const auto feasible = [&](const std::vector<double>& x) {
+  // A design already evaluated is not proposed again: its points are deterministic, so a
+  // second evaluation would repeat the first (from the cache), not sample it anew.
+  const auto feasible = [&](const std::vector<double>& proposal) {
+    const std::vector<double> x = readable(plan, proposal);
+    for (const DesignEvaluation& e : outcome.evaluations) {
+      if (e.x == x) return false;
+    }
     try {
       evaluationPlan(plan, x);
       return true;

@@ -47,6 +47,14 @@ TEST_F(Cli, DesignWritesItsEvaluationsAndTheBestWithItsInterval) {
     EXPECT_GE(e["cavity.length"].get<double>(), 0.03);
     EXPECT_LE(e["cavity.length"].get<double>(), 0.09);
   }
+  // No design twice: a repeat would only read the first one's points back from the cache.
+  for (std::size_t i = 0; i < d["evaluations"].size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      EXPECT_FALSE(d["evaluations"][i]["cavity.length"] == d["evaluations"][j]["cavity.length"] &&
+                   d["evaluations"][i]["particles.radius"] == d["evaluations"][j]["particles.radius"])
+          << i << " repeats " << j;
+    }
+  }
   // The budget: no design of the mean cost so far fits in what is left.
   const int used = d["budget"]["points_used"].get<int>();
   EXPECT_LE(used, 15 + 2);  // a design may cost more than the mean (its refinement)
