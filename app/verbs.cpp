@@ -235,7 +235,7 @@ int designCommand(const Ranks& ranks, const std::string& designPath, const std::
   const DesignOutcome outcome = runDesign(plan, options, [&](const DesignOutcome& so_far) {
     writeFileAtomically(report.string(), designReportJson(plan, so_far).dump(1) + "\n");
     const DesignEvaluation& e = so_far.evaluations.back();
-    std::fprintf(stderr, "design %zu: %s: peak %s m [%s, %s] at %.3f Hz (%d points, %d cached)\n",
+    std::fprintf(stderr, "design %zu: %s: peak %s m [%s, %s] at %.3f Hz (%d points, %d runs cached)\n",
                  so_far.evaluations.size(), e.settings.dump().c_str(),
                  formatValue(e.peak.rms, 4).c_str(), formatValue(e.peak.rmsCiLow, 4).c_str(),
                  formatValue(e.peak.rmsCiHigh, 4).c_str(), e.peak.frequency, e.points, e.reused);
@@ -244,8 +244,9 @@ int designCommand(const Ranks& ranks, const std::string& designPath, const std::
   writeFileAtomically(report.string(), j.dump(1) + "\n");
   writeDesignPage(plan, outcome, j, outDir);
   if (j.contains("best")) {
-    std::printf("best of %zu designs: %s; %d points simulated, %d cached; stopped: %s; wrote %s\n",
-                outcome.evaluations.size(), j["best"].dump().c_str(), outcome.ran,
+    std::printf("best of %zu designs: %s; %d points (%d runs simulated, %d cached); stopped: %s; "
+                "wrote %s\n",
+                outcome.evaluations.size(), j["best"].dump().c_str(), outcome.points, outcome.ran,
                 outcome.reused, j["stopped"].get<std::string>().c_str(), report.c_str());
   }
   for (const std::string& line : outcome.failures) std::cerr << "failed point: " << line << "\n";

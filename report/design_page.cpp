@@ -126,8 +126,8 @@ std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome
        << "<title>granudamp design: " << escaped(plan.title) << "</title>\n<style>"
        << kPageStyle << "</style>\n</head>\n<body>\n<h1>" << escaped(plan.title) << "</h1>\n";
   html << "<p>" << outcome.evaluations.size() << " designs, " << outcome.points
-       << " points (" << outcome.ran << " simulated now, " << outcome.reused
-       << " from the cache) of a budget of " << plan.budgetPoints << "; stopped: "
+       << " points of a budget of " << plan.budgetPoints << " (" << outcome.ran
+       << " runs simulated now, " << outcome.reused << " read from the cache); stopped: "
        << escaped(report.value("stopped", std::string())) << ".</p>\n";
   if (outcome.evaluations.empty()) {
     html << "<p>No design was evaluated.</p>\n</body>\n</html>\n";

@@ -25,7 +25,7 @@ json evaluationJson(const DesignEvaluation& e) {
   j["converged"] = e.peak.converged;
   j["multistable"] = e.peak.multistable;
   j["points"] = e.points;
-  j["points_reused"] = e.reused;
+  j["runs_reused"] = e.reused;
   return j;
 }
 
@@ -108,8 +108,11 @@ json designReportJson(const DesignPlan& plan, const DesignOutcome& outcome) {
   j["fixed"] = plan.fixed;
   j["evaluations"] = json::array();
   for (const DesignEvaluation& e : outcome.evaluations) j["evaluations"].push_back(evaluationJson(e));
-  j["points_simulated"] = outcome.ran;
-  j["points_reused"] = outcome.reused;
+  // Points (a frequency of a design) count what the search spent, from the cache or not;
+  // runs (a point's independent starts) what this invocation simulated and read back.
+  j["points_simulated"] = outcome.points;
+  j["runs_simulated"] = outcome.ran;
+  j["runs_reused"] = outcome.reused;
   j["budget"] = {{"points", plan.budgetPoints}, {"points_used", outcome.points}};
   j["stopped"] = outcome.converged ? "expected improvement below the objective's uncertainty"
                  : outcome.failures.empty() ? "budget spent"

@@ -45,7 +45,7 @@ struct DesignEvaluation {
   std::vector<double> x;
   nlohmann::json settings;  // designSettings(plan, x)
   StudyPeak peak;
-  int points = 0, ran = 0, reused = 0;
+  int points = 0, ran = 0, reused = 0;  // its points; the runs (starts) simulated and reused
   std::vector<StudyPointRecord> records;  // the peak search's points (the response around it)
 };
 

@@ -61,6 +61,7 @@ TEST_F(Cli, DesignWritesItsEvaluationsAndTheBestWithItsInterval) {
   const auto designs = static_cast<int>(d["evaluations"].size());
   EXPECT_GT(used + (used + designs - 1) / designs, 15);
   EXPECT_EQ(d["points_simulated"], d["budget"]["points_used"]);
+  EXPECT_EQ(d["runs_simulated"], d["points_simulated"]);  // one start a point here, none cached
   const json& best = d["best"];
   for (const char* key : {"cavity.length", "particles.radius", "objective", "objective_ci_low",
                           "objective_ci_high", "surrogate_mean", "surrogate_sd"}) {
@@ -111,13 +112,13 @@ TEST_F(Cli, KilledDesignResumesAndEndsAsAnUninterruptedOne) {
   ASSERT_EQ(whole.exitCode, 0) << whole.err;
   json a = readJson(fs::path(out) / "design.json");
   json b = readJson(dir_ / "whole" / "design.json");
-  EXPECT_EQ(a["points_reused"], 7);
-  EXPECT_EQ(a["points_simulated"].get<int>() + 7, b["points_simulated"].get<int>());
+  EXPECT_EQ(a["runs_reused"], 7);
+  EXPECT_EQ(a["runs_simulated"].get<int>() + 7, b["runs_simulated"].get<int>());
   for (json* d : {&a, &b}) {
-    d->erase("points_simulated");
-    d->erase("points_reused");
-    for (json& e : (*d)["evaluations"]) e.erase("points_reused");
-    (*d)["best"].erase("points_reused");
+    d->erase("runs_simulated");
+    d->erase("runs_reused");
+    for (json& e : (*d)["evaluations"]) e.erase("runs_reused");
+    (*d)["best"].erase("runs_reused");
   }
   EXPECT_EQ(comparableDesign(a), comparableDesign(b));
 }
