@@ -24,12 +24,15 @@ std::string mm(double metres) { return formatValue(1e3 * metres, 4); }
 
 std::string shortKey(const std::string& key) { return key.substr(key.find('.') + 1); }
 
+// A design variable's value as the page shows it (a material by its name).
+std::string settingText(const json& v) {
+  return v.is_string() ? v.get<std::string>() : formatValue(v.get<double>(), 4);
+}
+
 std::string designLabel(const DesignPlan& plan, const json& settings) {
   std::string label;
   for (const DesignAxis& a : plan.axes) {
-    const json& v = settings[a.key];
-    label += (label.empty() ? "" : ", ") + shortKey(a.key) + " " +
-             (v.is_string() ? v.get<std::string>() : formatValue(v.get<double>(), 4));
+    label += (label.empty() ? "" : ", ") + shortKey(a.key) + " " + settingText(settings[a.key]);
   }
   return label;
 }
@@ -185,10 +188,7 @@ std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome
   for (std::size_t k = 0; k < outcome.evaluations.size(); ++k) {
     const DesignEvaluation& e = outcome.evaluations[k];
     html << "<tr><td>" << k + 1 << (k == outcome.best.index ? " (best)" : "") << "</td>";
-    for (const DesignAxis& a : plan.axes) {
-      const json& v = e.settings[a.key];
-      html << "<td>" << escaped(v.is_string() ? v.get<std::string>() : formatValue(v.get<double>(), 4)) << "</td>";
-    }
+    for (const DesignAxis& a : plan.axes) html << "<td>" << escaped(settingText(e.settings[a.key])) << "</td>";
     html << "<td>" << mm(e.peak.rms) << " " << interval(e.peak.rmsCiLow, e.peak.rmsCiHigh)
          << "</td><td>" << formatValue(e.peak.frequency, 4) << "</td><td>" << e.points
          << "</td></tr>\n";

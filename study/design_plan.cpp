@@ -202,20 +202,20 @@ DesignPlan loadDesign(const std::string& path, const std::vector<std::string>& o
     if (!positiveNumber(constraints["max_mass_ratio"])) {
       p.add("/constraints/max_mass_ratio", "must be a number > 0");
     } else {
-      plan.maxMassRatio = constraints["max_mass_ratio"].get<double>();
+      const double maxMassRatio = constraints["max_mass_ratio"].get<double>();
       for (DesignAxis& a : plan.axes) {
         if (a.key != "particles.mass_ratio") continue;
         if (a.discrete()) {
-          std::erase_if(a.levels, [&](double v) { return v > plan.maxMassRatio; });
+          std::erase_if(a.levels, [&](double v) { return v > maxMassRatio; });
           if (a.levels.empty()) p.add("/constraints/max_mass_ratio", "no level of particles.mass_ratio is within it: nobody can meet it");
-        } else if (a.low > plan.maxMassRatio) {
+        } else if (a.low > maxMassRatio) {
           p.add("/constraints/max_mass_ratio", "below the smallest particles.mass_ratio (" + json(a.low).dump() + "): nobody can meet it");
         } else {
-          a.high = std::min(a.high, plan.maxMassRatio);
+          a.high = std::min(a.high, maxMassRatio);
         }
       }
       if (plan.fixed.contains("particles.mass_ratio") &&
-          plan.fixed["particles.mass_ratio"].get<double>() > plan.maxMassRatio) {
+          plan.fixed["particles.mass_ratio"].get<double>() > maxMassRatio) {
         p.add("/constraints/max_mass_ratio", "the fixed particles.mass_ratio exceeds it");
       }
     }
@@ -254,9 +254,9 @@ DesignPlan loadDesign(const std::string& path, const std::vector<std::string>& o
   for (const char* k : kStudyKeys) {
     if (document.contains(k)) plan.studyTemplate[k] = document[k];
   }
-  // The study and case keys of --set, checked by (and kept in) the study of the first design.
-  // Every problem of the base, set, frequency and study keys, from the first design's study.
-  const StudyPlan firstPlan = evaluationPlan(plan, spaceFillingDesigns(plan.axes, 1).front());
+  // Every problem of the base, set, frequency and study keys (and of --set's study and case
+  // keys), from the first design's study.
+  const StudyPlan firstPlan = evaluationPlan(plan, spaceFillingDesign(plan.axes, 0));
   plan.baseCase = firstPlan.baseCase;
   json first = firstPlan.resolved;
   for (const char* k : {"x", "curves", "grid"}) first.erase(k);

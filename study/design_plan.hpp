@@ -23,7 +23,6 @@ struct DesignPlan {
   std::vector<DesignAxis> axes;
   std::vector<std::vector<std::string>> labels;  // a categorical axis's level names, by axis
   nlohmann::json fixed;    // design variables fixed by --set: key -> value
-  double maxMassRatio = 0.0;  // 0: no mass budget
   // Simulated points, cached or not, over all evaluations: a design runs only when one of the
   // mean cost so far fits in what is left (the first always runs).
   int budgetPoints = 0;

@@ -167,14 +167,8 @@ double expectedImprovement(const Prediction& p, double best) {
   return gain * normalCdf(z) + p.sd * normalPdf(z);
 }
 
-std::vector<std::vector<double>> spaceFillingDesigns(const std::vector<DesignAxis>& axes,
-                                                     int count) {
-  std::vector<std::vector<double>> out;
-  const std::size_t combinations = levelCombinations(axes);
-  for (int k = 0; k < count; ++k) {
-    out.push_back(design(axes, k + 1, static_cast<std::size_t>(k) % combinations));
-  }
-  return out;
+std::vector<double> spaceFillingDesign(const std::vector<DesignAxis>& axes, int index) {
+  return design(axes, index + 1, static_cast<std::size_t>(index) % levelCombinations(axes));
 }
 
 namespace {
@@ -205,8 +199,8 @@ SearchStep proposeDesign(const std::vector<DesignAxis>& axes,
   if (done >= settings.budget) return {};
   if (done < settings.initialDesigns) {
     // Space-filling designs, skipping those that cannot be evaluated.
-    for (int k = done + 1; k <= done + settings.candidates; ++k) {
-      std::vector<double> x = spaceFillingDesigns(axes, k).back();
+    for (int k = done; k < done + settings.candidates; ++k) {
+      std::vector<double> x = spaceFillingDesign(axes, k);
       const bool seen = std::any_of(evaluations.begin(), evaluations.end(),
                                     [&](const Observation& o) { return o.x == x; });
       if (!seen && allowed(x)) return SearchStep{std::move(x), kInfinity};

@@ -68,10 +68,9 @@ class Surrogate {
 // Expected improvement below `best` of a normal prediction (minimization).
 double expectedImprovement(const Prediction& p, double best);
 
-// `count` designs that fill the space: a Halton sequence over the continuous axes, the
-// discrete axes' levels taken in turn.
-std::vector<std::vector<double>> spaceFillingDesigns(const std::vector<DesignAxis>& axes,
-                                                     int count);
+// Design `index` (from 0) of a sequence that fills the space: a Halton sequence over the
+// continuous axes, the discrete axes' levels taken in turn.
+std::vector<double> spaceFillingDesign(const std::vector<DesignAxis>& axes, int index);
 
 struct SearchSettings {
   int initialDesigns = 5;  // space-filling evaluations before the surrogate leads
