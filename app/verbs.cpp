@@ -228,9 +228,14 @@ int designCommand(const Ranks& ranks, const std::string& designPath, const std::
   const StudyOptions options = studyOptions(ranks, outDir, jobs);
   const DesignPlan plan = loadDesign(designPath, overrides);
   prepareOutputDirectory(outDir);
+  std::string budget;
+  if (plan.budgetPoints > 0) budget = std::to_string(plan.budgetPoints) + " points";
+  if (plan.budgetCoreSeconds > 0.0) {
+    budget += (budget.empty() ? "" : " and ") + formatValue(plan.budgetCoreSeconds, 4) + " core-seconds";
+  }
   std::cerr << "granudamp design " << fs::path(designPath).stem().string() << ": "
-            << plan.axes.size() << " variables, budget " << plan.budgetPoints << " points, "
-            << options.jobs << " jobs\n";
+            << plan.axes.size() << " variables, budget " << budget << ", " << options.jobs
+            << " jobs\n";
   const fs::path report = fs::path(outDir) / "design.json";
   const DesignOutcome outcome = runDesign(plan, options, [&](const DesignOutcome& so_far) {
     writeFileAtomically(report.string(), designReportJson(plan, so_far).dump(1) + "\n");

@@ -9,7 +9,9 @@
 #include "file_io.hpp"
 #include "html.hpp"
 #include "number_format.hpp"
+#include "case_loader.hpp"
 #include "plot.hpp"
+#include "study_plots.hpp"
 
 namespace granudamp {
 
@@ -23,6 +25,11 @@ constexpr std::size_t kRunnersUp = 3;
 std::string mm(double metres) { return formatValue(1e3 * metres, 4); }
 
 std::string shortKey(const std::string& key) { return key.substr(key.find('.') + 1); }
+
+// What the design minimizes, as the page names it.
+std::string objectiveName(const DesignPlan& plan) {
+  return plan.objective == DesignObjective::Peak ? "peak r.m.s." : "r.m.s. over the band";
+}
 
 // A design variable's value as the page shows it (a material by its name).
 std::string settingText(const json& v) {
@@ -83,9 +90,9 @@ PlotSpec objectivePlot(const DesignPlan& plan, const DesignOutcome& outcome, con
                        std::size_t a) {
   const DesignAxis& axis = plan.axes[a];
   PlotSpec spec;
-  spec.title = "peak r.m.s. against " + axis.key;
+  spec.title = objectiveName(plan) + " against " + axis.key;
   spec.xLabel = axis.key;
-  spec.yLabel = "peak r.m.s. of x (mm)";
+  spec.yLabel = objectiveName(plan) + " of x (mm)";
   PlotSeries evaluations;
   evaluations.label = "evaluations (95% intervals)";
   evaluations.pointsOnly = true;
@@ -140,9 +147,9 @@ std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome
   }
   const json& best = report["best"];
   html << "<h2>The best design</h2>\n<p>" << escaped(designLabel(plan, best))
-       << ": peak r.m.s. " << mm(best["objective"].get<double>()) << " mm "
+       << ": " << objectiveName(plan) << " " << mm(best["objective"].get<double>()) << " mm "
        << interval(best["objective_ci_low"].get<double>(), best["objective_ci_high"].get<double>())
-       << " (95%) at " << formatValue(best["peak_frequency"].get<double>(), 4) << " Hz";
+       << " (95%), largest at " << formatValue(best["peak_frequency"].get<double>(), 4) << " Hz";
   if (best.contains("equivalent_damping_ratio") && best["equivalent_damping_ratio"].is_number()) {
     html << "; the primary system alone would need a damping ratio of "
          << formatValue(best["equivalent_damping_ratio"].get<double>(), 3)
@@ -152,7 +159,8 @@ std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome
   for (const auto& [key, range] : best["within_3_percent"].items()) {
     html << "<li>" << escaped(key) << " between " << formatValue(range[0].get<double>(), 4)
          << " and " << formatValue(range[1].get<double>(), 4)
-         << " gives a peak within 3% of the best (the surrogate, the others at the best)</li>\n";
+         << " gives " << objectiveName(plan)
+         << " within 3% of the best (the surrogate, the others at the best)</li>\n";
   }
   html << "</ul>\n";
   std::vector<std::string> problems;
@@ -165,7 +173,7 @@ std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome
     }
   };
   PlotSpec response;
-  response.title = "frequency response around the peak: the best design and the runners-up";
+  response.title = "frequency response: the best design, the runners-up, no damper";
   response.xLabel = "excitation frequency (Hz)";
   response.yLabel = "r.m.s. of x (mm)";
   const std::vector<std::size_t> shown = shownDesigns(plan, outcome);
@@ -174,17 +182,31 @@ std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome
     response.series.push_back(
         responseSeries((k == 0 ? "best: " : "") + designLabel(plan, e.settings), e));
   }
+  // The structure without damper over the same frequencies (its resonance runs off the top;
+  // fitRanges clips it and says so).
+  const LoadedCase base = resolveCase(plan.baseCase, plan.source);
+  if (base.scene.excitation.mode == ExcitationMode::Base && !response.series.empty()) {
+    double fMin = INFINITY, fMax = -INFINITY;
+    for (const PlotSeries& s : response.series) {
+      fMin = std::min(fMin, s.x.front());
+      fMax = std::max(fMax, s.x.back());
+    }
+    response.series.push_back(bareSeries(base.scene.primary, base.scene.excitation.amplitude,
+                                         fMin, fMax, "without damper, closed form"));
+  }
   fitRanges(response);
-  draw(response, "response", "frequency response of the best design and the runners-up");
+  draw(response, "response",
+       "frequency response of the best design, the runners-up and the structure without damper");
   for (std::size_t a = 0; a < plan.axes.size(); ++a) {
     if (plan.axes[a].discrete()) continue;
     draw(objectivePlot(plan, outcome, report, a), "objective_" + shortKey(plan.axes[a].key),
-         "peak r.m.s. against " + plan.axes[a].key);
+         objectiveName(plan) + " against " + plan.axes[a].key);
   }
   for (const std::string& p : problems) html << "<p>No plot: " << escaped(p) << "</p>\n";
   html << "<h2>Evaluations</h2>\n<table>\n<tr><th>#</th>";
   for (const DesignAxis& a : plan.axes) html << "<th>" << escaped(a.key) << "</th>";
-  html << "<th>peak r.m.s. (mm, 95%)</th><th>peak frequency (Hz)</th><th>points</th></tr>\n";
+  html << "<th>" << objectiveName(plan)
+       << " (mm, 95%)</th><th>largest at (Hz)</th><th>points</th></tr>\n";
   for (std::size_t k = 0; k < outcome.evaluations.size(); ++k) {
     const DesignEvaluation& e = outcome.evaluations[k];
     html << "<tr><td>" << k + 1 << (k == outcome.best.index ? " (best)" : "") << "</td>";

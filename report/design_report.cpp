@@ -26,6 +26,7 @@ json evaluationJson(const DesignEvaluation& e) {
   j["multistable"] = e.peak.multistable;
   j["points"] = e.points;
   j["runs_reused"] = e.reused;
+  j["core_seconds"] = e.coreSeconds;
   return j;
 }
 
@@ -91,6 +92,7 @@ json designReportJson(const DesignPlan& plan, const DesignOutcome& outcome) {
   json j;
   j["title"] = plan.title;
   j["design_file"] = plan.source;
+  j["objective"] = plan.objective == DesignObjective::Peak ? "peak" : "band_rms";
   j["variables"] = json::array();
   for (std::size_t a = 0; a < plan.axes.size(); ++a) {
     const DesignAxis& axis = plan.axes[a];
@@ -113,7 +115,11 @@ json designReportJson(const DesignPlan& plan, const DesignOutcome& outcome) {
   j["points_simulated"] = outcome.points;
   j["runs_simulated"] = outcome.ran;
   j["runs_reused"] = outcome.reused;
-  j["budget"] = {{"points", plan.budgetPoints}, {"points_used", outcome.points}};
+  j["core_seconds"] = outcome.coreSeconds;
+  j["budget"] = {{"points", plan.budgetPoints == 0 ? json() : json(plan.budgetPoints)},
+                 {"points_used", outcome.points},
+                 {"core_seconds", plan.budgetCoreSeconds == 0.0 ? json() : json(plan.budgetCoreSeconds)},
+                 {"core_seconds_used", outcome.coreSeconds}};
   j["stopped"] = outcome.converged ? "expected improvement below the objective's uncertainty"
                  : outcome.failures.empty() ? "budget spent"
                                             : "a point failed";
@@ -134,7 +140,8 @@ json designReportJson(const DesignPlan& plan, const DesignOutcome& outcome) {
   b["within_3_percent"] = nearBest;
   const json& base = plan.baseCase;
   const bool baseMode = base.value("/excitation/mode"_json_pointer, std::string("base")) == "base";
-  if (baseMode && base.contains("/excitation/amplitude"_json_pointer)) {
+  if (plan.objective == DesignObjective::Peak && baseMode &&
+      base.contains("/excitation/amplitude"_json_pointer)) {
     const double zeta = equivalentDampingRatio(
         best.peak.rms, base["/excitation/amplitude"_json_pointer].get<double>());
     b["equivalent_damping_ratio"] = std::isnan(zeta) ? json() : json(zeta);

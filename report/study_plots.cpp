@@ -44,25 +44,13 @@ Axis axisFor(const std::string& key) {
   return {key + (unit.empty() || unit == "-" ? "" : " [" + unit + "]"), metres ? 1e3 : 1.0};
 }
 
-// The closed-form r.m.s. of the bare primary system (eq. (1) without particles) over f;
-// none for a prescribed cavity, whose motion is given.
+// The bare curve of a study's curve; none for a prescribed cavity, whose motion is given.
 std::optional<PlotSeries> bareCurve(const StudyPlan& plan, const StudyCurve& curve,
                                        double fMin, double fMax) {
   const LoadedCase loaded = resolveCase(pointCase(plan, curve, fMin, fMin), plan.source);
   if (loaded.scene.excitation.mode != ExcitationMode::Base) return std::nullopt;
-  const PrimarySystem& p = loaded.scene.primary;
-  const double a = loaded.scene.excitation.amplitude;
-  PlotSeries s;
-  s.label = curve.label + ", closed form";
-  s.lineOnly = true;
-  s.bare = true;
-  constexpr int kSamples = 2001;  // fine enough for the bare resonance's 0.03 Hz half-width
-  for (int i = 0; i < kSamples; ++i) {
-    const double f = fMin + (fMax - fMin) * i / (kSamples - 1);
-    s.x.push_back(f);
-    s.y.push_back(1e3 * a * std::abs(granudamp::bareResponse(p, f)) / std::sqrt(2.0));
-  }
-  return s;
+  return bareSeries(loaded.scene.primary, loaded.scene.excitation.amplitude, fMin, fMax,
+                    curve.label + ", closed form");
 }
 
 // The response plot and, for a peak study, the peak-frequency plot.
@@ -141,6 +129,21 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const StudyOutcome& 
 }
 
 }  // namespace
+
+PlotSeries bareSeries(const PrimarySystem& primary, double amplitude, double fMin, double fMax,
+                      const std::string& label) {
+  PlotSeries s;
+  s.label = label;
+  s.lineOnly = true;
+  s.bare = true;
+  constexpr int kSamples = 2001;  // fine enough for the bare resonance's 0.03 Hz half-width
+  for (int i = 0; i < kSamples; ++i) {
+    const double f = fMin + (fMax - fMin) * i / (kSamples - 1);
+    s.x.push_back(f);
+    s.y.push_back(1e3 * amplitude * std::abs(bareResponse(primary, f)) / std::sqrt(2.0));
+  }
+  return s;
+}
 
 StudyPlots renderStudyPlots(const StudyPlan& plan, const StudyOutcome& outcome,
                             const std::string& dir, const std::string& stem) {

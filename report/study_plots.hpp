@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "plot.hpp"
+#include "scene.hpp"
 #include "study_plan.hpp"
 #include "study_runner.hpp"
 
@@ -15,6 +16,11 @@ struct StudyPlots {
   std::string curves;         // STEM.png: every curve
   std::string peakFrequency;  // STEM_peak_frequency.png (peak studies), else empty
 };
+
+// The closed-form r.m.s. (mm) of the bare primary system (eq. (1) without particles) under
+// base excitation of `amplitude` (m), over [fMin, fMax] Hz: a line that may run off the top.
+PlotSeries bareSeries(const PrimarySystem& primary, double amplitude, double fMin, double fMax,
+                      const std::string& label);
 
 // Draws them into DIR as STEM.png (and STEM_peak_frequency.png) with their scripts.
 StudyPlots renderStudyPlots(const StudyPlan& plan, const StudyOutcome& outcome,

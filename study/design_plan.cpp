@@ -4,10 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 #include "case_loader.hpp"
 #include "number_format.hpp"
+#include "output_analysis.hpp"
+#include "peak_search.hpp"
 #include "validator.hpp"
 
 namespace granudamp {
@@ -24,7 +27,8 @@ const std::set<std::string> kDesignKeys = {"cavity.length",        "cavity.heigh
                                            "particles.material"};
 const std::set<std::string> kDesignFileKeys = {
     "schema_version", "kind",        "title",     "base",   "set",   "frequency", "fidelity",
-    "steady_state",   "continuation", "variables", "constraints", "budget", "search"};
+    "steady_state",   "continuation", "variables", "constraints", "budget", "search",
+    "objective"};
 // Passed to the study of each design as they are.
 const char* const kStudyKeys[] = {"base", "set", "frequency", "fidelity", "steady_state",
                                   "continuation"};
@@ -106,9 +110,20 @@ void readAxis(const std::string& key, const json& entry, DesignPlan& plan, Probl
 // others as the one curve's settings.
 json evaluationStudy(const DesignPlan& plan, const std::vector<double>& x) {
   json study = plan.studyTemplate;
-  study["kind"] = "peak_over_frequency";
   study["title"] = plan.title;
   const json settings = designSettings(plan, x);
+  if (plan.objective == DesignObjective::BandRms) {
+    // A frequency response over the band's frequencies, the design as its one curve.
+    study["kind"] = "frequency_response";
+    json band = study.value("frequency", json::object());
+    if (band.is_object()) band.erase("tolerance");
+    band["key"] = "excitation.frequency";
+    study["x"] = band;
+    study.erase("frequency");
+    study["curves"] = json::array({{{"label", "design"}, {"set", settings}}});
+    return study;
+  }
+  study["kind"] = "peak_over_frequency";
   std::size_t xAxis = 0;
   while (plan.axes[xAxis].categorical) ++xAxis;
   const std::string& xKey = plan.axes[xAxis].key;
@@ -130,6 +145,44 @@ std::vector<double> readable(const DesignPlan& plan, std::vector<double> x) {
 
 StudyPlan evaluationPlan(const DesignPlan& plan, const std::vector<double>& x) {
   return resolveStudy(evaluationStudy(plan, x), plan.source, plan.directory, plan.studyOverrides);
+}
+
+// The points' intervals are two-sided at the study's confidence: their half-width in
+// standard errors.
+double intervalZ(const StudyPlan& study) {
+  return normalQuantile(0.5 + 0.5 * study.steadyState.confidence);
+}
+
+// A design's objective from its study: the peak found, or the band's r.m.s. (with the band's
+// largest point as its frequency); none when a point failed.
+std::optional<StudyPeak> objectiveOf(const DesignPlan& plan, const StudyPlan& study,
+                                     const StudyOutcome& run) {
+  if (!run.failures.empty()) return std::nullopt;
+  if (plan.objective == DesignObjective::Peak) {
+    if (run.peaks.empty() || !run.peaks.front().found) return std::nullopt;
+    return run.peaks.front();
+  }
+  const std::vector<const StudyPointRecord*> points = sortedPoints(run, 0, SweepDirection::Up);
+  if (points.size() < 2) return std::nullopt;
+  std::vector<double> frequencies;
+  std::vector<IntervalValue> rms;
+  StudyPeak band;
+  band.found = band.converged = band.bracketed = true;
+  const StudyPointRecord* largest = points.front();
+  for (const StudyPointRecord* r : points) {
+    frequencies.push_back(r->frequency);
+    rms.push_back({r->outcome.rmsDisplacement, r->outcome.rmsCiLow, r->outcome.rmsCiHigh});
+    band.converged = band.converged && r->outcome.converged;
+    band.multistable = band.multistable || r->outcome.multistable;
+    if (r->outcome.rmsDisplacement > largest->outcome.rmsDisplacement) largest = r;
+  }
+  const IntervalValue value = bandRms(frequencies, rms, intervalZ(study));
+  band.rms = value.value;
+  band.rmsCiLow = value.low;
+  band.rmsCiHigh = value.high;
+  band.frequency = band.frequencyLow = band.frequencyHigh = largest->frequency;
+  band.evaluations = static_cast<int>(points.size());
+  return band;
 }
 
 }  // namespace
@@ -164,6 +217,15 @@ DesignPlan loadDesign(const std::string& path, const std::vector<std::string>& o
     if (!kDesignFileKeys.count(k)) p.add("/" + k, "unknown key");
   }
   plan.title = document.value("title", fs::path(path).stem().string());
+  if (document.contains("objective")) {
+    const json& objective = document["objective"];
+    if (objective == "band_rms") {
+      plan.objective = DesignObjective::BandRms;
+    } else if (objective != "peak") {
+      p.add("/objective", "must be \"peak\" (the peak r.m.s. over the band) or \"band_rms\" (the r.m.s. over the band), got " +
+                              objective.dump());
+    }
+  }
   // --set: a design variable is fixed; anything else goes to each design's study.
   std::vector<std::string>& studyOverrides = plan.studyOverrides;
   json variables = document.value("variables", json::object());
@@ -222,14 +284,28 @@ DesignPlan loadDesign(const std::string& path, const std::vector<std::string>& o
   }
   const json budget = document.value("budget", json::object());
   for (const auto& [k, v] : budget.items()) {
-    if (k != "points") p.add("/budget/" + k, "unknown key; the budget is points");
+    if (k != "points" && k != "core_seconds") {
+      p.add("/budget/" + k, "unknown key; the budget is points and/or core_seconds");
+    }
   }
-  if (!budget.contains("points") || !budget["points"].is_number_integer() ||
-      budget["points"].get<long>() < 1) {
-    p.add("/budget/points", "must be an integer >= 1 (simulated points over the whole search), got " +
-                                budget.value("points", json()).dump());
-  } else {
-    plan.budgetPoints = budget["points"].get<int>();
+  if (!budget.contains("points") && !budget.contains("core_seconds")) {
+    p.add("/budget", "needs points (simulated points over the whole search) or core_seconds");
+  }
+  if (budget.contains("points")) {
+    if (!budget["points"].is_number_integer() || budget["points"].get<long>() < 1) {
+      p.add("/budget/points", "must be an integer >= 1 (simulated points over the whole search), got " +
+                                  budget["points"].dump());
+    } else {
+      plan.budgetPoints = budget["points"].get<int>();
+    }
+  }
+  if (budget.contains("core_seconds")) {
+    if (!positiveNumber(budget["core_seconds"])) {
+      p.add("/budget/core_seconds", "must be a number > 0 (the runs' wall times summed), got " +
+                                        budget["core_seconds"].dump());
+    } else {
+      plan.budgetCoreSeconds = budget["core_seconds"].get<double>();
+    }
   }
   const json search = document.value("search", json::object());
   for (const auto& [k, v] : search.items()) {
@@ -287,7 +363,12 @@ DesignOutcome runDesign(const DesignPlan& plan, const StudyOptions& options,
   // The budget is a cap: a design is run only when a design of the mean cost so far fits.
   const auto fits = [&] {
     const auto done = static_cast<int>(outcome.evaluations.size());
-    return done == 0 || outcome.points + (outcome.points + done - 1) / done <= plan.budgetPoints;
+    if (done == 0) return true;
+    const bool points = plan.budgetPoints == 0 ||
+                        outcome.points + (outcome.points + done - 1) / done <= plan.budgetPoints;
+    const bool time = plan.budgetCoreSeconds == 0.0 ||
+                      outcome.coreSeconds * (1.0 + 1.0 / done) <= plan.budgetCoreSeconds;
+    return points && time;
   };
   while (fits()) {
     const SearchStep step = proposeDesign(plan.axes, outcome.observations, plan.search, feasible);
@@ -296,7 +377,13 @@ DesignOutcome runDesign(const DesignPlan& plan, const StudyOptions& options,
       break;
     }
     const std::vector<double> x = readable(plan, step.x);
-    const StudyPlan study = evaluationPlan(plan, x);
+    StudyPlan study = evaluationPlan(plan, x);
+    // The peak of the nearest design evaluated is where this one's is expected: its coarse
+    // pass is a window there (typically 3 of the band's frequencies instead of all).
+    if (!outcome.evaluations.empty() && plan.objective == DesignObjective::Peak) {
+      study.frequency.start =
+          outcome.evaluations[nearestObservation(plan.axes, outcome.observations, x)].peak.frequency;
+    }
     StudyOptions these = options;
     // The test hook counts the runs of the whole search, not of each design's study.
     if (options.stopAfterRuns > 0) these.stopAfterRuns = std::max(1L, options.stopAfterRuns - outcome.ran);
@@ -308,18 +395,21 @@ DesignOutcome runDesign(const DesignPlan& plan, const StudyOptions& options,
     e.ran = run.ran;
     e.reused = run.reused;
     e.records = run.points;
+    for (const StudyPointRecord& r : run.points) e.coreSeconds += r.outcome.wallSeconds;
     outcome.points += e.points;
+    outcome.coreSeconds += e.coreSeconds;
     outcome.ran += run.ran;
     outcome.reused += run.reused;
-    if (run.peaks.empty() || !run.peaks.front().found) {
+    const std::optional<StudyPeak> objective = objectiveOf(plan, study, run);
+    if (!objective) {
       for (const std::string& f : run.failures) outcome.failures.push_back(f);
       if (run.failures.empty()) outcome.failures.push_back("design " + e.settings.dump() + ": no peak");
       break;
     }
-    e.peak = run.peaks.front();
+    e.peak = *objective;
     // The interval's half-width as a standard error; a deterministic point (no particles)
     // gets a floor so that the surrogate stays well posed.
-    const double sigma = std::max((e.peak.rmsCiHigh - e.peak.rmsCiLow) / (2.0 * 1.96),
+    const double sigma = std::max((e.peak.rmsCiHigh - e.peak.rmsCiLow) / (2.0 * intervalZ(study)),
                                   1e-4 * e.peak.rms);
     outcome.observations.push_back(Observation{e.x, e.peak.rms, sigma});
     outcome.evaluations.push_back(std::move(e));

@@ -12,6 +12,10 @@
 
 namespace granudamp {
 
+// What a design minimizes over the band: the peak r.m.s. (found by the peak search), or the
+// r.m.s. over the whole band (bandRms of the band's points, no search).
+enum class DesignObjective { Peak, BandRms };
+
 struct DesignPlan {
   std::string source;  // the design file (for messages)
   std::string title;
@@ -20,12 +24,16 @@ struct DesignPlan {
   nlohmann::json studyTemplate;
   std::string directory;  // the design file's folder (a relative base is relative to it)
   std::vector<std::string> studyOverrides;  // --set of study and case keys, for every design
+  DesignObjective objective = DesignObjective::Peak;
   std::vector<DesignAxis> axes;
   std::vector<std::vector<std::string>> labels;  // a categorical axis's level names, by axis
   nlohmann::json fixed;    // design variables fixed by --set: key -> value
-  // Simulated points, cached or not, over all evaluations: a design runs only when one of the
-  // mean cost so far fits in what is left (the first always runs).
+  // The budget over all evaluations, in simulated points and in core-seconds (each run's
+  // wall time on its one core), cached or not; 0: no limit of that kind, at least one is set.
+  // A design runs only when one of the mean cost so far fits in what is left of both (the
+  // first always runs).
   int budgetPoints = 0;
+  double budgetCoreSeconds = 0.0;
   SearchSettings search;
   nlohmann::json resolved;  // the design file with defaults filled in
   nlohmann::json baseCase;  // the first design's base case, resolved (the primary system)
@@ -43,8 +51,9 @@ nlohmann::json designSettings(const DesignPlan& plan, const std::vector<double>&
 struct DesignEvaluation {
   std::vector<double> x;
   nlohmann::json settings;  // designSettings(plan, x)
-  StudyPeak peak;
+  StudyPeak peak;  // the objective: the peak, or the band's r.m.s. at its largest point
   int points = 0, ran = 0, reused = 0;  // its points; the runs (starts) simulated and reused
+  double coreSeconds = 0.0;  // its runs' wall times when they were simulated (cached or not)
   std::vector<StudyPointRecord> records;  // the peak search's points (the response around it)
 };
 
@@ -54,6 +63,7 @@ struct DesignOutcome {
   BestDesign best;
   bool converged = false;  // stopped on the expected improvement, not the budget
   int points = 0, ran = 0, reused = 0;
+  double coreSeconds = 0.0;
   std::vector<std::string> failures;
   double wallSeconds = 0.0;
 };

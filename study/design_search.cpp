@@ -70,7 +70,7 @@ Surrogate::Surrogate(std::vector<DesignAxis> axes, std::vector<Observation> data
   // their noise of each other say little about how far the objective may range).
   scale_ = std::max(spread, noise);
   if (!(scale_ > 0.0)) scale_ = 1.0;
-  for (const Observation& o : data_) inputs_.push_back(scaled(o.x));
+  for (const Observation& o : data_) inputs_.push_back(unitCoordinates(axes_, o.x));
   // Coordinate search for the hyperparameters: each length scale, then the signal
   // variance, over a grid, twice round; ties keep the earlier (shorter) value.
   const double grid[] = {0.05, 0.1, 0.2, 0.3, 0.5, 0.8, 1.5};
@@ -103,10 +103,11 @@ Surrogate::Surrogate(std::vector<DesignAxis> axes, std::vector<Observation> data
   logLikelihood_ = fit();
 }
 
-std::vector<double> Surrogate::scaled(const std::vector<double>& x) const {
-  std::vector<double> u(axes_.size());
-  for (std::size_t a = 0; a < axes_.size(); ++a) {
-    const DesignAxis& axis = axes_[a];
+std::vector<double> unitCoordinates(const std::vector<DesignAxis>& axes,
+                                    const std::vector<double>& x) {
+  std::vector<double> u(axes.size());
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    const DesignAxis& axis = axes[a];
     if (axis.categorical) {
       u[a] = x[a];  // compared for equality only
       continue;
@@ -119,6 +120,27 @@ std::vector<double> Surrogate::scaled(const std::vector<double>& x) const {
     u[a] = high > low ? (x[a] - low) / (high - low) : 0.0;
   }
   return u;
+}
+
+std::size_t nearestObservation(const std::vector<DesignAxis>& axes,
+                               const std::vector<Observation>& evaluations,
+                               const std::vector<double>& x) {
+  const std::vector<double> u = unitCoordinates(axes, x);
+  std::size_t nearest = 0;
+  double nearestDistance = INFINITY;
+  for (std::size_t i = 0; i < evaluations.size(); ++i) {
+    const std::vector<double> v = unitCoordinates(axes, evaluations[i].x);
+    double d2 = 0.0;
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const double d = axes[a].categorical ? (u[a] == v[a] ? 0.0 : 1.0) : u[a] - v[a];
+      d2 += d * d;
+    }
+    if (d2 < nearestDistance) {
+      nearestDistance = d2;
+      nearest = i;
+    }
+  }
+  return nearest;
 }
 
 double Surrogate::kernel(const std::vector<double>& a, const std::vector<double>& b) const {
@@ -150,7 +172,7 @@ double Surrogate::fit() {
 }
 
 Prediction Surrogate::predict(const std::vector<double>& x) const {
-  const std::vector<double> u = scaled(x);
+  const std::vector<double> u = unitCoordinates(axes_, x);
   const auto n = static_cast<Eigen::Index>(data_.size());
   Eigen::VectorXd cross(n);
   for (Eigen::Index i = 0; i < n; ++i) cross[i] = kernel(u, inputs_[i]);

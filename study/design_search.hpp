@@ -32,6 +32,16 @@ struct Observation {
   double sigma = 0.0;
 };
 
+// x on [0, 1] an axis (a discrete one between its smallest and largest level; a categorical
+// one keeps its level index, compared for equality only).
+std::vector<double> unitCoordinates(const std::vector<DesignAxis>& axes,
+                                    const std::vector<double>& x);
+// The evaluation nearest x in those coordinates (a categorical axis: distance 0 or 1); the
+// first of equals. `evaluations` must not be empty.
+std::size_t nearestObservation(const std::vector<DesignAxis>& axes,
+                               const std::vector<Observation>& evaluations,
+                               const std::vector<double>& x);
+
 struct Prediction {
   double mean = 0.0, sd = 0.0;
 };
@@ -49,7 +59,6 @@ class Surrogate {
   double logMarginalLikelihood() const { return logLikelihood_; }
 
  private:
-  std::vector<double> scaled(const std::vector<double>& x) const;
   double kernel(const std::vector<double>& a, const std::vector<double>& b) const;
   // Factorizes the covariance for the current hyperparameters; the log marginal likelihood.
   double fit();

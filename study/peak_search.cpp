@@ -44,20 +44,50 @@ int refinementEvaluations(double width, double tolerance) {
 }
 
 PeakSearchResult findPeak(std::span<const double> coarse, double tolerance,
-                          const std::function<IntervalValue(double)>& response) {
+                          const std::function<IntervalValue(double)>& response, double start) {
   PeakSearchResult result;
   if (coarse.empty()) return result;
   std::vector<Evaluated> points;  // coarse ones sorted by frequency, then refinements
-  for (const double f : coarse) points.push_back({f, response(f)});
-  result.evaluations = static_cast<int>(coarse.size());
-  std::sort(points.begin(), points.end(),
-            [](const Evaluated& a, const Evaluated& b) { return a.frequency < b.frequency; });
-  std::size_t best = static_cast<std::size_t>(
-      std::max_element(points.begin(), points.end(),
-                       [](const Evaluated& a, const Evaluated& b) {
-                         return a.estimate.value < b.estimate.value;
-                       }) -
-      points.begin());
+  const auto byFrequency = [](const Evaluated& a, const Evaluated& b) {
+    return a.frequency < b.frequency;
+  };
+  const auto largest = [&points] {
+    return static_cast<std::size_t>(
+        std::max_element(points.begin(), points.end(),
+                         [](const Evaluated& a, const Evaluated& b) {
+                           return a.estimate.value < b.estimate.value;
+                         }) -
+        points.begin());
+  };
+  if (std::isnan(start) || coarse.size() < 3) {
+    for (const double f : coarse) points.push_back({f, response(f)});
+    std::sort(points.begin(), points.end(), byFrequency);
+  } else {
+    // Spaced half the coarse pass's mean step, so the bracket it leaves is half as wide.
+    const auto [lowest, highest] = std::minmax_element(coarse.begin(), coarse.end());
+    const double rangeLow = *lowest, rangeHigh = *highest;
+    const double spacing = 0.5 * (rangeHigh - rangeLow) / static_cast<double>(coarse.size() - 1);
+    const double centre = std::clamp(start, rangeLow + spacing, rangeHigh - spacing);
+    for (const double f : {centre - spacing, centre, centre + spacing}) {
+      points.push_back({f, response(f)});
+    }
+    // points is in increasing frequency; a maximum at its edge is at the range's end.
+    for (;;) {
+      const std::size_t at = largest();
+      if (at == 0 && points.front().frequency > rangeLow) {
+        const double f = std::max(points.front().frequency - spacing, rangeLow);
+        points.insert(points.begin(), Evaluated{f, response(f)});
+      } else if (at + 1 == points.size() && points.back().frequency < rangeHigh) {
+        const double f = std::min(points.back().frequency + spacing, rangeHigh);
+        points.push_back(Evaluated{f, response(f)});
+      } else {
+        break;
+      }
+    }
+  }
+  result.coarseEvaluations = static_cast<int>(points.size());
+  result.evaluations = static_cast<int>(points.size());
+  std::size_t best = largest();
   result.bracketLow = points[best == 0 ? 0 : best - 1].frequency;
   result.bracketHigh = points[std::min(best + 1, points.size() - 1)].frequency;
   result.bracketed = best != 0 && best + 1 != points.size();
@@ -86,6 +116,28 @@ PeakSearchResult findPeak(std::span<const double> coarse, double tolerance,
   result.value = points[best].estimate.value;
   widenToCandidates(points, best, result);
   return result;
+}
+
+IntervalValue bandRms(std::span<const double> frequencies, std::span<const IntervalValue> rms,
+                      double z) {
+  // B^2 = sum w_i y_i^2 / W; dB/dy_i = w_i y_i / (W B).
+  double weightSum = 0.0, meanSquare = 0.0, variance = 0.0;
+  std::vector<double> weights(frequencies.size(), 0.0);
+  for (std::size_t i = 0; i + 1 < frequencies.size(); ++i) {
+    const double half = 0.5 * (frequencies[i + 1] - frequencies[i]);
+    weights[i] += half;
+    weights[i + 1] += half;
+    weightSum += 2.0 * half;
+  }
+  for (std::size_t i = 0; i < rms.size(); ++i) meanSquare += weights[i] * rms[i].value * rms[i].value;
+  const double band = std::sqrt(meanSquare / weightSum);
+  for (std::size_t i = 0; i < rms.size(); ++i) {
+    const double sigma = (rms[i].high - rms[i].low) / (2.0 * z);
+    const double slope = weights[i] * rms[i].value / (weightSum * band);
+    variance += slope * slope * sigma * sigma;
+  }
+  const double halfWidth = z * std::sqrt(variance);
+  return {band, band - halfWidth, band + halfWidth};
 }
 
 }  // namespace granudamp

@@ -4,6 +4,7 @@
 // always a simulated point. Each value comes with its confidence interval, and a noisy
 // maximum is not a maximum: every point whose interval reaches the best one's may be the
 // peak, and the peak's frequency and value intervals hold them all.
+#include <cmath>
 #include <functional>
 #include <span>
 
@@ -31,16 +32,31 @@ struct PeakSearchResult {
   // limit where the peak is known to be.
   bool widened = false;
   int evaluations = 0;
+  int coarseEvaluations = 0;  // of them, the coarse pass's (or the window's), the first ones
 };
 
 // Evaluates `response` at each coarse frequency in the order given (a sweep up or down),
 // then, when the maximum is inside, narrows the bracket [f(i-1), f(i+1)] by golden sections
 // until it is at most `tolerance` wide. The search follows the estimates (its best guess);
 // the intervals decide what is reported.
+//
+// With a finite `start` (Hz, where the peak is expected: a neighbouring design's peak), the
+// coarse pass is a window instead: `start` and a point either side, spaced half the coarse
+// pass's mean step (kept inside the range), widened a spacing at a time while the window's
+// largest value is at an edge that is not the range's end. It brackets the maximum in half
+// the width the whole pass would, unless the response has a second, larger maximum outside.
 PeakSearchResult findPeak(std::span<const double> coarse, double tolerance,
-                          const std::function<IntervalValue(double)>& response);
+                          const std::function<IntervalValue(double)>& response,
+                          double start = NAN);
 
 // Evaluations the refinement needs from a bracket of `width` (for progress estimates).
 int refinementEvaluations(double width, double tolerance);
+
+// The r.m.s. over a band from its points (increasing frequency, at least two): the square
+// root of the mean square over the band by the trapezoid rule, as if the excitation frequency
+// were spread evenly over it. Its interval from the points' own, taken as independent
+// normal errors (half-width / z each) propagated to first order, at the same z.
+IntervalValue bandRms(std::span<const double> frequencies, std::span<const IntervalValue> rms,
+                      double z);
 
 }  // namespace granudamp

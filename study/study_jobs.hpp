@@ -69,7 +69,9 @@ class DirectoryStore final : public PointStore {
 class StudyExecution {
  public:
   // stopAfterRuns > 0: the test hook, ending the process abruptly after that many runs here.
-  StudyExecution(const StudyPlan& plan, PointStore& store, long stopAfterRuns);
+  // startThreads: threads a peak search runs its starts on.
+  StudyExecution(const StudyPlan& plan, PointStore& store, long stopAfterRuns,
+                 int startThreads = 1);
   JobResult runJob(const Job& job);
 
  private:
@@ -84,6 +86,7 @@ class StudyExecution {
   const StudyPlan& plan_;
   PointStore& store_;
   long stopAfterRuns_;
+  int startThreads_;
   std::atomic<long> ranHere_{0};
 };
 

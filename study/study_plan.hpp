@@ -2,6 +2,7 @@
 // Study files (JSON) into a plan: the base case, the curves, the x values and, for a peak
 // study, the frequency search; every problem reported at once, like case files, and every
 // point's case resolved before anything runs.
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -25,6 +26,9 @@ struct StudyCurve {
 struct FrequencySearch {
   std::vector<double> coarse;  // Hz, the first pass, in increasing order
   double tolerance = 0.05;     // Hz, refinement stops when the bracket is this narrow
+  // Hz, where the peak is expected (a design search sets it from a neighbouring design): the
+  // coarse pass is a window around it (findPeak). NaN: the whole coarse pass.
+  double start = NAN;
 };
 
 struct StudyPlan {

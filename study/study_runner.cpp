@@ -102,8 +102,9 @@ void DirectoryStore::done(const std::string& key, const PointOutcome& outcome,
   progress_.pointDone(description, reused);
 }
 
-StudyExecution::StudyExecution(const StudyPlan& plan, PointStore& store, long stopAfterRuns)
-    : plan_(plan), store_(store), stopAfterRuns_(stopAfterRuns) {}
+StudyExecution::StudyExecution(const StudyPlan& plan, PointStore& store, long stopAfterRuns,
+                               int startThreads)
+    : plan_(plan), store_(store), stopAfterRuns_(stopAfterRuns), startThreads_(startThreads) {}
 
 JobResult StudyExecution::runJob(const Job& job) {
   const auto begin = std::chrono::steady_clock::now();
@@ -143,39 +144,52 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
   std::vector<std::vector<std::pair<double, ChainLink>>> evaluated(plan_.steadyState.starts);
   std::vector<std::pair<double, PointOutcome>> pooled;  // frequency, its starts pooled
   bool failed = false;
+  std::vector<int> evaluationOf;  // of each record: which call of the search made it
+  int calls = 0;
   const auto response = [&](double f) {
     if (failed) return IntervalValue{};  // the search is already void; run nothing more
-    const std::string role = pooled.size() < coarse.size() ? "coarse" : "refine";
-    std::vector<PointOutcome> starts;
-    for (int j = 0; j < plan_.steadyState.starts && !failed; ++j) {
-      StudyPointRecord r;
+    const int call = calls++;
+    // The starts are independent chains: they run side by side on the threads this job has
+    // to itself, and are taken in order after (the same records whatever the thread count).
+    std::vector<StudyPointRecord> runs(static_cast<std::size_t>(plan_.steadyState.starts));
+    std::vector<char> ran(runs.size(), 0);
+    parallelFor(static_cast<int>(runs.size()), startThreads_, [&](int j) {
+      StudyPointRecord& r = runs[static_cast<std::size_t>(j)];
       r.curve = job.curve;
       r.direction = job.direction;
-      r.role = role;
       r.x = job.xs.front();
       r.frequency = f;
       r.start = j;
       // Continue from the nearest frequency this start has done (the previous one).
+      std::vector<std::pair<double, ChainLink>>& chain = evaluated[static_cast<std::size_t>(j)];
       ChainLink from;
-      if (plan_.continuation && !evaluated[j].empty()) {
-        from = std::min_element(evaluated[j].begin(), evaluated[j].end(),
-                                [f](const auto& a, const auto& b) {
-                                  return std::abs(a.first - f) < std::abs(b.first - f);
-                                })->second;
+      if (plan_.continuation && !chain.empty()) {
+        from = std::min_element(chain.begin(), chain.end(), [f](const auto& a, const auto& b) {
+                 return std::abs(a.first - f) < std::abs(b.first - f);
+               })->second;
       }
       std::optional<ChainLink> end = evaluate(r, from);
-      if (!end) break;
-      failed = r.outcome.failed();
-      evaluated[j].emplace_back(f, std::move(*end));
-      starts.push_back(r.outcome);
-      records.push_back(std::move(r));
+      if (!end) return;  // a deterministic scene runs one start
+      chain.emplace_back(f, std::move(*end));
+      ran[static_cast<std::size_t>(j)] = 1;
+    });
+    std::vector<PointOutcome> starts;
+    for (std::size_t j = 0; j < runs.size() && ran[j]; ++j) {
+      failed = failed || runs[j].outcome.failed();
+      starts.push_back(runs[j].outcome);
+      records.push_back(std::move(runs[j]));
+      evaluationOf.push_back(call);
     }
     if (failed) return IntervalValue{};
     pooled.emplace_back(f, pooledOutcome(starts, plan_.steadyState.confidence));
     const PointOutcome& o = pooled.back().second;
     return IntervalValue{o.rmsDisplacement, o.rmsCiLow, o.rmsCiHigh};
   };
-  const PeakSearchResult found = findPeak(coarse, plan_.frequency.tolerance, response);
+  const PeakSearchResult found =
+      findPeak(coarse, plan_.frequency.tolerance, response, plan_.frequency.start);
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    records[k].role = evaluationOf[k] < found.coarseEvaluations ? "coarse" : "refine";
+  }
   StudyPeak& peak = result.peaks.emplace_back();
   peak.curve = job.curve;
   peak.direction = job.direction;
@@ -419,7 +433,11 @@ StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options) {
   const std::vector<Job> jobs = planJobs(plan);
   Progress progress(expectedRuns(plan), options.progressBar);
   DirectoryStore store(options.outDir, progress);
-  StudyExecution execution(plan, store, options.stopAfterRuns);
+  // Threads the jobs leave idle (a design's one peak search) go to each search's starts.
+  const int startThreads = plan.kind == StudyKind::PeakOverFrequency
+                               ? std::max(1, options.jobs / std::max(1, static_cast<int>(jobs.size())))
+                               : 1;
+  StudyExecution execution(plan, store, options.stopAfterRuns, startThreads);
   const std::vector<int> order = jobOrder(jobs);
   std::vector<JobResult> results(jobs.size());
   try {

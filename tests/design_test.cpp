@@ -28,6 +28,10 @@ std::string smallDesign(const std::string& extra = "") {
 // design.json without what depends on the machine's speed.
 json comparableDesign(json d) {
   d.erase("wall_seconds");
+  d.erase("core_seconds");
+  d["budget"].erase("core_seconds_used");
+  for (json& e : d["evaluations"]) e.erase("core_seconds");
+  d["best"].erase("core_seconds");
   return d;
 }
 
@@ -97,6 +101,44 @@ TEST_F(Cli, SetOnADesignVariableFixesIt) {
   for (const json& e : d["evaluations"]) EXPECT_EQ(e["particles.radius"], 0.0035);
 }
 
+// A time budget: the first design always runs; the next only when one of the mean cost so
+// far fits, which none does in a millisecond. The time is the runs' own, summed.
+TEST_F(Cli, CoreSecondsBudgetStopsTheSearchWhenTheNextDesignWouldNotFit) {
+  const std::string design = write("design.json", smallDesign(R"(, "budget": { "core_seconds": 0.001 })"));
+  const Outcome o = granudamp("design " + design + " --out " + (dir_ / "timed").string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const json d = readJson(dir_ / "timed" / "design.json");
+  ASSERT_EQ(d["evaluations"].size(), 1u);
+  EXPECT_EQ(d["stopped"], "budget spent");
+  EXPECT_TRUE(d["budget"]["points"].is_null());
+  EXPECT_EQ(d["budget"]["core_seconds"], 0.001);
+  const double used = d["budget"]["core_seconds_used"].get<double>();
+  EXPECT_GT(used, 0.0);
+  EXPECT_EQ(used, d["evaluations"][0]["core_seconds"].get<double>());
+  EXPECT_EQ(used, d["core_seconds"].get<double>());
+  // Each run is timed: a point of this bed takes a measurable time, and at most the search's.
+  EXPECT_LE(used, 2.0 * d["wall_seconds"].get<double>());
+}
+
+// The r.m.s. over the band: each design is the band's three points (no peak search), its
+// frequency the largest point's, and no equivalent damping (a peak's measure).
+TEST_F(Cli, BandRmsObjectiveRunsTheBandsPointsOnly) {
+  const std::string design = write("design.json", smallDesign(R"(, "objective": "band_rms")"));
+  const Outcome o = granudamp("design " + design + " --set budget.points=9 --out " + (dir_ / "band").string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const json d = readJson(dir_ / "band" / "design.json");
+  EXPECT_EQ(d["objective"], "band_rms");
+  ASSERT_EQ(d["evaluations"].size(), 3u);
+  for (const json& e : d["evaluations"]) {
+    EXPECT_EQ(e["points"], 3);
+    EXPECT_LT(e["objective_ci_low"].get<double>(), e["objective"].get<double>());
+    const double f = e["peak_frequency"].get<double>();
+    EXPECT_TRUE(f == 11.0 || f == 11.5 || f == 12.0) << f;
+  }
+  EXPECT_FALSE(d["best"].contains("equivalent_damping_ratio"));
+  EXPECT_NE(slurp(dir_ / "band" / "index.html").find("r.m.s. over the band"), std::string::npos);
+}
+
 TEST_F(Cli, KilledDesignResumesAndEndsAsAnUninterruptedOne) {
   const std::string design = write("design.json", smallDesign());
   const std::string out = (dir_ / "resumed").string();
@@ -136,6 +178,9 @@ TEST_F(Cli, BadDesignFilesAreRefusedWithNothingWritten) {
       {"not a design variable", R"(, "variables": { "primary.mass": { "from": 0.1, "to": 0.2 } })",
        "/variables/primary.mass: not a design variable"},
       {"budget of 0", R"(, "budget": { "points": 0 })", "/budget/points: must be an integer >= 1"},
+      {"no budget", R"(, "budget": {})", "/budget: needs points"},
+      {"unknown objective", R"(, "objective": "mean")", "/objective: must be \"peak\""},
+      {"negative time", R"(, "budget": { "core_seconds": -5 })", "/budget/core_seconds: must be a number > 0"},
       {"constraint nobody meets",
        R"(, "variables": { "particles.mass_ratio": { "from": 0.1, "to": 0.2 } }, "constraints": { "max_mass_ratio": 0.05 })",
        "/constraints/max_mass_ratio: below the smallest particles.mass_ratio"},

@@ -365,6 +365,74 @@ TEST(PeakSearch, SweepOrderDoesNotChangeThePeak) {
   EXPECT_EQ(a.value, b.value);
 }
 
+// A window around a good guess, spaced half the coarse step, finds the true maximum with
+// 4 fewer coarse points and a bracket half as wide to refine.
+TEST(PeakSearch, WindowAroundTheExpectedPeakFindsItWithFewerPoints) {
+  const double fPeak = kNatural * std::sqrt(1.0 - 2.0 * kZeta * kZeta);
+  const double peak = 1.0 / (2.0 * kZeta * std::sqrt(1.0 - kZeta * kZeta));
+  const std::vector<double> coarse = {9.5, 10.0, 10.5, 11.0, 11.5, 12.0, 12.5};
+  const PeakSearchResult whole = findPeak(coarse, 0.01, measured(0.0));
+  std::vector<double> asked;
+  const PeakSearchResult window = findPeak(coarse, 0.01, [&asked](double f) {
+    asked.push_back(f);
+    return measured(0.0)(f);
+  }, 11.1);
+  EXPECT_EQ(std::vector<double>(asked.begin(), asked.begin() + 3),
+            (std::vector<double>{10.85, 11.1, 11.35}));
+  EXPECT_TRUE(window.bracketed);
+  EXPECT_EQ(window.coarseEvaluations, 3);
+  EXPECT_EQ(window.evaluations, static_cast<int>(asked.size()));
+  EXPECT_LE(window.bracketHigh - window.bracketLow, 0.01);
+  EXPECT_NEAR(window.frequency / fPeak, 1.0, 0.01);
+  EXPECT_NEAR(window.value / peak, 1.0, 0.001);
+  EXPECT_EQ(whole.coarseEvaluations, 7);
+  EXPECT_LE(window.evaluations, whole.evaluations - 5);
+}
+
+// A wrong guess costs a point a spacing: the window widens towards the larger values until
+// its maximum is inside; at the range's end it stops, unbracketed like the whole pass.
+TEST(PeakSearch, WindowAroundAWrongGuessWidensUntilThePeakIsInside) {
+  const double fPeak = kNatural * std::sqrt(1.0 - 2.0 * kZeta * kZeta);
+  const std::vector<double> coarse = {9.5, 10.0, 10.5, 11.0, 11.5, 12.0, 12.5};
+  std::vector<double> asked;
+  const PeakSearchResult window = findPeak(coarse, 0.01, [&asked](double f) {
+    asked.push_back(f);
+    return measured(0.0)(f);
+  }, 12.4);  // kept a spacing inside the range: 12.25
+  // 11.0 lies 0.1255 Hz below the peak, 11.25 0.1245 above, but the low side falls slower.
+  ASSERT_GE(asked.size(), 8u);
+  EXPECT_EQ(std::vector<double>(asked.begin(), asked.begin() + 8),
+            (std::vector<double>{12.0, 12.25, 12.5, 11.75, 11.5, 11.25, 11.0, 10.75}));
+  EXPECT_EQ(window.coarseEvaluations, 8);
+  EXPECT_TRUE(window.bracketed);
+  EXPECT_NEAR(window.frequency / fPeak, 1.0, 0.01);
+  const std::vector<double> low = {8.0, 8.5, 9.0, 9.5};
+  const PeakSearchResult end = findPeak(low, 0.02, measured(0.0), 8.0);
+  EXPECT_FALSE(end.bracketed);
+  EXPECT_EQ(end.frequency, 9.5);
+  EXPECT_EQ(end.evaluations, 7);  // 8.0 to 9.5 by 0.25
+}
+
+// Two points a hertz apart, 3 and 4 (+-0.1 at z): the trapezoid's mean square is 12.5, and
+// the interval sqrt((0.5 3 0.1)^2 + (0.5 4 0.1)^2) / sqrt(12.5) = 0.25 / 3.5355 either side.
+TEST(BandRms, IsTheRootOfTheTrapezoidMeanSquareWithThePointsErrorsPropagated) {
+  const std::vector<double> f = {11.0, 12.0};
+  const std::vector<IntervalValue> rms = {{3.0, 2.9, 3.1}, {4.0, 3.9, 4.1}};
+  const IntervalValue band = bandRms(f, rms, 1.0);
+  EXPECT_NEAR(band.value, std::sqrt(12.5), 1e-12);
+  EXPECT_NEAR(band.high - band.value, 0.25 / std::sqrt(12.5), 1e-12);
+  EXPECT_NEAR(band.value - band.low, 0.25 / std::sqrt(12.5), 1e-12);
+  // The points' intervals and the band's are at the same confidence: z cancels.
+  EXPECT_NEAR(bandRms(f, rms, 1.96).high - band.value, 0.25 / std::sqrt(12.5), 1e-12);
+  // Uneven spacing weighs each point by half its two gaps: 1 at 10 Hz, 2 at 11, 1 at 13:
+  // (0.5 1 + 1.5 4 + 1 1) / 3 = 2.5.
+  const std::vector<double> uneven = {10.0, 11.0, 13.0};
+  const std::vector<IntervalValue> levels = {{1.0, 1.0, 1.0}, {2.0, 2.0, 2.0}, {1.0, 1.0, 1.0}};
+  const IntervalValue b = bandRms(uneven, levels, 1.96);
+  EXPECT_NEAR(b.value, std::sqrt(2.5), 1e-12);
+  EXPECT_EQ(b.low, b.value);  // exact points: no interval
+}
+
 TEST(PeakSearch, MaximumAtTheEndOfTheRangeIsReportedUnbracketed) {
   const std::vector<double> coarse = {8.0, 8.5, 9.0, 9.5};
   const PeakSearchResult r = findPeak(coarse, 0.02, measured(0.0));
