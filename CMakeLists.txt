@@ -48,6 +48,31 @@ else()
   message(STATUS "granudamp: no MPI; studies run on threads (GRANUDAMP_MPI=${GRANUDAMP_MPI})")
 endif()
 
+# The Python module (python/): AUTO builds it when pybind11 and Python's headers are there.
+# Its static libraries must then be position-independent; -fno-semantic-interposition keeps
+# the code the compiler makes for them as fast as without (no call is interposable).
+set(GRANUDAMP_PYTHON AUTO CACHE STRING "Build the Python module: AUTO, ON or OFF")
+set_property(CACHE GRANUDAMP_PYTHON PROPERTY STRINGS AUTO ON OFF)
+if(NOT GRANUDAMP_PYTHON STREQUAL "OFF")
+  # Debian's interpreter, the one its numpy and pytest packages are for (not another on PATH).
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  if(GRANUDAMP_PYTHON STREQUAL "ON")
+    find_package(pybind11 CONFIG REQUIRED)
+  else()
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+endif()
+if(pybind11_FOUND)
+  message(STATUS "granudamp: the Python module (Python ${Python_VERSION}, pybind11 ${pybind11_VERSION})")
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+else()
+  message(STATUS "granudamp: no Python module (GRANUDAMP_PYTHON=${GRANUDAMP_PYTHON}; needs pybind11-dev, python3-dev)")
+endif()
+
 # Data flow, one way: engine <- loader <- study <- report <- app, and loader <- render <- app.
 add_subdirectory(engine)
 add_subdirectory(loader)
@@ -55,6 +80,9 @@ add_subdirectory(study)
 add_subdirectory(report)
 add_subdirectory(render)
 add_subdirectory(app)
+if(pybind11_FOUND)
+  add_subdirectory(python)
+endif()
 
 if(GRANUDAMP_BUILD_TESTS)
   enable_testing()

@@ -35,21 +35,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Creates DIR if needed and proves it writable, before any work starts.
-void prepareOutputDirectory(const std::string& dir) {
-  std::error_code error;
-  fs::create_directories(dir, error);
-  if (error || !fs::is_directory(dir)) {
-    throw BadInput("--out " + dir + ": cannot create the directory" +
-                   (error ? ": " + error.message() : ""));
-  }
-  const fs::path probe = fs::path(dir) / ".granudamp-write-test";
-  std::ofstream(probe).put('x');
-  const bool writable = fs::exists(probe);
-  fs::remove(probe, error);
-  if (!writable) throw BadInput("--out " + dir + ": the directory is not writable");
-}
-
 void printRenderSummary(const RenderSummary& s, const std::string& dir) {
   std::printf("rendered %d frames into %s: %.1f frames/s end to end (%.1f ms draw, %.1f ms "
               "encode per frame, overlapped)%s%s\n",
@@ -58,38 +43,21 @@ void printRenderSummary(const RenderSummary& s, const std::string& dir) {
               s.contactSheet.c_str());
 }
 
-// A loaded case into outDir (already prepared): result.json, and the trajectory and frames
-// when the case asks for them.
 int executeRun(const LoadedCase& loaded, const std::string& outDir) {
   const Scene& scene = loaded.scene;
   std::cerr << "granudamp run: " << loaded.derived.particleCount << " particles, step "
             << scene.time.step << " s, settle " << scene.time.settle << " s + excite "
             << scene.time.duration << " s\n";
-  RunResult result;
-  if (loaded.output.trajectory) {
-    TrajectoryWriter writer(outDir, scene);
-    const FrameRecorder recorder{
-        frameSteps(scene, loaded.output.frameInterval, loaded.output.span),
-        [&writer](const World& world) { writer.append(world); }};
-    result = runSimulation(scene, &recorder);
-    writer.finish();
-  } else {
-    result = runSimulation(scene);
-  }
-  const std::string path = (fs::path(outDir) / "result.json").string();
-  writeFileAtomically(path, runResultToJson(result, loaded).dump(2) + "\n");
+  const RunRecord run = runCaseInto(loaded, outDir);
+  const RunResult& result = run.result;
   std::printf("rms_displacement %.6g m, max %.6g m, power_input %.4g W\n",
               result.rmsDisplacement, result.maxDisplacement, result.powerInput);
   std::printf("energy_balance_error %.2e, max_overlap_ratio %.4f, particles_outside %d\n",
               result.balance.relativeError, result.maxOverlapRatio, result.particlesOutside);
   std::printf("%ld steps in %.2f s, %.3g particle-steps/s; wrote %s\n",
               result.settleSteps + result.excitedSteps, result.wallSeconds,
-              result.particleStepsPerSecond, path.c_str());
-  if (loaded.output.render) {
-    const std::string frames = (fs::path(outDir) / "frames").string();
-    const RenderSummary summary = renderTrajectory(outDir, frames, loaded.output.rendering);
-    printRenderSummary(summary, frames);
-  }
+              result.particleStepsPerSecond, run.resultPath.c_str());
+  if (run.render) printRenderSummary(*run.render, (fs::path(outDir) / "frames").string());
   return 0;
 }
 
@@ -105,6 +73,8 @@ StudyOptions studyOptions(const Ranks& ranks, const std::string& outDir, int job
   }
   return options;
 }
+
+}  // namespace
 
 // A loaded study into outDir (already prepared): points, plots, report.json, points.csv.
 // With options.ranks, this is rank 0 of an MPI job whose other ranks run runStudyWorker.
@@ -157,12 +127,53 @@ int executeStudy(const StudyPlan& plan, const std::string& stem, const StudyOpti
   return outcome.failures.empty() && plotProblem.empty() ? 0 : kExitFailure;
 }
 
+namespace {
+
 std::string casesDirectory() {
   const char* custom = std::getenv("GRANUDAMP_CASES");
   return custom ? custom : GRANUDAMP_CASES_DIR;
 }
 
 }  // namespace
+
+// Creates DIR if needed and proves it writable, before any work starts.
+void prepareOutputDirectory(const std::string& dir) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error || !fs::is_directory(dir)) {
+    throw BadInput("--out " + dir + ": cannot create the directory" +
+                   (error ? ": " + error.message() : ""));
+  }
+  const fs::path probe = fs::path(dir) / ".granudamp-write-test";
+  std::ofstream(probe).put('x');
+  const bool writable = fs::exists(probe);
+  fs::remove(probe, error);
+  if (!writable) throw BadInput("--out " + dir + ": the directory is not writable");
+}
+
+RunRecord runCaseInto(const LoadedCase& loaded, const std::string& outDir) {
+  const Scene& scene = loaded.scene;
+  RunRecord run;
+  if (loaded.output.trajectory && !outDir.empty()) {
+    TrajectoryWriter writer(outDir, scene);
+    const FrameRecorder recorder{
+        frameSteps(scene, loaded.output.frameInterval, loaded.output.span),
+        [&writer](const World& world) { writer.append(world); }};
+    run.result = runSimulation(scene, &recorder);
+    writer.finish();
+  } else {
+    run.result = runSimulation(scene);
+  }
+  run.json = runResultToJson(run.result, loaded);
+  if (outDir.empty()) return run;
+  run.resultPath = (fs::path(outDir) / "result.json").string();
+  writeFileAtomically(run.resultPath, run.json.dump(2) + "\n");
+  if (loaded.output.render) {
+    run.render = renderTrajectory(outDir, (fs::path(outDir) / "frames").string(),
+                                  loaded.output.rendering);
+  }
+  return run;
+}
 
 // From this many particles a run uses every core by default: below it, a step is too short
 // (under ~0.2 ms) for a team's two barriers a stage to pay.

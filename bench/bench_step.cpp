@@ -59,7 +59,7 @@ void BM_ScaledBedStep(benchmark::State& state) {
   scene.sortInterval = static_cast<int>(state.range(1));
   scene.threads = static_cast<int>(state.range(4));
   World world(scene, placeParticles(scene));
-  const auto stepsOf = [&](long ms) { return std::lround(1e-3 * ms / world.timeStep()); };
+  const auto stepsOf = [&](long ms) { return std::lround(1e-3 * static_cast<double>(ms) / world.timeStep()); };
   world.setDrive(CavityDrive::Held);
   for (long s = 0; s < stepsOf(state.range(2)); ++s) world.step();
   world.setDrive(CavityDrive::Harmonic);

@@ -20,7 +20,9 @@ packages=(
   openmpi-bin           # mpirun, for those studies and their tests
 )
 if [ "${1:-}" = "--tests" ]; then
-  packages+=(chromium)  # tests: index.html in a real browser (headless)
+  packages+=(chromium   # tests: index.html in a real browser (headless)
+    pybind11-dev python3-dev  # the Python module (built when these are present)
+    python3-numpy python3-pytest python3-matplotlib)  # its tests and example
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -119,3 +119,17 @@ target_compile_definitions(browser_test PRIVATE
 target_compile_options(browser_test PRIVATE ${GRANUDAMP_WARNINGS})
 add_test(NAME browser_test COMMAND browser_test)
 set_tests_properties(browser_test PROPERTIES LABELS reproduce FIXTURES_REQUIRED reproduction)
+
+# The Python module (python/) with pytest, and the example that plots a study with matplotlib
+# (headless: the Agg backend), where the module is built.
+if(pybind11_FOUND)
+  add_test(NAME python_module
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python_example_frequency_response
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/frequency_response.py
+                   --quick --out ${CMAKE_CURRENT_BINARY_DIR}/python_example)
+  set_tests_properties(python_module python_example_frequency_response PROPERTIES
+                       LABELS python
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MPLBACKEND=Agg")
+endif()

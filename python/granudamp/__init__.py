@@ -1,0 +1,145 @@
+"""granudamp from Python: cases, runs, studies and frames of a granular impact damper.
+
+    import granudamp
+    case = granudamp.load_case("cases/table1.json", set={"time.duration": 1.0})
+    print(case.derived["alpha"], case.derived["time_step"])
+    result = granudamp.run(case)
+    print(result.rms_displacement, result.rms_ci_low, result.rms_ci_high)
+    points, curves = granudamp.study("cases/fig5a.json", out="out/fig5a", jobs=2)
+
+The same engine and messages as the command line (docs/python.md): a bad case raises
+CaseError naming the file and key, a study caches its points in OUT/points and resumes
+there, and the interpreter is free (the GIL released) while a simulation runs.
+"""
+
+import json
+import os
+import tempfile
+
+import numpy
+
+from . import _core
+
+CaseError = _core.CaseError
+SimulationError = _core.SimulationError
+
+# The cases shipped with the source (table1.json, fig5a.json, ...).
+CASES = _core.cases_directory
+
+__all__ = ["CASES", "Case", "CaseError", "Result", "SimulationError", "load_case", "render",
+           "run", "study"]
+
+
+def _assignments(settings):
+    """{"cavity.length": 0.06} as the command line's --set cavity.length=0.06."""
+    return ["%s=%s" % (key, json.dumps(value)) for key, value in (settings or {}).items()]
+
+
+def _document(path_or_dict):
+    """(JSON text or "", the file's path or "", the name messages use)."""
+    if isinstance(path_or_dict, dict):
+        return json.dumps(path_or_dict), "", "<dict>"
+    path = os.fspath(path_or_dict)
+    return "", path, path
+
+
+class Case:
+    """A case: a document with --set style settings. load_case() validates it."""
+
+    def __init__(self, path_or_dict, settings=None):
+        self._text, self._path, self.source = _document(path_or_dict)
+        self.settings = dict(settings or {})
+        self._resolved = None
+
+    def _args(self):
+        return self._text, self._path, _assignments(self.settings), self.source
+
+    def validate(self):
+        """Checks every key at once; raises CaseError with the CLI's message. Returns self."""
+        self._resolved = json.loads(_core.resolve(*self._args()))
+        return self
+
+    @property
+    def derived(self):
+        """What follows from the case: alpha, restitution, contact_time, time_step,
+        placement_capacity, particle_count, mass_ratio, ... (as `granudamp validate`)."""
+        if self._resolved is None:
+            self.validate()
+        return self._resolved["derived"]
+
+    def to_dict(self):
+        """The case with every default filled in (itself a valid case)."""
+        if self._resolved is None:
+            self.validate()
+        return self._resolved["resolved"]
+
+    def __repr__(self):
+        return "Case(%r, set=%r)" % (self.source, self.settings)
+
+
+def load_case(path_or_dict, set=None):  # noqa: A002 (the CLI's word)
+    """A validated Case from a case file or a dict; `set` as --set KEY=VALUE."""
+    return Case(path_or_dict, set).validate()
+
+
+class Result:
+    """A run's result.json: every key as an attribute (result.rms_displacement, ...), lists
+    of numbers as numpy arrays, and the whole as result.json."""
+
+    def __init__(self, document):
+        self.json = document
+        for key, value in document.items():
+            if isinstance(value, list) and all(isinstance(v, (int, float)) for v in value):
+                value = numpy.asarray(value, dtype=float)
+            setattr(self, key, value)
+
+    def __repr__(self):
+        return "Result(rms_displacement=%r)" % self.json.get("rms_displacement")
+
+
+def run(case, out=None, threads=1):
+    """Runs a case (a Case, a path or a dict); with `out`, writes result.json (and the
+    trajectory and frames the case asks for) there, as `granudamp run` does."""
+    if not isinstance(case, Case):
+        case = Case(case)
+    text, path, overrides, source = case._args()
+    return Result(json.loads(_core.run(text, path, overrides, source,
+                                       os.fspath(out) if out else "", threads)))
+
+
+def study(path_or_dict, out, jobs=1, set=None):  # noqa: A002
+    """Runs a study into `out` (its cache: a rerun resumes, as the CLI's). Returns (points,
+    curves): the points as a list of dicts, ready for pandas.DataFrame, and report.json's
+    curves, each with numpy arrays for its x, y and intervals."""
+    text, path, source = _document(path_or_dict)
+    report = json.loads(_core.study(text, path, _assignments(set), source, os.fspath(out), jobs))
+    curves = []
+    for curve in report["curves"]:
+        curve = dict(curve)
+        for key in ("x", "y", "y_ci_low", "y_ci_high", "peak_frequency"):
+            if key in curve:
+                curve[key] = numpy.asarray(curve[key], dtype=float)
+        curves.append(curve)
+    return report["points"], curves
+
+
+def render(run_dir, out=None, view="perspective", width=640, height=360):
+    """The frames of a run's trajectory. With `out`: writes frame_NNNN.png, the contact sheet
+    and frames.json there and returns the frames' paths. Without: yields each frame as a
+    numpy uint8 array of shape (height, width, 3)."""
+    if out is not None:
+        index = json.loads(_core.render_files(os.fspath(run_dir), os.fspath(out), view,
+                                              width, height))
+        return [os.path.join(os.fspath(out), f["file"]) for f in index["frames"]]
+    # Rendered now (a bad run_dir raises here), read back one frame at a time; the folder
+    # goes with the generator.
+    folder = tempfile.TemporaryDirectory(prefix="granudamp-frames-")
+    index = json.loads(_core.render_files(os.fspath(run_dir), folder.name, view, width, height))
+    return _frames(folder, index)
+
+
+def _frames(folder, index):
+    with folder:
+        for frame in index["frames"]:
+            rows, columns, rgb = _core.read_rgb(os.path.join(folder.name, frame["file"]))
+            yield numpy.frombuffer(rgb, dtype=numpy.uint8).reshape(rows, columns, 3)

@@ -1,0 +1,143 @@
+"""`import granudamp` as a user meets it: cases, a run, a study, frames (issue 18).
+
+Run by ctest (label python) with PYTHONPATH at the build's python/ folder.
+"""
+
+import json
+import os
+import threading
+import time
+
+import numpy
+import pytest
+
+import granudamp
+
+TABLE1 = os.path.join(granudamp.CASES, "table1.json")
+# A short run of Table 1's 200 spheres: about a second.
+SHORT = {"time.settle": 0.05, "time.duration": 0.2}
+
+
+def test_load_case_gives_the_derived_values_and_the_resolved_case():
+    case = granudamp.load_case(TABLE1, set=SHORT)
+    derived = case.derived
+    assert derived["particle_count"] == 200
+    assert derived["alpha"] == pytest.approx(0.077)
+    # Tsuji's alpha 0.077 is the restitution 0.9 of Table 1 (eq. 8), to 1e-3.
+    assert derived["restitution"] == pytest.approx(0.9, abs=1e-3)
+    assert 0 < derived["time_step"] <= derived["step_limit"]
+    assert derived["placement_capacity"] >= 200
+    resolved = case.to_dict()
+    assert resolved["time"]["duration"] == 0.2
+    assert resolved["primary"]["mass"] == 0.293
+    # The resolved case is itself a valid case, and a dict loads like a file.
+    again = granudamp.load_case(resolved)
+    assert again.derived == derived
+
+
+def test_bad_key_raises_case_error_naming_the_file_and_the_key():
+    with pytest.raises(granudamp.CaseError) as error:
+        granudamp.load_case(TABLE1, set={"cavity.lenght": 0.05})
+    message = str(error.value)
+    assert "table1.json" in message
+    assert "cavity.lenght" in message and "did you mean 'cavity.length'" in message
+    with pytest.raises(granudamp.CaseError, match="/primary/mass: must be > 0"):
+        granudamp.load_case({"schema_version": 1, "primary": {"mass": -1}})
+    assert issubclass(granudamp.CaseError, ValueError)
+
+
+def test_run_returns_result_json_as_attributes_and_writes_it_with_out(tmp_path):
+    case = granudamp.load_case(TABLE1, set=SHORT)
+    result = granudamp.run(case, out=tmp_path / "run")
+    written = json.loads((tmp_path / "run" / "result.json").read_text())
+    assert result.json == written
+    assert result.rms_displacement == written["rms_displacement"] > 0
+    assert result.rms_ci_low <= result.rms_displacement <= result.rms_ci_high
+    assert isinstance(result.measurement_window, numpy.ndarray)
+    assert result.measurement_window[1] == pytest.approx(0.2)
+    # The same bits as the command line's run of the same case (docs/results.md's hash).
+    assert result.state_hash == "b2da2232e2460863"
+    # Without out nothing is written, and the run is the same.
+    assert granudamp.run(case).state_hash == result.state_hash
+
+
+def test_a_run_leaves_the_interpreter_free():
+    ticks = []
+    stop = threading.Event()
+
+    def tick():
+        while not stop.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.01)
+
+    ticker = threading.Thread(target=tick)
+    ticker.start()
+    started = time.monotonic()
+    granudamp.run(granudamp.load_case(TABLE1, set=SHORT))
+    ended = time.monotonic()
+    stop.set()
+    ticker.join()
+    during = [t for t in ticks if started < t < ended]
+    # About one tick each 10 ms while the simulation ran: the GIL was not held.
+    assert len(during) >= 0.3 * (ended - started) / 0.01
+
+
+def two_point_study():
+    return {
+        "schema_version": 1,
+        "kind": "frequency_response",
+        "title": "two points",
+        "base": TABLE1,
+        "set": {"particles.count": 20, "time.settle": 0.05},
+        "x": {"key": "excitation.frequency", "values": [11.0, 12.0]},
+        "steady_state": {"max_time": 0.5, "starts": 1},
+        "curves": [{"label": "20 spheres", "set": {}}],
+    }
+
+
+def test_study_returns_points_and_curves_and_resumes_from_its_cache(tmp_path):
+    out = tmp_path / "study"
+    points, curves = granudamp.study(two_point_study(), out=out, jobs=2)
+    assert [p["excitation.frequency"] for p in points] == [11.0, 12.0]
+    assert all(p["rms_ci_low"] <= p["rms_displacement"] <= p["rms_ci_high"] for p in points)
+    assert len(curves) == 1
+    assert list(curves[0]["x"]) == [11.0, 12.0]
+    assert list(curves[0]["y"]) == [p["rms_displacement"] for p in points]
+    assert (out / "report.json").exists() and (out / "points.csv").exists()
+    # Again into the same folder: every point from the cache, the same numbers.
+    again, _ = granudamp.study(two_point_study(), out=out, jobs=1)
+    assert [p["rms_displacement"] for p in again] == [p["rms_displacement"] for p in points]
+    summary = json.loads((out / "report.json").read_text())["summary"]
+    assert (summary["ran"], summary["reused"]) == (0, 2)
+
+
+def test_a_bad_study_writes_nothing(tmp_path):
+    study = two_point_study()
+    study["x"]["key"] = "excitation.frequencyy"
+    with pytest.raises(granudamp.CaseError, match="excitation.frequencyy"):
+        granudamp.study(study, out=tmp_path / "bad")
+    assert not (tmp_path / "bad").exists()
+
+
+def test_render_yields_frames_as_arrays_and_writes_files(tmp_path):
+    case = granudamp.load_case(TABLE1, set=dict(SHORT, **{
+        "output.trajectory.enabled": True, "output.trajectory.frames_per_period": 8,
+        "output.trajectory.periods": 0.5}))
+    granudamp.run(case, out=tmp_path / "run")
+    frames = list(granudamp.render(tmp_path / "run", view="side", width=160, height=120))
+    assert len(frames) == 4
+    for frame in frames:
+        assert frame.shape == (120, 160, 3) and frame.dtype == numpy.uint8
+    # The top-left corner is the renderer's clear colour (0.97, 0.97, 0.96), and a tenth or
+    # more of the frame is the cavity and its spheres.
+    background = [247, 247, 245]
+    assert frames[0][0, 0].tolist() == background
+    assert (frames[0] != background).any(axis=2).mean() > 0.1
+    paths = granudamp.render(tmp_path / "run", out=tmp_path / "frames", view="side",
+                             width=160, height=120)
+    assert [os.path.basename(p) for p in paths][:2] == ["frame_0000.png", "frame_0001.png"]
+    assert all(os.path.exists(p) for p in paths)
+    with pytest.raises(granudamp.CaseError, match="view"):
+        granudamp.render(tmp_path / "run", view="front")
+    with pytest.raises(granudamp.CaseError):
+        granudamp.render(tmp_path / "no-run")
