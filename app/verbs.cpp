@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -26,6 +28,7 @@
 #include "study_report.hpp"
 #include "study_runner.hpp"
 #include "study_start.hpp"
+#include "timeseries_file.hpp"
 #include "trajectory_file.hpp"
 #include "trajectory_renderer.hpp"
 
@@ -154,15 +157,23 @@ void prepareOutputDirectory(const std::string& dir) {
 RunRecord runCaseInto(const LoadedCase& loaded, const std::string& outDir) {
   const Scene& scene = loaded.scene;
   RunRecord run;
+  std::optional<TimeSeriesWriter> series;
+  SeriesRecorder sampler;
+  if (loaded.output.seriesInterval > 0.0 && !outDir.empty()) {
+    series.emplace(outDir);
+    sampler.interval = std::max(1L, std::lround(loaded.output.seriesInterval / scene.time.step));
+    sampler.sample = [&series](const World& world) { series->append(world); };
+  }
+  const SeriesRecorder* sampling = series ? &sampler : nullptr;
   if (loaded.output.trajectory && !outDir.empty()) {
     TrajectoryWriter writer(outDir, scene);
     const FrameRecorder recorder{
         frameSteps(scene, loaded.output.frameInterval, loaded.output.span),
         [&writer](const World& world) { writer.append(world); }};
-    run.result = runSimulation(scene, &recorder);
+    run.result = runSimulation(scene, &recorder, sampling);
     writer.finish();
   } else {
-    run.result = runSimulation(scene);
+    run.result = runSimulation(scene, nullptr, sampling);
   }
   run.json = runResultToJson(run.result, loaded);
   if (outDir.empty()) return run;

@@ -57,6 +57,7 @@ void ExcitedRun::stepOnce() {
     recorder_->capture(world_);
     ++nextFrame_;
   }
+  if (series_ && step_ % series_->interval == 0) series_->sample(world_);
 }
 
 void ExcitedRun::advanceTo(long last) {
@@ -103,8 +104,10 @@ RunResult driveRun(const Scene& scene, const RunStart& start, const Excite& exci
     r.initialEnergy = world.energyState();
   }
   const Clock::time_point excitedStart = Clock::now();
-  ExcitedRun run(world, start.recorder);
+  ExcitedRun run(world, start.recorder, start.series);
+  if (start.series) start.series->sample(world);
   excite(run, r);
+  if (start.series && run.stepsDone() % start.series->interval != 0) start.series->sample(world);
   const Clock::time_point end = Clock::now();
   summarizeRun(scene, world, std::chrono::duration<double>(end - begin).count(),
                std::chrono::duration<double>(end - excitedStart).count(), r);

@@ -22,7 +22,8 @@ struct DisplacementBlock {
 // Steps the excited phase, capturing the recorder's frames on the way.
 class ExcitedRun {
  public:
-  ExcitedRun(World& world, const FrameRecorder* recorder) : world_(world), recorder_(recorder) {}
+  ExcitedRun(World& world, const FrameRecorder* recorder, const SeriesRecorder* series)
+      : world_(world), recorder_(recorder), series_(series) {}
 
   long stepsDone() const { return step_; }
   const World& world() const { return world_; }
@@ -36,6 +37,7 @@ class ExcitedRun {
 
   World& world_;
   const FrameRecorder* recorder_;
+  const SeriesRecorder* series_;
   std::size_t nextFrame_ = 0;
   long step_ = 0;
 };
@@ -49,6 +51,7 @@ struct RunStart {
   double cavityPosition = 0.0, cavityVelocity = 0.0;  // m, m/s
   double bedVelocityShift = 0.0;  // m/s in x, added to every particle as the excitation starts
   const FrameRecorder* recorder = nullptr;            // frames also track orientations
+  const SeriesRecorder* series = nullptr;
 };
 
 // `excite` steps the excitation and fills the result's measurement (window, displacement,

@@ -67,9 +67,11 @@ std::vector<long> frameSteps(const Scene& scene, double interval, double span) {
   return steps;
 }
 
-RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder) {
+RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder,
+                        const SeriesRecorder* series) {
   RunStart start;
   start.recorder = recorder;
+  start.series = series;
   return driveRun(scene, start, [&scene](ExcitedRun& run, RunResult& r) {
     r.window = measurementWindow(scene);
     r.excitedSteps = r.window.lastStep;

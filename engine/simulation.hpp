@@ -64,6 +64,13 @@ struct FrameRecorder {
   std::function<void(const World&)> capture;
 };
 
+// Samples the excited phase every `interval` steps (a time series): at its start (step 0),
+// after every multiple of `interval`, and after its last step.
+struct SeriesRecorder {
+  long interval = 1;
+  std::function<void(const World&)> sample;
+};
+
 // Excited steps of frames every `interval` seconds over the last `span` seconds (the end of
 // the span included, its start not).
 std::vector<long> frameSteps(const Scene& scene, double interval, double span);
@@ -76,6 +83,7 @@ std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t hash = kFn
 std::uint64_t stateHash(const World& world);
 
 // Throws SimulationError (with a diagnosis) when the run becomes unstable.
-RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder = nullptr);
+RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder = nullptr,
+                        const SeriesRecorder* series = nullptr);
 
 }  // namespace granudamp

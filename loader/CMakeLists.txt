@@ -7,6 +7,7 @@ add_library(granudamp_loader STATIC
   material_library.cpp
   schema.cpp
   study_schema.cpp
+  timeseries_file.cpp
   trajectory_file.cpp
   validator.cpp
 )

@@ -391,6 +391,14 @@ void readOutput(const CaseReader& r, LoadedCase& out, Validator& v) {
   if (o.trajectory && o.frameInterval < timeStep) {
     v.fail(frameKey, "frames would be closer than one time step (" + formatValue(timeStep) + " s)");
   }
+  // The time series: every 1/48 of a period unless given, rounded to whole steps there.
+  const json series = r.has("output.timeseries.interval") ? r.get("output.timeseries.interval")
+                                                          : json(period / 48.0);
+  o.seriesInterval = series.is_number() ? series.get<double>() : 0.0;
+  if (o.seriesInterval > 0.0 && o.seriesInterval < timeStep) {
+    v.fail("output.timeseries.interval",
+           "rows would be closer than one time step (" + formatValue(timeStep) + " s)");
+  }
   RenderSettings& rs = o.rendering;
   rs.view = valueNamed(kViews, r.get("output.render.view").get<std::string>());
   rs.width = r.get("output.render.width").get<int>();

@@ -20,6 +20,15 @@ std::vector<KeySpec> materialKeys(const std::string& base) {
   };
 }
 
+KeySpec timeSeriesIntervalKey() {
+  KeySpec k{"output.timeseries.interval", KeyType::NumberOrFalse, nullptr, "s",
+            "time between the rows of DIR/timeseries.csv (default: 1/48 of an excitation "
+            "period); false: no time series"};
+  k.min = 0.0;
+  k.minExclusive = true;
+  return k;
+}
+
 KeySpec& row(std::vector<KeySpec>& table, const std::string& path) {
   for (KeySpec& k : table) {
     if (k.path == path) return k;
@@ -137,6 +146,7 @@ Schema buildSchema() {
                         "time between frames; replaces frames_per_period", 0.0, true),
       numberKey("output.trajectory.periods", 2.0, "-",
                 "recorded span: the last this many excitation periods", 0.0, true),
+      timeSeriesIntervalKey(),
       KeySpec{"output.render.enabled", KeyType::Boolean, output.render, "",
               "render DIR/frames after the run (records the trajectory too)"},
       choiceKey("output.render.view", nameOf(kViews, render.view), choiceNames(kViews),

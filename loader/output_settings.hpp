@@ -21,6 +21,7 @@ struct OutputSettings {
   double frameInterval = 0.0;  // s
   double span = 0.0;           // s, the last part of the excited time that is recorded
   bool render = false;         // render DIR/frames after the run
+  double seriesInterval = 0.0;  // s, between the rows of DIR/timeseries.csv; 0: none
   RenderSettings rendering;
 };
 

@@ -14,6 +14,7 @@ enum class KeyType {
   Integer,
   String,        // one of `choices`, or any string when there are none
   NumberOrAuto,  // a number or the string "auto"
+  NumberOrFalse,  // a number, or false for "none"
   Material,      // a library name or an object {density, youngs_modulus, poisson_ratio}
   Boolean,
   Structured,  // any JSON: its reader checks it (a study's ranges, curves, base case)

@@ -160,6 +160,10 @@ std::string Validator::typeProblem(const KeySpec& k, const json& v) const {
       if (v.is_string() && v.get<std::string>() == "auto") return "";
       if (!v.is_number()) return "must be a number (" + k.unit + ") or \"auto\"" + got;
       return rangeProblem(k, v);
+    case KeyType::NumberOrFalse:
+      if (v.is_boolean() && !v.get<bool>()) return "";
+      if (!v.is_number()) return "must be a number" + unitNote(k) + " or false (none)" + got;
+      return rangeProblem(k, v);
     case KeyType::Number:
       if (!v.is_number()) return "must be a number" + unitNote(k) + got;
       return rangeProblem(k, v);

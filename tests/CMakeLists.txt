@@ -42,6 +42,8 @@ granudamp_cli_test(cli_test cli cli_test.cpp)
 granudamp_cli_test(study_test study study_test.cpp)
 granudamp_cli_test(bench_test study bench_test.cpp)
 granudamp_cli_test(design_test study design_test.cpp)
+granudamp_cli_test(timeseries_test cli timeseries_test.cpp)
+target_link_libraries(timeseries_test PRIVATE granudamp_engine)
 if(MPI_CXX_FOUND)
   # Three ranks on any machine: OpenMPI wants leave to put more ranks than cores (and to run
   # as root, as CI does); MPICH needs neither.
@@ -129,7 +131,11 @@ if(pybind11_FOUND)
   add_test(NAME python_example_frequency_response
            COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/frequency_response.py
                    --quick --out ${CMAKE_CURRENT_BINARY_DIR}/python_example)
-  set_tests_properties(python_module python_example_frequency_response PROPERTIES
+  add_test(NAME python_example_spectrum
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/spectrum.py
+                   --quick --out ${CMAKE_CURRENT_BINARY_DIR}/python_example_spectrum)
+  set_tests_properties(python_module python_example_frequency_response python_example_spectrum
+                       PROPERTIES
                        LABELS python
                        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MPLBACKEND=Agg")
 endif()

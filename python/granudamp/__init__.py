@@ -26,8 +26,8 @@ SimulationError = _core.SimulationError
 # The cases shipped with the source (table1.json, fig5a.json, ...).
 CASES = _core.cases_directory
 
-__all__ = ["CASES", "Case", "CaseError", "Result", "SimulationError", "load_case", "render",
-           "run", "study"]
+__all__ = ["CASES", "Case", "CaseError", "Result", "SimulationError", "load_case",
+           "read_timeseries", "render", "run", "study"]
 
 
 def _assignments(settings):
@@ -84,27 +84,42 @@ def load_case(path_or_dict, set=None):  # noqa: A002 (the CLI's word)
 
 class Result:
     """A run's result.json: every key as an attribute (result.rms_displacement, ...), lists
-    of numbers as numpy arrays, and the whole as result.json."""
+    of numbers as numpy arrays, and the whole as result.json. result.timeseries is
+    timeseries.csv as a numpy structured array (result.timeseries["x"] a column;
+    numpy.save(path, result.timeseries) writes the .npy), None when the case turns it off."""
 
-    def __init__(self, document):
+    def __init__(self, document, timeseries=None):
         self.json = document
         for key, value in document.items():
             if isinstance(value, list) and all(isinstance(v, (int, float)) for v in value):
                 value = numpy.asarray(value, dtype=float)
             setattr(self, key, value)
+        self.timeseries = timeseries
 
     def __repr__(self):
         return "Result(rms_displacement=%r)" % self.json.get("rms_displacement")
 
 
+def read_timeseries(run_dir):
+    """DIR/timeseries.csv of a run as a numpy structured array (None when there is none)."""
+    path = os.path.join(os.fspath(run_dir), "timeseries.csv")
+    if not os.path.exists(path):
+        return None
+    return numpy.genfromtxt(path, delimiter=",", names=True)
+
+
 def run(case, out=None, threads=1):
-    """Runs a case (a Case, a path or a dict); with `out`, writes result.json (and the
-    trajectory and frames the case asks for) there, as `granudamp run` does."""
+    """Runs a case (a Case, a path or a dict); with `out`, writes result.json, timeseries.csv
+    (and the trajectory and frames the case asks for) there, as `granudamp run` does; without,
+    the run's files go to a temporary folder that is removed."""
     if not isinstance(case, Case):
         case = Case(case)
     text, path, overrides, source = case._args()
-    return Result(json.loads(_core.run(text, path, overrides, source,
-                                       os.fspath(out) if out else "", threads)))
+    if out is None:
+        with tempfile.TemporaryDirectory(prefix="granudamp-run-") as folder:
+            return run(case, out=folder, threads=threads)
+    document = json.loads(_core.run(text, path, overrides, source, os.fspath(out), threads))
+    return Result(document, read_timeseries(out))
 
 
 def study(path_or_dict, out, jobs=1, set=None):  # noqa: A002

@@ -57,8 +57,24 @@ def test_run_returns_result_json_as_attributes_and_writes_it_with_out(tmp_path):
     assert result.measurement_window[1] == pytest.approx(0.2)
     # The same bits as the command line's run of the same case (docs/results.md's hash).
     assert result.state_hash == "b2da2232e2460863"
-    # Without out nothing is written, and the run is the same.
+    # Without out the run is the same (its files in a folder that is removed).
     assert granudamp.run(case).state_hash == result.state_hash
+
+
+def test_run_gives_the_time_series_as_arrays_that_agree_with_result_json(tmp_path):
+    result = granudamp.run(granudamp.load_case(TABLE1, set=SHORT), out=tmp_path)
+    series = result.timeseries
+    assert series.dtype.names == ("t", "x", "v", "u", "force", "power", "bed_kinetic",
+                                  "floor_contacts", "wall_work")
+    assert series["t"][0] == 0 and series["t"][-1] == pytest.approx(0.2)
+    start, end = result.measurement_window
+    window = series[(series["t"] > start + 1e-12) & (series["t"] <= end + 1e-12)]
+    # 48 rows a period: the window's r.m.s. within 1.5% of every step's over one period.
+    assert numpy.sqrt(numpy.mean(window["x"] ** 2)) == pytest.approx(
+        result.rms_displacement, rel=0.015)
+    assert series["wall_work"][-1] == pytest.approx(result.energy["wall_work"], rel=1e-8)
+    numpy.save(tmp_path / "series.npy", series)
+    assert (numpy.load(tmp_path / "series.npy") == series).all()
 
 
 def test_a_run_leaves_the_interpreter_free():

@@ -1,0 +1,56 @@
+#include "timeseries_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+namespace granudamp {
+
+TimeSeriesWriter::TimeSeriesWriter(const std::string& dir)
+    : path_((std::filesystem::path(dir) / "timeseries.csv").string()) {
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error(path_ + ": cannot create: " + std::strerror(errno));
+  writeLine(std::string(kTimeSeriesHeader) + "\n");
+}
+
+TimeSeriesWriter::~TimeSeriesWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void TimeSeriesWriter::writeLine(const std::string& line) {
+  // One write a row: what a kill leaves is whole rows (a full disk: the error below).
+  const ssize_t written = ::write(fd_, line.data(), line.size());
+  if (written != static_cast<ssize_t>(line.size())) {
+    throw std::runtime_error(path_ + ": write failed: " +
+                             (written < 0 ? std::strerror(errno) : "disk full"));
+  }
+}
+
+void TimeSeriesWriter::append(const World& world) {
+  const PrimaryState& primary = world.primary();
+  const ParticleStore& particles = world.particles();
+  const double t = world.driveTime();
+  const double wallWork = world.ledger().wallWork;
+  // The mean power into the bed since the previous row: the ledger's exact wall work, so the
+  // rows' powers average to result.json's power_input over any span of rows.
+  const double power = first_ || t <= lastTime_ ? 0.0 : (wallWork - lastWallWork_) / (t - lastTime_);
+  const EnergyState energy = world.energyState();
+  int onFloor = 0;  // overlapping the floor (y = 0)
+  for (int i = 0; i < particles.size(); ++i) onFloor += particles.position(1, i) < particles.radius(i);
+  char row[320];
+  const int length = std::snprintf(row, sizeof row, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%.9g\n",
+                                   t, primary.position, primary.velocity, primary.support,
+                                   -primary.wallForceX, power,
+                                   energy.translational + energy.rotational, onFloor, wallWork);
+  writeLine(std::string(row, static_cast<std::size_t>(length)));
+  lastTime_ = t;
+  lastWallWork_ = wallWork;
+  first_ = false;
+}
+
+}  // namespace granudamp
