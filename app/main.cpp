@@ -126,6 +126,8 @@ CLI::App* addRender(CLI::App& app, Arguments& a) {
   render->add_option("--speed-max", rendering.speedMax, "m/s, top of the colour bar (0: auto)")
       ->check(CLI::NonNegativeNumber);
   render->add_flag("--vtk", rendering.vtk, "also write VTK PolyData and a .pvd for ParaView");
+  render->add_flag("--video", rendering.video,
+                   "also flow.mp4 (H.264) and flow.webp (a looping animation), through ffmpeg");
   render->add_flag("--no-contact-sheet", a.noContactSheet, "skip contact_sheet.png");
   render->add_flag("--no-marks", a.noMarks, "plain spheres, without the rotation band");
   return render;

@@ -44,6 +44,15 @@ void printRenderSummary(const RenderSummary& s, const std::string& dir) {
               s.frames, dir.c_str(), s.frames / s.wallSeconds, 1e3 * s.renderSeconds / s.frames,
               1e3 * s.encodeSeconds / s.frames, s.contactSheet.empty() ? "" : "; ",
               s.contactSheet.c_str());
+  if (s.video) {
+    const double seconds = static_cast<double>(s.frames) / kVideoFramesPerSecond;
+    std::printf("video %s: %.2f MB for %.1f s (%.2f MB a second of video), %s: %.2f MB; "
+                "%.1f s encoding after the last frame\n",
+                s.video->video.c_str(), 1e-6 * static_cast<double>(s.video->videoBytes), seconds,
+                1e-6 * static_cast<double>(s.video->videoBytes) / seconds,
+                s.video->animation.c_str(), 1e-6 * static_cast<double>(s.video->animationBytes),
+                s.video->encodeSeconds);
+  }
 }
 
 int executeRun(const LoadedCase& loaded, const std::string& outDir) {

@@ -3,6 +3,7 @@
 add_library(granudamp_loader STATIC
   case_loader.cpp
   case_schema.cpp
+  child_process.cpp
   file_io.cpp
   material_library.cpp
   schema.cpp

@@ -407,6 +407,7 @@ void readOutput(const CaseReader& r, LoadedCase& out, Validator& v) {
   rs.speedMax = r.has("output.render.speed_max") ? r.number("output.render.speed_max") : 0.0;
   rs.contactSheet = r.get("output.render.contact_sheet").get<bool>();
   rs.vtk = r.get("output.render.vtk").get<bool>();
+  rs.video = r.get("output.render.video").get<bool>();
   rs.marks = r.get("output.render.marks").get<bool>();
 }
 

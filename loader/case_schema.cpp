@@ -163,6 +163,8 @@ Schema buildSchema() {
               "draw a band on each sphere so rotation shows"},
       KeySpec{"output.render.vtk", KeyType::Boolean, render.vtk, "",
               "also VTK PolyData frames and a .pvd series for ParaView"},
+      KeySpec{"output.render.video", KeyType::Boolean, render.video, "",
+              "also flow.mp4 (H.264, 24 frames/s) and flow.webp (looping), through ffmpeg"},
       withMax(
           numberKey("limits.max_overlap_ratio", scene.limits.maxOverlapRatio, "-",
                     "stop the run when an overlap exceeds this fraction of a radius", 0.0, true),

@@ -14,6 +14,7 @@ struct RenderSettings {
   bool contactSheet = true;
   bool marks = true;               // a band on each sphere shows its rotation
   bool vtk = false;                // also write VTK PolyData (.vtp per frame + .pvd) for ParaView
+  bool video = false;              // also flow.mp4 and flow.webp (ffmpeg)
 };
 
 struct OutputSettings {

@@ -11,6 +11,7 @@ add_library(granudamp_render STATIC
   osmesa_context.cpp
   png_io.cpp
   trajectory_renderer.cpp
+  video_encoder.cpp
   view.cpp
 )
 target_include_directories(granudamp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -171,14 +171,16 @@ class FramePainter {
   std::vector<float> positions_, orientations_, colours_;
 };
 
-// Creates outDir and removes frames of an earlier rendering there, which would mix with these.
+// Creates outDir and removes the frames and video of an earlier rendering there, which would
+// mix with these.
 void prepareFrameFolder(const std::string& outDir) {
   std::error_code error;
   fs::create_directories(outDir, error);
   if (error) throw RenderError(outDir + ": cannot create: " + error.message());
   for (const auto& entry : fs::directory_iterator(outDir)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") fs::remove(entry.path());
+    const bool frame = name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png";
+    if (frame || name == "flow.mp4" || name == "flow.webp") fs::remove(entry.path());
   }
 }
 
@@ -204,7 +206,7 @@ float speedScaleOf(const Trajectory& t, const RenderSettings& settings) {
 // Every frame as outDir/frame_NNNN.png, timed into `summary`; returns the frames' index entries.
 // Frame k is encoded on a second thread while frame k + 1 is drawn.
 json writeFrames(const Trajectory& t, const RenderSettings& settings, FramePainter& painter,
-                 const std::string& outDir, RenderSummary& summary) {
+                 const std::string& outDir, VideoEncoder* video, RenderSummary& summary) {
   json frames = json::array();
   FrameRenderer renderer(settings.width, settings.height, settings.view);
   std::future<double> encoding;
@@ -215,12 +217,13 @@ json writeFrames(const Trajectory& t, const RenderSettings& settings, FramePaint
     summary.renderSeconds += std::chrono::duration<double>(Clock::now() - mark).count();
     if (encoding.valid()) summary.encodeSeconds += encoding.get();
     const std::string name = numbered("frame", k, "png");
-    encoding = std::async(std::launch::async,
-                          [path = (fs::path(outDir) / name).string(), frame = std::move(image)] {
-                            const Clock::time_point begin = Clock::now();
-                            writePng(path, frame);
-                            return std::chrono::duration<double>(Clock::now() - begin).count();
-                          });
+    encoding = std::async(std::launch::async, [path = (fs::path(outDir) / name).string(),
+                                               frame = std::move(image), video] {
+      const Clock::time_point begin = Clock::now();
+      writePng(path, frame);
+      if (video) video->add(frame);  // piped to ffmpeg in frame order: one encode at a time
+      return std::chrono::duration<double>(Clock::now() - begin).count();
+    });
     const TrajectoryFrame& f = t.frames[k];
     frames.push_back({{"file", name}, {"time", f.time}, {"phase_degrees", f.phase},
                       {"cavity_x", f.cavityX}, {"floor_contacts", f.floorContacts},
@@ -303,10 +306,20 @@ RenderSummary renderTrajectory(const std::string& runDir, const std::string& out
   const auto context = OffscreenContext::create();
   FramePainter painter(t, settings, speedScale);
   RenderSummary summary;
-  const json frames = writeFrames(t, settings, painter, outDir, summary);
+  std::optional<VideoEncoder> video;
+  if (settings.video) video.emplace(outDir, settings.width, settings.height);
+  const json frames = writeFrames(t, settings, painter, outDir, video ? &*video : nullptr, summary);
+  std::string videoProblem;
+  if (video) {
+    try {
+      summary.video = video->finish();
+    } catch (const RenderError& e) {
+      videoProblem = e.what();
+    }
+  }
   if (settings.contactSheet) summary.contactSheet = writeContactSheet(t, settings, painter, outDir);
   if (settings.vtk) writeVtkSeries(t, outDir);
-  const json index = {{"frames", frames},
+  json index = {{"frames", frames},
                       {"speed_scale", speedScale},
                       {"width", settings.width},
                       {"height", settings.height},
@@ -314,7 +327,16 @@ RenderSummary renderTrajectory(const std::string& runDir, const std::string& out
                       {"encode_seconds", summary.encodeSeconds},
                       {"frames_wall_seconds", summary.wallSeconds},
                       {"renderer", context->description()}};
+  if (summary.video) {
+    index["video"] = {{"file", fs::path(summary.video->video).filename().string()},
+                      {"animation", fs::path(summary.video->animation).filename().string()},
+                      {"frames_per_second", kVideoFramesPerSecond},
+                      {"bytes", summary.video->videoBytes},
+                      {"animation_bytes", summary.video->animationBytes},
+                      {"encode_seconds", summary.video->encodeSeconds}};
+  }
   writeFileAtomically((fs::path(outDir) / "frames.json").string(), index.dump(1) + "\n");
+  if (!videoProblem.empty()) throw RenderError(outDir + ": no video: " + videoProblem);
   return summary;
 }
 

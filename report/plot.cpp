@@ -1,22 +1,14 @@
 #include "plot.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "child_process.hpp"
 #include "file_io.hpp"
 #include "number_format.hpp"
-
-extern char** environ;
 
 namespace granudamp {
 
@@ -214,38 +206,23 @@ void renderPlot(const PlotSpec& spec, const std::string& dir, const std::string&
   // Absolute: the child changes into dir before it opens the log.
   const std::string log = fs::absolute(fs::path(dir) / (stem + ".gnuplot.log")).string();
 
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  std::string name = stem + ".gp";
-  char program[] = "gnuplot";
-  char* argv[] = {program, name.data(), nullptr};
-  pid_t child = 0;
-  const int spawned = posix_spawnp(&child, "gnuplot", &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) {
-    throw PlotError(spawned == ENOENT
-                        ? "gnuplot not found: install gnuplot-nox (scripts/install-deps.sh)"
-                        : std::string("cannot start gnuplot: ") + std::strerror(spawned));
-  }
   int status = 0;
-  pid_t waited;
-  while ((waited = waitpid(child, &status, 0)) < 0 && errno == EINTR) {
+  std::string messages;
+  try {
+    ChildProcess gnuplot("gnuplot", {stem + ".gp"}, log, dir);
+    status = gnuplot.finish();
+    messages = gnuplot.log();
+  } catch (const SpawnError& e) {
+    throw PlotError(e.error == ENOENT
+                        ? "gnuplot not found: install gnuplot-nox (scripts/install-deps.sh)"
+                        : e.what());
   }
-  if (waited < 0) throw PlotError(std::string("waiting for gnuplot: ") + std::strerror(errno));
-  std::ifstream in(log);
-  std::stringstream messages;
-  messages << in.rdbuf();
   std::error_code ignored;
-  const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  if (!ok) {
+  if (status != 0) {
     throw PlotError(script + ": gnuplot " +
-                    (WIFEXITED(status) ? "exited with status " + std::to_string(WEXITSTATUS(status))
-                                       : std::string("was killed")) +
-                    (messages.str().empty() ? "" : ": " + messages.str()));
+                    (status > 0 ? "exited with status " + std::to_string(status)
+                                : std::string("was killed")) +
+                    (messages.empty() ? "" : ": " + messages));
   }
   fs::remove(log, ignored);
 }

@@ -119,7 +119,8 @@ std::string runParameters(const json& result) {
   return out.str();
 }
 
-// Records for tests whether every image decoded and whether the page is wider than the view.
+// Records for tests whether every image decoded, whether the page is wider than the view, and
+// whether its videos play.
 const char* const kSelfCheck = R"(
 window.addEventListener("load", function () {
   var images = document.images, loaded = 0;
@@ -127,6 +128,20 @@ window.addEventListener("load", function () {
   document.body.setAttribute("data-images-loaded", loaded + "/" + images.length);
   var wide = document.documentElement.scrollWidth > document.documentElement.clientWidth;
   document.body.setAttribute("data-overflow", wide ? "yes" : "no");
+  // Videos that can play and whose time has advanced half a second, looked at every quarter
+  // second until all do or 8 s have passed.
+  var videos = document.querySelectorAll("video"), waited = 0;
+  // Muted, so any browser may play them; some hold autoplay back until asked.
+  for (var k = 0; k < videos.length; ++k) if (videos[k].paused) videos[k].play().catch(function () {});
+  (function look() {
+    var playing = 0;
+    for (var i = 0; i < videos.length; ++i) {
+      var v = videos[i];
+      if (!v.error && v.readyState >= 2 && v.currentTime > 0.5) ++playing;
+    }
+    document.body.setAttribute("data-videos-playing", playing + "/" + videos.length);
+    if (playing < videos.length && (waited += 250) < 8000) setTimeout(look, 250);
+  })();
 });
 )";
 
@@ -218,9 +233,21 @@ std::string writeReproductionPage(const std::string& dir, const ReproductionData
           html << " (no interval: fewer than 2 whole periods recorded)";
         }
       }
-      html << ". One period, 0 to 315 degrees of the excitation phase:</p>\n";
-      if (fs::exists(folder / "frames" / "contact_sheet.png")) {
-        html << image(std::string(f.name) + "/frames/contact_sheet.png", f.caption) << "\n";
+      html << ".</p>\n";
+      const std::string frames = std::string(f.name) + "/frames/";
+      const bool sheet = fs::exists(folder / "frames" / "contact_sheet.png");
+      if (fs::exists(folder / "frames" / "flow.mp4")) {
+        // Looping and muted, so browsers play it on their own; the contact sheet until then.
+        html << "<video src=\"" << escaped(frames + "flow.mp4") << "\""
+             << (sheet ? " poster=\"" + escaped(frames + "contact_sheet.png") + "\"" : "")
+             << " autoplay loop muted playsinline controls style=\"max-width: 100%\"></video>\n"
+             << "<p class=\"caption\">The recorded periods, one a second (<a href=\""
+             << escaped(frames + "flow.mp4") << "\">flow.mp4</a>, H.264; <a href=\""
+             << escaped(frames + "flow.webp") << "\">flow.webp</a>, a looping animation).</p>\n";
+      }
+      if (sheet) {
+        html << "<p>One period, 0 to 315 degrees of the excitation phase:</p>\n"
+             << image(frames + "contact_sheet.png", f.caption) << "\n";
       }
       html << runParameters(result) << "\n";
     }

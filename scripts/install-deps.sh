@@ -14,6 +14,7 @@ packages=(
   libpng-dev            # render: PNG files
   pkg-config            # finds osmesa
   gnuplot-nox           # report: response curves (PNG through its cairo terminal)
+  ffmpeg                # render: flow.mp4 and flow.webp, the video of a run's frames
   libgtest-dev          # tests
   libbenchmark-dev      # bench
   libopenmpi-dev        # studies over MPI ranks (optional: the build works without it)

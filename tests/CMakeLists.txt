@@ -117,10 +117,19 @@ target_link_libraries(browser_test PRIVATE granudamp_render GTest::gtest_main
 target_include_directories(browser_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(browser_test PRIVATE
                            GRANUDAMP_EXE="$<TARGET_FILE:granudamp>"
-                           GRANUDAMP_REPRODUCTION="${CMAKE_BINARY_DIR}/artefacts/reproduce")
+                           GRANUDAMP_REPRODUCTION="${CMAKE_BINARY_DIR}/artefacts/reproduce"
+                           GRANUDAMP_REPRODUCTION_FIG6="${CMAKE_BINARY_DIR}/artefacts/reproduce_fig6b")
 target_compile_options(browser_test PRIVATE ${GRANUDAMP_WARNINGS})
-add_test(NAME browser_test COMMAND browser_test)
+add_test(NAME browser_test COMMAND browser_test --gtest_filter=-*Figure6Video*)
 set_tests_properties(browser_test PROPERTIES LABELS reproduce FIXTURES_REQUIRED reproduction)
+# Figure 6(b) short and small, its page with the video, played in the browser (seconds).
+add_test(NAME reproduce_fig6b_short
+         COMMAND granudamp reproduce fig6b --out ${CMAKE_BINARY_DIR}/artefacts/reproduce_fig6b
+                 --set time.settle=0.2 --set time.duration=0.6
+                 --set output.render.width=640 --set output.render.height=360)
+set_tests_properties(reproduce_fig6b_short PROPERTIES LABELS render FIXTURES_SETUP fig6_reproduction)
+add_test(NAME browser_video_test COMMAND browser_test --gtest_filter=*Figure6Video*)
+set_tests_properties(browser_video_test PROPERTIES LABELS render FIXTURES_REQUIRED fig6_reproduction)
 
 # The Python module (python/) with pytest, and the example that plots a study with matplotlib
 # (headless: the Agg backend), where the module is built.

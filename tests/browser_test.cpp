@@ -62,4 +62,24 @@ TEST_F(Cli, ReproductionPageLoadsEveryImageAndFits) {
   EXPECT_GT(distinct, 500);  // the page drew something, not a blank screen
 }
 
+// Figure 6(b) as a looping video on the page (the reproduce_fig6b_short test's folder): in a
+// real browser the video loads and its time advances.
+TEST_F(Cli, Figure6VideoLoadsAndPlays) {
+  if (!haveChromium()) GTEST_SKIP() << "chromium is not installed";
+  const fs::path page = fs::path(GRANUDAMP_REPRODUCTION_FIG6) / "index.html";
+  ASSERT_TRUE(fs::exists(page)) << "run the reproduce_fig6b_short test first";
+  const std::string text = slurp(page);
+  EXPECT_NE(text.find("<video src=\"fig6b/frames/flow.mp4\" poster=\"fig6b/frames/contact_sheet.png\""),
+            std::string::npos);
+  const std::string dom = (dir_ / "dom.html").string();
+  ASSERT_EQ(std::system(("chromium --headless --no-sandbox --disable-gpu --window-size=1280,1024 "
+                         "--virtual-time-budget=10000 --dump-dom file://" + page.string() + " >" +
+                         dom + " 2>/dev/null").c_str()), 0);
+  const std::string state = slurp(dom);
+  std::smatch playing;
+  ASSERT_TRUE(std::regex_search(state, playing, std::regex("data-videos-playing=\"(\\d+)/(\\d+)\"")));
+  EXPECT_EQ(playing[2], "1");
+  EXPECT_EQ(playing[1], "1") << "the video did not load, or its time did not advance";
+}
+
 }  // namespace

@@ -197,6 +197,51 @@ TEST_F(Cli, RunRecordsATrajectoryAndRendersIt) {
   EXPECT_TRUE(fs::exists(dir_ / "top" / "vtk" / "trajectory.pvd"));
 }
 
+// --video: flow.mp4 is H.264 in yuv420p with one video frame a frame at 24 a second (what
+// ffprobe reads back), flow.webp an animated WebP; without ffmpeg on PATH the frames are
+// still written and the error names the package (exit 1).
+TEST_F(Cli, RenderVideoIsH264WithEveryFrameAndAMissingFfmpegNamesThePackage) {
+  const fs::path out = dir_ / "run";
+  ASSERT_EQ(granudamp("run " + quickCase() + " --set output.trajectory.enabled=true" +
+                      " --set output.trajectory.frames_per_period=8 --out " + out.string()).exitCode, 0);
+  const fs::path frames = dir_ / "frames";
+  const Outcome o = granudamp("render " + out.string() + " --out " + frames.string() +
+                              " --width 161 --height 91 --video");  // odd sides: padded
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  EXPECT_NE(o.out.find("MB a second of video"), std::string::npos) << o.out;
+  const std::string probe = (dir_ / "probe.txt").string();
+  ASSERT_EQ(std::system(("ffprobe -v error -count_frames -show_entries "
+                         "stream=codec_name,pix_fmt,width,height,nb_read_frames,r_frame_rate "
+                         "-of default=noprint_wrappers=1 " + (frames / "flow.mp4").string() +
+                         " >" + probe).c_str()), 0);
+  const std::string streams = slurp(probe);
+  for (const char* line : {"codec_name=h264", "pix_fmt=yuv420p", "width=162", "height=92",
+                           "r_frame_rate=24/1", "nb_read_frames=16"}) {
+    EXPECT_NE(streams.find(line), std::string::npos) << line << " in " << streams;
+  }
+  const std::string webp = slurp(frames / "flow.webp");
+  ASSERT_GT(webp.size(), 30u);
+  EXPECT_EQ(webp.substr(0, 4), "RIFF");
+  EXPECT_EQ(webp.substr(8, 4), "WEBP");
+  EXPECT_NE(webp.find("ANIM"), std::string::npos);  // animated, not a still
+  const nlohmann::json index = nlohmann::json::parse(slurp(frames / "frames.json"));
+  EXPECT_EQ(index["video"]["file"], "flow.mp4");
+  EXPECT_EQ(index["video"]["bytes"].get<long>(), static_cast<long>(fs::file_size(frames / "flow.mp4")));
+
+  const fs::path bare = dir_ / "no-ffmpeg";
+  const Outcome missing = granudamp("render " + out.string() + " --out " + bare.string() +
+                                    " --width 64 --height 36 --video", "PATH=/nonexistent");
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_NE(missing.err.find("no video: ffmpeg not found: install ffmpeg"), std::string::npos)
+      << missing.err;
+  EXPECT_TRUE(fs::exists(bare / "frame_0015.png"));
+  EXPECT_TRUE(fs::exists(bare / "contact_sheet.png"));
+  EXPECT_TRUE(fs::exists(bare / "frames.json"));
+  for (const char* name : {"flow.mp4", "flow.webp", "flow.mp4.part", "flow.ffmpeg.log"}) {
+    EXPECT_FALSE(fs::exists(bare / name)) << name;
+  }
+}
+
 // When no OpenGL context can be had, rendering stops with the reason (exit 1). The failure
 // is provoked by naming a backend this build lacks; OSMesa itself is not made to fail.
 TEST_F(Cli, ContextFailureIsAClearError) {
