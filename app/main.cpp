@@ -29,6 +29,7 @@ struct Arguments {
   std::string view = kViews[0].name, colour = kColours[0].name;
   RenderSettings rendering;
   bool noContactSheet = false, noMarks = false;
+  bool strict = false;  // run: warnings exit 1
 };
 
 struct Verbs {
@@ -59,6 +60,8 @@ CLI::App* addRun(CLI::App& app, Arguments& a) {
                   "threads of the one simulation (default: all cores from 4,000 particles, "
                   "else 1; any count gives the same results)")
       ->check(CLI::Range(1, 1024));
+  run->add_flag("--strict", a.strict,
+                "exit 1 when the run ends with warnings (the model out of its depth)");
   return run;
 }
 
@@ -134,7 +137,7 @@ CLI::App* addRender(CLI::App& app, Arguments& a) {
 }
 
 int dispatch(const Verbs& verbs, Arguments& a, const Ranks& ranks) {
-  if (verbs.run->parsed()) return runCommand(a.casePath, a.outDir, a.overrides, a.threads);
+  if (verbs.run->parsed()) return runCommand(a.casePath, a.outDir, a.overrides, a.threads, a.strict);
   if (verbs.validate->parsed()) return validateCommand(a.casePath, a.overrides);
   if (verbs.study->parsed()) return studyCommand(ranks, a.casePath, a.outDir, a.overrides, a.jobs);
   if (verbs.design->parsed()) return designCommand(ranks, a.casePath, a.outDir, a.overrides, a.jobs);

@@ -55,7 +55,8 @@ void printRenderSummary(const RenderSummary& s, const std::string& dir) {
   }
 }
 
-int executeRun(const LoadedCase& loaded, const std::string& outDir) {
+// strict: a warning is a failure (exit 1), after everything is written.
+int executeRun(const LoadedCase& loaded, const std::string& outDir, bool strict) {
   const Scene& scene = loaded.scene;
   std::cerr << "granudamp run: " << loaded.derived.particleCount << " particles, step "
             << scene.time.step << " s, settle " << scene.time.settle << " s + excite "
@@ -70,7 +71,12 @@ int executeRun(const LoadedCase& loaded, const std::string& outDir) {
               result.settleSteps + result.excitedSteps, result.wallSeconds,
               result.particleStepsPerSecond, run.resultPath.c_str());
   if (run.render) printRenderSummary(*run.render, (fs::path(outDir) / "frames").string());
-  return 0;
+  const nlohmann::json& warnings = run.json["warnings"];
+  for (const nlohmann::json& w : warnings) {
+    std::cerr << "warning: " << w["code"].get<std::string>() << ": "
+              << w["message"].get<std::string>() << "\n";
+  }
+  return strict && !warnings.empty() ? kExitFailure : 0;
 }
 
 int defaultJobs(const Ranks& ranks, int jobs) { return jobs > 0 ? jobs : ranks.defaultThreads(); }
@@ -200,13 +206,13 @@ RunRecord runCaseInto(const LoadedCase& loaded, const std::string& outDir) {
 constexpr int kThreadedRunMinimum = 4000;
 
 int runCommand(const std::string& casePath, const std::string& outDir,
-               const std::vector<std::string>& overrides, int threads) {
+               const std::vector<std::string>& overrides, int threads, bool strict) {
   LoadedCase loaded = loadCase(casePath, overrides);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   loaded.scene.threads =
       threads > 0 ? threads : (loaded.derived.particleCount >= kThreadedRunMinimum ? cores : 1);
   prepareOutputDirectory(outDir);
-  return executeRun(loaded, outDir);
+  return executeRun(loaded, outDir, strict);
 }
 
 int validateCommand(const std::string& casePath, const std::vector<std::string>& overrides) {
@@ -323,7 +329,7 @@ int reproduceCommand(const Ranks& ranks, const std::string& figure, const std::s
     const std::string dir = (fs::path(outDir) / f->name).string();
     prepareOutputDirectory(dir);
     const int result = f->study ? executeStudy(plans[nextPlan++], f->name, studyOptions(ranks, dir, jobs))
-                                : executeRun(runs[nextRun++], dir);
+                                : executeRun(runs[nextRun++], dir, false);
     status = std::max(status, result);
   }
   const ReproductionData data = readReproduction(outDir);

@@ -40,8 +40,9 @@ RunRecord runCaseInto(const LoadedCase& loaded, const std::string& outDir);
 // runStudyWorker. The exit code: 0, or 1 when a point failed or the plots could not be drawn.
 int executeStudy(const StudyPlan& plan, const std::string& stem, const StudyOptions& options);
 
+// strict: a run with warnings (result.json's) exits 1.
 int runCommand(const std::string& casePath, const std::string& outDir,
-               const std::vector<std::string>& overrides, int threads);
+               const std::vector<std::string>& overrides, int threads, bool strict);
 int validateCommand(const std::string& casePath, const std::vector<std::string>& overrides);
 // jobs 0: the ranks' default threads.
 int studyCommand(const Ranks& ranks, const std::string& studyPath, const std::string& outDir,

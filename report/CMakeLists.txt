@@ -8,6 +8,7 @@ add_library(granudamp_report STATIC
   plot.cpp
   reproduction_page.cpp
   result_json.cpp
+  run_warnings.cpp
   study_plots.cpp
   study_report.cpp
 )

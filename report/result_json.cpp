@@ -3,12 +3,21 @@
 #include <sstream>
 
 #include "cavity_walls.hpp"
+#include "run_warnings.hpp"
 
 namespace granudamp {
 
 using nlohmann::json;
 
 namespace {
+
+RunFacts runFacts(const RunResult& r) {
+  RunFacts f;
+  f.maxOverlapRatio = r.maxOverlapRatio;
+  f.energyBalanceError = r.balance.relativeError;
+  f.particlesOutside = r.particlesOutside;
+  return f;  // a fixed run has no precision to reach
+}
 
 json energyStateToJson(const EnergyState& e) {
   return json{{"translational", e.translational},
@@ -71,6 +80,7 @@ json runResultToJson(const RunResult& r, const LoadedCase& loaded) {
       {"contact_kernel", r.contactKernel},
       {"max_overlap_ratio", r.maxOverlapRatio},
       {"particles_outside", r.particlesOutside},
+      {"warnings", warningsJson(runWarnings(loaded, runFacts(r)))},
       {"neighbor_rebuilds", r.neighborRebuilds},
       {"state_hash", hash.str()},
       {"active_terms",

@@ -5,7 +5,9 @@
 #include <sstream>
 #include <thread>
 
+#include "case_loader.hpp"
 #include "code_version.hpp"
+#include "run_warnings.hpp"
 #include "study_runner.hpp"
 
 namespace granudamp {
@@ -37,6 +39,19 @@ json pointJson(const StudyPlan& plan, const StudyPointRecord& r) {
   p["excitation.frequency"] = r.frequency;
   const json outcome = r.outcome;
   for (const auto& [key, value] : outcome.items()) p[key] = value;
+  if (!r.outcome.failed()) {
+    const LoadedCase loaded =
+        resolveCase(pointCase(plan, plan.curves[r.curve], r.x, r.frequency), plan.source);
+    const PointOutcome& o = r.outcome;
+    RunFacts facts;
+    facts.maxOverlapRatio = o.maxOverlapRatio;
+    facts.energyBalanceError = o.energyBalanceError;
+    facts.particlesOutside = o.particlesOutside;
+    facts.reachedPrecision = o.converged;
+    facts.relativeHalfWidth = o.rmsCiRel;
+    facts.precision = plan.steadyState.precision;
+    p["warnings"] = warningsJson(runWarnings(loaded, facts));
+  }
   return p;
 }
 

@@ -2,6 +2,8 @@
 // written under --out on bad input. Runs the built executable.
 #include <nlohmann/json.hpp>
 
+#include <map>
+
 #include "cli_fixture.hpp"
 
 namespace {
@@ -166,6 +168,77 @@ TEST_F(Cli, UnwritableOutIsBadInput) {
   EXPECT_EQ(o.exitCode, 2);
   EXPECT_NE(o.err.find("--out " + target + ": cannot create the directory"), std::string::npos)
       << o.err;
+}
+
+// A run goes on where the model is out of its depth and says so; --strict makes that exit 1
+// (after writing everything). Lead spheres with Table 1's stiffness: not lead's contact.
+// Contacts 50 times softer than Table 1's: overlaps past Hertz's small strains.
+TEST_F(Cli, RunOutOfItsDepthSaysSoAndStrictFails) {
+  const std::string lead = quickCase() + " --set particles.material=lead";
+  const Outcome o = granudamp("run " + lead + " --out " + (dir_ / "lead").string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const nlohmann::json r = nlohmann::json::parse(slurp(dir_ / "lead" / "result.json"));
+  ASSERT_EQ(r["warnings"].size(), 2u) << r["warnings"].dump();
+  const nlohmann::json& particle = r["warnings"][0];
+  EXPECT_EQ(particle["code"], "stiffness_material");
+  // Table 1's 1e7 against lead's E = 16 GPa, nu = 0.44 (eq. (6): 5.12e8): 0.0195.
+  EXPECT_NEAR(particle["value"].get<double>(), 1e7 / 5.12e8, 1e-4);
+  EXPECT_EQ(particle["limit"], 2.0);
+  EXPECT_NE(particle["message"].get<std::string>().find("contact.stiffness_particle 1e+07"),
+            std::string::npos) << particle["message"];
+  EXPECT_NE(r["warnings"][1]["message"].get<std::string>().find("contact.stiffness_wall"),
+            std::string::npos);
+  EXPECT_NE(o.err.find("warning: stiffness_material: contact.stiffness_particle"), std::string::npos)
+      << o.err;
+  const Outcome strict = granudamp("run " + lead + " --strict --out " + (dir_ / "strict").string());
+  EXPECT_EQ(strict.exitCode, 1);
+  EXPECT_TRUE(fs::exists(dir_ / "strict" / "result.json"));
+
+  const Outcome soft = granudamp("run " + std::string(GRANUDAMP_CASES) +
+                                 "/table1.json --set time.settle=0.1 --set time.duration=0.4"
+                                 " --set contact.stiffness_particle=2e5 --set contact.stiffness_wall=2e5"
+                                 " --out " + (dir_ / "soft").string());
+  ASSERT_EQ(soft.exitCode, 0) << soft.err;
+  const nlohmann::json s = nlohmann::json::parse(slurp(dir_ / "soft" / "result.json"));
+  ASSERT_FALSE(s["warnings"].empty());
+  EXPECT_EQ(s["warnings"][0]["code"], "hertz_overlap");
+  EXPECT_EQ(s["warnings"][0]["value"], s["max_overlap_ratio"]);
+  EXPECT_GT(s["max_overlap_ratio"].get<double>(), 0.05);
+  EXPECT_EQ(s["warnings"][0]["limit"], 0.05);
+
+  // The materials' own stiffness (no key given), a resolved step: nothing to say.
+  const Outcome plain = granudamp("run " + quickCase() +
+                                  " --set contact.stiffness_particle=null --set contact.stiffness_wall=null"
+                                  " --strict --out " + (dir_ / "plain").string());
+  EXPECT_EQ(plain.exitCode, 0) << plain.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "plain" / "result.json"))["warnings"],
+            nlohmann::json::array());
+}
+
+// The step is chosen at time.impact_speed before the run; impacts much faster than that
+// guess have fewer steps than the rule's 10, and the warning gives the speed they had.
+TEST_F(Cli, ImpactsFasterThanTheGuessAreNamed) {
+  const Outcome o = granudamp("run " + quickCase() +
+                              " --set time.impact_speed=1e-5 --set time.step=auto --out " +
+                              (dir_ / "run").string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const nlohmann::json r = nlohmann::json::parse(slurp(dir_ / "run" / "result.json"));
+  const nlohmann::json* steps = nullptr;
+  for (const nlohmann::json& w : r["warnings"]) {
+    if (w["code"] == "steps_per_contact") steps = &w;
+  }
+  ASSERT_NE(steps, nullptr) << r["warnings"].dump();
+  EXPECT_LT((*steps)["value"].get<double>(), 10.0);
+  EXPECT_EQ((*steps)["limit"], 10.0);
+  EXPECT_NE((*steps)["message"].get<std::string>().find("time.impact_speed assumed 1e-05 m/s"),
+            std::string::npos) << (*steps)["message"];
+  // At Table 1's own step the same impacts have their steps: no such warning.
+  const Outcome fine = granudamp("run " + quickCase() + " --set time.impact_speed=1e-5 --out " +
+                                 (dir_ / "fine").string());
+  ASSERT_EQ(fine.exitCode, 0) << fine.err;
+  for (const nlohmann::json& w : nlohmann::json::parse(slurp(dir_ / "fine" / "result.json"))["warnings"]) {
+    EXPECT_NE(w["code"], "steps_per_contact");
+  }
 }
 
 // A run that crosses a limit stops with exit 1 and a diagnosis, and writes no result.
