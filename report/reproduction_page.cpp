@@ -119,6 +119,40 @@ std::string runParameters(const json& result) {
   return out.str();
 }
 
+// Warnings as a paragraph (empty when none): a run's, each with its message, or a study's
+// by code (countWarnings), with how many of its `points` have it and one point's message.
+std::string warningsParagraph(const json& warnings, std::size_t points) {
+  if (warnings.empty()) return "";
+  std::ostringstream out;
+  out << "<p class=\"warnings\">Warnings (docs/physics.md): ";
+  for (std::size_t k = 0; k < warnings.size(); ++k) {
+    const json& w = warnings[k];
+    out << (k ? "; " : "") << "<b>" << escaped(w["code"].get<std::string>()) << "</b> ";
+    if (w.contains("count")) out << "on " << w["count"].get<int>() << " of " << points << " points, e.g. ";
+    out << escaped(w["message"].get<std::string>());
+  }
+  out << ".</p>";
+  return out.str();
+}
+
+// The study's points' warnings by code, in order of first appearance: code, message (the
+// first point's), count.
+json countWarnings(const json& points) {
+  json byCode = json::array();
+  for (const json& p : points) {
+    for (const json& w : p.value("warnings", json::array())) {
+      auto it = std::find_if(byCode.begin(), byCode.end(),
+                             [&w](const json& e) { return e["code"] == w["code"]; });
+      if (it == byCode.end()) {
+        byCode.push_back({{"code", w["code"]}, {"message", w["message"]}, {"count", 0}});
+        it = byCode.end() - 1;
+      }
+      (*it)["count"] = (*it)["count"].get<int>() + 1;
+    }
+  }
+  return byCode;
+}
+
 // Records for tests whether every image decoded, whether the page is wider than the view, and
 // whether its videos play.
 const char* const kSelfCheck = R"(
@@ -204,7 +238,8 @@ std::string writeReproductionPage(const std::string& dir, const ReproductionData
            << ", wall time of the last invocation " << seconds(summary.value("wall_seconds", 0.0))
            << " (" << summary.value("ran", 0) << " points run, " << summary.value("reused", 0)
            << " reused). <a href=\"" << f.name << "/report.json\">report.json</a>, <a href=\""
-           << f.name << "/points.csv\">points.csv</a>.</p>\n";
+           << f.name << "/points.csv\">points.csv</a>.</p>\n"
+           << warningsParagraph(countWarnings(points), points.size()) << "\n";
       const json curves = report.value("curves", json::array());
       for (const char* key : {"png", "peak_frequency_png"}) {
         if (curves.empty()) break;
@@ -249,7 +284,8 @@ std::string writeReproductionPage(const std::string& dir, const ReproductionData
         html << "<p>One period, 0 to 315 degrees of the excitation phase:</p>\n"
              << image(frames + "contact_sheet.png", f.caption) << "\n";
       }
-      html << runParameters(result) << "\n";
+      html << warningsParagraph(result.value("warnings", json::array()), 0) << "\n"
+           << runParameters(result) << "\n";
     }
   }
   html << "</body>\n</html>\n";

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "claims.hpp"
@@ -12,6 +13,7 @@
 #include "output_analysis.hpp"
 #include "plot.hpp"
 #include "png_io.hpp"
+#include "reproduction_page.hpp"
 
 namespace granudamp {
 namespace {
@@ -373,5 +375,27 @@ TEST(Claims, FloorContactsGrowWithTheLength) {
   EXPECT_EQ(verdict(data, 7), ClaimVerdict::NotRun);
 }
 
+// The page says which warnings a study's points carry, how many of them, with one message.
+TEST(ReproductionPage, CountsTheStudysWarningsByCode) {
+  ReproductionData data;
+  json r = report({{"lambda = 0.092", {}, kFrequencies, {1e-3, 5e-3, 2e-3}}});
+  const json precise = json::array();
+  const json short_ = json::array({{{"code", "not_precise"}, {"message", "short of +-5%"},
+                                     {"value", 0.08}, {"limit", 0.05}}});
+  r["points"] = json::array({{{"warnings", short_}}, {{"warnings", precise}}, {{"warnings", short_}}});
+  r["study"] = {{"steady_state", {{"precision", 0.05}}}, {"base_case", json::object()},
+                {"fidelity", "preview"},
+                {"x", {{"key", "excitation.frequency"}, {"values", kFrequencies}}},
+                {"curves", json::array({{{"label", "lambda = 0.092"}, {"set", json::object()}}})}};
+  data.studies["fig5a"] = r;
+  const fs::path dir = fs::temp_directory_path() / ("granudamp-page-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ifstream in(writeReproductionPage(dir.string(), data, {}));
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  fs::remove_all(dir);
+  EXPECT_NE(page.find("<b>not_precise</b> on 2 of 3 points, e.g. short of +-5%"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace granudamp
+
