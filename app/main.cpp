@@ -3,6 +3,7 @@
 // command line (CLI11) and the error reporting; verbs.cpp does what each verb says.
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -184,6 +185,9 @@ int dispatchReportingErrors(const Verbs& verbs, Arguments& a, const Ranks& ranks
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, which is reported with
+  // the file's name, instead of killing the process with nothing said.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::optional<Ranks> ranks;
   try {
     ranks.emplace(argc, argv);

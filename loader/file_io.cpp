@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -19,8 +21,9 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
     out << text;
     out.flush();
     if (!out) {
+      const std::string reason = std::strerror(errno);  // EFBIG, ENOSPC: the disk or a limit
       std::remove(temporary.c_str());
-      throw std::runtime_error(path + ": cannot write the file");
+      throw std::runtime_error(path + ": cannot write the file: " + reason);
     }
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {

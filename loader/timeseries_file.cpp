@@ -23,12 +23,18 @@ TimeSeriesWriter::~TimeSeriesWriter() {
 }
 
 void TimeSeriesWriter::writeLine(const std::string& line) {
-  // One write a row: what a kill leaves is whole rows (a full disk: the error below).
+  // One write a row: what a kill leaves is whole rows. A full disk may take part of a row:
+  // it is cut off again, so the file still ends with a whole one.
   const ssize_t written = ::write(fd_, line.data(), line.size());
   if (written != static_cast<ssize_t>(line.size())) {
-    throw std::runtime_error(path_ + ": write failed: " +
-                             (written < 0 ? std::strerror(errno) : "disk full"));
+    const std::string reason =
+        written < 0 ? std::strerror(errno) : "the disk is full or a file-size limit reached";
+    if (written > 0 && ::ftruncate(fd_, bytes_) != 0) {
+      throw std::runtime_error(path_ + ": write failed (" + reason + ") and its last row is cut");
+    }
+    throw std::runtime_error(path_ + ": write failed: " + reason);
   }
+  bytes_ += written;
 }
 
 void TimeSeriesWriter::append(const World& world) {

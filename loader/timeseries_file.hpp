@@ -2,6 +2,8 @@
 // DIR/timeseries.csv of `granudamp run`: the excited phase sampled every
 // output.timeseries.interval, one row a sample, written as the run goes. Each row goes out in
 // one write, so a killed run leaves whole rows (docs/results.md has the columns).
+#include <sys/types.h>
+
 #include <string>
 
 #include "world.hpp"
@@ -28,6 +30,7 @@ class TimeSeriesWriter {
 
   std::string path_;
   int fd_ = -1;
+  off_t bytes_ = 0;  // written so far: whole rows
   double lastTime_ = 0.0, lastWallWork_ = 0.0;
   bool first_ = true;
 };

@@ -3,7 +3,9 @@
 #include <png.h>
 
 #include <csetjmp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 
 #include "offscreen_context.hpp"
 
@@ -31,11 +33,10 @@ struct File {
   }
 };
 
-}  // namespace
-
-void writePng(const std::string& path, const Image& image) {
-  File file{std::fopen(path.c_str(), "wb")};
-  if (!file.f) throw RenderError(path + ": cannot open for writing");
+// Writes `image` into `file`; messages name `path`, the file it will become.
+void writePngFile(const std::string& file, const std::string& path, const Image& image) {
+  File out{std::fopen(file.c_str(), "wb")};
+  if (!out.f) throw RenderError(path + ": cannot open for writing: " + std::strerror(errno));
   ErrorSink sink;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, pngError, pngWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -47,7 +48,7 @@ void writePng(const std::string& path, const Image& image) {
     png_destroy_write_struct(&png, &info);
     throw RenderError(path + ": " + sink.message);
   }
-  png_init_io(png, file.f);
+  png_init_io(png, out.f);
   png_set_compression_level(png, 1);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
@@ -59,7 +60,24 @@ void writePng(const std::string& path, const Image& image) {
   }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fflush(file.f) != 0) throw RenderError(path + ": write failed");
+  if (std::fflush(out.f) != 0) throw RenderError(path + ": write failed: " + std::strerror(errno));
+}
+
+}  // namespace
+
+void writePng(const std::string& path, const Image& image) {
+  // Under a .part name until whole: a full disk leaves no PNG a reader would take for whole.
+  const std::string part = path + ".part";
+  try {
+    writePngFile(part, path, image);
+  } catch (const RenderError&) {
+    std::remove(part.c_str());
+    throw;
+  }
+  if (std::rename(part.c_str(), path.c_str()) != 0) {
+    std::remove(part.c_str());
+    throw RenderError(path + ": cannot move the finished file into place");
+  }
 }
 
 Image readPng(const std::string& path) {

@@ -180,7 +180,8 @@ void prepareFrameFolder(const std::string& outDir) {
   for (const auto& entry : fs::directory_iterator(outDir)) {
     const std::string name = entry.path().filename().string();
     const bool frame = name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png";
-    if (frame || name == "flow.mp4" || name == "flow.webp") fs::remove(entry.path());
+    const bool unfinished = entry.path().extension() == ".part";  // of a killed rendering
+    if (frame || unfinished || name == "flow.mp4" || name == "flow.webp") fs::remove(entry.path());
   }
 }
 

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "child_process.hpp"
@@ -225,6 +226,20 @@ void renderPlot(const PlotSpec& spec, const std::string& dir, const std::string&
                     (messages.empty() ? "" : ": " + messages));
   }
   fs::remove(log, ignored);
+  // gnuplot says nothing when the disk (or a file-size limit) cuts its PNG short: a whole
+  // PNG ends with its IEND chunk.
+  const fs::path png = fs::path(dir) / (stem + ".png");
+  std::ifstream in(png, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in ? static_cast<std::streamoff>(in.tellg()) : 0;
+  std::string end(8, '\0');
+  if (size >= 8) {
+    in.seekg(size - 8);
+    in.read(end.data(), 8);
+  }
+  if (size < 8 || end != std::string("IEND\xAE\x42\x60\x82", 8)) {
+    fs::remove(png, ignored);
+    throw PlotError(png.string() + ": gnuplot left it incomplete (is the disk full?)");
+  }
 }
 
 }  // namespace granudamp

@@ -1,6 +1,11 @@
 #!/usr/bin/env bash
-# Configures and builds granudamp (Release) into build/.
+# Configures and builds granudamp (Release) into build/: everything, or only the targets
+# named (scripts/demo.sh builds the granudamp executable alone).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
-cmake --build "$root/build" -j "$(nproc)"
+if [ $# -gt 0 ]; then
+  cmake --build "$root/build" -j "$(nproc)" --target "$@"
+else
+  cmake --build "$root/build" -j "$(nproc)"
+fi

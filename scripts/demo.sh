@@ -5,7 +5,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/install-deps.sh"
-"$root/scripts/build.sh"
+"$root/scripts/build.sh" granudamp  # the executable alone, not the tests
 for figure in fig6b fig5a; do
   "$root/build/granudamp" reproduce "$figure" --out "$root/out/reproduce" "$@"
 done
