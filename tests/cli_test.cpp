@@ -411,6 +411,10 @@ TEST_F(Cli, RenderRefusesAMissingTrajectoryAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir_ / "frames"));
   const Outcome badView = granudamp("render " + dir_.string() + " --out x --view sideways");
   EXPECT_EQ(badView.exitCode, 2);
+  // Refused for the view (before the trajectory is looked for), naming the choices.
+  EXPECT_NE(badView.err.find("--view: sideways not in {perspective,side,top}"), std::string::npos)
+      << badView.err;
+  EXPECT_EQ(badView.err.find("no trajectory"), std::string::npos) << badView.err;
   // With a trajectory present, an unwritable --out is bad input too.
   const fs::path run = dir_ / "run";
   ASSERT_EQ(granudamp("run " + quickCase() + " --set output.trajectory.enabled=true --out " +

@@ -363,7 +363,11 @@ TEST(LongRun, HundredMillionStepsKeepTimeAndPosition) {
       worst = std::max(worst, std::abs(world.cavityPosition() - expected));
     }
   }
-  EXPECT_EQ(world.driveTime(), static_cast<double>(kSteps) * scene.time.step);
+  // The drive's time is n dt, not a sum of 1e8 steps (which would be some 2e-6 s off by now
+  // and put the support 1e-4 a off its phase): the support is a sin(w n dt), to 1e-9 a.
+  const long double exactTime = static_cast<long double>(kSteps) * scene.time.step;
+  EXPECT_NEAR(world.primary().support,
+              static_cast<double>(a * std::sin(static_cast<long double>(w) * exactTime)), 1e-9 * a);
   const double steady = std::abs(steadyPhasor(scene.primary, a, w));
   record("mean_over_steady_amplitude", std::abs(mean) / steady);
   record("worst_error_over_steady_amplitude", worst / steady);
