@@ -11,6 +11,7 @@
 
 #include "case_loader.hpp"
 #include "case_schema.hpp"
+#include "checkpoint_file.hpp"
 #include "offscreen_context.hpp"
 #include "study_start.hpp"
 #include "trajectory_file.hpp"
@@ -31,6 +32,7 @@ struct Arguments {
   RenderSettings rendering;
   bool noContactSheet = false, noMarks = false;
   bool strict = false;  // run: warnings exit 1
+  bool resume = false;  // run: from DIR's checkpoint
 };
 
 struct Verbs {
@@ -63,6 +65,9 @@ CLI::App* addRun(CLI::App& app, Arguments& a) {
       ->check(CLI::Range(1, 1024));
   run->add_flag("--strict", a.strict,
                 "exit 1 when the run ends with warnings (the model out of its depth)");
+  run->add_flag("--resume", a.resume,
+                "continue from DIR/checkpoint.bin (output.checkpoint.interval) where a killed "
+                "run of the same case left it; ends with the bits of an uninterrupted run");
   return run;
 }
 
@@ -138,7 +143,7 @@ CLI::App* addRender(CLI::App& app, Arguments& a) {
 }
 
 int dispatch(const Verbs& verbs, Arguments& a, const Ranks& ranks) {
-  if (verbs.run->parsed()) return runCommand(a.casePath, a.outDir, a.overrides, a.threads, a.strict);
+  if (verbs.run->parsed()) return runCommand(a.casePath, a.outDir, a.overrides, a.threads, a.strict, a.resume);
   if (verbs.validate->parsed()) return validateCommand(a.casePath, a.overrides);
   if (verbs.study->parsed()) return studyCommand(ranks, a.casePath, a.outDir, a.overrides, a.jobs);
   if (verbs.design->parsed()) return designCommand(ranks, a.casePath, a.outDir, a.overrides, a.jobs);
@@ -174,6 +179,9 @@ int dispatchReportingErrors(const Verbs& verbs, Arguments& a, const Ranks& ranks
     std::cerr << "granudamp: rendering failed: " << e.what() << "\n";
     return kExitFailure;
   } catch (const BadInput& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const CheckpointError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {  // an unstable simulation among them

@@ -16,6 +16,7 @@
 
 #include "bench_report.hpp"
 #include "case_loader.hpp"
+#include "checkpoint_file.hpp"
 #include "claims.hpp"
 #include "design_plan.hpp"
 #include "design_page.hpp"
@@ -23,7 +24,9 @@
 #include "file_io.hpp"
 #include "reproduction_page.hpp"
 #include "result_json.hpp"
+#include "run_driver.hpp"
 #include "simulation.hpp"
+#include "stop_signals.hpp"
 #include "study_plan.hpp"
 #include "study_report.hpp"
 #include "study_runner.hpp"
@@ -56,12 +59,22 @@ void printRenderSummary(const RenderSummary& s, const std::string& dir) {
 }
 
 // strict: a warning is a failure (exit 1), after everything is written.
-int executeRun(const LoadedCase& loaded, const std::string& outDir, bool strict) {
+int executeRun(const LoadedCase& loaded, const std::string& outDir, bool strict,
+               bool resume = false) {
   const Scene& scene = loaded.scene;
   std::cerr << "granudamp run: " << loaded.derived.particleCount << " particles, step "
             << scene.time.step << " s, settle " << scene.time.settle << " s + excite "
-            << scene.time.duration << " s\n";
-  const RunRecord run = runCaseInto(loaded, outDir);
+            << scene.time.duration << " s" << (resume ? ", resumed from its checkpoint" : "")
+            << "\n";
+  RunRecord run;
+  try {
+    run = runCaseInto(loaded, outDir, resume);
+  } catch (const RunStopped& e) {
+    std::cerr << "granudamp: stopped by signal " << StopSignals::signal() << " (" << e.what()
+              << "); " << (fs::path(outDir) / "checkpoint.bin").string()
+              << " holds the run: the same command with --resume continues it\n";
+    return StopSignals::exitCode();
+  }
   const RunResult& result = run.result;
   std::printf("rms_displacement %.6g m, max %.6g m, power_input %.4g W\n",
               result.rmsDisplacement, result.maxDisplacement, result.powerInput);
@@ -169,31 +182,74 @@ void prepareOutputDirectory(const std::string& dir) {
   if (!writable) throw BadInput("--out " + dir + ": the directory is not writable");
 }
 
-RunRecord runCaseInto(const LoadedCase& loaded, const std::string& outDir) {
+namespace {
+
+// What a run's checkpoint belongs to: its resolved case (the code is checked beside it).
+std::string runCaseKey(const LoadedCase& loaded) {
+  return contentKey({{"run", loaded.resolved}});
+}
+
+}  // namespace
+
+RunRecord runCaseInto(const LoadedCase& loaded, const std::string& outDir, bool resume) {
   const Scene& scene = loaded.scene;
   RunRecord run;
+  const bool writing = !outDir.empty();
+  const std::string checkpointPath = (fs::path(outDir) / "checkpoint.bin").string();
+  std::optional<CheckpointFile> from;
+  if (resume) from = readCheckpointFor(checkpointPath, runCaseKey(loaded));
+  const auto position = [&from](const char* file) { return from->outputs.at(file); };
   std::optional<TimeSeriesWriter> series;
   SeriesRecorder sampler;
-  if (loaded.output.seriesInterval > 0.0 && !outDir.empty()) {
-    series.emplace(outDir);
+  if (loaded.output.seriesInterval > 0.0 && writing) {
+    if (from) {
+      series.emplace(outDir, position("timeseries"));
+    } else {
+      series.emplace(outDir);
+    }
     sampler.interval = std::max(1L, std::lround(loaded.output.seriesInterval / scene.time.step));
     sampler.sample = [&series](const World& world) { series->append(world); };
   }
-  const SeriesRecorder* sampling = series ? &sampler : nullptr;
-  if (loaded.output.trajectory && !outDir.empty()) {
-    TrajectoryWriter writer(outDir, scene);
-    const FrameRecorder recorder{
-        frameSteps(scene, loaded.output.frameInterval, loaded.output.span),
-        [&writer](const World& world) { writer.append(world); }};
-    run.result = runSimulation(scene, &recorder, sampling);
-    writer.finish();
-  } else {
-    run.result = runSimulation(scene, nullptr, sampling);
+  std::optional<TrajectoryWriter> trajectory;
+  FrameRecorder recorder;
+  if (loaded.output.trajectory && writing) {
+    if (from) {
+      trajectory.emplace(outDir, scene, position("trajectory"));
+    } else {
+      trajectory.emplace(outDir, scene);
+    }
+    recorder = FrameRecorder{frameSteps(scene, loaded.output.frameInterval, loaded.output.span),
+                             [&trajectory](const World& world) { trajectory->append(world); }};
   }
+  RunCheckpoints checkpoints;
+  if (writing) {
+    if (!from) fs::remove(checkpointPath);  // an earlier run's is not this one's
+    checkpoints.intervalSteps =
+        loaded.output.checkpointInterval > 0.0
+            ? std::max(1L, std::lround(loaded.output.checkpointInterval / scene.time.step))
+            : 0;
+    checkpoints.stop = &StopSignals::requested();
+    checkpoints.write = [&](const std::vector<unsigned char>& state) {
+      CheckpointFile file{checkpointCode(), runCaseKey(loaded), nlohmann::json::object(), state};
+      if (series) file.outputs["timeseries"] = series->position();
+      if (trajectory) file.outputs["trajectory"] = trajectory->position();
+      writeCheckpoint(checkpointPath, file);
+    };
+    if (from) checkpoints.resume = from->runState;
+  }
+  try {
+    run.result = runSimulation(scene, trajectory ? &recorder : nullptr, series ? &sampler : nullptr,
+                               writing ? &checkpoints : nullptr);
+  } catch (const std::invalid_argument& e) {  // the checkpoint's state is not this scene's
+    if (!from) throw;
+    throw CheckpointError(checkpointPath + ": " + e.what() + "; run again without --resume");
+  }
+  if (trajectory) trajectory->finish();
   run.json = runResultToJson(run.result, loaded);
-  if (outDir.empty()) return run;
+  if (!writing) return run;
   run.resultPath = (fs::path(outDir) / "result.json").string();
   writeFileAtomically(run.resultPath, run.json.dump(2) + "\n");
+  fs::remove(checkpointPath);  // the run is whole: result.json is what it was for
   if (loaded.output.render) {
     run.render = renderTrajectory(outDir, (fs::path(outDir) / "frames").string(),
                                   loaded.output.rendering);
@@ -206,13 +262,15 @@ RunRecord runCaseInto(const LoadedCase& loaded, const std::string& outDir) {
 constexpr int kThreadedRunMinimum = 4000;
 
 int runCommand(const std::string& casePath, const std::string& outDir,
-               const std::vector<std::string>& overrides, int threads, bool strict) {
+               const std::vector<std::string>& overrides, int threads, bool strict,
+               bool resume) {
   LoadedCase loaded = loadCase(casePath, overrides);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   loaded.scene.threads =
       threads > 0 ? threads : (loaded.derived.particleCount >= kThreadedRunMinimum ? cores : 1);
   prepareOutputDirectory(outDir);
-  return executeRun(loaded, outDir, strict);
+  const StopSignals stop;
+  return executeRun(loaded, outDir, strict, resume);
 }
 
 int validateCommand(const std::string& casePath, const std::vector<std::string>& overrides) {

@@ -32,17 +32,21 @@ struct RunRecord {
   std::optional<RenderSummary> render;  // the frames, when the case asks for them
 };
 // A loaded case into outDir (prepared; empty: nowhere, and no trajectory): the run,
-// result.json, and the trajectory and frames when the case asks for them. Prints nothing.
-RunRecord runCaseInto(const LoadedCase& loaded, const std::string& outDir);
+// result.json, and the trajectory and frames when the case asks for them; checkpoints in
+// outDir/checkpoint.bin as it goes (removed at the end). resume: from that checkpoint
+// (CheckpointError when there is none of this case and code). Throws RunStopped after a
+// StopSignals' signal, the checkpoint written. Prints nothing.
+RunRecord runCaseInto(const LoadedCase& loaded, const std::string& outDir, bool resume = false);
 
 // A loaded study into options.outDir (prepared): points, plots, report.json, points.csv, and
 // a summary on stdout. With options.ranks, this is rank 0 of an MPI job whose other ranks run
 // runStudyWorker. The exit code: 0, or 1 when a point failed or the plots could not be drawn.
 int executeStudy(const StudyPlan& plan, const std::string& stem, const StudyOptions& options);
 
-// strict: a run with warnings (result.json's) exits 1.
+// strict: a run with warnings (result.json's) exits 1; resume: from DIR's checkpoint.
 int runCommand(const std::string& casePath, const std::string& outDir,
-               const std::vector<std::string>& overrides, int threads, bool strict);
+               const std::vector<std::string>& overrides, int threads, bool strict,
+               bool resume);
 int validateCommand(const std::string& casePath, const std::vector<std::string>& overrides);
 // jobs 0: the ranks' default threads.
 int studyCommand(const Ranks& ranks, const std::string& studyPath, const std::string& outDir,

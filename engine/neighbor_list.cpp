@@ -175,4 +175,32 @@ void NeighborList::rebuild(const ParticleStore& particles, double cavityX) {
   ++rebuildCount;
 }
 
+void NeighborList::save(ByteWriter& out) const {
+  out.values(offsets);
+  out.values(neighbors);
+  out.values(history);
+  out.values(touching);
+  out.values(firstRow);
+  out.value(rebuildCount);
+  out.matrix(positionAtBuild_);
+  out.value(cavityXAtBuild_);
+  out.value(stale_);
+}
+
+void NeighborList::load(ByteReader& in) {
+  in.values(offsets);
+  in.values(neighbors);
+  in.values(history);
+  in.values(touching);
+  in.values(firstRow);
+  rebuildCount = in.value<long>();
+  in.matrix(positionAtBuild_);
+  cavityXAtBuild_ = in.value<double>();
+  stale_ = in.value<bool>();
+  if (neighbors.size() != history.size() || neighbors.size() != touching.size() ||
+      (!offsets.empty() && static_cast<std::size_t>(offsets.back()) != neighbors.size())) {
+    in.fail("holds an inconsistent neighbour list");
+  }
+}
+
 }  // namespace granudamp

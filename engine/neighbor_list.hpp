@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "contact_kernel.hpp"
+#include "state_bytes.hpp"
 #include "particle_store.hpp"
 #include "scene.hpp"
 
@@ -30,6 +31,10 @@ class NeighborList {
   // that the next rebuild carries it over. Entries out of contact are dropped, so the list
   // needs that rebuild (needsRebuild says so) before forces are computed from it.
   void renumber(const std::vector<int>& newIndexOf);
+  // The list, its histories and what the next rebuild test compares against (a checkpoint);
+  // load() takes what save() wrote into a list configured for the same scene.
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
 
   // Half list in compressed rows: the neighbours j > i of particle i are
   // neighbors[offsets[i] .. offsets[i+1]), sorted, each with its contact history.

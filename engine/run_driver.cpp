@@ -48,16 +48,95 @@ CavityDrive excitedDrive(const Scene& scene) {
                                                         : CavityDrive::Harmonic;
 }
 
+// Where the run is: what a checkpoint holds besides the world and the excited run.
+struct DriverProgress {
+  bool excited = false;    // past settling and the start of the excitation
+  long settled = 0;        // settling steps done
+  EnergyState initial;     // the run's initial energy (RunResult::initialEnergy)
+  double wallSeconds = 0.0, excitedWallSeconds = 0.0;  // of the processes before this one
+};
+
+constexpr std::uint32_t kRunStateMagic = 0x53524447;  // "GDRS"
+constexpr std::uint32_t kRunStateVersion = 1;
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+}  // namespace
+
+// Writes the run's state when a checkpoint is due, and stops the run when asked.
+class RunCheckpointer {
+ public:
+  RunCheckpointer(const RunCheckpoints* checkpoints, const World& world, const ExcitedRun& run,
+                  DriverProgress& progress)
+      : checkpoints_(checkpoints), world_(world), run_(run), progress_(progress) {}
+
+  void startExcitedClock() { excitedBegin_ = Clock::now(); }
+  void afterStep() {
+    if (!checkpoints_) return;
+    const bool stop = checkpoints_->stop && checkpoints_->stop->load(std::memory_order_relaxed);
+    const long interval = checkpoints_->intervalSteps;
+    if (!stop && (interval <= 0 || world_.stepIndex() % interval != 0)) return;
+    checkpoints_->write(state());
+    if (stop) throw RunStopped("stopped at step " + std::to_string(world_.stepIndex()));
+  }
+
+ private:
+  std::vector<unsigned char> state() const {
+    ByteWriter out;
+    out.value(kRunStateMagic);
+    out.value(kRunStateVersion);
+    DriverProgress now = progress_;
+    now.wallSeconds += secondsSince(begin_);
+    if (now.excited) now.excitedWallSeconds += secondsSince(excitedBegin_);
+    out.value(now);
+    world_.saveState(out);
+    if (now.excited) run_.save(out);
+    return out.take();
+  }
+
+  const RunCheckpoints* checkpoints_;
+  const World& world_;
+  const ExcitedRun& run_;
+  DriverProgress& progress_;
+  Clock::time_point begin_ = Clock::now(), excitedBegin_ = Clock::now();
+};
+
+namespace {
+
+// Puts a checkpoint's state into a freshly made world and run.
+DriverProgress resumeRun(std::span<const unsigned char> state, World& world, ExcitedRun& run) {
+  ByteReader in(state, "the checkpoint's run state");
+  if (in.value<std::uint32_t>() != kRunStateMagic ||
+      in.value<std::uint32_t>() != kRunStateVersion) {
+    in.fail("is not a run state of this version");
+  }
+  const auto progress = in.value<DriverProgress>();
+  world.loadState(in);
+  if (progress.excited) run.load(in);
+  in.expectEnd();
+  return progress;
+}
+
 }  // namespace
 
 void ExcitedRun::stepOnce() {
   world_.step();
   ++step_;
+  if (current_) {
+    const double x = world_.cavityPosition();
+    current_->sumSquares += x * x;
+    current_->maxAbs = std::max(current_->maxAbs, std::abs(x));
+  }
   if (recorder_ && nextFrame_ < recorder_->steps.size() && recorder_->steps[nextFrame_] == step_) {
     recorder_->capture(world_);
     ++nextFrame_;
   }
   if (series_ && step_ % series_->interval == 0) series_->sample(world_);
+  if (checkpointer_) checkpointer_->afterStep();
 }
 
 void ExcitedRun::advanceTo(long last) {
@@ -65,18 +144,42 @@ void ExcitedRun::advanceTo(long last) {
 }
 
 DisplacementBlock ExcitedRun::measureTo(long last) {
-  DisplacementBlock block{step_, last, 0.0, 0.0, world_.ledger().wallWork};
-  while (step_ < last) {
-    stepOnce();
-    const double x = world_.cavityPosition();
-    block.sumSquares += x * x;
-    block.maxAbs = std::max(block.maxAbs, std::abs(x));
+  if (replayed_ < measured_.size()) {
+    if (measured_[replayed_].lastStep != last) {
+      throw std::invalid_argument("the checkpoint's blocks are not this run's");
+    }
+    return measured_[replayed_++];
   }
-  return block;
+  if (!current_) current_ = DisplacementBlock{step_, last, 0.0, 0.0, world_.ledger().wallWork};
+  if (current_->lastStep != last) {
+    throw std::invalid_argument("the checkpoint's block in progress is not this run's");
+  }
+  while (step_ < last) stepOnce();
+  measured_.push_back(*current_);
+  current_.reset();
+  return measured_[replayed_++];
+}
+
+void ExcitedRun::save(ByteWriter& out) const {
+  out.value(step_);
+  out.value(static_cast<std::uint64_t>(nextFrame_));
+  out.values(measured_);
+  out.value(current_.has_value());
+  out.value(current_.value_or(DisplacementBlock{}));
+}
+
+void ExcitedRun::load(ByteReader& in) {
+  step_ = in.value<long>();
+  nextFrame_ = static_cast<std::size_t>(in.value<std::uint64_t>());
+  in.values(measured_);
+  replayed_ = 0;
+  const bool measuring = in.value<bool>();
+  const auto block = in.value<DisplacementBlock>();
+  current_.reset();
+  if (measuring) current_ = block;
 }
 
 RunResult driveRun(const Scene& scene, const RunStart& start, const Excite& excite) {
-  using Clock = std::chrono::steady_clock;
   const Clock::time_point begin = Clock::now();
   ParticleStore particles = placeParticles(scene);
   if (start.state) applyContinuation(*start.state, particles);
@@ -87,30 +190,45 @@ RunResult driveRun(const Scene& scene, const RunStart& start, const Excite& exci
   r.threads = std::max(1, scene.threads);
   r.contactKernel = laneIsa();
   r.timeStep = scene.time.step;
-  if (start.settle) {
-    r.initialEnergy = world.energyState();
-    world.setDrive(CavityDrive::Held);
-    r.settleSteps = std::lround(scene.time.settle / scene.time.step);
-    for (long s = 0; s < r.settleSteps; ++s) world.step();
-    // A settled bed may start moving, on a moving primary: the energy that puts in counts
-    // as initial energy, as it would have been had the run started that way.
-    const EnergyState before = world.energyState();
-    world.setDrive(excitedDrive(scene), start.cavityPosition, start.cavityVelocity);
-    world.shiftParticleVelocities(start.bedVelocityShift);
-    addChange(r.initialEnergy, before, world.energyState());
-  } else {
-    world.setDrive(excitedDrive(scene), start.cavityPosition, start.cavityVelocity);
-    world.shiftParticleVelocities(start.bedVelocityShift);
-    r.initialEnergy = world.energyState();
-  }
-  const Clock::time_point excitedStart = Clock::now();
+  r.settleSteps = start.settle ? std::lround(scene.time.settle / scene.time.step) : 0;
   ExcitedRun run(world, start.recorder, start.series);
-  if (start.series) start.series->sample(world);
+  const RunCheckpoints* checkpoints = start.checkpoints;
+  const bool resumed = checkpoints && !checkpoints->resume.empty();
+  DriverProgress progress;
+  if (resumed) progress = resumeRun(checkpoints->resume, world, run);
+  RunCheckpointer checkpointer(checkpoints, world, run, progress);
+  run.checkpointWith(&checkpointer);
+  if (!progress.excited) {
+    if (start.settle) {
+      if (!resumed) {
+        progress.initial = world.energyState();
+        world.setDrive(CavityDrive::Held);
+      }
+      for (; progress.settled < r.settleSteps; checkpointer.afterStep()) {
+        world.step();
+        ++progress.settled;
+      }
+      // A settled bed may start moving, on a moving primary: the energy that puts in counts
+      // as initial energy, as it would have been had the run started that way.
+      const EnergyState before = world.energyState();
+      world.setDrive(excitedDrive(scene), start.cavityPosition, start.cavityVelocity);
+      world.shiftParticleVelocities(start.bedVelocityShift);
+      addChange(progress.initial, before, world.energyState());
+    } else {
+      world.setDrive(excitedDrive(scene), start.cavityPosition, start.cavityVelocity);
+      world.shiftParticleVelocities(start.bedVelocityShift);
+      progress.initial = world.energyState();
+    }
+    progress.excited = true;
+    if (start.series) start.series->sample(world);
+  }
+  checkpointer.startExcitedClock();
+  const Clock::time_point excitedStart = Clock::now();
   excite(run, r);
   if (start.series && run.stepsDone() % start.series->interval != 0) start.series->sample(world);
-  const Clock::time_point end = Clock::now();
-  summarizeRun(scene, world, std::chrono::duration<double>(end - begin).count(),
-               std::chrono::duration<double>(end - excitedStart).count(), r);
+  r.initialEnergy = progress.initial;
+  summarizeRun(scene, world, progress.wallSeconds + secondsSince(begin),
+               progress.excitedWallSeconds + secondsSince(excitedStart), r);
   return r;
 }
 

@@ -68,10 +68,11 @@ std::vector<long> frameSteps(const Scene& scene, double interval, double span) {
 }
 
 RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder,
-                        const SeriesRecorder* series) {
+                        const SeriesRecorder* series, const RunCheckpoints* checkpoints) {
   RunStart start;
   start.recorder = recorder;
   start.series = series;
+  start.checkpoints = checkpoints;
   return driveRun(scene, start, [&scene](ExcitedRun& run, RunResult& r) {
     r.window = measurementWindow(scene);
     r.excitedSteps = r.window.lastStep;
@@ -80,12 +81,12 @@ RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder,
     const int blocks = std::max(1, r.window.periods);
     const double blockSteps =
         static_cast<double>(r.window.lastStep - r.window.firstStep) / blocks;
-    DisplacementBlock window{r.window.firstStep, r.window.lastStep, 0.0, 0.0,
-                             run.world().ledger().wallWork};
+    DisplacementBlock window{r.window.firstStep, r.window.lastStep, 0.0, 0.0, 0.0};
     std::vector<double> meanSquares;
     for (int b = 1; b <= blocks; ++b) {
       const DisplacementBlock block =
           run.measureTo(r.window.firstStep + std::lround(b * blockSteps));
+      if (b == 1) window.wallWorkBefore = block.wallWorkBefore;
       window.sumSquares += block.sumSquares;
       window.maxAbs = std::max(window.maxAbs, block.maxAbs);
       if (block.lastStep > block.firstStep) {

@@ -82,8 +82,12 @@ std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t hash = kFn
 // FNV-1a over the bytes of the particle and cavity state: equal hashes, equal states.
 std::uint64_t stateHash(const World& world);
 
-// Throws SimulationError (with a diagnosis) when the run becomes unstable.
+struct RunCheckpoints;  // run_driver.hpp
+
+// Throws SimulationError (with a diagnosis) when the run becomes unstable; with checkpoints,
+// RunStopped when it is stopped and std::invalid_argument for a state not of this scene.
 RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder = nullptr,
-                        const SeriesRecorder* series = nullptr);
+                        const SeriesRecorder* series = nullptr,
+                        const RunCheckpoints* checkpoints = nullptr);
 
 }  // namespace granudamp

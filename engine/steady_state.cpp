@@ -118,9 +118,10 @@ RunStart steadyStart(const Scene& scene, const ContinuationState* state, bool ri
 }  // namespace
 
 SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings,
-                         const ContinuationState* start) {
+                         const ContinuationState* start, const RunCheckpoints* checkpoints) {
   SteadyRun out;
-  const RunStart from = steadyStart(scene, start, settings.rigidStart);
+  RunStart from = steadyStart(scene, start, settings.rigidStart);
+  from.checkpoints = checkpoints;
   out.rigidStart = settings.rigidStart && startsOnRigidSteadyState(scene);
   out.run = driveRun(scene, from, [&](ExcitedRun& run, RunResult& r) {
     const double dt = scene.time.step;

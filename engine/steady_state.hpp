@@ -76,7 +76,9 @@ std::pair<double, double> rigidSteadyStateStart(const Scene& scene);
 // scene that startsOnRigidSteadyState has its primary put there, the particles keeping their
 // motion relative to the cavity.
 // Throws SimulationError when the run becomes unstable.
+// With checkpoints (run_driver.hpp): written as it goes, resumed from, stopped.
 SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings,
-                         const ContinuationState* start = nullptr);
+                         const ContinuationState* start = nullptr,
+                         const RunCheckpoints* checkpoints = nullptr);
 
 }  // namespace granudamp

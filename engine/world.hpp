@@ -13,6 +13,7 @@
 #include "primary_state.hpp"
 #include "scene.hpp"
 #include "stage_timer.hpp"
+#include "state_bytes.hpp"
 #include "step_context.hpp"
 
 namespace granudamp {
@@ -49,6 +50,13 @@ class World {
   // count gives the same bits.
   void setThreads(int threads);
   int threads() const { return static_cast<int>(team_.size()); }
+
+  // Everything the next steps depend on (a checkpoint): the particles in their current order
+  // with forces and histories, the neighbour list, the primary, the step count, the ledger.
+  // loadState() takes what saveState() wrote into a world made for the same scene; steps after
+  // it give the bits they would have given after the save.
+  void saveState(ByteWriter& out) const;
+  void loadState(ByteReader& in);
 
   EnergyState energyState() const;
   const EnergyLedger& ledger() const { return ledger_; }

@@ -399,6 +399,14 @@ void readOutput(const CaseReader& r, LoadedCase& out, Validator& v) {
     v.fail("output.timeseries.interval",
            "rows would be closer than one time step (" + formatValue(timeStep) + " s)");
   }
+  const json checkpoint = r.has("output.checkpoint.interval")
+                             ? r.get("output.checkpoint.interval")
+                             : json(kDefaultCheckpointInterval);
+  o.checkpointInterval = checkpoint.is_number() ? checkpoint.get<double>() : 0.0;
+  if (o.checkpointInterval > 0.0 && o.checkpointInterval < timeStep) {
+    v.fail("output.checkpoint.interval",
+           "checkpoints would be closer than one time step (" + formatValue(timeStep) + " s)");
+  }
   RenderSettings& rs = o.rendering;
   rs.view = valueNamed(kViews, r.get("output.render.view").get<std::string>());
   rs.width = r.get("output.render.width").get<int>();

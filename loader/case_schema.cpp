@@ -20,10 +20,10 @@ std::vector<KeySpec> materialKeys(const std::string& base) {
   };
 }
 
-KeySpec timeSeriesIntervalKey() {
-  KeySpec k{"output.timeseries.interval", KeyType::NumberOrFalse, nullptr, "s",
-            "time between the rows of DIR/timeseries.csv (default: 1/48 of an excitation "
-            "period); false: no time series"};
+// A positive interval or false; the default is the loader's (it depends on other keys, or
+// stays out of the resolved case, which keys the study cache).
+KeySpec intervalOrFalseKey(const char* path, const char* description) {
+  KeySpec k{path, KeyType::NumberOrFalse, nullptr, "s", description};
   k.min = 0.0;
   k.minExclusive = true;
   return k;
@@ -146,7 +146,13 @@ Schema buildSchema() {
                         "time between frames; replaces frames_per_period", 0.0, true),
       numberKey("output.trajectory.periods", 2.0, "-",
                 "recorded span: the last this many excitation periods", 0.0, true),
-      timeSeriesIntervalKey(),
+      intervalOrFalseKey("output.timeseries.interval",
+                         "time between the rows of DIR/timeseries.csv (default: 1/48 of an "
+                         "excitation period); false: no time series"),
+      intervalOrFalseKey("output.checkpoint.interval",
+                         "simulated time between checkpoints of the whole state, which "
+                         "`run --resume` and a resumed study continue from (default: 1 s); "
+                         "false: none"),
       KeySpec{"output.render.enabled", KeyType::Boolean, output.render, "",
               "render DIR/frames after the run (records the trajectory too)"},
       choiceKey("output.render.view", nameOf(kViews, render.view), choiceNames(kViews),

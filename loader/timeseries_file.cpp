@@ -1,6 +1,7 @@
 #include "timeseries_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -16,6 +17,28 @@ TimeSeriesWriter::TimeSeriesWriter(const std::string& dir)
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error(path_ + ": cannot create: " + std::strerror(errno));
   writeLine(std::string(kTimeSeriesHeader) + "\n");
+}
+
+TimeSeriesWriter::TimeSeriesWriter(const std::string& dir, const nlohmann::json& position)
+    : path_((std::filesystem::path(dir) / "timeseries.csv").string()) {
+  bytes_ = position.at("bytes").get<off_t>();
+  lastTime_ = position.at("last_time").get<double>();
+  lastWallWork_ = position.at("last_wall_work").get<double>();
+  first_ = position.at("first").get<bool>();
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC);
+  struct stat file {};
+  if (fd_ < 0 || ::fstat(fd_, &file) != 0 || file.st_size < bytes_ ||
+      ::ftruncate(fd_, bytes_) != 0 || ::lseek(fd_, bytes_, SEEK_SET) != bytes_) {
+    throw std::runtime_error(path_ + ": missing or shorter than its checkpoint says (" +
+                             std::to_string(bytes_) + " bytes): cannot resume");
+  }
+}
+
+nlohmann::json TimeSeriesWriter::position() const {
+  return {{"bytes", bytes_},
+          {"last_time", lastTime_},
+          {"last_wall_work", lastWallWork_},
+          {"first", first_}};
 }
 
 TimeSeriesWriter::~TimeSeriesWriter() {

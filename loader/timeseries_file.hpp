@@ -4,6 +4,7 @@
 // one write, so a killed run leaves whole rows (docs/results.md has the columns).
 #include <sys/types.h>
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "world.hpp"
@@ -18,11 +19,15 @@ class TimeSeriesWriter {
   // Creates (or empties) DIR/timeseries.csv and writes the header; throws std::runtime_error
   // naming the file when it cannot.
   explicit TimeSeriesWriter(const std::string& dir);
+  // Continues DIR/timeseries.csv from a checkpoint's position(): cut back to its rows.
+  TimeSeriesWriter(const std::string& dir, const nlohmann::json& position);
   ~TimeSeriesWriter();
   TimeSeriesWriter(const TimeSeriesWriter&) = delete;
   TimeSeriesWriter& operator=(const TimeSeriesWriter&) = delete;
 
   void append(const World& world);
+  // Where the file stands (a checkpoint's record of it).
+  nlohmann::json position() const;
   const std::string& path() const { return path_; }
 
  private:

@@ -11,6 +11,25 @@ namespace granudamp {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
+namespace {
+
+json frameJson(const TrajectoryFrame& f) {
+  return {{"time", f.time},
+          {"phase_degrees", f.phase},
+          {"cavity_x", f.cavityX},
+          {"cavity_v", f.cavityV},
+          {"floor_contacts", f.floorContacts},
+          {"floor_overlaps", f.floorOverlaps}};
+}
+
+TrajectoryFrame frameOf(const json& f) {
+  return TrajectoryFrame{f.at("time").get<double>(),        f.at("phase_degrees").get<double>(),
+                         f.at("cavity_x").get<double>(),    f.at("cavity_v").get<double>(),
+                         f.at("floor_contacts").get<int>(), f.at("floor_overlaps").get<int>()};
+}
+
+}  // namespace
+
 int countNearFloor(const float* records, const std::vector<float>& radii, float reach) {
   int near = 0;
   for (std::size_t i = 0; i < radii.size(); ++i) {
@@ -26,6 +45,33 @@ TrajectoryWriter::TrajectoryWriter(const std::string& dir, const Scene& scene)
   const std::string path = (fs::path(dir) / "trajectory.bin").string();
   binary_.open(path, std::ios::binary | std::ios::trunc);
   if (!binary_) throw std::runtime_error(path + ": cannot open for writing");
+}
+
+TrajectoryWriter::TrajectoryWriter(const std::string& dir, const Scene& scene,
+                                   const json& position)
+    : dir_(dir), scene_(scene) {
+  const fs::path path = fs::path(dir) / "trajectory.bin";
+  const auto bytes = position.at("bytes").get<std::uintmax_t>();
+  std::error_code error;
+  if (fs::file_size(path, error) < bytes || error) {
+    throw std::runtime_error(path.string() + ": shorter than its checkpoint says (" +
+                             std::to_string(bytes) + " bytes): cannot resume");
+  }
+  fs::resize_file(path, bytes);
+  binary_.open(path, std::ios::binary | std::ios::app);
+  if (!binary_) throw std::runtime_error(path.string() + ": cannot open for writing");
+  for (const json& f : position.at("frames")) frames_.push_back(frameOf(f));
+  radii_ = position.at("radii").get<std::vector<float>>();
+}
+
+json TrajectoryWriter::position() {
+  binary_.flush();
+  if (!binary_) throw std::runtime_error(dir_ + "/trajectory.bin: write failed");
+  json frames = json::array();
+  for (const TrajectoryFrame& f : frames_) frames.push_back(frameJson(f));
+  return {{"bytes", static_cast<std::uintmax_t>(binary_.tellp())},
+          {"frames", frames},
+          {"radii", radii_}};
 }
 
 void TrajectoryWriter::append(const World& world) {
@@ -61,14 +107,7 @@ void TrajectoryWriter::finish() {
   binary_.close();
   if (!binary_) throw std::runtime_error(dir_ + "/trajectory.bin: write failed");
   json frames = json::array();
-  for (const TrajectoryFrame& f : frames_) {
-    frames.push_back({{"time", f.time},
-                      {"phase_degrees", f.phase},
-                      {"cavity_x", f.cavityX},
-                      {"cavity_v", f.cavityV},
-                      {"floor_contacts", f.floorContacts},
-                      {"floor_overlaps", f.floorOverlaps}});
-  }
+  for (const TrajectoryFrame& f : frames_) frames.push_back(frameJson(f));
   json radii = json::array();
   for (const float r : radii_) radii.push_back(r);
   const json index = {
@@ -124,12 +163,7 @@ Trajectory readTrajectory(const std::string& dir, bool withRecords) {
     t.mode = mode == "base" ? ExcitationMode::Base : ExcitationMode::Prescribed;
     t.amplitude = index.at("excitation").at("amplitude").get<double>();
     t.frequency = index.at("excitation").at("frequency").get<double>();
-    for (const json& f : index.at("frames")) {
-      t.frames.push_back(TrajectoryFrame{f.at("time").get<double>(), f.at("phase_degrees").get<double>(),
-                                         f.at("cavity_x").get<double>(), f.at("cavity_v").get<double>(),
-                                         f.at("floor_contacts").get<int>(),
-                                         f.at("floor_overlaps").get<int>()});
-    }
+    for (const json& f : index.at("frames")) t.frames.push_back(frameOf(f));
   } catch (const json::exception& e) {
     throw TrajectoryError(indexPath.string() + ": malformed index: " + e.what());
   }

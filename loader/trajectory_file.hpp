@@ -4,6 +4,7 @@
 // time, phase, cavity displacement, floor contacts). Layout in docs/rendering.md.
 #include <cstdint>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -50,7 +51,11 @@ struct Trajectory {
 class TrajectoryWriter {
  public:
   TrajectoryWriter(const std::string& dir, const Scene& scene);
+  // Continues DIR/trajectory.bin from a checkpoint's position(): cut back to its length.
+  TrajectoryWriter(const std::string& dir, const Scene& scene, const nlohmann::json& position);
   void append(const World& world);
+  // Where the file stands, flushed (a checkpoint's record of it).
+  nlohmann::json position();
   void finish();
 
  private:

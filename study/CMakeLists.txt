@@ -12,7 +12,9 @@ add_library(granudamp_study STATIC
   launch_environment.cpp
   peak_search.cpp
   point_outcome.cpp
+  checkpoint_file.cpp
   progress.cpp
+  stop_signals.cpp
   record_cache.cpp
   study_start.cpp
   study_plan.cpp
