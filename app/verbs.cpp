@@ -155,6 +155,13 @@ int executeStudy(const StudyPlan& plan, const std::string& stem, const StudyOpti
   }
   for (const std::string& line : outcome.failures) std::cerr << "failed point: " << line << "\n";
   if (!plotProblem.empty()) std::cerr << "granudamp: no plots: " << plotProblem << "\n";
+  if (outcome.stoppedBy != 0) {
+    std::cerr << "granudamp: stopped by signal " << outcome.stoppedBy
+              << ": the report holds the points done (summary.complete false); the points in "
+                 "flight are checkpointed in "
+              << (dir / "points").string() << ": the same command resumes them\n";
+    return 128 + outcome.stoppedBy;
+  }
   return outcome.failures.empty() && plotProblem.empty() ? 0 : kExitFailure;
 }
 
@@ -332,14 +339,23 @@ int designCommand(const Ranks& ranks, const std::string& designPath, const std::
             << plan.axes.size() << " variables, budget " << budget << ", " << options.jobs
             << " jobs\n";
   const fs::path report = fs::path(outDir) / "design.json";
-  const DesignOutcome outcome = runDesign(plan, options, [&](const DesignOutcome& so_far) {
+  const StopSignals stop;
+  DesignOutcome outcome;
+  try {
+    outcome = runDesign(plan, options, [&](const DesignOutcome& so_far) {
     writeFileAtomically(report.string(), designReportJson(plan, so_far).dump(1) + "\n");
     const DesignEvaluation& e = so_far.evaluations.back();
     std::fprintf(stderr, "design %zu: %s: peak %s m [%s, %s] at %.3f Hz (%d points, %d runs cached)\n",
                  so_far.evaluations.size(), e.settings.dump().c_str(),
                  formatValue(e.peak.rms, 4).c_str(), formatValue(e.peak.rmsCiLow, 4).c_str(),
                  formatValue(e.peak.rmsCiHigh, 4).c_str(), e.peak.frequency, e.points, e.reused);
-  });
+    });
+  } catch (const RunStopped& e) {
+    std::cerr << "granudamp: stopped by signal " << StopSignals::signal() << " (" << e.what()
+              << "); " << report.string() << " holds the designs done, and the same command "
+              << "resumes the search, its points in flight from their checkpoints\n";
+    return StopSignals::exitCode();
+  }
   const nlohmann::json j = designReportJson(plan, outcome);
   writeFileAtomically(report.string(), j.dump(1) + "\n");
   writeDesignPage(plan, outcome, j, outDir);
@@ -383,7 +399,12 @@ int reproduceCommand(const Ranks& ranks, const std::string& figure, const std::s
   prepareOutputDirectory(outDir);
   int status = 0;
   std::size_t nextPlan = 0, nextRun = 0;
+  const StopSignals stop;
   for (const PaperFigure* f : figures) {
+    if (StopSignals::requested()) {  // the page says what is done; the rerun does the rest
+      status = StopSignals::exitCode();
+      break;
+    }
     const std::string dir = (fs::path(outDir) / f->name).string();
     prepareOutputDirectory(dir);
     const int result = f->study ? executeStudy(plans[nextPlan++], f->name, studyOptions(ranks, dir, jobs))

@@ -17,7 +17,7 @@ struct RenderSettings {
   bool video = false;              // also flow.mp4 and flow.webp (ffmpeg)
 };
 
-// Checkpoints cost a file of the state (~1.5 kB a particle) per interval: at 1 s, well under
+// Checkpoints cost a file of the state (~0.85 kB a particle) per interval: at 1 s, well under
 // 1% of a run's time at any size, and a killed run loses a few minutes at most.
 inline constexpr double kDefaultCheckpointInterval = 1.0;  // s simulated
 

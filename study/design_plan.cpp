@@ -11,6 +11,7 @@
 #include "number_format.hpp"
 #include "output_analysis.hpp"
 #include "peak_search.hpp"
+#include "run_driver.hpp"
 #include "validator.hpp"
 
 namespace granudamp {
@@ -388,6 +389,11 @@ DesignOutcome runDesign(const DesignPlan& plan, const StudyOptions& options,
     // The test hook counts the runs of the whole search, not of each design's study.
     if (options.stopAfterRuns > 0) these.stopAfterRuns = std::max(1L, options.stopAfterRuns - outcome.ran);
     const StudyOutcome run = runStudy(study, these);
+    // A stopped design's peak is not known: the designs so far are in design.json, and the
+    // rerun resumes this one's points from their checkpoints.
+    if (run.stoppedBy != 0) {
+      throw RunStopped("stopped during design " + std::to_string(outcome.evaluations.size() + 1));
+    }
     DesignEvaluation e;
     e.x = x;
     e.settings = designSettings(plan, x);

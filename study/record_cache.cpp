@@ -14,6 +14,9 @@ RecordCache::RecordCache(fs::path dir) : dir_(std::move(dir)) { fs::create_direc
 
 fs::path RecordCache::recordPath(const std::string& key) const { return dir_ / (key + ".json"); }
 fs::path RecordCache::statePath(const std::string& key) const { return dir_ / (key + ".state"); }
+fs::path RecordCache::checkpointPath(const std::string& key) const {
+  return dir_ / (key + ".checkpoint");
+}
 
 std::optional<nlohmann::json> RecordCache::record(const std::string& key) const {
   const fs::path file = recordPath(key);

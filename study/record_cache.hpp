@@ -26,6 +26,8 @@ class RecordCache {
 
   std::filesystem::path recordPath(const std::string& key) const;
   std::filesystem::path statePath(const std::string& key) const;
+  // KEY.checkpoint: the run of a point in flight (checkpoint_file.hpp).
+  std::filesystem::path checkpointPath(const std::string& key) const;
 
  private:
   std::filesystem::path dir_;

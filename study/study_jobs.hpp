@@ -26,10 +26,11 @@ struct Job {
 };
 
 struct JobResult {
-  std::vector<StudyPointRecord> points;
+  std::vector<StudyPointRecord> points;  // stopped: those finished before the stop
   std::vector<StudyPeak> peaks;  // a peak search's one peak
   double busySeconds = 0.0;
   int rank = 0;                  // which rank ran it
+  bool stopped = false;          // by a stop signal, before the job was done
 };
 
 // Where finished points are kept, and who hears of each point: DIR/points here, or rank 0
@@ -45,6 +46,11 @@ class PointStore {
   virtual void done(const std::string& key, const PointOutcome& outcome,
                     const std::vector<unsigned char>* endState, const std::string& description,
                     bool reused) = 0;
+  // Where a point's run keeps its checkpoints while in flight; nullopt: nowhere (a rank of an
+  // MPI job other than 0: its points in flight start again).
+  virtual std::optional<std::string> checkpointPath(const std::string&) const {
+    return std::nullopt;
+  }
 };
 
 // DIR/points/KEY.json and KEY.state, and the progress log.
@@ -56,6 +62,9 @@ class DirectoryStore final : public PointStore {
   void done(const std::string& key, const PointOutcome& outcome,
             const std::vector<unsigned char>* endState, const std::string& description,
             bool reused) override;
+  std::optional<std::string> checkpointPath(const std::string& key) const override {
+    return points_.checkpointPath(key).string();
+  }
   int ran() const { return ran_; }
   int reused() const { return reused_; }
 
@@ -73,6 +82,9 @@ class StudyExecution {
   StudyExecution(const StudyPlan& plan, PointStore& store, long stopAfterRuns,
                  int startThreads = 1);
   JobResult runJob(const Job& job);
+  // Once `stop` is set, points in flight checkpoint and stop, no new point starts, and each
+  // job returns what is done (JobResult::stopped).
+  void stopOn(const std::atomic<bool>* stop) { stop_ = stop; }
 
  private:
   struct ChainLink;
@@ -88,6 +100,7 @@ class StudyExecution {
   long stopAfterRuns_;
   int startThreads_;
   std::atomic<long> ranHere_{0};
+  const std::atomic<bool>* stop_ = nullptr;
 };
 
 std::vector<Job> planJobs(const StudyPlan& plan);

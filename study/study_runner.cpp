@@ -7,17 +7,21 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <numeric>
 #include <optional>
 #include <sstream>
 #include <unistd.h>
 
 #include "case_loader.hpp"
+#include "checkpoint_file.hpp"
 #include "code_version.hpp"
 #include "parallel_for.hpp"
 #include "peak_search.hpp"
 #include "progress.hpp"
+#include "run_driver.hpp"
 #include "simulation_error.hpp"
+#include "stop_signals.hpp"
 #include "study_jobs.hpp"
 #include "study_ranks.hpp"
 
@@ -125,7 +129,14 @@ JobResult StudyExecution::runSweep(const Job& job) {
     r.role = "sweep";
     r.x = r.frequency = f;
     r.start = job.start;
-    std::optional<ChainLink> next = evaluate(r, plan_.continuation ? link : ChainLink{});
+    std::optional<ChainLink> next;
+    try {
+      next = evaluate(r, plan_.continuation ? link : ChainLink{});
+    } catch (const RunStopped&) {
+      result.points.pop_back();
+      result.stopped = true;
+      return result;
+    }
     if (!next) {
       result.points.pop_back();
       continue;
@@ -185,8 +196,13 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
     const PointOutcome& o = pooled.back().second;
     return IntervalValue{o.rmsDisplacement, o.rmsCiLow, o.rmsCiHigh};
   };
-  const PeakSearchResult found =
-      findPeak(coarse, plan_.frequency.tolerance, response, plan_.frequency.start);
+  PeakSearchResult found;
+  try {
+    found = findPeak(coarse, plan_.frequency.tolerance, response, plan_.frequency.start);
+  } catch (const RunStopped&) {  // the points so far are kept; the search is not done
+    result.stopped = true;
+    return result;
+  }
   for (std::size_t k = 0; k < records.size(); ++k) {
     records[k].role = evaluationOf[k] < found.coarseEvaluations ? "coarse" : "refine";
   }
@@ -236,15 +252,36 @@ std::optional<StudyExecution::ChainLink> StudyExecution::evaluate(StudyPointReco
     store_.done(key, record.outcome, nullptr, describe(record), true);
     return ChainLink{key, std::nullopt};
   }
+  if (stop_ && *stop_) throw RunStopped("stopped before the point started");
   if (!start.key.empty() && !start.state) {
     start.state = ContinuationState::fromBytes(store_.endState(start.key));
   }
   PointOutcome outcome;
   ChainLink next;
   std::vector<unsigned char> endBytes;
+  const std::optional<std::string> checkpointPath = store_.checkpointPath(key);
+  std::optional<CheckpointFile> resumed;
+  if (checkpointPath && fs::exists(*checkpointPath)) {
+    try {
+      resumed = readCheckpointFor(*checkpointPath, key);
+    } catch (const CheckpointError& e) {  // a damaged one: the point starts again
+      std::cerr << "granudamp: " << e.what() << "\n";
+    }
+  }
+  RunCheckpoints checkpoints;
+  checkpoints.intervalSteps =
+      loaded.output.checkpointInterval > 0.0
+          ? std::max(1L, std::lround(loaded.output.checkpointInterval / loaded.scene.time.step))
+          : 0;
+  checkpoints.stop = stop_;
+  checkpoints.write = [&](const std::vector<unsigned char>& state) {
+    writeCheckpoint(*checkpointPath, CheckpointFile{checkpointCode(), key, json::object(), state});
+  };
+  if (resumed) checkpoints.resume = resumed->runState;
   try {
-    const SteadyRun run =
-        runSteadyState(loaded.scene, settings, start.state ? &*start.state : nullptr);
+    const SteadyRun run = runSteadyState(loaded.scene, settings,
+                                         start.state ? &*start.state : nullptr,
+                                         checkpointPath ? &checkpoints : nullptr);
     outcome = measuredOutcome(run, loaded);
     endBytes = run.end.toBytes();
     next = ChainLink{key, run.end};
@@ -256,7 +293,9 @@ std::optional<StudyExecution::ChainLink> StudyExecution::evaluate(StudyPointReco
   outcome.key = key;
   outcome.continuedFrom = start.key;
   record.outcome = outcome;
-  store_.done(key, outcome, endBytes.empty() ? nullptr : &endBytes, describe(record), false);
+  store_.done(key, outcome, endBytes.empty() ? nullptr : &endBytes,
+              describe(record) + (resumed ? " (resumed from its checkpoint)" : ""), false);
+  if (checkpointPath) fs::remove(*checkpointPath);  // the point file holds it all now
   if (stopAfterRuns_ > 0 && ++ranHere_ >= stopAfterRuns_) {
     std::fflush(stderr);
     std::_Exit(3);  // the test hook: as abrupt as a kill
@@ -438,6 +477,8 @@ StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options) {
                                ? std::max(1, options.jobs / std::max(1, static_cast<int>(jobs.size())))
                                : 1;
   StudyExecution execution(plan, store, options.stopAfterRuns, startThreads);
+  const StopSignals signals;
+  execution.stopOn(&StopSignals::requested());
   const std::vector<int> order = jobOrder(jobs);
   std::vector<JobResult> results(jobs.size());
   try {
@@ -452,7 +493,11 @@ StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options) {
   RankLoad self;
   self.host = hostName();
   self.threads = options.jobs;
-  return assembleOutcome(plan, std::move(results), store, {self}, begin);
+  const bool stopped = std::any_of(results.begin(), results.end(),
+                                   [](const JobResult& r) { return r.stopped; });
+  StudyOutcome outcome = assembleOutcome(plan, std::move(results), store, {self}, begin);
+  if (stopped) outcome.stoppedBy = StopSignals::signal();
+  return outcome;
 }
 
 }  // namespace granudamp

@@ -63,6 +63,7 @@ struct StudyOutcome {
   int ran = 0, reused = 0;
   double wallSeconds = 0.0;
   std::vector<RankLoad> ranks;           // by rank; one entry without MPI
+  int stoppedBy = 0;  // the signal that stopped the study before its end (points missing); 0: none
 };
 
 // A 16-hex-digit FNV-1a hash of a JSON value with the code version added (cache file names).

@@ -248,9 +248,10 @@ TEST_F(Cli, ImpactsFasterThanTheGuessAreNamed) {
 TEST_F(Cli, FullDiskNamesTheFileLeavesNothingHalfWrittenAndARerunCompletes) {
   const std::string study = write("study.json", std::string(R"({ "kind": "frequency_response",
     "base": ")") + GRANUDAMP_CASES + R"(/table1.json",
-    "set": { "particles.count": 20, "time.settle": 0.05 },
+    "set": { "particles.count": 20, "time.settle": 0.05, "output.checkpoint.interval": false },
     "x": { "key": "excitation.frequency", "values": [10.5, 11.5, 12.5] },
     "steady_state": { "max_time": 0.5, "starts": 1 } })");
+  // (Checkpoints off: a full disk while checkpointing is tests/checkpoint_test.cpp's.)
   const auto limited = [this](int blocks, const std::string& args) {
     return granudamp(args, "", "ulimit -f " + std::to_string(blocks) + ";");
   };

@@ -110,6 +110,44 @@ TEST_F(Cli, KilledStudyResumesRunningOnlyTheMissingPoints) {
   EXPECT_NE(retuned.out.find("3 points (6 run, 0 cached)"), std::string::npos) << retuned.out;
 }
 
+// SIGTERM (Slurm's time limit, scancel) on a study of one process: the points in flight are
+// checkpointed, the report of what is done is written (summary.complete false), exit 143; the
+// same command resumes the checkpointed points and ends with an uninterrupted study's points.
+TEST_F(Cli, SigtermedStudyReportsWhatIsDoneAndResumesItsPointsInFlight) {
+  std::string text = smallStudy();
+  const std::string small = "\"particles.count\": 30";
+  text.replace(text.find(small), small.size(),
+               "\"particles.count\": 200, \"output.checkpoint.interval\": 0.05");
+  const std::string study = write("study.json", text);
+  const fs::path out = dir_ / "terminated";
+  const Outcome stopped = granudamp("study " + study + " --jobs 2 --out " + out.string(), "",
+                                    "timeout --preserve-status -s TERM 2");
+  ASSERT_EQ(stopped.exitCode, 143) << stopped.err;
+  EXPECT_NE(stopped.err.find("stopped by signal 15"), std::string::npos) << stopped.err;
+  const json partial = readJson(out / "report.json");
+  EXPECT_EQ(partial["summary"]["complete"], false);
+  EXPECT_EQ(partial["summary"]["stopped_by_signal"], 15);
+  int checkpoints = 0;
+  for (const auto& entry : fs::directory_iterator(out / "points")) {
+    checkpoints += entry.path().extension() == ".checkpoint";
+  }
+  EXPECT_GE(checkpoints, 1) << "a point was in flight at 2 s of a 5 s study";
+
+  const Outcome resumed = granudamp("study " + study + " --jobs 2 --out " + out.string());
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("(resumed from its checkpoint)"), std::string::npos) << resumed.err;
+  for (const auto& entry : fs::directory_iterator(out / "points")) {
+    EXPECT_NE(entry.path().extension(), ".checkpoint") << "a finished point keeps none";
+  }
+  const Outcome whole = granudamp("study " + study + " --jobs 2 --out " + (dir_ / "whole").string());
+  ASSERT_EQ(whole.exitCode, 0);
+  const json a = readJson(out / "report.json");
+  const json b = readJson(dir_ / "whole" / "report.json");
+  EXPECT_EQ(a["summary"]["complete"], true);
+  EXPECT_EQ(comparable(a["points"]), comparable(b["points"]));
+  EXPECT_EQ(a["curves"], b["curves"]);
+}
+
 TEST_F(Cli, PeakStudyRefinesAroundTheCoarseMaximum) {
   const std::string study = write("peak.json", std::string(R"({
   "kind": "peak_over_frequency",
