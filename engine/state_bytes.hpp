@@ -107,6 +107,7 @@ class ByteReader {
  private:
   std::size_t remaining() const { return bytes_.size() - at_; }
   void take(void* p, std::size_t size) {
+    if (size == 0) return;  // an empty vector's data() may be null, which memcpy may not take
     if (size > remaining()) fail("truncated");
     std::memcpy(p, bytes_.data() + at_, size);
     at_ += size;

@@ -17,11 +17,13 @@ namespace {
 
 using State = std::vector<unsigned char>;
 
+// Small and short, so that the sanitizer pass can afford it: 60 spheres, 10,000 settling
+// and 50,000 excited steps, the last period (44,643 steps) measured.
 Scene shortTable1() {
-  Scene s = testing::table1Scene(200);
-  s.time.settle = 0.05;
+  Scene s = testing::table1Scene(60);
+  s.time.settle = 0.02;
   s.time.duration = 0.1;
-  s.time.window = 0.05;
+  s.time.window = 0.09;
   return s;
 }
 
@@ -63,31 +65,31 @@ void expectSameBits(const RunResult& a, const RunResult& b) {
 
 TEST(Checkpoint, ResumedFixedRunEndsWithTheSameBits) {
   const Scene scene = shortTable1();
-  // 25,000 settling and 50,000 excited steps; every 7,001 steps lands once in settling, in
-  // the transient and inside the window's blocks (a period is 44,643 steps / 500).
+  // Every 7,001 steps: in settling (7,001), in the transient before the window (14,002)
+  // and inside the window's one block (28,004 and 56,008).
   const Recorded whole = runRecording(scene, 7001);
-  ASSERT_EQ(whole.states.size(), 75000u / 7001u);
+  ASSERT_EQ(whole.states.size(), 60000u / 7001u);
   const RunResult uninterrupted = runSimulation(scene);
   expectSameBits(whole.result, uninterrupted);  // writing checkpoints changes nothing
-  for (const std::size_t k : {0u, 3u, 5u, 9u}) {  // steps 7001 (settling) ... 70010 (window)
+  for (const std::size_t k : {0u, 1u, 3u, 7u}) {
     SCOPED_TRACE("checkpoint " + std::to_string(k));
     expectSameBits(resumeFrom(scene, whole.states[k]), uninterrupted);
   }
 }
 
 TEST(Checkpoint, ResumedRenumberedBedOnTwoThreadsEndsWithTheSameBits) {
-  // Above kSortMinimum particles the bed is renumbered in cell order (here every 2nd rebuild):
+  // Above kSortMinimum particles the bed is renumbered in cell order (here at every rebuild):
   // the state holds the current order, the ids and the histories that follow them.
   Scene scene = testing::table1Scene(600);
-  scene.sortInterval = 2;
+  scene.sortInterval = 1;
   scene.cavity.length = 0.12;
   scene.cavity.width = 0.06;
-  scene.time.settle = 0.02;
-  scene.time.duration = 0.02;
+  scene.time.settle = 0.01;
+  scene.time.duration = 0.01;
   scene.time.window = 0.0;
-  const Recorded whole = runRecording(scene, 6000);  // of 20,000 steps
+  const Recorded whole = runRecording(scene, 3000);  // of 10,000 steps
   ASSERT_EQ(whole.states.size(), 3u);
-  ASSERT_GE(whole.result.neighborRebuilds, 6);
+  ASSERT_GE(whole.result.neighborRebuilds, 4);
   Scene twoThreads = scene;
   twoThreads.threads = 2;
   for (const State& state : {whole.states[0], whole.states[2]}) {
@@ -96,8 +98,7 @@ TEST(Checkpoint, ResumedRenumberedBedOnTwoThreadsEndsWithTheSameBits) {
 }
 
 TEST(Checkpoint, ResumedSteadyStateRunEndsWithTheSameBits) {
-  Scene scene = shortTable1();
-  scene.time.settle = 0.02;
+  const Scene scene = shortTable1();
   SteadyStateSettings settings;
   settings.blocks = 4;
   settings.precision = 1e-6;  // never reached: the run goes to maxTime, looking on the way

@@ -1,0 +1,152 @@
+#!/usr/bin/env python3
+"""Plants one-token bugs in a scratch copy of the sources, one at a time, and runs the tests
+on each: a mutant the suite does not fail is a test missing. Not run in CI (it takes about an
+hour on 2 cores); the table it prints is docs/testing.md's.
+
+    scripts/mutate.py [--scratch DIR] [--only 3,7] [--labels 'unit|verification|...']
+
+The copy is HEAD's tracked files (git archive), built once in Release, then rebuilt
+incrementally for each mutant. A mutant counts as caught when a test fails (or times out);
+the first failing tests are named. Each mutant must apply exactly once and compile.
+"""
+import argparse
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+import time
+
+# (what it breaks, file, the text, the bug). One token each, or as near as the language allows.
+MUTANTS = [
+    ("Hertz exponent 3/2 -> 1", "engine/contact_lanes_kernel.hpp",
+     "static_cast<Real>(b.kn[l]) * delta * rootDelta;", "static_cast<Real>(b.kn[l]) * delta;"),
+    ("effective mass m_i m_j / (m_i + m_j) -> m_i m_j / (2 m_j)", "engine/contact_law.cpp",
+     "massI * massJ / (massI + massJ)", "massI * massJ / (massJ + massJ)"),
+    ("effective radius R_i R_j / (R_i + R_j) -> R_i^2 / (R_i + R_j)", "engine/contact_law.cpp",
+     "radiusI * radiusJ / (radiusI + radiusJ)", "radiusI * radiusI / (radiusI + radiusJ)"),
+    ("Tsuji factor sqrt(m kn) -> sqrt(m kt)", "engine/contact_law.cpp",
+     "settings.alpha * std::sqrt(c.effMass * c.kn)", "settings.alpha * std::sqrt(c.effMass * c.kt)"),
+    ("Mindlin stiffness ratio 3/2 -> 1", "engine/contact_law.cpp",
+     "c.kt = ratio * 1.5 * c.kn;", "c.kt = ratio * 1.0 * c.kn;"),
+    ("Coulomb cap |Ft|^2 > (mu Fn)^2 -> |Ft|^2 > mu Fn", "engine/contact_lanes_kernel.hpp",
+     "(ft2 > cap * cap)", "(ft2 > cap)"),
+    ("pair torque sign", "engine/contact_forces.cpp",
+     "row.torque += ri * arm;", "row.torque -= ri * arm;"),
+    ("spring projection onto the tangent plane: minus -> plus", "engine/contact_lanes_kernel.hpp",
+     "sx -= along * nx;", "sx += along * nx;"),
+    ("damping work trapezoid (before + now) -> (before - now)", "engine/contact_lanes_kernel.hpp",
+     "? half * (before + damping) * deltaDot * h", "? half * (before - damping) * deltaDot * h"),
+    ("friction work: stored spring energy added instead of taken", "engine/contact_lanes_kernel.hpp",
+     "-half * work * h - (springEnergy - storedBefore)", "-half * work * h + (springEnergy - storedBefore)"),
+    ("ledger: primary damper work on (du - dx) -> (du + dx)", "engine/primary_state.cpp",
+     "(s.damperForce + damper) * (du - dx)", "(s.damperForce + damper) * (du + dx)"),
+    ("primary spring k (u - x) -> k (u + x)", "engine/primary_state.cpp",
+     "primary.stiffness * (s.support - s.position)", "primary.stiffness * (s.support + s.position)"),
+    ("neighbour skin test (skin/2)^2 -> (2 skin)^2", "engine/neighbor_list.cpp",
+     "const double limit = 0.25 * skin_ * skin_;", "const double limit = 4.0 * skin_ * skin_;"),
+    ("cell index: the last cell starts one early", "engine/neighbor_list.cpp",
+     "cell < cells_[a] - 1 ?", "cell < cells_[a] - 2 ?"),
+    ("wall normal of the low walls +1 instead of -1", "engine/contact_forces.cpp",
+     "normal[axis] = high ? 1.0 : -1.0;", "normal[axis] = high ? 1.0 : 1.0;"),
+    ("moving wall: particle velocity relative to the wall + instead of -", "engine/contact_forces.cpp",
+     "const Vec3 v = p.velocity.col(i) - wallVelocity;", "const Vec3 v = p.velocity.col(i) + wallVelocity;"),
+    ("wall contact point velocity: spin term sign", "engine/contact_forces.cpp",
+     "if constexpr (Model::kRotation) vRel += w.cross(r * normal);",
+     "if constexpr (Model::kRotation) vRel -= w.cross(r * normal);"),
+    ("orientation turns by half the angle", "engine/world.cpp",
+     "Eigen::AngleAxisd(2.0 * half, w / rate)", "Eigen::AngleAxisd(half, w / rate)"),
+    ("steady state: stops before settings.blocks blocks", "engine/steady_state.cpp",
+     "estimate.blocksUsed >= settings.blocks", "estimate.blocksUsed >= 1"),
+    ("continuation: bed velocity shift sign", "engine/steady_state.cpp",
+     "start.cavityVelocity - (state ? state->cavityVelocity : 0.0)",
+     "start.cavityVelocity + (state ? state->cavityVelocity : 0.0)"),
+    ("peak search: a maximum at the low end counted as bracketed", "study/peak_search.cpp",
+     "result.bracketed = best != 0 && best + 1 != points.size();",
+     "result.bracketed = best + 1 != points.size();"),
+    ("loader default particle count 200 -> 199", "loader/case_schema.cpp",
+     "constexpr int kDefaultCount = 200;", "constexpr int kDefaultCount = 199;"),
+    ("study cache key without the precision", "study/study_runner.cpp",
+     "{s.blockPeriods, s.blocks, s.precision, s.confidence, s.maxTime,",
+     "{s.blockPeriods, s.blocks, s.confidence, s.maxTime,"),
+    ("checkpoint: the block in progress not restored", "engine/run_driver.cpp",
+     "  if (measuring) current_ = block;", "  (void)measuring;"),
+    ("velocity Verlet: the primary's half kick a full kick", "engine/world.cpp",
+     "  kickPrimary(primary_, scene_.primary, half);", "  kickPrimary(primary_, scene_.primary, dt_);"),
+]
+
+DEFAULT_LABELS = "unit|verification|cli|study|stability"
+
+
+def run(command, cwd, timeout=None, log=None):
+    with open(log, "w") if log else open(os.devnull, "w") as out:
+        return subprocess.run(command, cwd=cwd, stdout=out, stderr=subprocess.STDOUT,
+                              timeout=timeout).returncode
+
+
+def failed_tests(build):
+    failed = pathlib.Path(build, "Testing", "Temporary", "LastTestsFailed.log")
+    if not failed.exists():
+        return []
+    return [line.split(":", 1)[1].strip() for line in failed.read_text().splitlines() if ":" in line]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scratch", default="/tmp/granudamp-mutants")
+    parser.add_argument("--only", default="", help="mutant numbers, e.g. 3,7")
+    parser.add_argument("--labels", default=DEFAULT_LABELS, help="ctest -L regex")
+    args = parser.parse_args()
+    root = pathlib.Path(__file__).resolve().parent.parent
+    scratch = pathlib.Path(args.scratch)
+    source, build = scratch / "src", scratch / "build"
+    if source.exists():
+        shutil.rmtree(source)
+    source.mkdir(parents=True)
+    archive = subprocess.run(["git", "archive", "HEAD"], cwd=root, check=True, capture_output=True)
+    subprocess.run(["tar", "-x", "-C", str(source)], input=archive.stdout, check=True)
+    configure = ["cmake", "-S", str(source), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release",
+                 "-DGRANUDAMP_BUILD_BENCHMARKS=OFF", "-DGRANUDAMP_PYTHON=OFF"]
+    if shutil.which("ninja"):
+        configure += ["-G", "Ninja"]
+    if shutil.which("ccache"):
+        configure += ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
+    subprocess.run(configure, check=True, stdout=subprocess.DEVNULL)
+    jobs = str(os.cpu_count() or 2)
+    if run(["cmake", "--build", str(build), "-j", jobs], source, log=scratch / "build.log") != 0:
+        sys.exit(f"the unmutated copy does not build: {scratch / 'build.log'}")
+    only = {int(n) for n in args.only.split(",") if n}
+    rows, caught = [], 0
+    for number, (what, file, text, bug) in enumerate(MUTANTS, start=1):
+        if only and number not in only:
+            continue
+        path = source / file
+        original = path.read_text()
+        if original.count(text) != 1:
+            sys.exit(f"mutant {number} ({what}): '{text}' is in {file} {original.count(text)} times")
+        path.write_text(original.replace(text, bug))
+        begin = time.time()
+        try:
+            if run(["cmake", "--build", str(build), "-j", jobs], source,
+                   log=scratch / f"build-{number}.log") != 0:
+                sys.exit(f"mutant {number} ({what}) does not compile: {scratch / f'build-{number}.log'}")
+            status = run(["ctest", "-L", args.labels, "-j", jobs, "--stop-on-failure",
+                          "--timeout", "600"], build, log=scratch / f"ctest-{number}.log")
+            tests = failed_tests(build) if status != 0 else []
+        finally:
+            path.write_text(original)
+        caught += status != 0
+        verdict = ("caught by " + ", ".join(tests[:3]) + (" ..." if len(tests) > 3 else "")
+                   if status != 0 else "NOT CAUGHT")
+        rows.append(f"| {number} | {what} (`{file}`) | {verdict} |")
+        print(f"{number:2d}. {what}: {verdict} ({time.time() - begin:.0f} s)", flush=True)
+    # The unmutated sources again, so that the scratch build is left as HEAD built it.
+    run(["cmake", "--build", str(build), "-j", jobs], source)
+    print(f"\n{caught} of {len(rows)} caught (labels {args.labels})\n")
+    print("| # | bug | result |\n|---|---|---|")
+    print("\n".join(rows))
+    return 0 if caught == len(rows) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
