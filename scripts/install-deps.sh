@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the build and tests need; installs only what is missing,
 # so running it again is cheap. Needs root (or sudo) only when something is missing.
-# --tests adds what only the tests use (a headless browser for the report page).
+# --tests adds what only the tests use (a headless browser for the report page, the Python
+# module's packages); --long also what the slow checks use (clang for the fuzzer).
 set -euo pipefail
 packages=(
   build-essential cmake
@@ -20,10 +21,13 @@ packages=(
   libopenmpi-dev        # studies over MPI ranks (optional: the build works without it)
   openmpi-bin           # mpirun, for those studies and their tests
 )
-if [ "${1:-}" = "--tests" ]; then
+if [ "${1:-}" = "--tests" ] || [ "${1:-}" = "--long" ]; then
   packages+=(chromium   # tests: index.html in a real browser (headless)
     pybind11-dev python3-dev  # the Python module (built when these are present)
     python3-numpy python3-pytest python3-matplotlib)  # its tests and example
+fi
+if [ "${1:-}" = "--long" ]; then
+  packages+=(clang libclang-rt-14-dev)  # scripts/fuzz.sh: libFuzzer with the sanitizers
 fi
 missing=()
 for p in "${packages[@]}"; do

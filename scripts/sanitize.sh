@@ -1,25 +1,39 @@
 #!/usr/bin/env bash
-# Builds the unit and verification tests with AddressSanitizer and UndefinedBehaviorSanitizer
-# into build-sanitize/ and runs them (CI runs this after the main tests). Any report fails.
-# The build is also the one without MPI (GRANUDAMP_MPI=OFF): its granudamp is checked too.
+# Builds tests with AddressSanitizer and UndefinedBehaviorSanitizer into build-sanitize/ and
+# runs them; any report fails.
+#   scripts/sanitize.sh          the unit and verification programs that exercise the step
+#                                (contact law, lanes, neighbour list, energy, friction,
+#                                impacts, checkpoints): the quick suite's pass
+#   scripts/sanitize.sh --all    every unit and verification program, the long physics runs
+#                                among them, the NaN cases of the stability suite, and the
+#                                build without MPI (GRANUDAMP_MPI=OFF): its granudamp checked
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$root/build-sanitize"
 # -O1 -g1: what the sanitizers advise, and a build that fits in CI's time.
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRANUDAMP_BUILD_BENCHMARKS=OFF \
-  -DGRANUDAMP_MPI=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DGRANUDAMP_MPI=OFF -DGRANUDAMP_PYTHON=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer"
-# Every unit and verification program (add new ones here) and stability_test, of which the NaN
-# cases run (float-cast-overflow: GCC's undefined leaves out the NaN-to-int conversion they
-# reach). unit_allocation is left out: it counts allocations by replacing malloc, which ASan owns.
-targets=(verify_impact verify_energy verify_friction verify_primary verify_bed
-         unit_contact unit_lanes unit_neighbor unit_output_analysis unit_schema unit_study report_test fuzz_replay
-         stability_test granudamp)
+targets=(verify_impact verify_energy verify_friction unit_contact unit_lanes unit_neighbor
+         unit_checkpoint)
+if [ "${1:-}" = "--all" ]; then
+  # Every unit and verification program (add new ones here) and stability_test, of which the
+  # NaN cases run (float-cast-overflow: GCC's undefined leaves out the NaN-to-int conversion
+  # they reach). unit_allocation is left out: it counts allocations by replacing malloc, which
+  # ASan owns.
+  targets+=(verify_primary verify_bed unit_output_analysis unit_schema unit_study report_test
+            fuzz_replay stability_test granudamp)
+fi
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
 # libOSMesa keeps what it allocates when it creates a context (report_test draws nothing, but
 # links it); nothing else is suppressed.
 printf 'leak:libOSMesa.so\n' > "$build/lsan.supp"
 export LSAN_OPTIONS="suppressions=$build/lsan.supp" UBSAN_OPTIONS="print_stacktrace=1"
-(cd "$build" && ctest --output-on-failure -j "$(nproc)" -L 'unit|verification' -E NOT_BUILT &&
-  ctest --output-on-failure -R '^NonFinite\.')
-"$root/tests/without_mpi_checks.sh" "$build/granudamp" "$root"
+# Programs left unbuilt show as NOT_BUILT placeholders (and the corpus replay as not run).
+skip='NOT_BUILT'
+[ "${1:-}" = "--all" ] || skip='NOT_BUILT|^fuzz_corpus_replay$'
+(cd "$build" && ctest --output-on-failure -j "$(nproc)" -L 'unit|verification' -E "$skip")
+if [ "${1:-}" = "--all" ]; then
+  (cd "$build" && ctest --output-on-failure -R '^NonFinite\.')
+  "$root/tests/without_mpi_checks.sh" "$build/granudamp" "$root"
+fi

@@ -131,10 +131,11 @@ json sceneSettings(const BenchRung& rung, const DerivedValues& reference) {
   return set;
 }
 
-const std::vector<const char*> kQuickScene = {"time.settle=0.02", "time.duration=0.2",
-                                              "time.window=0.18"};
+const std::vector<const char*> kQuickScene = {"time.settle=0.02", "time.duration=0.1",
+                                              "time.window=0.09"};
+// (A response point runs at least steady_state.blocks blocks, whatever max_time says.)
 const std::vector<const char*> kQuickResponse = {"x.values=[11.25]", "steady_state.max_time=0.3",
-                                                 "time.settle=0.02"};
+                                                 "steady_state.blocks=10", "time.settle=0.02"};
 
 // One scene run as the cache keeps it (DIR/scene/KEY.json).
 struct SceneRecord {

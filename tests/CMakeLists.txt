@@ -22,14 +22,18 @@ endfunction()
 
 # The executable as users meet it.
 function(granudamp_cli_test name label)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "COST" "")
+  if(NOT arg_COST)
+    set(arg_COST 0)
+  endif()
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE GRANUDAMP_EXE="$<TARGET_FILE:granudamp>"
                                              GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
   target_compile_options(${name} PRIVATE ${GRANUDAMP_WARNINGS})
   add_dependencies(${name} granudamp)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${arg_COST} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 granudamp_test(verify_impact verification verify_impact.cpp)
@@ -38,12 +42,12 @@ granudamp_test(verify_friction verification verify_friction.cpp)
 granudamp_test(verify_primary verification verify_primary.cpp COST 50)
 granudamp_test(verify_bed verification verify_bed.cpp COST 200)
 
-granudamp_cli_test(cli_test cli cli_test.cpp)
-granudamp_cli_test(study_test study study_test.cpp)
-granudamp_cli_test(bench_test study bench_test.cpp)
-granudamp_cli_test(design_test study design_test.cpp)
+granudamp_cli_test(cli_test cli cli_test.cpp COST 10)
+granudamp_cli_test(study_test study study_test.cpp COST 20)
+granudamp_cli_test(bench_test study bench_test.cpp COST 60)
+granudamp_cli_test(design_test study design_test.cpp COST 10)
 granudamp_cli_test(timeseries_test cli timeseries_test.cpp)
-granudamp_cli_test(checkpoint_test cli checkpoint_test.cpp)
+granudamp_cli_test(checkpoint_test cli checkpoint_test.cpp COST 15)
 target_link_libraries(timeseries_test PRIVATE granudamp_engine)
 if(MPI_CXX_FOUND)
   # Three ranks on any machine: OpenMPI wants leave to put more ranks than cores (and to run
@@ -54,7 +58,7 @@ if(MPI_CXX_FOUND)
   if(mpiexec_version MATCHES "Open MPI|OpenRTE")
     set(mpiexec_flags "--oversubscribe --allow-run-as-root")
   endif()
-  granudamp_cli_test(mpi_test mpi mpi_test.cpp)
+  granudamp_cli_test(mpi_test mpi mpi_test.cpp COST 10)
   target_compile_definitions(mpi_test PRIVATE GRANUDAMP_MPIEXEC="${MPIEXEC_EXECUTABLE}"
                                               GRANUDAMP_MPIEXEC_FLAGS="${mpiexec_flags}")
 endif()
@@ -68,7 +72,7 @@ granudamp_test(unit_neighbor unit unit_neighbor.cpp)
 granudamp_test(unit_allocation unit unit_allocation.cpp)
 granudamp_test(unit_checkpoint unit unit_checkpoint.cpp COST 30)
 
-granudamp_library_test(stability_test stability granudamp_loader stability_test.cpp)
+granudamp_library_test(stability_test stability granudamp_loader stability_test.cpp COST 25)
 target_compile_definitions(stability_test PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
 
 # The loaders' fuzz target: its corpus is replayed in every build (CI); a clang build with
@@ -110,7 +114,7 @@ set_tests_properties(fig6b_contact_sheet PROPERTIES LABELS render)
 # (index.html, the study's PNGs, report.json) as an artefact: build/artefacts/reproduce/.
 add_test(NAME reproduce_fig5a
          COMMAND granudamp reproduce fig5a --out ${CMAKE_BINARY_DIR}/artefacts/reproduce)
-set_tests_properties(reproduce_fig5a PROPERTIES LABELS reproduce FIXTURES_SETUP reproduction
+set_tests_properties(reproduce_fig5a PROPERTIES LABELS reproduce FIXTURES_SETUP reproduction COST 300
                                                TIMEOUT 900)
 # One ctest entry (not discovered per case) so that it can wait for the reproduction.
 add_executable(browser_test browser_test.cpp)
