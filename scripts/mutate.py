@@ -3,10 +3,11 @@
 on each: a mutant the suite does not fail is a test missing. Not run in CI (it takes about an
 hour on 2 cores); the table it prints is docs/testing.md's.
 
-    scripts/mutate.py [--scratch DIR] [--only 3,7] [--labels 'unit|verification|...']
+    scripts/mutate.py [--scratch DIR] [--only 3,7]
 
 The copy is HEAD's tracked files (git archive), built once in Release, then rebuilt
-incrementally for each mutant. A mutant counts as caught when a test fails (or times out);
+incrementally for each mutant, whose tests run in two stages (STAGES: the fast programs, then
+the CLI ones only if those pass). A mutant counts as caught when a test fails (or times out);
 the first failing tests are named. Each mutant must apply exactly once and compile.
 """
 import argparse
@@ -75,7 +76,8 @@ MUTANTS = [
      "  kickPrimary(primary_, scene_.primary, half);", "  kickPrimary(primary_, scene_.primary, dt_);"),
 ]
 
-DEFAULT_LABELS = "unit|verification|cli|study|stability"
+# The fast programs first: most bugs fail them, and the slower CLI tests only run on the rest.
+STAGES = ["unit|verification|stability", "cli|study|render"]
 
 
 def run(command, cwd, timeout=None, log=None):
@@ -95,7 +97,6 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scratch", default="/tmp/granudamp-mutants")
     parser.add_argument("--only", default="", help="mutant numbers, e.g. 3,7")
-    parser.add_argument("--labels", default=DEFAULT_LABELS, help="ctest -L regex")
     args = parser.parse_args()
     root = pathlib.Path(__file__).resolve().parent.parent
     scratch = pathlib.Path(args.scratch)
@@ -112,6 +113,7 @@ def main():
     if shutil.which("ccache"):
         configure += ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
     subprocess.run(configure, check=True, stdout=subprocess.DEVNULL)
+    scratch.mkdir(exist_ok=True)
     jobs = str(os.cpu_count() or 2)
     if run(["cmake", "--build", str(build), "-j", jobs], source, log=scratch / "build.log") != 0:
         sys.exit(f"the unmutated copy does not build: {scratch / 'build.log'}")
@@ -130,9 +132,13 @@ def main():
             if run(["cmake", "--build", str(build), "-j", jobs], source,
                    log=scratch / f"build-{number}.log") != 0:
                 sys.exit(f"mutant {number} ({what}) does not compile: {scratch / f'build-{number}.log'}")
-            status = run(["ctest", "-L", args.labels, "-j", jobs, "--stop-on-failure",
-                          "--timeout", "600"], build, log=scratch / f"ctest-{number}.log")
-            tests = failed_tests(build) if status != 0 else []
+            status, tests = 0, []
+            for stage, labels in enumerate(STAGES):
+                status = run(["ctest", "-L", labels, "-j", jobs, "--stop-on-failure",
+                              "--timeout", "600"], build, log=scratch / f"ctest-{number}-{stage}.log")
+                if status != 0:
+                    tests = failed_tests(build)
+                    break
         finally:
             path.write_text(original)
         caught += status != 0
@@ -142,7 +148,7 @@ def main():
         print(f"{number:2d}. {what}: {verdict} ({time.time() - begin:.0f} s)", flush=True)
     # The unmutated sources again, so that the scratch build is left as HEAD built it.
     run(["cmake", "--build", str(build), "-j", jobs], source)
-    print(f"\n{caught} of {len(rows)} caught (labels {args.labels})\n")
+    print(f"\n{caught} of {len(rows)} caught (labels {', then '.join(STAGES)})\n")
     print("| # | bug | result |\n|---|---|---|")
     print("\n".join(rows))
     return 0 if caught == len(rows) else 1

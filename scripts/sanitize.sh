@@ -30,8 +30,10 @@ cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
 printf 'leak:libOSMesa.so\n' > "$build/lsan.supp"
 export LSAN_OPTIONS="suppressions=$build/lsan.supp" UBSAN_OPTIONS="print_stacktrace=1"
 # Programs left unbuilt show as NOT_BUILT placeholders (and the corpus replay as not run).
+# The quick pass also leaves the energy balance's convergence study (four runs at halved
+# steps, 40 s under the sanitizers) to the Release build and --all.
 skip='NOT_BUILT'
-[ "${1:-}" = "--all" ] || skip='NOT_BUILT|^fuzz_corpus_replay$'
+[ "${1:-}" = "--all" ] || skip='NOT_BUILT|^fuzz_corpus_replay$|ConvergesAtSecondOrder'
 (cd "$build" && ctest --output-on-failure -j "$(nproc)" -L 'unit|verification' -E "$skip")
 if [ "${1:-}" = "--all" ]; then
   (cd "$build" && ctest --output-on-failure -R '^NonFinite\.')
