@@ -11,6 +11,8 @@ namespace granudamp {
 namespace {
 
 using testing::FloatingPointTraps;
+using testing::isolatedScene;
+using testing::worldWith;
 
 constexpr double kRadius = 0.003;
 constexpr double kG = 9.81;
@@ -53,6 +55,30 @@ Motion measure(World& world, double t1, double t2) {
 
 // Below a_f = 7/2 mu g a solid sphere rolls: relative acceleration -5/7 a_f (so 2/7 a_f in
 // the ground frame), angular acceleration 5/7 a_f / r, no slip at the contact.
+// A free sphere spinning at a constant omega turns by |omega| t about omega's axis: its
+// orientation (output only, integrated every 8 steps) is that rotation to rounding, for an
+// axis along z and a tilted one.
+TEST(Orientation, TurnsByOmegaTimesTAboutTheSpinAxis) {
+  FloatingPointTraps traps;
+  for (const Vec3& omega : {Vec3(0.0, 0.0, 50.0), Vec3(12.0, -30.0, 20.0)}) {
+    Scene scene = isolatedScene(1);
+    scene.contact.friction = 0.5;  // a rotating model
+    scene.time.step = 1e-5;
+    World world = worldWith(scene, {Vec3(0.05, 0.05, 0.05)}, {Vec3::Zero()});
+    world.mutableParticles().angularVelocity.col(0) = omega;
+    world.trackOrientation(true);
+    const long steps = 8000;  // 0.08 s
+    for (long k = 0; k < steps; ++k) world.step();
+    const double t = static_cast<double>(steps) * scene.time.step;
+    const Eigen::Quaterniond expected(Eigen::AngleAxisd(omega.norm() * t, omega.normalized()));
+    const auto q = world.particles().orientation.col(0);
+    const Eigen::Quaterniond actual(q[0], q[1], q[2], q[3]);
+    EXPECT_NEAR(std::abs(actual.dot(expected)), 1.0, 1e-12)
+        << "turned by " << 2.0 * std::acos(std::min(1.0, std::abs(actual.w()))) << " rad, "
+        << "expected " << omega.norm() * t;
+  }
+}
+
 TEST(Friction, RollsWithoutSlipBelowTheCoulombLimit) {
   FloatingPointTraps traps;
   const double mu = 0.52, floorAcceleration = 5.0;
@@ -102,6 +128,53 @@ TEST(Friction, WithoutRotationStickBelowMuGAndSlideAbove) {
     EXPECT_FALSE(world.activeTerms().rotation);
     EXPECT_TRUE(world.activeTerms().friction);
     EXPECT_EQ(world.activeTerms().wallsTouched, 1u << 2);  // the floor only
+  }
+}
+
+// The same through a moving wall (the friction tests above tilt gravity instead): a sphere
+// without rotation on the floor of a cavity shaken as X = a sin(wt), starting with the
+// floor's velocity. Rigid Coulomb contact, integrated here on its own: the sphere moves with
+// the floor while |a w^2 sin(wt)| <= mu g, and otherwise slides at mu g against its velocity
+// relative to the floor, until that velocity is zero again. Below mu g it never slips; at
+// twice mu g it slips and sticks twice a period. The engine's sphere follows within a small
+// fraction of the floor's speed a w (its Mindlin spring and Hertz floor are not rigid).
+TEST(Friction, OnAShakenFloorSticksBelowMuGAndSlipsWithTheRightVelocityAbove) {
+  FloatingPointTraps traps;
+  const double mu = 0.52, frequency = 10.0, w = 2.0 * M_PI * frequency;
+  for (const double peakAcceleration : {0.6 * mu * kG, 2.0 * mu * kG}) {
+    SCOPED_TRACE("floor acceleration " + std::to_string(peakAcceleration));
+    Scene scene = floorScene(0.0, mu, TangentialModel::Mindlin);
+    scene.contact.rotation = false;
+    scene.excitation.mode = ExcitationMode::Prescribed;
+    scene.excitation.frequency = frequency;
+    scene.excitation.amplitude = peakAcceleration / (w * w);
+    const double a = scene.excitation.amplitude, dt = scene.time.step;
+    World world = restingSphere(scene, 0.6);
+    world.setDrive(CavityDrive::Harmonic);
+    world.shiftParticleVelocities(a * w);
+    // The rigid reference: the sphere's velocity relative to the floor, u.
+    double u = 0.0, worst = 0.0;
+    bool slipped = false;
+    const long steps = std::lround(2.0 / frequency / dt);  // two periods
+    for (long k = 1; k <= steps; ++k) {
+      const double t = static_cast<double>(k) * dt;
+      world.step();
+      const double floorAcceleration = -a * w * w * std::sin(w * (t - 0.5 * dt));
+      if (u != 0.0 || std::abs(floorAcceleration) > mu * kG) {  // slides
+        slipped = true;
+        const double before = u;
+        const double sign =
+            u != 0.0 ? (u > 0.0 ? 1.0 : -1.0) : (floorAcceleration > 0.0 ? -1.0 : 1.0);
+        u += (-mu * kG * sign - floorAcceleration) * dt;
+        if (before != 0.0 && (u > 0.0) != (before > 0.0)) u = 0.0;  // slides to a stop
+      }
+      const double floorVelocity = a * w * std::cos(w * t);
+      worst = std::max(worst, std::abs(world.particles().velocity(0, 0) - (floorVelocity + u)));
+    }
+    EXPECT_EQ(slipped, peakAcceleration > mu * kG);
+    // Measured: 0.014% of a w sticking, 0.75% slipping (the spring's lag at each change);
+    // the wall's velocity taken with the wrong sign is off by 160-200%.
+    EXPECT_LT(worst, (slipped ? 0.02 : 0.001) * a * w);
   }
 }
 

@@ -102,6 +102,66 @@ INSTANTIATE_TEST_SUITE_P(SpeedsAndAlphas, Restitution,
                          ::testing::Combine(::testing::Bool(), ::testing::Values(0.05, 0.5, 2.0),
                                             ::testing::Values(0.077, 0.4)));
 
+// Unequal spheres (3 and 5 mm, contact stiffness from the materials): Hertz's duration and
+// peak overlap with R* = r1 r2 / (r1 + r2), m* = m1 m2 / (m1 + m2) and kn = 4/3 sqrt(R*) E*
+// computed here from the radii and the material, not from the engine's coefficients; with
+// Tsuji's damping (eq. 8 with m*), the restitution e(alpha); momentum conserved throughout.
+// Equal spheres cannot tell R* or m* from a wrong formula that agrees when r1 = r2.
+TEST(UnequalPairImpact, HertzWithTheEffectiveRadiusAndMassAndTsujiRestitution) {
+  FloatingPointTraps traps;
+  const Material acrylic = testing::acrylic();
+  const double r1 = 0.003, r2 = 0.005, speed = 0.5;
+  const double m1 = acrylic.density * 4.0 / 3.0 * M_PI * r1 * r1 * r1;
+  const double m2 = acrylic.density * 4.0 / 3.0 * M_PI * r2 * r2 * r2;
+  const double rStar = r1 * r2 / (r1 + r2), mStar = m1 * m2 / (m1 + m2);
+  const double eStar =
+      acrylic.youngsModulus / (2.0 * (1.0 - acrylic.poissonRatio * acrylic.poissonRatio));
+  const double kn = 4.0 / 3.0 * std::sqrt(rStar) * eStar;
+  const double duration = hertzContactTime(kn, mStar, speed);
+  for (const double alpha : {0.0, 0.3}) {
+    SCOPED_TRACE("alpha " + std::to_string(alpha));
+    Scene scene = isolatedScene(0, alpha);
+    scene.contact.stiffnessParticle.reset();
+    scene.species = {Species{r1, acrylic, 1}, Species{r2, acrylic, 1}};
+    const double dt = duration / 400.0;
+    scene.time.step = dt;
+    ParticleStore placed = placeParticles(scene);
+    ASSERT_EQ(placed.radius[0], r1);
+    const double gap = 0.2 * speed * dt;
+    // Velocities with zero total momentum: the pair's centre of mass at rest.
+    const std::vector<Vec3> positions = {Vec3(0.05 - r1 - gap / 2, 0.05, 0.05),
+                                         Vec3(0.05 + r2 + gap / 2, 0.05, 0.05)};
+    const std::vector<Vec3> velocities = {Vec3(speed * m2 / (m1 + m2), 0.0, 0.0),
+                                          Vec3(-speed * m1 / (m1 + m2), 0.0, 0.0)};
+    World world = worldWith(scene, positions, velocities);
+    const auto overlap = [&world, r1, r2] {
+      const auto& p = world.particles().position;
+      return r1 + r2 - (p.col(1) - p.col(0)).norm();
+    };
+    double previous = overlap(), start = -1.0, stop = -1.0, peak = 0.0;
+    for (long k = 1; k < 100'000 && stop < 0.0; ++k) {
+      world.step();
+      const double now = overlap(), t = static_cast<double>(k) * dt;
+      if (previous <= 0.0 && now > 0.0) start = t - dt * now / (now - previous);
+      if (start >= 0.0 && previous > 0.0 && now <= 0.0) stop = t - dt * now / (now - previous);
+      peak = std::max(peak, now);
+      previous = now;
+    }
+    ASSERT_GT(stop, 0.0) << "the contact did not end";
+    for (int k = 0; k < 10; ++k) world.step();
+    const auto& v = world.particles().velocity;
+    EXPECT_NEAR((m1 * v(0, 0) + m2 * v(0, 1)) / (m1 * speed), 0.0, 1e-12);
+    const double rebound = v(0, 1) - v(0, 0);
+    if (alpha == 0.0) {
+      EXPECT_NEAR((stop - start) / duration, 1.0, 5e-3);
+      EXPECT_NEAR(peak / hertzPeakOverlap(kn, mStar, speed), 1.0, 5e-3);
+      EXPECT_NEAR(rebound / speed, 1.0, 1e-4);
+    } else {
+      EXPECT_NEAR(rebound / speed / restitutionFromAlpha(alpha), 1.0, 5e-3);
+    }
+  }
+}
+
 // The clipped law's e(alpha), found by integrating the dimensionless collision, agrees with
 // the closed form of the unclipped law where clipping does not matter (alpha -> 0) and is
 // above it by the small amount the clipped tail adds (0.2% at alpha = 0.077).
