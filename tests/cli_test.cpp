@@ -170,6 +170,22 @@ TEST_F(Cli, UnwritableOutIsBadInput) {
       << o.err;
 }
 
+// Escapes provoked: walls a million times softer than Table 1's, so the bed sinks into the
+// floor (a sphere's weight needs 12 mm of overlap, four radii). A centre past a wall is an
+// overlap above a radius, past any overlap limit the loader accepts (at most 1), so the run
+// stops with the diagnosis, naming the floor and the remedy, before particles_outside
+// could count an escape in a finished run (the warning's own test is report_test's).
+TEST_F(Cli, ParticlesSinkingThroughTheFloorStopTheRunWithTheFloorNamed) {
+  const fs::path out = dir_ / "escaped";
+  const Outcome o = granudamp("run " + quickCase() +
+                              " --set contact.stiffness_wall=10 --set limits.max_overlap_ratio=1"
+                              " --out " + out.string());
+  EXPECT_EQ(o.exitCode, 1) << o.err;
+  EXPECT_NE(o.err.find("floor (y = 0)"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("the contacts are too soft"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(out / "result.json"));
+}
+
 // A run goes on where the model is out of its depth and says so; --strict makes that exit 1
 // (after writing everything). Lead spheres with Table 1's stiffness: not lead's contact.
 // Contacts 50 times softer than Table 1's: overlaps past Hertz's small strains.
