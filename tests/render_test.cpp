@@ -8,7 +8,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "frame_renderer.hpp"
 #include "offscreen_context.hpp"
@@ -22,6 +24,11 @@ namespace granudamp {
 namespace {
 
 namespace fs = std::filesystem;
+
+std::string fileText(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
 
 class Render : public ::testing::Test {
  protected:
@@ -189,9 +196,15 @@ TEST_F(Render, TrajectoryRoundTripsAndRendersFramesAndSheet) {
   ASSERT_EQ(t.particleCount, 5);
   EXPECT_NEAR(t.frames.back().time, 12 * 3000 * 2e-6, 1e-12);
   EXPECT_FLOAT_EQ(t.frameRecords(11)[1], static_cast<float>(world.particles().position(1, 0)));
-  // All five rest on the floor: their centres are within 1.05 r of it.
+  // All five rest on the floor: their centres are within 1.05 r of it; of those, the ones
+  // pressing into it at this instant are counted as the world says (the shaking may lift some).
   EXPECT_EQ(t.frames.back().floorContacts, 5);
-  EXPECT_LE(t.frames.back().floorOverlaps, 5);
+  int pressing = 0;
+  for (int i = 0; i < 5; ++i) {
+    pressing += static_cast<float>(world.particles().position(1, i)) <
+                static_cast<float>(world.particles().radius[i]);
+  }
+  EXPECT_EQ(t.frames.back().floorOverlaps, pressing);
 
   RenderSettings settings;
   settings.width = 160;
@@ -204,9 +217,29 @@ TEST_F(Render, TrajectoryRoundTripsAndRendersFramesAndSheet) {
   const Image sheet = readPng((out / "contact_sheet.png").string());
   EXPECT_EQ(sheet.width, 4 * 80);
   EXPECT_EQ(sheet.height, 2 * 45);
-  EXPECT_TRUE(fs::exists(out / "vtk" / "trajectory.pvd"));
-  EXPECT_TRUE(fs::exists(out / "vtk" / "particles_0011.vtp"));
-  EXPECT_TRUE(fs::exists(out / "vtk" / "cavity_0011.vtp"));
+  // The VTK series: a collection of both parts at every frame; a frame's points are the
+  // trajectory's positions, with its radius, velocity and orientation arrays.
+  const std::string collection = fileText(out / "vtk" / "trajectory.pvd");
+  int dataSets = 0;
+  for (std::size_t at = 0; (at = collection.find("<DataSet ", at)) != std::string::npos; ++at) {
+    ++dataSets;
+  }
+  EXPECT_EQ(dataSets, 2 * 12);
+  EXPECT_NE(collection.find("file=\"particles_0011.vtp\""), std::string::npos);
+  const std::string particles = fileText(out / "vtk" / "particles_0011.vtp");
+  EXPECT_NE(particles.find("NumberOfPoints=\"5\""), std::string::npos);
+  for (const char* array : {"Name=\"radius\"", "Name=\"velocity\"", "Name=\"orientation\""}) {
+    EXPECT_NE(particles.find(array), std::string::npos) << array;
+  }
+  std::istringstream points(particles.substr(particles.find("format=\"ascii\">\n") + 16));
+  float x = 0.0f, y = 0.0f, z = 0.0f;
+  points >> x >> y >> z;
+  const float* first = t.frameRecords(11);
+  EXPECT_NEAR(x, first[0], 1e-5f * std::abs(first[0]));
+  EXPECT_NEAR(y, first[1], 1e-5f * std::abs(first[1]));
+  EXPECT_NEAR(z, first[2], 1e-5f * std::abs(first[2]));
+  EXPECT_NE(fileText(out / "vtk" / "cavity_0011.vtp").find("NumberOfPoints=\"8\""),
+            std::string::npos);
   std::ifstream index(out / "frames.json");
   EXPECT_EQ(nlohmann::json::parse(index)["frames"].size(), 12u);
 }

@@ -398,7 +398,8 @@ TEST(NonFinite, StopsTheStepItAppearsInNamingTheParticle) {
         const Diagnosis& d = e.diagnosis();
         EXPECT_EQ(d.where, "particle " + std::to_string(p.id[victim]));
         EXPECT_EQ(d.step, step + 1);
-        EXPECT_FALSE(d.stage.empty());
+        // The phase and the stage, as docs/physics.md promises them.
+        EXPECT_EQ(d.stage, "settling, contact forces");
         EXPECT_FALSE(d.advice.empty());
       }
     }
