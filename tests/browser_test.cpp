@@ -1,8 +1,9 @@
 // What `reproduce fig5a` left (the reproduce_fig5a test): report.json in the contract's shape,
 // and the page in a real headless browser (Debian's chromium): every image loads and nothing
-// overflows. The browser part skips when chromium is absent (CI installs it).
+// overflows. Without chromium the browser part skips with a warning, and fails under CI=true.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
@@ -18,6 +19,19 @@ using namespace granudamp_test;
 
 bool haveChromium() { return std::system("command -v chromium >/dev/null 2>&1") == 0; }
 
+// Without chromium the browser checks cannot run: said loudly, and a failure under CI=true,
+// where scripts/install-deps.sh --tests installs it (a silent skip there would hide a gap).
+#define REQUIRE_CHROMIUM()                                                                 \
+  do {                                                                                     \
+    if (!haveChromium()) {                                                                 \
+      const char* ci = std::getenv("CI");                                                  \
+      if (ci && std::string(ci) == "true") FAIL() << "chromium is missing under CI=true";  \
+      std::fprintf(stderr, "WARNING: chromium is not installed: the page is NOT checked "   \
+                           "in a browser (scripts/install-deps.sh --tests installs it)\n"); \
+      GTEST_SKIP() << "chromium is not installed";                                         \
+    }                                                                                      \
+  } while (false)
+
 TEST_F(Cli, ReproductionReportHasTheFiguresPointsAndFindings) {
   std::ifstream in(fs::path(GRANUDAMP_REPRODUCTION) / "report.json");
   ASSERT_TRUE(in) << "run the reproduce_fig5a test first";
@@ -31,7 +45,7 @@ TEST_F(Cli, ReproductionReportHasTheFiguresPointsAndFindings) {
 }
 
 TEST_F(Cli, ReproductionPageLoadsEveryImageAndFits) {
-  if (!haveChromium()) GTEST_SKIP() << "chromium is not installed";
+  REQUIRE_CHROMIUM();
   const fs::path page = fs::path(GRANUDAMP_REPRODUCTION) / "index.html";
   ASSERT_TRUE(fs::exists(page)) << "run the reproduce_fig5a test first";
   const std::string browser =
@@ -65,7 +79,7 @@ TEST_F(Cli, ReproductionPageLoadsEveryImageAndFits) {
 // Figure 6(b) as a looping video on the page (the reproduce_fig6b_short test's folder): in a
 // real browser the video loads and its time advances.
 TEST_F(Cli, Figure6VideoLoadsAndPlays) {
-  if (!haveChromium()) GTEST_SKIP() << "chromium is not installed";
+  REQUIRE_CHROMIUM();
   const fs::path page = fs::path(GRANUDAMP_REPRODUCTION_FIG6) / "index.html";
   ASSERT_TRUE(fs::exists(page)) << "run the reproduce_fig6b_short test first";
   const std::string text = slurp(page);

@@ -21,6 +21,7 @@ TEST(SettledBed, ComesToRestInsideTheCavity) {
   const Scene scene = testing::table1Scene(200);
   World world(scene, placeParticles(scene));
   world.setDrive(CavityDrive::Held);
+  const double initialGravity = world.energyState().gravity;
   double peak = 0.0;
   std::vector<double> samples;  // translational KE at 0.1, 0.4, 0.8 s
   const long steps = 400'000;   // 0.8 s
@@ -33,7 +34,12 @@ TEST(SettledBed, ComesToRestInsideTheCavity) {
     }
   }
   ASSERT_EQ(samples.size(), 3u);
-  EXPECT_GT(peak, 0.0);
+  // What the fall released bounds the kinetic energy it ever had, and the bed, dropped from
+  // rest, had a good part of it before the contacts took it (measured: 27%, sampled every
+  // 1000 steps).
+  const double released = initialGravity - world.energyState().gravity;
+  EXPECT_LT(peak, released);
+  EXPECT_GT(peak, 0.1 * released);
   EXPECT_LT(samples[1], 0.1 * samples[0]);
   EXPECT_LT(samples[2], samples[1]);  // still falling: no jitter growth
   EXPECT_LT(samples[2], 1e-5 * peak);
