@@ -408,6 +408,39 @@ TEST(NonFinite, StopsTheStepItAppearsInNamingTheParticle) {
 
 // 10. Extreme but legal parameters: each runs with the energy balance closed and every
 // particle inside (the issue allows a refusal with a reason; none of these needs one).
+// Two centres at the same point (a hand-built state, or two particles fed the same position):
+// the pair has no normal. The step stops at once with a diagnosis naming one of the two, not
+// a bed of NaNs later. And a primary mass driven to a non-finite state (an infinite spring)
+// is named as the primary, with its quantity.
+TEST(NonFinite, CoincidentCentresAndANonFinitePrimaryAreNamed) {
+  Scene scene = testing::isolatedScene(3);
+  World world = testing::worldWith(
+      scene, {Vec3(0.05, 0.05, 0.05), Vec3(0.05, 0.05, 0.05), Vec3(0.02, 0.02, 0.02)},
+      {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+  try {
+    world.step();
+    FAIL() << "the step went on with two coincident centres";
+  } catch (const SimulationError& e) {
+    const Diagnosis& d = e.diagnosis();
+    EXPECT_TRUE(d.where == "particle 0" || d.where == "particle 1") << d.where;
+    EXPECT_EQ(d.stage, "settling, contact forces");
+    EXPECT_EQ(d.step, 1);
+    EXPECT_FALSE(d.advice.empty());
+  }
+
+  Scene primary = testing::table1Scene(0);
+  primary.primary.stiffness = std::numeric_limits<double>::infinity();
+  World bare(primary, placeParticles(primary));
+  bare.setDrive(CavityDrive::Coupled);
+  try {
+    for (int k = 0; k < 10; ++k) bare.step();
+    FAIL() << "the step went on with a non-finite primary";
+  } catch (const SimulationError& e) {
+    EXPECT_EQ(e.diagnosis().where, "primary");
+    EXPECT_EQ(e.diagnosis().quantity, "primary displacement");
+  }
+}
+
 TEST(ExtremeParameters, RunWithTheBalanceClosedOrAreRefused) {
   const std::vector<json> cases = {
       {{"contact.friction", 10.0}},
