@@ -1,6 +1,9 @@
 // `granudamp study` as a user meets it: the report's contract keys, results independent of
 // the job count, resuming after a kill, and bad studies refused before anything runs.
+#include <algorithm>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "study_fixture.hpp"
 
@@ -108,6 +111,40 @@ TEST_F(Cli, KilledStudyResumesRunningOnlyTheMissingPoints) {
   const Outcome retuned =
       granudamp("study " + study + " --set steady_state.precision=0.2 --out " + out);
   EXPECT_NE(retuned.out.find("3 points (6 run, 0 cached)"), std::string::npos) << retuned.out;
+}
+
+// A sweep in both directions: two curves, (up) and (down), each a chain in its own order: the
+// first point of each starts afresh, every other one from its predecessor in that direction
+// (continued_from is the predecessor's key), and the two directions share no point.
+TEST_F(Cli, BothDirectionsRunTwoChainsEachFromItsOwnNeighbour) {
+  std::string text = smallStudy(R"(, "continuation": { "enabled": true, "direction": "both" })");
+  const std::string maxTime = "\"max_time\": 1.5";
+  text.replace(text.find(maxTime), maxTime.size(), "\"max_time\": 0.6, \"starts\": 1");
+  const std::string study = write("study.json", text);
+  const fs::path out = dir_ / "both";
+  const Outcome o = granudamp("study " + study + " --jobs 2 --out " + out.string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const json report = readJson(out / "report.json");
+  ASSERT_EQ(report["curves"].size(), 2u);
+  EXPECT_EQ(report["curves"][0]["label"], "base case (up)");
+  EXPECT_EQ(report["curves"][1]["label"], "base case (down)");
+  std::map<std::string, std::vector<json>> chains;
+  for (const json& p : report["points"]) chains[p["direction"].get<std::string>()].push_back(p);
+  ASSERT_EQ(chains["up"].size(), 3u);
+  ASSERT_EQ(chains["down"].size(), 3u);
+  for (auto& [direction, points] : chains) {
+    std::sort(points.begin(), points.end(), [&](const json& a, const json& b) {
+      const double fa = a["excitation.frequency"], fb = b["excitation.frequency"];
+      return direction == "up" ? fa < fb : fa > fb;
+    });
+    EXPECT_TRUE(points[0]["continued_from"].is_null()) << direction;
+    for (std::size_t k = 1; k < points.size(); ++k) {
+      EXPECT_EQ(points[k]["continued_from"], points[k - 1]["key"]) << direction << " " << k;
+    }
+  }
+  for (const json& up : chains["up"]) {
+    for (const json& down : chains["down"]) EXPECT_NE(up["key"], down["key"]);
+  }
 }
 
 // SIGTERM (Slurm's time limit, scancel) on a study of one process: the points in flight are
