@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <vector>
 
 #include "study_fixture.hpp"
@@ -145,6 +146,54 @@ TEST_F(Cli, BothDirectionsRunTwoChainsEachFromItsOwnNeighbour) {
   for (const json& up : chains["up"]) {
     for (const json& down : chains["down"]) EXPECT_NE(up["key"], down["key"]);
   }
+}
+
+// A grid of two keys runs a curve for every combination, labelled with the paper's symbols,
+// each point carrying its curve's values and simulating that many particles.
+TEST_F(Cli, GridCurvesRunEveryCombination) {
+  std::string text = smallStudy(
+      R"(, "grid": { "particles.count": [10, 20], "excitation.amplitude": [0.0005, 0.001] })");
+  const std::string maxTime = "\"max_time\": 1.5";
+  text.replace(text.find(maxTime), maxTime.size(), "\"max_time\": 0.4, \"starts\": 1");
+  const std::string values = "\"values\": [10.5, 11.0, 11.5]";
+  text.replace(text.find(values), values.size(), "\"values\": [11.0]");
+  const fs::path out = dir_ / "grid";
+  const Outcome o = granudamp("study " + write("study.json", text) + " --jobs 2 --out " +
+                              out.string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const json report = readJson(out / "report.json");
+  std::set<std::string> labels;
+  for (const json& c : report["curves"]) labels.insert(c["label"].get<std::string>());
+  // (The keys in the order of the study's JSON object: by name.)
+  EXPECT_EQ(labels, (std::set<std::string>{"a = 0.5 mm, N = 10", "a = 0.5 mm, N = 20",
+                                           "a = 1 mm, N = 10", "a = 1 mm, N = 20"}))
+      << report["curves"].dump();
+  ASSERT_EQ(report["points"].size(), 4u);
+  std::set<std::pair<int, double>> combinations;
+  for (const json& p : report["points"]) {
+    EXPECT_EQ(p["particle_count"], p["particles.count"]);
+    combinations.insert({p["particles.count"].get<int>(), p["excitation.amplitude"].get<double>()});
+  }
+  EXPECT_EQ(combinations.size(), 4u);
+}
+
+// A damaged point file (a disk error, a hand edit) is run again, not trusted and not fatal.
+TEST_F(Cli, ADamagedPointFileIsRunAgain) {
+  const std::string study = write("study.json", smallStudy());
+  const fs::path out = dir_ / "damaged";
+  ASSERT_EQ(granudamp("study " + study + " --out " + out.string()).exitCode, 0);
+  const json whole = readJson(out / "report.json");
+  fs::path victim;
+  for (const auto& entry : fs::directory_iterator(out / "points")) {
+    if (entry.path().extension() == ".json") victim = entry.path();
+  }
+  ASSERT_FALSE(victim.empty());
+  std::ofstream(victim, std::ios::trunc) << "{\"rms_displacement\": ";  // cut short
+  const Outcome rerun = granudamp("study " + study + " --out " + out.string());
+  ASSERT_EQ(rerun.exitCode, 0) << rerun.err;
+  EXPECT_NE(rerun.out.find("3 points (1 run, 5 cached)"), std::string::npos) << rerun.out;
+  EXPECT_EQ(comparable(readJson(out / "report.json")["points"]), comparable(whole["points"]));
+  EXPECT_NO_THROW((void)readJson(victim)) << "the point file is whole again";
 }
 
 // SIGTERM (Slurm's time limit, scancel) on a study of one process: the points in flight are
