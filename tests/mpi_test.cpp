@@ -91,6 +91,29 @@ TEST_F(Cli, StudyOnThreeRanksWritesWhatOneProcessWrites) {
   EXPECT_EQ(a["summary"]["ranks"][0]["points"], 12);
 }
 
+// Threads inside ranks: two ranks of two jobs each write what one process writes, and the
+// report says each rank ran on two threads.
+TEST_F(Cli, StudyOnTwoRanksOfTwoJobsWritesWhatOneProcessWrites) {
+  const std::string study = write("two.json", twoCurveStudy(false));
+  const Outcome one = granudamp("study " + study + " --jobs 1 --out " + (dir_ / "one").string());
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  const Outcome two =
+      granudamp("study " + study + " --jobs 2 --out " + (dir_ / "two").string(), "", ranks(2));
+  ASSERT_EQ(two.exitCode, 0) << two.err;
+  EXPECT_NE(two.err.find("2 ranks x 2 jobs"), std::string::npos) << two.err;
+  const json a = readJson(dir_ / "one" / "report.json");
+  const json b = readJson(dir_ / "two" / "report.json");
+  EXPECT_EQ(comparableReport(a), comparableReport(b));
+  const json& load = b["summary"]["ranks"];
+  ASSERT_EQ(load.size(), 2u);
+  int points = 0;
+  for (const json& rank : load) {
+    EXPECT_EQ(rank["threads"], 2);
+    points += rank["points"].get<int>();
+  }
+  EXPECT_EQ(points, 12);
+}
+
 TEST_F(Cli, PeakStudyOnThreeRanksWritesWhatOneProcessWrites) {
   // Six peak searches, each a chain of coarse and refining points continued from each other.
   const std::string study = write("peak.json", std::string(R"({
