@@ -72,6 +72,39 @@ TEST(SteadyState, PureSineStopsAtTheFewestBlocks) {
   EXPECT_LT(v.estimate.relativeHalfWidth, 1e-6);
 }
 
+// Every condition of the stopping rule is needed: an estimate that meets all of them stops,
+// and one that misses any single one (fewer kept blocks than asked after the warm-up's
+// deletion, a warm-up not over, correlated batches, a drift beyond the precision, an interval
+// too wide) does not.
+TEST(SteadyState, StoppingRuleNeedsEveryCondition) {
+  const SteadyStateSettings settings = criterion();
+  RmsEstimate good;
+  good.warmupEnded = true;
+  good.independentBatches = true;
+  good.stationary = true;
+  good.blocksUsed = settings.blocks;
+  good.relativeHalfWidth = settings.precision;
+  EXPECT_TRUE(precisionReached(good, settings));
+  RmsEstimate e = good;
+  e.blocksUsed = settings.blocks - 1;
+  EXPECT_FALSE(precisionReached(e, settings)) << "fewer blocks kept than asked";
+  e = good;
+  e.warmupEnded = false;
+  EXPECT_FALSE(precisionReached(e, settings)) << "warm-up not over";
+  e = good;
+  e.independentBatches = false;
+  EXPECT_FALSE(precisionReached(e, settings)) << "correlated batches";
+  e = good;
+  e.stationary = false;
+  e.relativeDrift = 2.0 * settings.precision;
+  EXPECT_FALSE(precisionReached(e, settings)) << "drifting";
+  e.relativeDrift = 0.5 * settings.precision;
+  EXPECT_TRUE(precisionReached(e, settings)) << "a drift below the precision is no reason";
+  e = good;
+  e.relativeHalfWidth = 1.01 * settings.precision;
+  EXPECT_FALSE(precisionReached(e, settings)) << "interval too wide";
+}
+
 TEST(SteadyState, SlowDecayIsDeletedAsWarmUp) {
   // A transient with a 2 s decay time on a response whose amplitude scatters by 3% from
   // period to period (as a bed's does): MSER-5 cuts the transient off and the kept blocks'
