@@ -475,7 +475,8 @@ TEST(PeakSearch, MaximumAtTheEndOfTheRangeIsReportedUnbracketed) {
   EXPECT_EQ(r.bracketLow, 9.0);
   EXPECT_EQ(r.bracketHigh, 9.5);
   // And at the low end: a band above the resonance falls from its first point.
-  const PeakSearchResult low = findPeak({13.0, 13.5, 14.0, 14.5}, 0.02, measured(0.0));
+  const std::vector<double> above = {13.0, 13.5, 14.0, 14.5};
+  const PeakSearchResult low = findPeak(above, 0.02, measured(0.0));
   EXPECT_FALSE(low.bracketed);
   EXPECT_EQ(low.frequency, 13.0);
   EXPECT_EQ(low.evaluations, 4);
