@@ -275,6 +275,30 @@ TEST(SteadyStateRun, ContinuingFromASteadyStateNeedsNoSettling) {
   EXPECT_LT(continued.run.balance.relativeError, 1e-3);
 }
 
+// A chain's next point starts its primary on the rigid steady state at its own frequency; the
+// particles keep their velocities relative to the cavity: v - V_end + V_start. The kinetic
+// energy the run starts with says so (its shadow term, -dt^2 |F|^2 / 8m, is 6e-6 of it here).
+TEST(SteadyStateRun, ContinuedBedKeepsItsVelocityRelativeToTheCavity) {
+  const Scene first = rigidScene();
+  SteadyStateSettings brief = rigidSettings();
+  brief.maxTime = 0.5;
+  const SteadyRun before = runSteadyState(first, brief);
+  Scene next = first;
+  next.excitation.frequency = 8.0;
+  ASSERT_TRUE(startsOnRigidSteadyState(next));
+  const double startVelocity = rigidSteadyStateStart(next).second;
+  ASSERT_GT(std::abs(startVelocity - before.end.cavityVelocity), 0.01);  // a real shift
+  const SteadyRun after = runSteadyState(next, brief, &before.end);
+  const double mass = sphereMass(first.species[0]);
+  double expected = 0.0;
+  const std::vector<double>& v = before.end.velocity;
+  for (std::size_t i = 0; i < v.size(); i += 3) {
+    const double vx = v[i] - before.end.cavityVelocity + startVelocity;
+    expected += 0.5 * mass * (vx * vx + v[i + 1] * v[i + 1] + v[i + 2] * v[i + 2]);
+  }
+  EXPECT_NEAR(after.run.initialEnergy.translational / expected, 1.0, 1e-4);
+}
+
 TEST(SteadyStateRun, PrescribedCavityContinuesToo) {
   // The cavity's motion is given: a continued point starts it at X = 0 again, where the
   // chain's previous point ended (whole periods), with the particles as they were.
