@@ -65,6 +65,10 @@ TEST(Schema, AnEmptyCaseResolvesToTheSchemasDefaults) {
   EXPECT_EQ(s.time.window, defaults.time.window);
   EXPECT_EQ(s.seed, defaults.seed);
   EXPECT_EQ(loaded.output.rendering.width, RenderSettings{}.width);
+  // Neither particles.count nor mass_ratio given: 200 spheres, as docs/case_reference.md says
+  // (a literal: the schema's fallback and the resolved case come from the same constant).
+  EXPECT_EQ(loaded.derived.particleCount, 200);
+  EXPECT_EQ(loaded.resolved["particles"]["count"], 200);
 }
 
 TEST(Schema, MisspelledCaseKeyGetsTheNearestKey) {
