@@ -1,6 +1,7 @@
 // `granudamp bench --quick` end to end: both ladders, bench.json's table, the plots, reuse of
 // finished runs, and refused input. The ladder's numbers are not judged here (quick runs are
 // too short to mean anything); judgeLadder's arithmetic is tested in unit_study.
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
@@ -23,10 +24,25 @@ TEST_F(Cli, QuickBenchWritesBothLaddersAndPlots) {
     bool paper = false, preview = false, pareto = false;
     for (const json& rung : l["rungs"]) {
       EXPECT_FALSE(rung["failed"].get<bool>()) << rung["label"];
-      EXPECT_EQ(rung["samples"].size(), 2u);
-      EXPECT_GT(rung["seconds"].get<double>(), 0.0);
+      ASSERT_EQ(rung["samples"].size(), 2u);
+      // A rung's time is its samples' mean; a scene rung's value too, and its error is that
+      // value's distance from the reference's, relative.
+      const json& samples = rung["samples"];
+      const double seconds = rung["seconds"].get<double>();
+      EXPECT_GT(seconds, 0.0);
+      EXPECT_NEAR(seconds,
+                  0.5 * (samples[0]["seconds"].get<double>() + samples[1]["seconds"].get<double>()),
+                  1e-12 * seconds) << rung["label"];
       EXPECT_GT(rung["particle_steps_per_second"].get<double>(), 0.0);
-      EXPECT_GE(rung["error"].get<double>(), 0.0);
+      if (std::string(ladder) == "scene") {
+        const double rms = rung["rms_displacement"].get<double>();
+        EXPECT_NEAR(rms, 0.5 * (samples[0]["rms_displacement"].get<double>() +
+                                samples[1]["rms_displacement"].get<double>()), 1e-15) << rung["label"];
+        const double ref = reference["rms_displacement"].get<double>();
+        EXPECT_NEAR(rung["error"].get<double>(), std::abs(rms - ref) / ref, 1e-12) << rung["label"];
+      } else {
+        EXPECT_GE(rung["error"].get<double>(), 0.0);
+      }
       paper = paper || rung["preset"] == "paper";
       preview = preview || rung["preset"] == "preview";
       pareto = pareto || rung["pareto"].get<bool>();

@@ -248,6 +248,17 @@ wait $!
   const Outcome resumed = granudamp(args, "", ranks(2));
   ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
   EXPECT_NE(resumed.out.find("9 points ("), std::string::npos) << resumed.out;
+  // What the terminated and resumed job wrote is what one uninterrupted process writes.
+  const std::string whole = (dir_ / "whole").string();
+  std::string uninterrupted = args;
+  uninterrupted.replace(uninterrupted.find("--jobs 1 --out " + out), std::string::npos,
+                        "--jobs 2 --out " + whole);
+  ASSERT_EQ(granudamp(uninterrupted).exitCode, 0);
+  // (The points and curves: the summary counts the resumed job's reused point.)
+  const json resumedReport = comparableReport(readJson(fs::path(out) / "report.json"));
+  const json wholeReport = comparableReport(readJson(fs::path(whole) / "report.json"));
+  EXPECT_EQ(resumedReport["points"], wholeReport["points"]);
+  EXPECT_EQ(resumedReport["curves"], wholeReport["curves"]);
 }
 
 TEST_F(Cli, RankThatReadsAnotherStudyIsRefusedAndNothingIsWritten) {
