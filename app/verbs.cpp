@@ -231,10 +231,7 @@ RunRecord runCaseInto(const LoadedCase& loaded, const std::string& outDir, bool 
   RunCheckpoints checkpoints;
   if (writing) {
     if (!from) fs::remove(checkpointPath);  // an earlier run's is not this one's
-    checkpoints.intervalSteps =
-        loaded.output.checkpointInterval > 0.0
-            ? std::max(1L, std::lround(loaded.output.checkpointInterval / scene.time.step))
-            : 0;
+    checkpoints.intervalSteps = checkpointIntervalSteps(loaded);
     checkpoints.stop = &StopSignals::requested();
     checkpoints.write = [&](const std::vector<unsigned char>& state) {
       CheckpointFile file{checkpointCode(), runCaseKey(loaded), nlohmann::json::object(), state};

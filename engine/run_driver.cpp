@@ -70,11 +70,19 @@ double secondsSince(Clock::time_point t) {
 // Writes the run's state when a checkpoint is due, and stops the run when asked.
 class RunCheckpointer {
  public:
+  // begin: when this process started the run; the clocks of the run's time are kept here.
   RunCheckpointer(const RunCheckpoints* checkpoints, const World& world, const ExcitedRun& run,
-                  DriverProgress& progress)
-      : checkpoints_(checkpoints), world_(world), run_(run), progress_(progress) {}
+                  DriverProgress& progress, Clock::time_point begin)
+      : checkpoints_(checkpoints), world_(world), run_(run), progress_(progress), begin_(begin) {}
 
   void startExcitedClock() { excitedBegin_ = Clock::now(); }
+  // The progress with this process's wall time added to the earlier processes'.
+  DriverProgress elapsed() const {
+    DriverProgress now = progress_;
+    now.wallSeconds += secondsSince(begin_);
+    if (now.excited) now.excitedWallSeconds += secondsSince(excitedBegin_);
+    return now;
+  }
   void afterStep() {
     if (!checkpoints_) return;
     const bool stop = checkpoints_->stop && checkpoints_->stop->load(std::memory_order_relaxed);
@@ -89,9 +97,7 @@ class RunCheckpointer {
     ByteWriter out;
     out.value(kRunStateMagic);
     out.value(kRunStateVersion);
-    DriverProgress now = progress_;
-    now.wallSeconds += secondsSince(begin_);
-    if (now.excited) now.excitedWallSeconds += secondsSince(excitedBegin_);
+    const DriverProgress now = elapsed();
     out.value(now);
     world_.saveState(out);
     if (now.excited) run_.save(out);
@@ -102,7 +108,7 @@ class RunCheckpointer {
   const World& world_;
   const ExcitedRun& run_;
   DriverProgress& progress_;
-  Clock::time_point begin_ = Clock::now(), excitedBegin_ = Clock::now();
+  Clock::time_point begin_, excitedBegin_ = Clock::now();
 };
 
 namespace {
@@ -196,7 +202,7 @@ RunResult driveRun(const Scene& scene, const RunStart& start, const Excite& exci
   const bool resumed = checkpoints && !checkpoints->resume.empty();
   DriverProgress progress;
   if (resumed) progress = resumeRun(checkpoints->resume, world, run);
-  RunCheckpointer checkpointer(checkpoints, world, run, progress);
+  RunCheckpointer checkpointer(checkpoints, world, run, progress, begin);
   run.checkpointWith(&checkpointer);
   if (!progress.excited) {
     if (start.settle) {
@@ -223,12 +229,11 @@ RunResult driveRun(const Scene& scene, const RunStart& start, const Excite& exci
     if (start.series) start.series->sample(world);
   }
   checkpointer.startExcitedClock();
-  const Clock::time_point excitedStart = Clock::now();
   excite(run, r);
   if (start.series && run.stepsDone() % start.series->interval != 0) start.series->sample(world);
   r.initialEnergy = progress.initial;
-  summarizeRun(scene, world, progress.wallSeconds + secondsSince(begin),
-               progress.excitedWallSeconds + secondsSince(excitedStart), r);
+  const DriverProgress done = checkpointer.elapsed();
+  summarizeRun(scene, world, done.wallSeconds, done.excitedWallSeconds, r);
   return r;
 }
 

@@ -22,6 +22,12 @@ json frameJson(const TrajectoryFrame& f) {
           {"floor_overlaps", f.floorOverlaps}};
 }
 
+json framesJson(const std::vector<TrajectoryFrame>& frames) {
+  json out = json::array();
+  for (const TrajectoryFrame& f : frames) out.push_back(frameJson(f));
+  return out;
+}
+
 TrajectoryFrame frameOf(const json& f) {
   return TrajectoryFrame{f.at("time").get<double>(),        f.at("phase_degrees").get<double>(),
                          f.at("cavity_x").get<double>(),    f.at("cavity_v").get<double>(),
@@ -67,10 +73,8 @@ TrajectoryWriter::TrajectoryWriter(const std::string& dir, const Scene& scene,
 json TrajectoryWriter::position() {
   binary_.flush();
   if (!binary_) throw std::runtime_error(dir_ + "/trajectory.bin: write failed");
-  json frames = json::array();
-  for (const TrajectoryFrame& f : frames_) frames.push_back(frameJson(f));
   return {{"bytes", static_cast<std::uintmax_t>(binary_.tellp())},
-          {"frames", frames},
+          {"frames", framesJson(frames_)},
           {"radii", radii_}};
 }
 
@@ -106,8 +110,7 @@ void TrajectoryWriter::append(const World& world) {
 void TrajectoryWriter::finish() {
   binary_.close();
   if (!binary_) throw std::runtime_error(dir_ + "/trajectory.bin: write failed");
-  json frames = json::array();
-  for (const TrajectoryFrame& f : frames_) frames.push_back(frameJson(f));
+  const json frames = framesJson(frames_);
   json radii = json::array();
   for (const float r : radii_) radii.push_back(r);
   const json index = {

@@ -10,13 +10,15 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$root/build-sanitize"
+all=false
+[ "${1:-}" = "--all" ] && all=true
 # -O1 -g1: what the sanitizers advise, and a build that fits in CI's time.
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRANUDAMP_BUILD_BENCHMARKS=OFF \
   -DGRANUDAMP_MPI=OFF -DGRANUDAMP_PYTHON=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer"
 targets=(verify_impact verify_energy verify_friction unit_contact unit_lanes unit_neighbor
          unit_checkpoint)
-if [ "${1:-}" = "--all" ]; then
+if $all; then
   # Every unit and verification program (add new ones here) and stability_test, of which the
   # NaN cases run (float-cast-overflow: GCC's undefined leaves out the NaN-to-int conversion
   # they reach). unit_allocation is left out: it counts allocations by replacing malloc, which
@@ -33,9 +35,9 @@ export LSAN_OPTIONS="suppressions=$build/lsan.supp" UBSAN_OPTIONS="print_stacktr
 # The quick pass also leaves the energy balance's convergence study (four runs at halved
 # steps, 40 s under the sanitizers) to the Release build and --all.
 skip='NOT_BUILT'
-[ "${1:-}" = "--all" ] || skip='NOT_BUILT|^fuzz_corpus_replay$|ConvergesAtSecondOrder'
+$all || skip='NOT_BUILT|^fuzz_corpus_replay$|ConvergesAtSecondOrder'
 (cd "$build" && ctest --output-on-failure -j "$(nproc)" -L 'unit|verification' -E "$skip")
-if [ "${1:-}" = "--all" ]; then
+if $all; then
   (cd "$build" && ctest --output-on-failure -R '^NonFinite\.')
   "$root/tests/without_mpi_checks.sh" "$build/granudamp" "$root"
 fi

@@ -1,5 +1,7 @@
 #include "checkpoint_file.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -27,6 +29,11 @@ std::span<const unsigned char> bytesOf(const std::string& s) {
 }  // namespace
 
 std::string checkpointCode() { return GRANUDAMP_CODE_VERSION; }
+
+long checkpointIntervalSteps(const LoadedCase& loaded) {
+  const double interval = loaded.output.checkpointInterval;
+  return interval > 0.0 ? std::max(1L, std::lround(interval / loaded.scene.time.step)) : 0;
+}
 
 void writeCheckpoint(const std::string& path, const CheckpointFile& file) {
   ByteWriter out;

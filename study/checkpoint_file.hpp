@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "case_loader.hpp"
+
 namespace granudamp {
 
 // A checkpoint that cannot be resumed from (missing, damaged, another case or code version):
@@ -25,6 +27,9 @@ struct CheckpointFile {
 
 // The code version this build writes and accepts.
 std::string checkpointCode();
+
+// The case's output.checkpoint.interval in whole steps (at least 1); 0: no checkpoints.
+long checkpointIntervalSteps(const LoadedCase& loaded);
 
 // Atomically (a reader never sees a half-written checkpoint); std::runtime_error naming the
 // file when it cannot be written (a full disk).

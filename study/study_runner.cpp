@@ -269,10 +269,7 @@ std::optional<StudyExecution::ChainLink> StudyExecution::evaluate(StudyPointReco
     }
   }
   RunCheckpoints checkpoints;
-  checkpoints.intervalSteps =
-      loaded.output.checkpointInterval > 0.0
-          ? std::max(1L, std::lround(loaded.output.checkpointInterval / loaded.scene.time.step))
-          : 0;
+  checkpoints.intervalSteps = checkpointIntervalSteps(loaded);
   checkpoints.stop = stop_;
   checkpoints.write = [&](const std::vector<unsigned char>& state) {
     writeCheckpoint(*checkpointPath, CheckpointFile{checkpointCode(), key, json::object(), state});

@@ -490,22 +490,20 @@ TEST(BandRms, IsTheRootOfTheTrapezoidMeanSquareWithThePointsErrorsPropagated) {
   EXPECT_EQ(b.low, b.value);  // exact points: no interval
 }
 
+// At the high end (a band below the resonance) and at the low end (a band above it, falling
+// from its first point): the maximum is the end point, unbracketed, found with the coarse pass.
 TEST(PeakSearch, MaximumAtTheEndOfTheRangeIsReportedUnbracketed) {
-  const std::vector<double> coarse = {8.0, 8.5, 9.0, 9.5};
-  const PeakSearchResult r = findPeak(coarse, 0.02, measured(0.0));
-  EXPECT_FALSE(r.bracketed);
-  EXPECT_EQ(r.frequency, 9.5);
-  EXPECT_EQ(r.evaluations, 4);
-  EXPECT_EQ(r.bracketLow, 9.0);
-  EXPECT_EQ(r.bracketHigh, 9.5);
-  // And at the low end: a band above the resonance falls from its first point.
-  const std::vector<double> above = {13.0, 13.5, 14.0, 14.5};
-  const PeakSearchResult low = findPeak(above, 0.02, measured(0.0));
-  EXPECT_FALSE(low.bracketed);
-  EXPECT_EQ(low.frequency, 13.0);
-  EXPECT_EQ(low.evaluations, 4);
-  EXPECT_EQ(low.bracketLow, 13.0);
-  EXPECT_EQ(low.bracketHigh, 13.5);
+  const auto expectEnd = [](const std::vector<double>& coarse, double peak, double low,
+                            double high) {
+    const PeakSearchResult r = findPeak(coarse, 0.02, measured(0.0));
+    EXPECT_FALSE(r.bracketed) << peak;
+    EXPECT_EQ(r.frequency, peak);
+    EXPECT_EQ(r.evaluations, 4) << peak;
+    EXPECT_EQ(r.bracketLow, low) << peak;
+    EXPECT_EQ(r.bracketHigh, high) << peak;
+  };
+  expectEnd({8.0, 8.5, 9.0, 9.5}, 9.5, 9.0, 9.5);
+  expectEnd({13.0, 13.5, 14.0, 14.5}, 13.0, 13.0, 13.5);
 }
 
 TEST(PeakSearch, SharpPeakWithNarrowIntervalsKeepsTheBracket) {
