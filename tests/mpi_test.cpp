@@ -75,16 +75,25 @@ TEST_F(Cli, StudyOnThreeRanksWritesWhatOneProcessWrites) {
   // Every rank's share of the work is in the report, and the shares add up.
   const json& load = b["summary"]["ranks"];
   ASSERT_EQ(load.size(), 3u);
+  // A rank's busy time is its jobs' wall time: it holds the runs' wall seconds (the points'
+  // records) and little else, and its fraction is of the study's wall time.
   int jobs = 0, points = 0;
+  double busy = 0.0, runs = 0.0;
+  const double wall = b["summary"]["wall_seconds"].get<double>();
   for (int r = 0; r < 3; ++r) {
     EXPECT_EQ(load[r]["rank"], r);
     EXPECT_EQ(load[r]["threads"], 1);
     EXPECT_FALSE(load[r]["host"].get<std::string>().empty());
-    EXPECT_GE(load[r]["busy_fraction"].get<double>(), 0.0);
-    EXPECT_LE(load[r]["busy_fraction"].get<double>(), 1.0);
+    const double seconds = load[r]["busy_seconds"].get<double>();
+    EXPECT_NEAR(load[r]["busy_fraction"].get<double>(), seconds / wall, 1e-9);
+    EXPECT_LE(seconds, wall);
+    busy += seconds;
     jobs += load[r]["jobs"].get<int>();
     points += load[r]["points"].get<int>();
   }
+  for (const json& p : b["points"]) runs += p["wall_seconds"].get<double>();
+  EXPECT_GE(busy, runs);
+  EXPECT_LE(busy, 1.2 * runs + 0.5) << "busy " << busy << " s, runs " << runs << " s";
   EXPECT_EQ(jobs, 12);    // a point's starts are jobs of their own without continuation
   EXPECT_EQ(points, 12);  // runs: each start of each point
   ASSERT_EQ(a["summary"]["ranks"].size(), 1u);

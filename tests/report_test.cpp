@@ -126,6 +126,53 @@ TEST(Plot, LogAxesPutPointsWhereTheDataSay) {
   fs::remove_all(dir);
 }
 
+// A bare resonance far above the damped curves: the y axis stops at 2.5 times the damped
+// maximum (with its 10% headroom), the title says where the bare curve peaks, and gnuplot
+// clips the bare curve at the top of the axes instead of drawing it up the page.
+TEST(Plot, BareCurveOffScaleIsClippedAndNoted) {
+  const fs::path dir = fs::temp_directory_path() / ("granudamp-clip-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  PlotSpec spec;
+  spec.title = "clipped";
+  spec.xLabel = "f [Hz]";
+  spec.yLabel = "x rms [mm]";
+  PlotSeries bare;  // first: drawn black, so dark() sees it
+  bare.label = "without damper";
+  bare.bare = true;
+  bare.x = {1.0, 1.1, 1.2, 4.0};
+  bare.y = {1.0, 20.0, 1.0, 1.0};
+  PlotSeries damped;
+  damped.label = "with damper";
+  damped.x = {1.0, 2.0, 3.0, 4.0};
+  damped.y = {1.0, 2.0, 1.5, 1.0};
+  spec.series = {bare, damped};
+  fitRanges(spec);
+  EXPECT_NEAR(spec.yMax, 1.1 * 2.5 * 2.0, 1e-12);
+  EXPECT_EQ(spec.note, "off scale: without damper the response peaks at 20 mm");
+  renderPlot(spec, dir.string(), "clipped");
+  std::ifstream script(dir / "clipped.gp");
+  const std::string gp((std::istreambuf_iterator<char>(script)), std::istreambuf_iterator<char>());
+  EXPECT_NE(gp.find("(off scale: without damper the response peaks at 20 mm)"), std::string::npos);
+  const Image image = readPng((dir / "clipped.png").string());
+  // The falling flank inside the axes is drawn ...
+  EXPECT_TRUE(darkNear(image, plotPixel(spec, 1.2 - 0.1 * 2.0 / 19.0, 3.0), 3));
+  // ... and nothing above the axes in the spike's column (left of the centred title).
+  const Pixel top = plotPixel(spec, 1.1, spec.yMax);
+  const int column = static_cast<int>(std::lround(top.column));
+  for (int r = 0; r < static_cast<int>(top.row) - 4; ++r) {
+    for (int c = column - 6; c <= column + 6; ++c) {
+      ASSERT_FALSE(dark(image, c, r)) << "drawn above the axes at column " << c << ", row " << r;
+    }
+  }
+  // Without a bare series nothing is clipped or noted.
+  spec.series = {damped};
+  spec.note.clear();
+  fitRanges(spec);
+  EXPECT_NEAR(spec.yMax, 1.1 * 2.0, 1e-12);
+  EXPECT_TRUE(spec.note.empty());
+  fs::remove_all(dir);
+}
+
 TEST(Plot, RelativeFolderWorks) {
   const std::string dir = "granudamp-plot-relative-" + std::to_string(::getpid());
   fs::create_directories(dir);

@@ -607,6 +607,36 @@ TEST(PeakSearch, OnePointAndNoPoints) {
   EXPECT_EQ(none.evaluations, 0);
 }
 
+// A bracket already as narrow as the tolerance is not refined: the coarse points are all
+// the search evaluates, and the bracket is [f(i-1), f(i+1)].
+TEST(PeakSearch, BracketWithinTheToleranceIsNotRefined) {
+  const std::vector<double> coarse = {10.5, 11.0, 11.5};
+  EXPECT_EQ(refinementEvaluations(1.0, 1.0), 0);
+  EXPECT_GT(refinementEvaluations(1.0, 0.99), 0);
+  const PeakSearchResult r = findPeak(coarse, 1.0, measured(0.0));
+  EXPECT_TRUE(r.bracketed);
+  EXPECT_EQ(r.evaluations, 3);
+  EXPECT_EQ(r.frequency, 11.0);
+  EXPECT_EQ(r.bracketLow, 10.5);
+  EXPECT_EQ(r.bracketHigh, 11.5);
+  // A hair tighter, and it refines.
+  EXPECT_GT(findPeak(coarse, 0.99, measured(0.0)).evaluations, 3);
+}
+
+// Two points: the larger is at an end whichever it is, so the peak is not bracketed; the
+// interval is the grid, and nothing is refined.
+TEST(PeakSearch, TwoPointGridIsNeverBracketed) {
+  for (const std::vector<double>& coarse :
+       {std::vector<double>{10.0, 11.0}, std::vector<double>{11.0, 12.0}}) {
+    const PeakSearchResult r = findPeak(coarse, 0.01, measured(0.0));
+    EXPECT_FALSE(r.bracketed);
+    EXPECT_EQ(r.evaluations, 2);
+    EXPECT_EQ(r.frequency, 11.0);  // the one nearer the resonance, at 11.13 Hz
+    EXPECT_EQ(r.bracketLow, coarse[0]);
+    EXPECT_EQ(r.bracketHigh, coarse[1]);
+  }
+}
+
 // Two equal maxima a grid step apart (a flat top): both are candidates, whichever the
 // search settles on, and the frequency interval spans both.
 TEST(PeakSearch, TiedCoarseMaximaAreBothCandidates) {

@@ -2,7 +2,8 @@
 // Closed-form references for the primary system, independent of the engine:
 //  - the bare base-excited oscillator of eq. (1) with F = 0;
 //  - Masri and Caughey's (1966) symmetric two-impacts-per-cycle motion of a single-particle
-//    impact damper (instantaneous impacts with restitution e, free flight between them).
+//    impact damper (instantaneous impacts with restitution e, free flight between them);
+//  - the same motion in a rigid cavity moved harmonically (the prescribed mode).
 #include <Eigen/Dense>
 #include <cmath>
 #include <complex>
@@ -14,11 +15,16 @@ struct Oscillator {
   double mass, stiffness, damping;  // M, k, c
 };
 
-// Steady amplitude of x for M x'' + c x' + k x = c u' + k u, u = a sin(w t).
+// x / u in the steady state of M x'' + c x' + k x = c u' + k u: for u = a sin(w t),
+// x = a Im(H e^(i w t)).
+inline std::complex<double> baseExcitedResponse(const Oscillator& o, double omega) {
+  return std::complex<double>(o.stiffness, o.damping * omega) /
+         std::complex<double>(o.stiffness - o.mass * omega * omega, o.damping * omega);
+}
+
+// Steady amplitude of x for u = a sin(w t).
 inline double baseExcitedAmplitude(const Oscillator& o, double amplitude, double omega) {
-  const std::complex<double> num(o.stiffness, o.damping * omega);
-  const std::complex<double> den(o.stiffness - o.mass * omega * omega, o.damping * omega);
-  return amplitude * std::abs(num / den);
+  return amplitude * std::abs(baseExcitedResponse(o, omega));
 }
 
 struct TwoImpactSolution {
@@ -47,9 +53,7 @@ inline Eigen::Matrix2d freePropagator(const Oscillator& o, double tau) {
 inline std::vector<TwoImpactSolution> twoImpactSolutions(const Oscillator& o, double m,
                                                          double e, double d, double a,
                                                          double omega) {
-  const std::complex<double> h = std::complex<double>(o.stiffness, o.damping * omega) /
-                                 std::complex<double>(o.stiffness - o.mass * omega * omega,
-                                                      o.damping * omega);
+  const std::complex<double> h = baseExcitedResponse(o, omega);
   const double amp = a * std::abs(h), lag = std::arg(h);
   const double half = M_PI / omega;
   const Eigen::Matrix2d phi = freePropagator(o, half);
@@ -117,6 +121,49 @@ inline std::vector<TwoImpactSolution> twoImpactSolutions(const Oscillator& o, do
     }
     previous = now;
     previousPhase = phase;
+  }
+  return out;
+}
+
+// A particle between the walls of a rigid cavity moved as X = a sin(w t) (the prescribed
+// mode): the symmetric motion with one impact on each wall per cycle (instantaneous impacts
+// with restitution e, free flight between them). The +x wall strikes at phase pi + phi, moving
+// towards the particle at V = a w cos(phi); the particle leaves each wall at
+// v = V (1 + e) / (1 - e) and crosses the clearance d less the walls' travel in half a period:
+// K cos(phi) + 2 sin(phi) = d / a with K = pi (1 + e) / (1 - e). Each impact dissipates
+// 1/2 m (1 - e^2) (v + V)^2 = 2 m V^2 (1 + e) / (1 - e), all of it put in by the walls.
+// The faster motion (larger V) comes first.
+struct RigidCavitySolution {
+  double phase;          // rad, w t of the impact on the +x wall, in [0, 2 pi)
+  double particleSpeed;  // m/s, v
+  double power;          // W, the walls' mean power into the particle
+};
+
+inline std::vector<RigidCavitySolution> rigidCavityTwoImpactSolutions(double m, double e,
+                                                                      double d, double a,
+                                                                      double omega) {
+  const double k = M_PI * (1.0 + e) / (1.0 - e);
+  const double reach = std::hypot(k, 2.0), tilt = std::atan2(2.0, k);
+  std::vector<RigidCavitySolution> out;
+  if (d / a > reach) return out;
+  for (const double sign : {-1.0, 1.0}) {
+    const double phi = tilt + sign * std::acos(d / (a * reach));
+    const double wallSpeed = a * omega * std::cos(phi);
+    if (wallSpeed <= 0.0) continue;
+    const double v = wallSpeed * (1.0 + e) / (1.0 - e);
+    // Physical: between the impacts the particle stays inside the walls.
+    bool inside = true;
+    const double theta = M_PI + phi, half = M_PI / omega;
+    for (int s = 1; s < 2000 && inside; ++s) {
+      const double tau = half * s / 2000.0;
+      const double relative =
+          0.5 * d - v * tau - a * (std::sin(theta + omega * tau) - std::sin(theta));
+      inside = std::abs(relative) < 0.5 * d;
+    }
+    if (!inside) continue;
+    const double perImpact = 2.0 * m * wallSpeed * wallSpeed * (1.0 + e) / (1.0 - e);
+    out.push_back(RigidCavitySolution{std::fmod(theta + 2.0 * M_PI, 2.0 * M_PI), v,
+                                      perImpact * omega / M_PI});
   }
   return out;
 }
