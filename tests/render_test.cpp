@@ -17,6 +17,7 @@
 #include "placement.hpp"
 #include "case_schema.hpp"
 #include "render_builders.hpp"
+#include "scene_builders.hpp"
 #include "trajectory_file.hpp"
 #include "trajectory_renderer.hpp"
 
@@ -242,6 +243,71 @@ TEST_F(Render, TrajectoryRoundTripsAndRendersFramesAndSheet) {
             std::string::npos);
   std::ifstream index(out / "frames.json");
   EXPECT_EQ(nlohmann::json::parse(index)["frames"].size(), 12u);
+}
+
+// Colour by speed and by contact, end to end from a trajectory: a sphere at rest on the floor
+// (left) and one flying at 1 m/s (right, above the speed bar's 0.5 m/s top). By speed the
+// left one wears the map's bottom (dark violet) and the right one its top (yellow); by
+// contact the left one the floor's orange and the right one the free blue. A pixel is a
+// colour's when its direction in RGB is within 8 degrees of the colour's (lighting scales
+// all channels alike).
+TEST_F(Render, SpeedAndContactColoursFollowTheirMaps) {
+  Scene scene = testing::isolatedScene(2);
+  scene.cavity = CavityGeometry{0.058, 0.038, 0.038, testing::acrylic()};
+  scene.time.step = 2e-6;
+  const World world = testing::worldWith(scene, {Vec3(0.015, 0.003, 0.019), Vec3(0.043, 0.019, 0.019)},
+                                         {Vec3::Zero(), Vec3(0.6, 0.8, 0.0)});
+  TrajectoryWriter writer(dir_.string(), scene);
+  writer.append(world);
+  writer.finish();
+  const auto share = [](const Image& image, int from, int to, const std::array<float, 3>& c) {
+    const float norm = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    int n = 0;
+    for (int r = 0; r < image.height; ++r) {
+      for (int col = from; col < to; ++col) {
+        const std::uint8_t* p = image.pixel(col, r);
+        const float length = std::sqrt(float(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]));
+        const float dot = (float(p[0]) * c[0] + float(p[1]) * c[1] + float(p[2]) * c[2]) /
+                          (length * norm + 1e-6f);
+        n += dot > std::cos(8.0f * float(M_PI) / 180.0f);
+      }
+    }
+    return n;
+  };
+  const auto expectColours = [&](ColourChoice colour, const std::array<float, 3>& left,
+                                 const std::array<float, 3>& right, const char* what) {
+    SCOPED_TRACE(what);
+    RenderSettings settings;
+    settings.width = 320;
+    settings.height = 180;
+    settings.view = ViewChoice::Side;
+    settings.colour = colour;
+    settings.speedMax = 0.5;
+    settings.contactSheet = false;
+    const fs::path out = dir_ / what;
+    renderTrajectory(dir_.string(), out.string(), settings);
+    const Image image = readPng((out / "frame_0000.png").string());
+    // The cavity fills the left 84% of the frame (the colour bar is right of it).
+    const int middle = static_cast<int>(0.42 * 320), end = static_cast<int>(0.84 * 320);
+    EXPECT_GT(share(image, 0, middle, left), 100);
+    EXPECT_GT(share(image, middle, end, right), 100);
+    EXPECT_EQ(share(image, 0, middle, right), 0);
+    EXPECT_EQ(share(image, middle, end, left), 0);
+  };
+  expectColours(ColourChoice::Speed, colourMap(0.0f), colourMap(1.0f), "speed");
+  expectColours(ColourChoice::Contact, {0.95f, 0.55f, 0.15f}, {0.25f, 0.45f, 0.80f}, "contact");
+  // The map itself: viridis's ends, and brighter all the way up.
+  EXPECT_NEAR(colourMap(0.0f)[0], 0.267f, 1e-6f);
+  EXPECT_NEAR(colourMap(1.0f)[1], 0.906f, 1e-6f);
+  EXPECT_EQ(colourMap(-1.0f), colourMap(0.0f));
+  EXPECT_EQ(colourMap(2.0f), colourMap(1.0f));
+  float previous = -1.0f;
+  for (int k = 0; k <= 100; ++k) {
+    const auto c = colourMap(static_cast<float>(k) / 100.0f);
+    const float luminance = 0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2];
+    EXPECT_GT(luminance, previous) << k;
+    previous = luminance;
+  }
 }
 
 TEST_F(Render, MissingOrOlderTrajectoriesAreRefusedWithAReason) {

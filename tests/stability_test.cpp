@@ -150,6 +150,43 @@ int latticeCapacity(const json& document) {
   return std::stoi(full.substr(full.find(lead) + lead.size()));
 }
 
+// 2b. An overlap past the limit because the step is far too long for the impact (one sphere at
+// 2 m/s into a wall, 1e-4 s steps, about one a contact): the run stops advising a step, and
+// at that step the same impact stays under the limit and rebounds elastically.
+TEST(OverlapFailure, AdvisesAStepThatWorks) {
+  FloatingPointTraps traps;
+  Scene scene = testing::isolatedScene(1);
+  scene.limits.maxOverlapRatio = 0.05;  // the elastic impact's own peak is 0.026 radii
+  const double speed = 2.0, r = 0.003;
+  const auto impact = [&](double step) {
+    scene.time.step = step;
+    World world = testing::worldWith(scene, {Vec3(r + 1e-3, 0.05, 0.05)}, {Vec3(-speed, 0, 0)});
+    for (double t = 0.0; t < 2e-3; t += step) world.step();
+    return world;
+  };
+  Remedy advised;
+  double named = 0.0;  // the step the advice prints, as a user would type it
+  try {
+    impact(1e-4);
+    FAIL() << "the overlap limit was crossed without stopping";
+  } catch (const SimulationError& e) {
+    const Diagnosis& d = e.diagnosis();
+    EXPECT_EQ(d.quantity, "overlap / radius");
+    EXPECT_EQ(d.where, "contact 0-left wall (x = 0)");
+    advised = d.remedy;
+    ASSERT_EQ(advised.kind, Remedy::Kind::ShortenStep) << d.advice;
+    const std::string lead = "the time step 0.0001 s should be at most ";
+    ASSERT_NE(d.advice.find(lead), std::string::npos) << d.advice;
+    named = std::stod(d.advice.substr(d.advice.find(lead) + lead.size()));
+    EXPECT_NEAR(named / advised.maxStep, 1.0, 1e-3) << d.advice;  // printed to 4 digits
+    EXPECT_GE(advised.impactSpeed, speed);  // it bounds the speed that caused the overlap
+  }
+  const World world = impact(named);
+  EXPECT_LT(world.maxOverlapRatio(), scene.limits.maxOverlapRatio);
+  EXPECT_NEAR(world.particles().velocity(0, 0) / speed, 1.0, 0.01);
+}
+
+
 // 3. A dense bed (a narrow cavity filled to the top of its placement lattice, so that every
 // particle is caged by its neighbours) left at rest for 10 s: no jitter grows and, with
 // friction, nothing creeps. (In a sparse bed a sphere on the floor rolls on for ever: the
