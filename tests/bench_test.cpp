@@ -1,7 +1,10 @@
 // `granudamp bench --quick` end to end: both ladders, bench.json's table, the plots, reuse of
 // finished runs, and refused input. The ladder's numbers are not judged here (quick runs are
 // too short to mean anything); judgeLadder's arithmetic is tested in unit_study.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
@@ -10,6 +13,44 @@ namespace granudamp_test {
 namespace {
 
 using nlohmann::json;
+
+// A ladder's plot: a 960 x 640 PNG, and beside it the gnuplot script whose inline data put
+// each rung at (its time, its error in percent; errors below 0.05% at 0.05%).
+void expectPlotOfRungs(const fs::path& png, const json& rungs) {
+  const std::string bytes = slurp(png);
+  ASSERT_GT(bytes.size(), 24u) << png;
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  const auto bigEndian = [&bytes](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 4; ++k) v = v << 8 | static_cast<unsigned char>(bytes[at + k]);
+    return v;
+  };
+  EXPECT_EQ(bigEndian(16), 960u);  // IHDR: width, height
+  EXPECT_EQ(bigEndian(20), 640u);
+  std::istringstream script(slurp(fs::path(png).replace_extension(".gp")));
+  std::vector<std::pair<double, double>> points;
+  bool inData = false;
+  for (std::string line; std::getline(script, line);) {
+    if (line.rfind("$curve", 0) == 0 && line.find("<< EOD") != std::string::npos) inData = true;
+    else if (line == "EOD") inData = false;
+    else if (inData) {
+      std::istringstream row(line);
+      double x = 0.0, y = 0.0;
+      row >> x >> y;
+      points.emplace_back(x, y);
+    }
+  }
+  for (const json& rung : rungs) {
+    const double seconds = rung["seconds"].get<double>();
+    const double percent = 100.0 * std::max(rung["error"].get<double>(), 5e-4);
+    const bool drawn = std::any_of(points.begin(), points.end(), [&](const auto& p) {
+      return std::abs(p.first - seconds) <= 1e-9 * seconds &&
+             std::abs(p.second - percent) <= 1e-9 * percent;
+    });
+    EXPECT_TRUE(drawn) << png << ": " << rung["label"] << " at " << seconds << " s, " << percent
+                       << " %";
+  }
+}
 
 TEST_F(Cli, QuickBenchWritesBothLaddersAndPlots) {
   const Outcome r = granudamp("bench --quick --jobs 2 --out " + (dir_ / "b").string());
@@ -48,7 +89,7 @@ TEST_F(Cli, QuickBenchWritesBothLaddersAndPlots) {
       pareto = pareto || rung["pareto"].get<bool>();
     }
     EXPECT_TRUE(paper && preview && pareto) << ladder;
-    EXPECT_TRUE(fs::exists(dir_ / "b" / l["png"].get<std::string>())) << ladder;
+    expectPlotOfRungs(dir_ / "b" / l["png"].get<std::string>(), l["rungs"]);
   }
   EXPECT_NE(r.out.find("cheapest within 5%"), std::string::npos);
   // A rerun reuses every run: the same values and errors. (Times may differ where two rungs
