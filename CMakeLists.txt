@@ -73,6 +73,8 @@ else()
   message(STATUS "granudamp: no Python module (GRANUDAMP_PYTHON=${GRANUDAMP_PYTHON}; needs pybind11-dev, python3-dev)")
 endif()
 
+include(cmake/precompiled_headers.cmake)
+
 # Data flow, one way: engine <- loader <- study <- report <- app, and loader <- render <- app.
 add_subdirectory(engine)
 add_subdirectory(loader)

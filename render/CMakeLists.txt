@@ -17,3 +17,4 @@ add_library(granudamp_render STATIC
 target_include_directories(granudamp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granudamp_render PUBLIC granudamp_loader PRIVATE PkgConfig::OSMESA Freetype::Freetype PNG::PNG)
 target_compile_options(granudamp_render PRIVATE ${GRANUDAMP_WARNINGS})
+granudamp_precompiled_headers(granudamp_render LIBRARY)

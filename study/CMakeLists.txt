@@ -33,6 +33,7 @@ target_include_directories(granudamp_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(granudamp_study PUBLIC granudamp_loader Threads::Threads)
 target_compile_options(granudamp_study PRIVATE ${GRANUDAMP_WARNINGS})
+granudamp_precompiled_headers(granudamp_study LIBRARY)
 if(MPI_CXX_FOUND)
   target_link_libraries(granudamp_study PRIVATE MPI::MPI_CXX)
 endif()

@@ -1,12 +1,30 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# A test program over one library: unit (pieces alone) and verification (against
-# closed-form results).
+# Each test of a GoogleTest program becomes a ctest test.
 # COST n: ctest starts costlier tests first, so that a slow one does not end a run alone (it
 # has no timings yet on a fresh machine).
+# TWO_CORES filter: the tests that the gtest filter names ("*": all) run on two cores
+# (threads, --jobs 2, MPI ranks); ctest gives them two of its -j slots. Beside another test
+# they crawl: OpenMP's and MPI's waits spin (a 3-thread test took 42 s so, 14 s alone).
+function(granudamp_discover_tests name label cost twoCores)
+  set(properties LABELS ${label} COST ${cost})
+  if(NOT twoCores)
+    gtest_discover_tests(${name} PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
+  elseif(twoCores STREQUAL "*")
+    gtest_discover_tests(${name} PROPERTIES ${properties} PROCESSORS 2 DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} TEST_FILTER "${twoCores}"
+                         PROPERTIES ${properties} PROCESSORS 2 DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} TEST_FILTER "-${twoCores}"
+                         PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
+# A test program over one library: unit (pieces alone) and verification (against
+# closed-form results).
 function(granudamp_library_test name label library)
-  cmake_parse_arguments(PARSE_ARGV 3 arg "" "COST" "")
+  cmake_parse_arguments(PARSE_ARGV 3 arg "" "COST;TWO_CORES" "")
   if(NOT arg_COST)
     set(arg_COST 0)
   endif()
@@ -14,7 +32,8 @@ function(granudamp_library_test name label library)
   target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_options(${name} PRIVATE ${GRANUDAMP_WARNINGS})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${arg_COST} DISCOVERY_TIMEOUT 60)
+  granudamp_precompiled_headers(${name} TEST)
+  granudamp_discover_tests(${name} ${label} ${arg_COST} "${arg_TWO_CORES}")
 endfunction()
 function(granudamp_test name label)
   granudamp_library_test(${name} ${label} granudamp_engine ${ARGN})
@@ -22,7 +41,7 @@ endfunction()
 
 # The executable as users meet it.
 function(granudamp_cli_test name label)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "COST" "")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "COST;TWO_CORES" "")
   if(NOT arg_COST)
     set(arg_COST 0)
   endif()
@@ -33,18 +52,20 @@ function(granudamp_cli_test name label)
                                              GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
   target_compile_options(${name} PRIVATE ${GRANUDAMP_WARNINGS})
   add_dependencies(${name} granudamp)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${arg_COST} DISCOVERY_TIMEOUT 60)
+  granudamp_precompiled_headers(${name} TEST)
+  granudamp_discover_tests(${name} ${label} ${arg_COST} "${arg_TWO_CORES}")
 endfunction()
 
 granudamp_test(verify_impact verification verify_impact.cpp)
 granudamp_test(verify_energy verification verify_energy.cpp)
 granudamp_test(verify_friction verification verify_friction.cpp)
 granudamp_test(verify_primary verification verify_primary.cpp COST 50)
-granudamp_test(verify_bed verification verify_bed.cpp COST 200)
+granudamp_test(verify_bed verification verify_bed.cpp COST 200
+               TWO_CORES Determinism.AnyThreadCountGivesTheOneThreadBits)
 
 granudamp_cli_test(cli_test cli cli_test.cpp COST 10)
 granudamp_cli_test(study_test study study_test.cpp COST 20)
-granudamp_cli_test(bench_test study bench_test.cpp COST 60)
+granudamp_cli_test(bench_test study bench_test.cpp COST 60 TWO_CORES Cli.QuickBench*)
 granudamp_cli_test(design_test study design_test.cpp COST 10)
 granudamp_cli_test(timeseries_test cli timeseries_test.cpp)
 granudamp_cli_test(checkpoint_test cli checkpoint_test.cpp COST 15)
@@ -81,6 +102,7 @@ add_executable(fuzz_replay fuzz/fuzz_loader.cpp fuzz/fuzz_replay.cpp)
 target_link_libraries(fuzz_replay PRIVATE granudamp_study)
 target_compile_definitions(fuzz_replay PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
 target_compile_options(fuzz_replay PRIVATE ${GRANUDAMP_WARNINGS})
+granudamp_precompiled_headers(fuzz_replay EXECUTABLE)
 add_test(NAME fuzz_corpus_replay COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
 set_tests_properties(fuzz_corpus_replay PROPERTIES LABELS unit)
 if(GRANUDAMP_FUZZ)
@@ -126,6 +148,7 @@ target_compile_definitions(browser_test PRIVATE
                            GRANUDAMP_REPRODUCTION="${CMAKE_BINARY_DIR}/artefacts/reproduce"
                            GRANUDAMP_REPRODUCTION_FIG6="${CMAKE_BINARY_DIR}/artefacts/reproduce_fig6b")
 target_compile_options(browser_test PRIVATE ${GRANUDAMP_WARNINGS})
+granudamp_precompiled_headers(browser_test TEST)
 add_test(NAME browser_test COMMAND browser_test --gtest_filter=-*Figure6Video*)
 set_tests_properties(browser_test PROPERTIES LABELS reproduce FIXTURES_REQUIRED reproduction)
 # Figure 6(b) short and small, its page with the video, played in the browser (seconds).

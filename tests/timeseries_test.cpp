@@ -95,8 +95,9 @@ TEST_F(Cli, TimeSeriesAgreesWithResultJson) {
   EXPECT_NEAR(0.5 * (blocks.high - blocks.low) / halfWidth, 1.0, 0.1);
   // The power column is the mean since the row before: over the window's rows it averages
   // to power_input (the rows start within a sample of the window).
-  const double firstRow = t0 + std::fmod(every * dt - std::fmod(t0, every * dt), every * dt);
-  EXPECT_NEAR(work / (t1 - firstRow + every * dt) / r["power_input"].get<double>(), 1.0, 0.01);
+  const double interval = static_cast<double>(every) * dt;  // s, between rows
+  const double firstRow = t0 + std::fmod(interval - std::fmod(t0, interval), interval);
+  EXPECT_NEAR(work / (t1 - firstRow + interval) / r["power_input"].get<double>(), 1.0, 0.01);
   // The force on the primary is the walls' reaction; the bed has kinetic energy; some
   // spheres touch the floor when the run ends (the bed slides, it does not fly off).
   EXPECT_GT(s.at(s.rows.size() - 1, "bed_kinetic"), 0.0);
