@@ -9,7 +9,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$root/build-fuzz"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DGRANUDAMP_FUZZ=ON -DGRANUDAMP_MPI=OFF -DGRANUDAMP_BUILD_BENCHMARKS=OFF \
+  -DGRANUDAMP_FUZZ=ON -DGRANUDAMP_MPI=OFF -DGRANUDAMP_BUILD_BENCHMARKS=OFF -DGRANUDAMP_PCH=OFF \
   -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all"
 cmake --build "$build" -j "$(nproc)" --target fuzz_loader
 mkdir -p "$build/corpus"
