@@ -74,6 +74,16 @@ MUTANTS = [
      "  if (measuring) current_ = block;", "  (void)measuring;"),
     ("velocity Verlet: the primary's half kick a full kick", "engine/world.cpp",
      "  kickPrimary(primary_, scene_.primary, half);", "  kickPrimary(primary_, scene_.primary, dt_);"),
+    # Wrong force laws the energy balance alone cannot see (it books what was applied).
+    ("primary damper force twice c", "engine/primary_state.cpp",
+     "const double damper = primary.damping * (du / dt - s.velocity);",
+     "const double damper = 2.0 * primary.damping * (du / dt - s.velocity);"),
+    ("Tsuji normal damping twice eq. (8)", "engine/contact_law.cpp",
+     "c.dampN = settings.alpha * std::sqrt(c.effMass * c.kn);",
+     "c.dampN = 2.0 * settings.alpha * std::sqrt(c.effMass * c.kn);"),
+    ("wall work: the walls' force of the step before left out of the trapezoid", "engine/primary_state.cpp",
+     "ledger.wallWork += 0.5 * (s.wallForceX + wallForceX)",
+     "ledger.wallWork += 0.5 * (wallForceX + wallForceX)"),
 ]
 
 # The fast programs first: most bugs fail them, and the slower CLI tests only run on the rest.
