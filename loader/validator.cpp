@@ -61,7 +61,8 @@ std::string jsonPointer(const std::string& dotted) {
 
 std::string shownValue(const json& value) {
   std::string s = value.dump(-1, ' ', false, json::error_handler_t::replace);
-  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+  if (s.size() > 60) s.replace(57, std::string::npos, "...");
+  return s;
 }
 
 Validator::Validator(const Schema& schema, std::string source)

@@ -3,7 +3,6 @@
 // too short to mean anything); judgeLadder's arithmetic is tested in unit_study.
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <sstream>
 #include <nlohmann/json.hpp>
 
@@ -17,16 +16,7 @@ using nlohmann::json;
 // A ladder's plot: a 960 x 640 PNG, and beside it the gnuplot script whose inline data put
 // each rung at (its time, its error in percent; errors below 0.05% at 0.05%).
 void expectPlotOfRungs(const fs::path& png, const json& rungs) {
-  const std::string bytes = slurp(png);
-  ASSERT_GT(bytes.size(), 24u) << png;
-  EXPECT_EQ(bytes.substr(1, 3), "PNG");
-  const auto bigEndian = [&bytes](std::size_t at) {
-    std::uint32_t v = 0;
-    for (std::size_t k = 0; k < 4; ++k) v = v << 8 | static_cast<unsigned char>(bytes[at + k]);
-    return v;
-  };
-  EXPECT_EQ(bigEndian(16), 960u);  // IHDR: width, height
-  EXPECT_EQ(bigEndian(20), 640u);
+  EXPECT_EQ(pngSize(png), (PngSize{960, 640})) << png;
   std::istringstream script(slurp(fs::path(png).replace_extension(".gp")));
   std::vector<std::pair<double, double>> points;
   bool inData = false;

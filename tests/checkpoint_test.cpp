@@ -17,10 +17,12 @@ using namespace granudamp_test;
 // 25,000 settling and 750,000 excited steps (about 5 s here), a checkpoint every 10,000, a
 // trajectory of the last two periods and the time series.
 std::string killableCase() {
-  return std::string(GRANUDAMP_CASES) +
-         "/table1.json --set time.settle=0.05 --set time.duration=1.5 --set time.window=0.3"
-         " --set output.checkpoint.interval=0.02 --set output.trajectory.enabled=true"
-         " --set output.trajectory.periods=2 --set output.trajectory.frames_per_period=8";
+  std::string arguments = GRANUDAMP_CASES;  // appended, not chained: GCC 12 warns on the chain
+  arguments +=
+      "/table1.json --set time.settle=0.05 --set time.duration=1.5 --set time.window=0.3"
+      " --set output.checkpoint.interval=0.02 --set output.trajectory.enabled=true"
+      " --set output.trajectory.periods=2 --set output.trajectory.frames_per_period=8";
+  return arguments;
 }
 
 // result.json without what timing changes.
@@ -72,9 +74,12 @@ TEST_F(Checkpoints, KilledThreeTimesAndResumedEndsBitIdentical) {
   std::string moments;
   for (int kill = 0; kill < 3; ++kill) {
     const double after = moment(random);
-    moments += " " + std::to_string(after);
-    const Outcome o = granudamp("run " + killableCase() + " --out " + out.string() +
-                                    (kill > 0 ? " --resume" : ""),
+    moments += ' ';
+    moments += std::to_string(after);
+    std::string arguments = "run " + killableCase();
+    arguments += " --out " + out.string();
+    if (kill > 0) arguments += " --resume";
+    const Outcome o = granudamp(arguments,
                                 "", "timeout -s KILL " + std::to_string(after));
     ASSERT_EQ(o.exitCode, 137) << "killed after" << moments << " s: " << o.err;
     ASSERT_TRUE(fs::exists(out / "checkpoint.bin")) << "killed after" << moments;

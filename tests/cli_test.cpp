@@ -2,6 +2,7 @@
 // written under --out on bad input. Runs the built executable.
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <map>
 
 #include "cli_fixture.hpp"
@@ -12,8 +13,10 @@ using namespace granudamp_test;
 
 // A short valid case: a few particles, a few periods.
 std::string quickCase() {
-  return std::string(GRANUDAMP_CASES) + "/table1.json --set particles.count=20" +
-         " --set time.settle=0.02 --set time.duration=0.2 --set time.window=0.1";
+  std::string arguments = GRANUDAMP_CASES;  // appended, not chained: GCC 12 warns on the chain
+  arguments += "/table1.json --set particles.count=20";
+  arguments += " --set time.settle=0.02 --set time.duration=0.2 --set time.window=0.1";
+  return arguments;
 }
 
 TEST_F(Cli, RunWritesResultWithContractKeys) {
@@ -339,15 +342,38 @@ TEST_F(Cli, RunRecordsATrajectoryAndRendersIt) {
                               " --set output.render.width=160 --set output.render.height=90" +
                               " --set output.trajectory.frames_per_period=8 --out " + out.string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
-  EXPECT_TRUE(fs::exists(out / "trajectory.json"));
-  EXPECT_TRUE(fs::exists(out / "frames" / "frame_0015.png"));  // 2 periods x 8 frames
+  // 2 periods x 8 frames: the trajectory's frames and the PNGs, each 160 x 90, 45 degrees of
+  // the excitation apart; the contact sheet two rows of four half-size tiles.
+  const nlohmann::json trajectory = nlohmann::json::parse(slurp(out / "trajectory.json"));
+  EXPECT_EQ(trajectory["frames"].size(), 16u);
+  const nlohmann::json index = nlohmann::json::parse(slurp(out / "frames" / "frames.json"));
+  ASSERT_EQ(index["frames"].size(), 16u);
+  for (std::size_t k = 0; k < 16; ++k) {
+    const nlohmann::json& frame = index["frames"][k];
+    EXPECT_EQ(pngSize(out / "frames" / frame["file"].get<std::string>()), (PngSize{160, 90})) << k;
+    if (k > 0) {
+      const double step = frame["phase_degrees"].get<double>() -
+                          index["frames"][k - 1]["phase_degrees"].get<double>();
+      EXPECT_NEAR(std::fmod(step + 360.0, 360.0), 45.0, 0.01) << k;  // a step is 0.008 degrees
+    }
+  }
   EXPECT_FALSE(fs::exists(out / "frames" / "frame_0016.png"));
-  EXPECT_TRUE(fs::exists(out / "frames" / "contact_sheet.png"));
-  // Rendering again, into another folder, with other settings.
-  const Outcome again = granudamp("render " + out.string() + " --out " + (dir_ / "top").string() +
+  EXPECT_EQ(pngSize(out / "frames" / "contact_sheet.png"), (PngSize{4 * 80, 2 * 45}));
+  // Rendering again, into another folder, with other settings: their size, and a VTK series
+  // of both parts at every frame with the run's 20 spheres.
+  const fs::path top = dir_ / "top";
+  const Outcome again = granudamp("render " + out.string() + " --out " + top.string() +
                                   " --view top --colour contact --width 200 --height 100 --vtk");
   ASSERT_EQ(again.exitCode, 0) << again.err;
-  EXPECT_TRUE(fs::exists(dir_ / "top" / "vtk" / "trajectory.pvd"));
+  EXPECT_EQ(pngSize(top / "frame_0015.png"), (PngSize{200, 100}));
+  const std::string series = slurp(top / "vtk" / "trajectory.pvd");
+  int dataSets = 0;
+  for (std::size_t at = 0; (at = series.find("<DataSet ", at)) != std::string::npos; ++at) {
+    ++dataSets;
+  }
+  EXPECT_EQ(dataSets, 2 * 16);
+  EXPECT_NE(slurp(top / "vtk" / "particles_0015.vtp").find("NumberOfPoints=\"20\""),
+            std::string::npos);
 }
 
 // --video: flow.mp4 is H.264 in yuv420p with one video frame a frame at 24 a second (what

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +25,23 @@ inline std::string slurp(const fs::path& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+struct PngSize {
+  std::uint32_t width = 0, height = 0;  // 0 x 0: not a PNG
+  bool operator==(const PngSize&) const = default;
+};
+
+// A PNG's size from its header (the IHDR chunk follows the 8-byte signature).
+inline PngSize pngSize(const fs::path& path) {
+  const std::string bytes = slurp(path);
+  if (bytes.size() < 24 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) return {};
+  const auto bigEndian = [&bytes](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 4; ++k) v = v << 8 | static_cast<unsigned char>(bytes[at + k]);
+    return v;
+  };
+  return {bigEndian(16), bigEndian(20)};
 }
 
 class Cli : public ::testing::Test {
