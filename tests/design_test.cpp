@@ -81,8 +81,8 @@ TEST_F(Cli, DesignWritesItsEvaluationsAndTheBestWithItsInterval) {
   const std::string page = slurp(dir_ / "out" / "index.html");
   EXPECT_NE(page.find("response.png"), std::string::npos);
   EXPECT_NE(page.find("objective_length.png"), std::string::npos);
-  EXPECT_TRUE(fs::exists(dir_ / "out" / "response.png"));
-  EXPECT_TRUE(fs::exists(dir_ / "out" / "objective_length.png"));
+  EXPECT_EQ(pngSize(dir_ / "out" / "response.png"), (PngSize{960, 640}));
+  EXPECT_EQ(pngSize(dir_ / "out" / "objective_length.png"), (PngSize{960, 640}));
   EXPECT_NE(page.find("equivalent viscous damping"), std::string::npos);
   EXPECT_GT(best["equivalent_damping_ratio"].get<double>(), 0.0);
   const json& range = best["within_3_percent"]["cavity.length"];

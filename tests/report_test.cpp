@@ -183,7 +183,7 @@ TEST(Plot, RelativeFolderWorks) {
   spec.series = {line};
   fitRanges(spec);
   renderPlot(spec, dir, "relative");
-  EXPECT_TRUE(fs::exists(fs::path(dir) / "relative.png"));
+  EXPECT_EQ(readPng((fs::path(dir) / "relative.png").string()).width, 960);
   fs::remove_all(dir);
 }
 
