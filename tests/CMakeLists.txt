@@ -4,20 +4,19 @@ include(GoogleTest)
 # Each test of a GoogleTest program becomes a ctest test.
 # COST n: ctest starts costlier tests first, so that a slow one does not end a run alone (it
 # has no timings yet on a fresh machine).
-# TWO_CORES filter: the tests that the gtest filter names ("*": all) run on two cores
-# (threads, --jobs 2, MPI ranks); ctest gives them two of its -j slots. Beside another test
-# they crawl: OpenMP's and MPI's waits spin (a 3-thread test took 42 s so, 14 s alone).
+# TWO_CORES filter: the tests that the gtest filter names run on two threads (a team, or
+# --jobs 2); ctest gives them two of its -j slots. Beside another test they crawl, OpenMP's
+# waits spinning: a 3-thread test took 42 s so, 14 s alone. (The MPI tests are better shared:
+# their ranks wait more than they compute.)
 function(granudamp_discover_tests name label cost twoCores)
   set(properties LABELS ${label} COST ${cost})
-  if(NOT twoCores)
-    gtest_discover_tests(${name} PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
-  elseif(twoCores STREQUAL "*")
-    gtest_discover_tests(${name} PROPERTIES ${properties} PROCESSORS 2 DISCOVERY_TIMEOUT 60)
-  else()
+  if(twoCores)
     gtest_discover_tests(${name} TEST_FILTER "${twoCores}"
                          PROPERTIES ${properties} PROCESSORS 2 DISCOVERY_TIMEOUT 60)
     gtest_discover_tests(${name} TEST_FILTER "-${twoCores}"
                          PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
   endif()
 endfunction()
 
