@@ -1,7 +1,8 @@
 # Precompiled headers (GRANUDAMP_PCH, on by default): the third-party and standard headers
 # that nearly every file of the layers above the engine parses (nlohmann/json, Eigen, the
 # standard library; GoogleTest in the tests) are parsed once per build instead of once per
-# file: they took 2-4 of a file's 6-10 s to compile. The engine keeps none: JSON must not
+# file: they took 2-4 s of a file's 6-10 s (the Release build's compile time summed over
+# files fell from 770 s to 646 s on 2 cores). The engine keeps none: JSON must not
 # leak into it, and its files are few. scripts/sanitize.sh builds without them, so a file
 # that forgets an include still fails there.
 option(GRANUDAMP_PCH "Precompile the common third-party headers" ON)
