@@ -4,7 +4,8 @@
 # file: they took 2-4 s of a file's 6-10 s (the Release build's compile time summed over
 # files fell from 770 s to 646 s on 2 cores). The engine keeps none: JSON must not
 # leak into it, and its files are few. scripts/sanitize.sh builds without them, so a file
-# that forgets an include still fails there.
+# that forgets an include still fails there. ccache caches files built with a precompiled
+# header only under CCACHE_SLOPPINESS=pch_defines,time_macros (or configure GRANUDAMP_PCH=OFF).
 option(GRANUDAMP_PCH "Precompile the common third-party headers" ON)
 
 set(granudamp_common_headers <algorithm> <cmath> <filesystem> <fstream> <map> <memory>
