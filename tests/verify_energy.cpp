@@ -119,12 +119,11 @@ TEST(LedgerTerms, NormalDampingPerImpactIsTheKineticEnergyLost) {
     const double m1 = placed.mass[0], m2 = withWall ? 0.0 : placed.mass[1];
     const double mStar = withWall ? m1 : m1 * m2 / (m1 + m2);
     const double gap = 1.0e-8;
-    const World start =
+    World world =
         withWall ? testing::worldWith(scene, {Vec3(r1 + gap, 0.05, 0.05)}, {Vec3(-speed, 0, 0)})
                  : testing::worldWith(
                        scene, {Vec3(0.05 - r1 - gap, 0.05, 0.05), Vec3(0.05 + r2, 0.05, 0.05)},
                        {Vec3(speed * m2 / (m1 + m2), 0, 0), Vec3(-speed * m1 / (m1 + m2), 0, 0)});
-    World world = start;
     const double before = world.energyState().translational;
     for (int s = 0; s < 20'000; ++s) world.step();  // 2 ms: the contact (~0.2 ms) and after
     const double lost = before - world.energyState().translational;
