@@ -246,5 +246,63 @@ TEST(Friction, ObliqueImpactMatchesRigidBodyReboundWhenSliding) {
   }
 }
 
+// An oblique impact of unequal spheres (3 and 5 mm, elastic), gliding past each other along y
+// while they close along x, sliding throughout (mu = 0.1) and sticking (mu = 10). Whatever
+// the regime, one tangential impulse J_t acts on both with the paper's arms (eq. 11: r n x f):
+// momentum is conserved, the spins are r_i J_t / I_i, so w1 / w2 = m2 r2 / (m1 r1) exactly,
+// and w1 is r1 / I1 times sphere 1's impulse across the line of centres. Sliding throughout
+// ((7/2) mu (1 + e) v_n < v_t, with m* as for a wall), J_t = mu J_n and J_n = m* (1 + e) v_n:
+// sphere 1's tangential velocity changes by mu (1 + e) v_n m* / m1. Sticking, J_t stays below.
+TEST(Friction, ObliqueUnequalPairSharesOneImpulseWithThePapersArms) {
+  FloatingPointTraps traps;
+  const double r1 = 0.003, r2 = 0.005, vn = 0.3;
+  for (const auto& [mu, vt] : {std::pair{0.1, 1.0}, std::pair{10.0, 0.2}}) {
+    SCOPED_TRACE("mu " + std::to_string(mu));
+    Scene scene = isolatedScene(0, 0.0, mu);
+    scene.contact.stiffnessParticle.reset();
+    scene.species = {Species{r1, testing::acrylic(), 1}, Species{r2, testing::acrylic(), 1}};
+    scene.time.step = 1e-7;
+    const ParticleStore placed = placeParticles(scene);
+    const double m1 = placed.mass[0], m2 = placed.mass[1], mStar = m1 * m2 / (m1 + m2);
+    // Zero total momentum; 1 moves along +x and +y relative to 2.
+    const Vec3 relative(vn, vt, 0.0);
+    World world = worldWith(scene, {Vec3(0.05 - r1 - 1e-8, 0.05, 0.05), Vec3(0.05 + r2, 0.05, 0.05)},
+                            {relative * (m2 / (m1 + m2)), -relative * (m1 / (m1 + m2))});
+    // The impulse on sphere 1 along the line of centres and across it, step by step (the
+    // line turns by about 1% while they touch), and the spin that impulse gives with arm r1.
+    double normalImpulse = 0.0, tangentialImpulse = 0.0, spinFromImpulse = 0.0;
+    const auto lineOfCentres = [&world] {
+      const auto& x = world.particles().position;
+      return Vec3((x.col(1) - x.col(0)).normalized());
+    };
+    for (int s = 0; s < 10'000; ++s) {  // 1 ms: the contact lasts ~0.1 ms
+      const Vec3 before = world.particles().velocity.col(0), nBefore = lineOfCentres();
+      world.step();
+      const Vec3 n = (nBefore + lineOfCentres()).normalized();
+      const Vec3 impulse = m1 * (world.particles().velocity.col(0) - before);
+      normalImpulse -= impulse.dot(n);
+      tangentialImpulse -= impulse.dot(Vec3::UnitZ().cross(n));
+      spinFromImpulse += r1 / (0.4 * m1 * r1 * r1) * n.cross(impulse).z();
+    }
+    const auto& p = world.particles();
+    const Vec3 momentum = m1 * p.velocity.col(0) + m2 * p.velocity.col(1);
+    EXPECT_LT(momentum.norm(), 1e-12 * m1 * vt);
+    const double w1 = p.angularVelocity(2, 0), w2 = p.angularVelocity(2, 1);
+    ASSERT_GT(std::abs(w1), 1.0);  // the impulse turned them
+    EXPECT_NEAR(w1 / w2, m2 * r2 / (m1 * r1), 1e-9 * m2 * r2 / (m1 * r1));
+    EXPECT_NEAR(w1 / spinFromImpulse, 1.0, 1e-3);
+    // e = 1 (alpha = 0); the instantaneous impact's J_n, less the 1.3% the turning line of
+    // centres takes at v_t / v_n = 3.3
+    EXPECT_NEAR(normalImpulse / (2.0 * mStar * vn), 1.0, 0.02);
+    if (mu < 1.0) {
+      ASSERT_LT(3.5 * mu * 2.0 * vn, vt);
+      EXPECT_NEAR(tangentialImpulse / (mu * normalImpulse), 1.0, 0.01);
+    } else {
+      EXPECT_GT(tangentialImpulse, 0.0);
+      EXPECT_LT(tangentialImpulse, 0.5 * mu * normalImpulse);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace granudamp
