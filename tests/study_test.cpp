@@ -261,6 +261,29 @@ TEST_F(Cli, PeakStudyRefinesAroundTheCoarseMaximum) {
   EXPECT_GE(refined, 2 * 5);
 }
 
+// A range that ends below the resonance (the bare oscillator's, 11.77 Hz): the maximum is the
+// range's top, reported as not bracketed (the true peak may lie beyond), and nothing is
+// refined.
+TEST_F(Cli, PeakStudyWithTheMaximumAtTheRangesEndSaysItIsNotBracketed) {
+  const std::string study = write("edge.json", std::string(R"({
+  "kind": "peak_over_frequency",
+  "base": ")") + GRANUDAMP_CASES + R"(/table1.json",
+  "set": { "particles.count": 0 },
+  "x": { "key": "primary.damping", "values": [1.0] },
+  "frequency": { "from": 9.0, "to": 10.0, "step": 0.5, "tolerance": 0.02 },
+  "steady_state": { "block_periods": 2, "max_time": 1.0 }
+}
+)");
+  const Outcome o = granudamp("study " + study + " --out " + (dir_ / "edge").string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const json report = readJson(dir_ / "edge" / "report.json");
+  const json& curve = report["curves"][0];
+  EXPECT_EQ(curve["peak_bracketed"], json::parse("[false]"));
+  EXPECT_EQ(curve["peak_frequency"], json::parse("[10.0]"));
+  for (const json& p : report["points"]) EXPECT_NE(p["role"], "refine") << p.dump();
+  EXPECT_EQ(report["points"].size(), 3u);
+}
+
 TEST_F(Cli, BadStudyIsRefusedBeforeAnythingRuns) {
   const std::string out = (dir_ / "never").string();
   const auto refused = [&](const std::string& extra, const std::string& options,
