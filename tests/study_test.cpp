@@ -234,16 +234,23 @@ TEST_F(Cli, SigtermedStudyReportsWhatIsDoneAndResumesItsPointsInFlight) {
   EXPECT_EQ(a["curves"], b["curves"]);
 }
 
-TEST_F(Cli, PeakStudyRefinesAroundTheCoarseMaximum) {
-  const std::string study = write("peak.json", std::string(R"({
+// A peak study of the bare oscillator (no particles: its peak is at 11.77 Hz) over primary
+// damping `values`, from `from` to `to` Hz on a 0.5 Hz grid, refined to 0.02 Hz.
+std::string barePeakStudy(const std::string& values, double from, double to) {
+  return std::string(R"({
   "kind": "peak_over_frequency",
   "base": ")") + GRANUDAMP_CASES + R"(/table1.json",
   "set": { "particles.count": 0 },
-  "x": { "key": "primary.damping", "values": [0.5, 1.0] },
-  "frequency": { "from": 11.0, "to": 12.5, "step": 0.5, "tolerance": 0.02 },
+  "x": { "key": "primary.damping", "values": )" + values + R"( },
+  "frequency": { "from": )" + std::to_string(from) + R"(, "to": )" + std::to_string(to) +
+         R"(, "step": 0.5, "tolerance": 0.02 },
   "steady_state": { "block_periods": 2, "max_time": 1.0 }
 }
-)");
+)";
+}
+
+TEST_F(Cli, PeakStudyRefinesAroundTheCoarseMaximum) {
+  const std::string study = write("peak.json", barePeakStudy("[0.5, 1.0]", 11.0, 12.5));
   const Outcome o = granudamp("study " + study + " --out " + (dir_ / "peak").string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
   const json report = readJson(dir_ / "peak" / "report.json");
@@ -265,15 +272,7 @@ TEST_F(Cli, PeakStudyRefinesAroundTheCoarseMaximum) {
 // range's top, reported as not bracketed (the true peak may lie beyond), and nothing is
 // refined.
 TEST_F(Cli, PeakStudyWithTheMaximumAtTheRangesEndSaysItIsNotBracketed) {
-  const std::string study = write("edge.json", std::string(R"({
-  "kind": "peak_over_frequency",
-  "base": ")") + GRANUDAMP_CASES + R"(/table1.json",
-  "set": { "particles.count": 0 },
-  "x": { "key": "primary.damping", "values": [1.0] },
-  "frequency": { "from": 9.0, "to": 10.0, "step": 0.5, "tolerance": 0.02 },
-  "steady_state": { "block_periods": 2, "max_time": 1.0 }
-}
-)");
+  const std::string study = write("edge.json", barePeakStudy("[1.0]", 9.0, 10.0));
   const Outcome o = granudamp("study " + study + " --out " + (dir_ / "edge").string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
   const json report = readJson(dir_ / "edge" / "report.json");

@@ -209,15 +209,11 @@ TEST_P(RigidCavityPower, WallWorkIsTheTwoImpactMotionsDissipation) {
   const long perPeriod = std::lround(1.0 / (frequency * scene.time.step));
   for (long k = 0; k < 30 * perPeriod; ++k) world.step();
   const EnergyLedger before = world.ledger();
+  testing::WallImpacts walls(scene.cavity.length, clearance);
   int impacts = 0;
-  bool touching = false;
   for (long k = 0; k < 20 * perPeriod; ++k) {
     world.step();
-    const double relative = world.particles().position(0, 0) - world.cavityPosition() -
-                            0.5 * scene.cavity.length;
-    const bool touchingNow = std::abs(relative) > 0.5 * clearance;
-    impacts += touchingNow && !touching;
-    touching = touchingNow;
+    impacts += walls.struck(world);
   }
   const double seconds = 20.0 * static_cast<double>(perPeriod) * scene.time.step;
   const double power = (world.ledger().wallWork - before.wallWork) / seconds;

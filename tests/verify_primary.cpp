@@ -74,21 +74,18 @@ TEST_P(SingleParticleDamper, MatchesMasriCaugheyTwoImpactSolution) {
   world.setDrive(CavityDrive::Coupled);
 
   const double settleTime = 15.0, measureTime = 10.0;
+  testing::WallImpacts walls(scene.cavity.length, clearance);
   int impacts = 0;
-  bool touching = false;
   double sumSquares = 0.0;
   long samples = 0;
   while (world.driveTime() < settleTime + measureTime) {
     world.step();
-    const double relative = world.particles().position(0, 0) - world.cavityPosition() -
-                            0.5 * scene.cavity.length;
-    const bool touchingNow = std::abs(relative) > 0.5 * clearance;
+    const bool struck = walls.struck(world);
     if (world.driveTime() > settleTime) {
-      impacts += touchingNow && !touching;
+      impacts += struck;
       sumSquares += world.cavityPosition() * world.cavityPosition();
       ++samples;
     }
-    touching = touchingNow;
   }
   const double rms = std::sqrt(sumSquares / static_cast<double>(samples));
   EXPECT_NEAR(impacts / (measureTime * frequency), 2.0, 0.01);

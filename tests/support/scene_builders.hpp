@@ -2,6 +2,7 @@
 // Small scenes for the engine tests, built directly (no case file).
 #include <fenv.h>
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -65,6 +66,26 @@ inline void stir(World& world, double speed) {
   }
   world.refreshForces();
 }
+
+// One particle between the x walls of a cavity `length` long, its centre free to travel
+// `clearance` between them: struck() says, step by step, whether a contact with either wall
+// began since the last call (the centre past half the clearance from the cavity's middle).
+class WallImpacts {
+ public:
+  WallImpacts(double length, double clearance) : length_(length), clearance_(clearance) {}
+  bool struck(const World& world) {
+    const double relative =
+        world.particles().position(0, 0) - world.cavityPosition() - 0.5 * length_;
+    const bool touchingNow = std::abs(relative) > 0.5 * clearance_;
+    const bool began = touchingNow && !touching_;
+    touching_ = touchingNow;
+    return began;
+  }
+
+ private:
+  double length_, clearance_;
+  bool touching_ = false;
+};
 
 // Floating-point traps so a NaN or overflow stops where it appears (engine tests only; Mesa
 // must run with traps masked).
