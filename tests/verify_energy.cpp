@@ -189,7 +189,7 @@ TEST_P(RigidCavityPower, WallWorkIsTheTwoImpactMotionsDissipation) {
   scene.excitation.mode = ExcitationMode::Prescribed;
   scene.excitation.amplitude = amplitude;
   scene.excitation.frequency = frequency;
-  const double mass = 1190.0 * 4.0 / 3.0 * M_PI * std::pow(radius, 3);
+  const double mass = testing::acrylic().density * 4.0 / 3.0 * M_PI * std::pow(radius, 3);
   const auto solutions = reference::rigidCavityTwoImpactSolutions(mass, restitution, clearance,
                                                                   amplitude, omega);
   ASSERT_EQ(solutions.size(), 2u);
