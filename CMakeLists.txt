@@ -17,7 +17,7 @@ option(GRANUDAMP_FUZZ "Build the libFuzzer target of the case and study loaders"
 # A second contact kernel for AVX-512, chosen at run time (x86-64 with a compiler that has it);
 # the portable kernel stays in every build, so the binary runs on any x86-64.
 include(CheckCXXCompilerFlag)
-check_cxx_compiler_flag("-mavx512f -mavx512dq -mavx512vl" GRANUDAMP_COMPILER_HAS_AVX512)
+check_cxx_compiler_flag("-mavx512f -mavx512dq -mavx512vl -mavx512bw" GRANUDAMP_COMPILER_HAS_AVX512)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND GRANUDAMP_COMPILER_HAS_AVX512)
   set(avx512_default ON)
 else()

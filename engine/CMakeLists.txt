@@ -30,7 +30,9 @@ set(GRANUDAMP_LANE_FLAGS -fopenmp-simd -ffp-contract=off -fno-math-errno)
 set_source_files_properties(contact_lanes_portable.cpp PROPERTIES COMPILE_OPTIONS "${GRANUDAMP_LANE_FLAGS}")
 if(GRANUDAMP_AVX512)
   target_sources(granudamp_engine PRIVATE contact_lanes_avx512.cpp)
+  # (GCC 12's AVX-512 headers set off -Wmaybe-uninitialized inside their own intrinsics,
+  # GCC bug 105593: not ours to mend.)
   set_source_files_properties(contact_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS
-    "${GRANUDAMP_LANE_FLAGS};-mavx512f;-mavx512dq;-mavx512vl;-mprefer-vector-width=512")
+    "${GRANUDAMP_LANE_FLAGS};-mavx512f;-mavx512dq;-mavx512vl;-mavx512bw;-mprefer-vector-width=512;-Wno-maybe-uninitialized")
   target_compile_definitions(granudamp_engine PRIVATE GRANUDAMP_HAVE_AVX512)
 endif()

@@ -1,7 +1,6 @@
 #include "contact_forces.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "team.hpp"
@@ -10,82 +9,28 @@ namespace granudamp {
 
 namespace {
 
+static_assert(sizeof(ContactHistory) == kHistoryDoubles * sizeof(double),
+              "the stages read a contact's history as doubles");
+static_assert(sizeof(PairCoefficients) == kCoefficientDoubles * sizeof(double),
+              "the stages read the coefficients as doubles");
+
 template <TangentialModel T, bool R>
 AnyContactModel modelWith(bool damping) {
   return damping ? AnyContactModel{ContactModel<true, T, R>{}}
                  : AnyContactModel{ContactModel<false, T, R>{}};
 }
 
-// Where each lane's contact came from: the history entry, the particle, and the other end
-// (a particle, or a wall's number).
-struct LaneSource {
-  int entry, i, other;
-};
-using LaneSources = std::array<LaneSource, ContactLanes::kWidth>;
-
-// Sums of one particle's contacts, added to its force and torque once its contacts are done
-// (a contact-by-contact loop's order, so that the sums round the same).
-struct RunningSum {
-  int particle = -1;
-  Vec3 force = Vec3::Zero();
-  Vec3 torque = Vec3::Zero();
-};
-
 struct Range {
   int begin, end;  // [begin, end)
 };
 
-// Rows [rows.begin, rows.end): every pair in contact, or in contact at the previous step,
-// goes into a lane; flush(count) takes each full batch and the last one. With one species
-// the lanes' coefficients are filled once.
-template <class Model, class Flush>
-void gatherPairs(StepContext& c, Range rows, ContactLanes& lanes, LaneSources& source,
-                 Flush&& flush) {
-  const ParticleStore& p = c.particles;
-  const NeighborList& list = c.neighbors;
-  const int speciesCount = c.coefficients.speciesCount;
-  const bool oneSpecies = speciesCount == 1;
-  if (oneSpecies) fillCoefficients(lanes, c.coefficients.pair[0]);
-  const Matrix3X& position = p.position;
-  const Matrix3X& velocity = p.velocity;
-  const Matrix3X& spin = p.angularVelocity;
-  int count = 0;
-  for (int i = rows.begin; i < rows.end; ++i) {
-    const Vec3 pi = position.col(i);
-    const Vec3 vi = velocity.col(i);
-    const Vec3 wi = Model::kRotation ? Vec3(spin.col(i)) : Vec3::Zero();
-    const double ri = p.radius[i];
-    const PairCoefficients* coefficients = &c.coefficients.pair[p.species[i] * speciesCount];
-    for (int k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-      const int j = list.neighbors[k];
-      const Vec3 d = position.col(j) - pi;
-      const double rj = p.radius[j];
-      const double reach = ri + rj;
-      const double dist2 = d.squaredNorm();
-      if (dist2 >= reach * reach && !list.touching[k]) continue;
-      const double dist = std::sqrt(dist2);
-      const Vec3 normal = d / dist;
-      Vec3 vRel = vi - velocity.col(j);
-      if constexpr (Model::kRotation) {
-        vRel += wi.cross(ri * normal) + Vec3(spin.col(j)).cross(rj * normal);
-      }
-      // reach - dist <= 0: the contact has just ended; the kernel releases its history.
-      if (!oneSpecies) loadCoefficients(lanes, count, coefficients[p.species[j]]);
-      loadLane(lanes, count, normal, reach - dist, vRel, list.history[k]);
-      source[count] = LaneSource{k, i, j};
-      if (++count == ContactLanes::kWidth) {
-        flush(count);
-        count = 0;
-      }
-    }
-  }
-  flush(count);
+ParticleColumns particleColumns(const ParticleStore& p) {
+  return ParticleColumns{p.position.data(), p.velocity.data(), p.angularVelocity.data(),
+                         p.radius.data(), p.species.data()};
 }
 
-[[gnu::always_inline]] inline void addTo(ParticleStore& p, const ParticleAddition& a,
-                                         bool rotation) {
-  p.force.col(a.particle) += a.force;
-  if (rotation) p.torque.col(a.particle) += a.torque;
+CoefficientTable tableOf(const std::vector<PairCoefficients>& rows, int speciesCount) {
+  return CoefficientTable{reinterpret_cast<const double*>(rows.data()), speciesCount};
 }
 
 // The ledger blocks of particles [owned.begin, owned.end), zeroed for a stage's sums.
@@ -114,136 +59,94 @@ void foldWorst(StepContext& c, const Size& size) {
   c.worst = worst;
 }
 
-// Thread t's rows. Every force and torque reaches a particle in a one-thread loop's order:
-// a pair adds to j (> i) at once and to i through i's running sum, added after i's row. A
-// particle of this thread that no earlier thread's row lists gets its additions at once;
-// one that an earlier thread's row lists gets them after that thread's (`deferred`), and a
-// particle of a later thread gets them from that thread (`outgoing`). So the bits are those
-// of one thread, for any count.
+// A stage's record of its largest overlap, raised contact by contact in contact order.
+struct OverlapRecord {
+  WorstOverlap worst;
+  double delta = 0.0;  // m
+
+  void raise(double overlap, double size, int i, int other) {
+    if (overlap > worst.ratio * size) {  // a division only for a new worst contact
+      worst = WorstOverlap{overlap / size, i, other};
+      delta = overlap;
+    }
+  }
+  void keepIn(ContactScratch& s) const {
+    s.worst = worst;
+    s.worstDelta = delta;
+  }
+};
+
+// Thread t's rows: the entries in contact (or in contact at the last evaluation) through the
+// lanes, 64 at a time, each writing its history and push in place; then, in entry order, the
+// ledger, the touching flags and the overlap record. No particle is touched: each
+// particle sums its pushes after every thread's rows (World::finish).
 template <class Model>
-void pairForcesOf(StepContext& c, int t, LaneKernel kernel) {
-  ParticleStore& p = c.particles;
+void pairContactsOf(StepContext& c, int t, const StageKernels& kernels) {
   NeighborList& list = c.neighbors;
   ContactScratch& s = c.team[t];
   const Range rows{c.bounds[t], c.bounds[t + 1]};
-  const bool alone = c.team.size() == 1;
-  s.outgoing.clear();
-  s.deferred.clear();
   DissipationSums* blocks = clearedBlocks(c, rows);
-  WorstOverlap worst = alone ? c.worst : WorstOverlap{};
-  double worstDelta = 0.0;
-  const auto add = [&](const ParticleAddition& a) {
-    if (alone) {
-      addTo(p, a, Model::kRotation);
-    } else if (a.particle >= rows.end) {
-      s.outgoing.push_back(a);
-    } else if (list.firstRow[a.particle] < rows.begin) {
-      s.deferred.push_back(a);
-    } else {
-      addTo(p, a, Model::kRotation);
-    }
-  };
-  RunningSum row;
-  const auto commit = [&] {
-    if (row.particle >= 0) add(ParticleAddition{row.particle, row.force, row.torque});
-  };
-  LaneSources source;
-  gatherPairs<Model>(c, rows, s.lanes, source, [&](int count) {
-    ContactLanes& lanes = s.lanes;
-    kernel(lanes, count, c.dt, c.slipVelocity);
-    for (int l = 0; l < count; ++l) {
-      const auto [k, i, j] = source[l];
-      list.history[k] = laneHistory(lanes, l);
+  const ParticleColumns particles = particleColumns(c.particles);
+  const PairColumns pairs{list.first.data(), list.neighbors.data(), list.touching.data(),
+                          reinterpret_cast<double*>(list.history.data()), list.push.data()};
+  const CoefficientTable table = tableOf(c.coefficients.pair, c.coefficients.speciesCount);
+  const bool listed = !list.offsets.empty();  // a world without particles has no list
+  const int count = kernels.selectPairs(particles, pairs, listed ? list.offsets[rows.begin] : 0,
+                                        listed ? list.offsets[rows.end] : 0, s.active.data());
+  ContactLanes& lanes = s.lanes;
+  if (table.speciesCount == 1) fillCoefficients(lanes, c.coefficients.pair[0]);
+  const Eigen::VectorXd& radius = c.particles.radius;
+  OverlapRecord record;
+  for (int b = 0; b < count; b += ContactLanes::kWidth) {
+    const int* active = s.active.data() + b;
+    const int batch = std::min(ContactLanes::kWidth, count - b);
+    kernels.pairBatch(particles, table, pairs, active, batch, lanes, c.dt, c.slipVelocity);
+    for (int l = 0; l < batch; ++l) {
+      const int k = active[l];
+      const int i = list.first[k];
       lanes.book<Model>(l, blocks[i / kLedgerBlock]);
       const double delta = lanes.delta[l];
       list.touching[k] = delta > 0.0;
       if (!(delta > 0.0)) continue;
-      if (i != row.particle) {
-        commit();
-        row = RunningSum{i};
-      }
-      const Vec3 f = laneForce(lanes, l);
-      const double ri = p.radius[i], rj = p.radius[j];
-      Vec3 arm = Vec3::Zero();
-      if constexpr (Model::kRotation) {
-        arm = laneNormal(lanes, l).cross(laneTangential(lanes, l));  // eq. (11): r n x f_T
-        row.torque += ri * arm;
-      }
-      row.force += f;
-      add(ParticleAddition{j, -f, rj * arm});
-      const double smaller = std::min(ri, rj);
-      if (delta > worst.ratio * smaller) {  // a division only for a new worst contact
-        worst = WorstOverlap{delta / smaller, i, j};
-        worstDelta = delta;
-      }
-    }
-  });
-  commit();
-  s.worst = worst;
-  s.worstDelta = worstDelta;
-  if (alone) c.worst = worst;
-}
-
-// After every thread's rows: the additions that waited for earlier threads.
-void addDeferred(StepContext& c, int t, bool rotation) {
-  ParticleStore& p = c.particles;
-  const Range rows{c.bounds[t], c.bounds[t + 1]};
-  for (int earlier = 0; earlier < t; ++earlier) {
-    for (const ParticleAddition& a : c.team[earlier].outgoing) {
-      if (a.particle >= rows.begin && a.particle < rows.end) addTo(p, a, rotation);
+      const int j = list.neighbors[k];
+      record.raise(delta, std::min(radius[i], radius[j]), i, j);
     }
   }
-  for (const ParticleAddition& a : c.team[t].deferred) addTo(p, a, rotation);
+  record.keepIn(s);
 }
 
+// Particles [owned.begin, owned.end) against the walls, like the pairs: the slots in contact
+// through the lanes, then in slot order the ledger, the touching bits, the overlap record,
+// and each touching particle's x force on the walls (for the cavity).
 template <class Model>
-void pairForces(StepContext& c, LaneKernel kernel) {
-  if (c.team.size() == 1) {
-    pairForcesOf<Model>(c, 0, kernel);
-  } else {
-    onTeam(static_cast<int>(c.team.size()), [&](int t) {
-      pairForcesOf<Model>(c, t, kernel);
-#pragma omp barrier
-      addDeferred(c, t, Model::kRotation);
-    });
-    const ParticleStore& p = c.particles;
-    foldWorst(c, [&](const WorstOverlap& w) { return std::min(p.radius[w.i], p.radius[w.j]); });
-  }
-  bookBlocks<Model>(c);
-}
-
-// Particles [owned.begin, owned.end) against the walls: each thread evaluates its particles'
-// wall contacts and adds their forces (a wall contact touches one particle); the overlap
-// record and the walls' force on the cavity are folded after, in particle order.
-template <class Model>
-void wallForcesOf(StepContext& c, Range owned, LaneKernel kernel, ContactScratch& scratch) {
-  ParticleStore& p = c.particles;
+void wallContactsOf(StepContext& c, Range owned, const StageKernels& kernels,
+                    ContactScratch& s) {
   WallContacts& walls = c.walls;
-  ContactLanes& lanes = scratch.wallLanes;
-  const bool oneSpecies = c.coefficients.speciesCount == 1;
-  if (oneSpecies) fillCoefficients(lanes, c.coefficients.wall[0]);
-  scratch.wallForceX.clear();
+  const CavityGeometry& cavity = c.cavity;
+  const WallColumns columns{walls.touching.data(),
+                            reinterpret_cast<double*>(walls.history.data()),
+                            walls.push.data(),
+                            {cavity.length, cavity.height, cavity.width},
+                            {c.primary.position, 0.0, 0.0},
+                            {c.primary.velocity, 0.0, 0.0}};  // half step, like the particles'
+  const ParticleColumns particles = particleColumns(c.particles);
+  const CoefficientTable table = tableOf(c.coefficients.wall, c.coefficients.speciesCount);
   DissipationSums* blocks = clearedBlocks(c, owned);
-  WorstOverlap worst;
-  double worstDelta = 0.0;
+  const int count = kernels.selectWalls(particles, columns, owned.begin, owned.end,
+                                        s.active.data(), walls.outside.data());
+  ContactLanes& lanes = s.wallLanes;
+  if (table.speciesCount == 1) fillCoefficients(lanes, c.coefficients.wall[0]);
+  s.wallForceX.clear();
   unsigned touched = 0;
-  const double extent[3] = {c.cavity.length, c.cavity.height, c.cavity.width};
-  const double cavityX = c.primary.position;
-  const Vec3 wallVelocity(c.primary.velocity, 0.0, 0.0);  // half step, like the particles'
-  LaneSources source;
-  int count = 0;
-  RunningSum particle;
-  const auto commit = [&] {
-    if (particle.particle < 0) return;
-    p.force.col(particle.particle) += particle.force;
-    if constexpr (Model::kRotation) p.torque.col(particle.particle) += particle.torque;
-    scratch.wallForceX.push_back(particle.force.x());
-  };
-  const auto scatter = [&] {
-    kernel(lanes, count, c.dt, c.slipVelocity);
-    for (int l = 0; l < count; ++l) {
-      const auto [k, i, wall] = source[l];
-      walls.history[k] = laneHistory(lanes, l);
+  OverlapRecord record;
+  int particle = -1;  // the particle whose x force is being summed
+  double forceX = 0.0;
+  for (int b = 0; b < count; b += ContactLanes::kWidth) {
+    const int* active = s.active.data() + b;
+    const int batch = std::min(ContactLanes::kWidth, count - b);
+    kernels.wallBatch(particles, table, columns, active, batch, lanes, c.dt, c.slipVelocity);
+    for (int l = 0; l < batch; ++l) {
+      const int i = active[l] >> 3, wall = active[l] & 7;  // wallContact(i, wall)
       lanes.book<Model>(l, blocks[i / kLedgerBlock]);
       const double delta = lanes.delta[l];
       const auto bit = static_cast<unsigned char>(1u << wall);
@@ -254,63 +157,32 @@ void wallForcesOf(StepContext& c, Range owned, LaneKernel kernel, ContactScratch
       }
       touching |= bit;
       touched |= bit;
-      const double radius = p.radius[i];
-      if (delta > worst.ratio * radius) {
-        worst = WorstOverlap{delta / radius, i, -(wall + 1)};
-        worstDelta = delta;
+      record.raise(delta, c.particles.radius[i], i, -(wall + 1));
+      if (i != particle) {
+        if (particle >= 0) s.wallForceX.push_back(forceX);
+        particle = i;
+        forceX = 0.0;
       }
-      if (i != particle.particle) {
-        commit();
-        particle = RunningSum{i};
-      }
-      particle.force += laneForce(lanes, l);
-      if constexpr (Model::kRotation) {
-        particle.torque += radius * laneNormal(lanes, l).cross(laneTangential(lanes, l));
-      }
-    }
-    count = 0;
-  };
-  for (int i = owned.begin; i < owned.end; ++i) {
-    Vec3 at = p.position.col(i);
-    at.x() -= cavityX;
-    const double r = p.radius[i];
-    // Most particles touch no wall: one test instead of six.
-    if (walls.touching[i] == 0 && at.x() >= r && at.y() >= r && at.z() >= r &&
-        at.x() <= extent[0] - r && at.y() <= extent[1] - r && at.z() <= extent[2] - r) {
-      continue;
-    }
-    const Vec3 v = p.velocity.col(i) - wallVelocity;
-    const Vec3 w = Model::kRotation ? Vec3(p.angularVelocity.col(i)) : Vec3::Zero();
-    const PairCoefficients* coefficients =
-        oneSpecies ? nullptr : &c.coefficients.wall[p.species[i]];
-    for (int wall = 0; wall < 6; ++wall) {
-      const int axis = wall / 2;
-      const bool high = wall % 2 == 1;
-      const double gap = high ? extent[axis] - at[axis] : at[axis];  // t in eq. (5)
-      if (gap >= r && !(walls.touching[i] & (1u << wall))) continue;
-      if (gap < 0.0) walls.outside[i] = 1;
-      Vec3 normal = Vec3::Zero();
-      normal[axis] = high ? 1.0 : -1.0;
-      Vec3 vRel = v;
-      if constexpr (Model::kRotation) vRel += w.cross(r * normal);
-      // r - gap <= 0: the contact has just ended; the kernel releases its history.
-      if (!oneSpecies) loadCoefficients(lanes, count, *coefficients);
-      loadLane(lanes, count, normal, r - gap, vRel, walls.history[6 * i + wall]);
-      source[count] = LaneSource{6 * i + wall, i, wall};
-      if (++count == ContactLanes::kWidth) scatter();
+      forceX += lanes.forceX[l];
     }
   }
-  scatter();
-  commit();
-  scratch.worst = worst;
-  scratch.worstDelta = worstDelta;
-  scratch.wallsTouched = touched;
+  if (particle >= 0) s.wallForceX.push_back(forceX);
+  record.keepIn(s);
+  s.wallsTouched = touched;
 }
 
 template <class Model>
-void wallForces(StepContext& c, LaneKernel kernel) {
+void pairContacts(StepContext& c, const StageKernels& kernels) {
+  onTeam(static_cast<int>(c.team.size()), [&](int t) { pairContactsOf<Model>(c, t, kernels); });
+  const ParticleStore& p = c.particles;
+  foldWorst(c, [&](const WorstOverlap& w) { return std::min(p.radius[w.i], p.radius[w.j]); });
+  bookBlocks<Model>(c);
+}
+
+template <class Model>
+void wallContacts(StepContext& c, const StageKernels& kernels) {
   onTeam(static_cast<int>(c.team.size()), [&](int t) {
-    wallForcesOf<Model>(c, Range{c.bounds[t], c.bounds[t + 1]}, kernel, c.team[t]);
+    wallContactsOf<Model>(c, Range{c.bounds[t], c.bounds[t + 1]}, kernels, c.team[t]);
   });
   foldWorst(c, [&](const WorstOverlap& w) { return c.particles.radius[w.i]; });
   double wallForceX = 0.0;
@@ -342,16 +214,14 @@ AnyContactModel selectContactModel(const ContactSettings& contact) {
   return modelWith<TangentialModel::None, false>(damping);
 }
 
-bool rotates(const AnyContactModel& model) {
-  return std::visit([](auto m) { return decltype(m)::kRotation; }, model);
+void addPairContacts(const AnyContactModel& model, const StageKernels& kernels,
+                     StepContext& context) {
+  std::visit([&](auto m) { pairContacts<decltype(m)>(context, kernels); }, model);
 }
 
-void addPairForces(const AnyContactModel& model, LaneKernel kernel, StepContext& context) {
-  std::visit([&](auto m) { pairForces<decltype(m)>(context, kernel); }, model);
-}
-
-void addWallForces(const AnyContactModel& model, LaneKernel kernel, StepContext& context) {
-  std::visit([&](auto m) { wallForces<decltype(m)>(context, kernel); }, model);
+void addWallContacts(const AnyContactModel& model, const StageKernels& kernels,
+                     StepContext& context) {
+  std::visit([&](auto m) { wallContacts<decltype(m)>(context, kernels); }, model);
 }
 
 }  // namespace granudamp

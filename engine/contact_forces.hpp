@@ -1,6 +1,9 @@
 #pragma once
-// The contact stages of a step: the pair loop over the neighbour list and the wall loop, each
-// specialized at compile time for the scene's contact model (one std::visit per stage).
+// The contact stages of a step: the pairs of the neighbour list and the walls, the contact
+// law specialized at compile time for the scene's contact model (one std::visit per stage).
+// They write every contact's force where the contact is (its push, contact_stage.hpp) and
+// touch no particle; each particle then sums its pushes (particle_pass.hpp), so that no two
+// threads write one particle and any team gives the one-thread bits.
 #include <variant>
 
 #include "contact_kernel.hpp"
@@ -10,13 +13,14 @@ namespace granudamp {
 
 // The model the settings call for: friction 0 means no tangential force and no rotation.
 AnyContactModel selectContactModel(const ContactSettings& contact);
-bool rotates(const AnyContactModel& model);
 
-// Adds the particle-particle contact forces and torques with `kernel` (laneKernel of
-// `model`); raises context.worst.
-void addPairForces(const AnyContactModel& model, LaneKernel kernel, StepContext& context);
-// Adds the particle-wall contact forces and torques; raises context.worst and sets
+// The particle-particle contacts with `kernels` (stageKernels of `model`); raises
+// context.worst and books their dissipation.
+void addPairContacts(const AnyContactModel& model, const StageKernels& kernels,
+                     StepContext& context);
+// The particle-wall contacts; raises context.worst, books their dissipation and sets
 // context.wallForceX.
-void addWallForces(const AnyContactModel& model, LaneKernel kernel, StepContext& context);
+void addWallContacts(const AnyContactModel& model, const StageKernels& kernels,
+                     StepContext& context);
 
 }  // namespace granudamp

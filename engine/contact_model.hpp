@@ -38,4 +38,7 @@ using AnyContactModel = std::variant<ContactModel<false, TangentialModel::None>,
                                      ContactModel<false, TangentialModel::Sliding, false>,
                                      ContactModel<true, TangentialModel::Sliding, false>>;
 
+// Whether the model integrates spins (defined in a portable unit: no inline function here).
+bool rotates(const AnyContactModel& model);
+
 }  // namespace granudamp

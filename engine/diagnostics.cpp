@@ -59,6 +59,18 @@ WorstContact describeWorst(const WorstOverlap& worst, const ParticleStore& p,
   return c;
 }
 
+// Whether particles [begin, end) hold only finite positions, forces (and spins).
+bool particlesFinite(const ParticleStore& particles, bool rotation, int begin, int end) {
+  // Three sums find any NaN or infinity (before the overlaps: an infinite position makes an
+  // infinite overlap): a non-finite velocity has made its position non-finite in the drift;
+  // a spin shows only here until it touches something.
+  const int count = end - begin;
+  const double sum = particles.position.middleCols(begin, count).sum() +
+                     particles.force.middleCols(begin, count).sum() +
+                     (rotation ? particles.angularVelocity.middleCols(begin, count).sum() : 0.0);
+  return std::isfinite(sum);
+}
+
 }  // namespace
 
 SimulationError::SimulationError(Diagnosis d)
@@ -87,17 +99,6 @@ std::string describeRemedy(const Remedy& r, const SettingNames& names) {
          " steps), so the contacts are too soft for it: raise the stiffness, lower the "
          "excitation, or raise " +
          names.overlapLimit + " (" + formatNumber(r.overlapLimit) + ")";
-}
-
-bool particlesFinite(const ParticleStore& particles, bool rotation, int begin, int end) {
-  // Three sums find any NaN or infinity (before the overlaps: an infinite position makes an
-  // infinite overlap): a non-finite velocity has made its position non-finite in the drift;
-  // a spin shows only here until it touches something.
-  const int count = end - begin;
-  const double sum = particles.position.middleCols(begin, count).sum() +
-                     particles.force.middleCols(begin, count).sum() +
-                     (rotation ? particles.angularVelocity.middleCols(begin, count).sum() : 0.0);
-  return std::isfinite(sum);
 }
 
 void checkPrimaryFinite(const CheckPoint& at, const PrimaryState& primary,
@@ -130,8 +131,8 @@ void checkParticlesFinite(const CheckPoint& at, const ParticleStore& particles, 
 }
 
 void checkOverlap(const CheckPoint& at, const StepContext& context, const Scene& scene) {
+  if (!overlapTooLarge(context, scene)) return;
   const WorstOverlap& worst = context.worst;
-  if (!(worst.ratio > scene.limits.maxOverlapRatio)) return;
   const WorstContact c = describeWorst(worst, context.particles, context.coefficients,
                                        context.primary.velocity);
   // The impact speed that makes this overlap in an elastic Hertz collision,

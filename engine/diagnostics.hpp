@@ -17,9 +17,6 @@ struct CheckPoint {
   double time;        // s since the phase began
 };
 
-// Whether particles [begin, end) hold only finite positions, forces (and spins): three sums,
-// so that a whole step's check costs three passes (threads check by parts).
-bool particlesFinite(const ParticleStore& particles, bool rotation, int begin, int end);
 
 // Throw SimulationError when the primary, or a particle, holds a non-finite value; the
 // second names the particle whose own state holds it first.
@@ -28,7 +25,11 @@ void checkPrimaryFinite(const CheckPoint& at, const PrimaryState& primary,
 void checkParticlesFinite(const CheckPoint& at, const ParticleStore& particles, bool rotation,
                           const SettingNames& names);
 
-// Throws SimulationError when the evaluation's worst overlap is above the scene's limit.
+// Whether the evaluation's worst overlap is above the scene's limit; checkOverlap throws
+// SimulationError then.
+inline bool overlapTooLarge(const StepContext& context, const Scene& scene) {
+  return context.worst.ratio > scene.limits.maxOverlapRatio;
+}
 void checkOverlap(const CheckPoint& at, const StepContext& context, const Scene& scene);
 
 // The remedy in words, naming the settings as the scene's author does.

@@ -16,25 +16,6 @@ void NeighborList::configure(const CavityGeometry& cavity, double maxRadius, dou
   positionAtBuild_.resize(3, 0);
 }
 
-bool NeighborList::needsRebuild(const Matrix3X& position, double cavityX) const {
-  return needsRebuild(position, cavityX, 0, static_cast<int>(position.cols()));
-}
-
-bool NeighborList::needsRebuild(const Matrix3X& position, double cavityX, int begin,
-                                int end) const {
-  if (stale_ || position.cols() != positionAtBuild_.cols()) return true;
-  const double limit = 0.25 * skin_ * skin_;  // (skin / 2)^2
-  const Vec3 shift(cavityX - cavityXAtBuild_, 0.0, 0.0);
-  const int count = end - begin;
-  return (((position.middleCols(begin, count) - positionAtBuild_.middleCols(begin, count))
-               .colwise() -
-           shift)
-              .colwise()
-              .squaredNorm()
-              .array() > limit)
-      .any();
-}
-
 int NeighborList::cellIndex(const Vec3& p) const {
   int c[3];
   for (int a = 0; a < 3; ++a) {
@@ -147,12 +128,6 @@ void NeighborList::rebuild(const ParticleStore& particles, double cavityX) {
     std::sort(neighbors.begin() + static_cast<long>(rowStart), neighbors.end());
     offsets[i + 1] = static_cast<int>(neighbors.size());
   }
-  firstRow.resize(n);
-  for (int i = 0; i < n; ++i) firstRow[i] = i;
-  for (int i = n - 1; i >= 0; --i) {  // from the last row: the first row's write is left
-    for (int k = offsets[i]; k < offsets[i + 1]; ++k) firstRow[neighbors[k]] = i;
-  }
-
   // Carry contact history over: both rows are sorted by j, so a merge finds the survivors.
   history.assign(neighbors.size(), ContactHistory{});
   touching.assign(neighbors.size(), 0);
@@ -169,10 +144,30 @@ void NeighborList::rebuild(const ParticleStore& particles, double cavityX) {
       }
     }
   }
+  indexEntries();
   positionAtBuild_ = particles.position;
   cavityXAtBuild_ = cavityX;
   stale_ = false;
   ++rebuildCount;
+}
+
+void NeighborList::indexEntries() {
+  const int n = std::max(0, static_cast<int>(offsets.size()) - 1);
+  const int entries = static_cast<int>(neighbors.size());
+  first.resize(neighbors.size());
+  for (int i = 0; i < n; ++i) {
+    for (int k = offsets[i]; k < offsets[i + 1]; ++k) first[k] = i;
+  }
+  // A counting sort by the second particle, stable: each particle's entries in entry order.
+  incomingOffsets.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (const int j : neighbors) ++incomingOffsets[j + 1];
+  for (int j = 0; j < n; ++j) incomingOffsets[j + 1] += incomingOffsets[j];
+  incoming.resize(neighbors.size());
+  std::vector<int>& fill = oldOffsets_;  // a cursor here; the next rebuild refills it
+  fill.assign(incomingOffsets.begin(), incomingOffsets.begin() + n);
+  for (int k = 0; k < entries; ++k) incoming[fill[neighbors[k]]++] = k;
+  // No entry has been evaluated in this order: all apart until the contact stage says.
+  push.assign(static_cast<std::size_t>(kPushDoubles) * neighbors.size(), 0.0);
 }
 
 void NeighborList::save(ByteWriter& out) const {
@@ -180,7 +175,6 @@ void NeighborList::save(ByteWriter& out) const {
   out.values(neighbors);
   out.values(history);
   out.values(touching);
-  out.values(firstRow);
   out.value(rebuildCount);
   out.matrix(positionAtBuild_);
   out.value(cavityXAtBuild_);
@@ -192,7 +186,6 @@ void NeighborList::load(ByteReader& in) {
   in.values(neighbors);
   in.values(history);
   in.values(touching);
-  in.values(firstRow);
   rebuildCount = in.value<long>();
   in.matrix(positionAtBuild_);
   cavityXAtBuild_ = in.value<double>();
@@ -201,6 +194,14 @@ void NeighborList::load(ByteReader& in) {
       (!offsets.empty() && static_cast<std::size_t>(offsets.back()) != neighbors.size())) {
     in.fail("holds an inconsistent neighbour list");
   }
+  for (const int j : neighbors) {
+    if (j < 0 || j + 1 >= static_cast<int>(offsets.size())) {
+      in.fail("holds an inconsistent neighbour list");
+    }
+  }
+  // The pushes of the saved step were summed already; the next evaluation writes those of the
+  // entries it evaluates, and every other entry is apart.
+  indexEntries();
 }
 
 }  // namespace granudamp

@@ -1,10 +1,12 @@
 #pragma once
 // Verlet neighbour list with a skin, built from a cell grid over the cavity (O(N)), rebuilt
-// only when some particle has moved more than half the skin since the last build. Contact
-// history lives beside the list entries and is carried over at each rebuild.
+// only when some particle has moved more than half the skin since the last build. The list's
+// entries are the pair contacts: each keeps its history and its push (contact_stage.hpp) in
+// place from one rebuild to the next, and a rebuild carries the history into the new order.
 #include <vector>
 
 #include "contact_kernel.hpp"
+#include "contact_stage.hpp"
 #include "state_bytes.hpp"
 #include "particle_store.hpp"
 #include "scene.hpp"
@@ -16,11 +18,17 @@ class NeighborList {
   // skin: m; the cell size is the largest contact distance plus the skin.
   void configure(const CavityGeometry& cavity, double maxRadius, double skin);
 
-  // Displacements count in the cavity frame: moving everything with the cavity changes no
-  // distance, so the box's own oscillation does not force rebuilds.
-  bool needsRebuild(const Matrix3X& position, double cavityX) const;
-  // Whether a rebuild is due as far as particles [begin, end) tell (threads ask by parts).
-  bool needsRebuild(const Matrix3X& position, double cavityX, int begin, int end) const;
+  // The rebuild test: a rebuild is due when the list is stale (renumbered, or made for other
+  // particles) or some particle has moved more than half the skin since the build. Displacements
+  // count in the cavity frame: moving everything with the cavity changes no distance, so the
+  // box's own oscillation does not force rebuilds. (The step's first pass over the particles
+  // makes the test as it drifts them.)
+  bool stale(const Matrix3X& position) const {
+    return stale_ || position.cols() != positionAtBuild_.cols();
+  }
+  const Matrix3X& positionAtBuild() const { return positionAtBuild_; }
+  double cavityXAtBuild() const { return cavityXAtBuild_; }
+  double rebuildLimit() const { return 0.25 * skin_ * skin_; }  // m^2, (skin / 2)^2
   // cavityX: the cavity's x offset in the lab frame (the grid moves with it).
   void rebuild(const ParticleStore& particles, double cavityX);
   // The particles in cell order (cells x fastest, then y, z; by index within a cell):
@@ -29,7 +37,7 @@ class NeighborList {
   // After the particles were renumbered (newIndexOf[old] = new): keeps the pairs in contact
   // with their history (a pair whose ends swap roles has its tangential state negated), so
   // that the next rebuild carries it over. Entries out of contact are dropped, so the list
-  // needs that rebuild (needsRebuild says so) before forces are computed from it.
+  // needs that rebuild (stale() says so) before forces are computed from it.
   void renumber(const std::vector<int>& newIndexOf);
   // The list, its histories and what the next rebuild test compares against (a checkpoint);
   // load() takes what save() wrote into a list configured for the same scene.
@@ -40,17 +48,23 @@ class NeighborList {
   // neighbors[offsets[i] .. offsets[i+1]), sorted, each with its contact history.
   std::vector<int> offsets;
   std::vector<int> neighbors;
+  std::vector<int> first;  // entry k's row: the pair is (first[k], neighbors[k])
   std::vector<ContactHistory> history;
   std::vector<unsigned char> touching;  // 1 while the pair is in contact (compact, hot)
-  // The first row that lists each particle as a neighbour (its own index when none does): a
-  // team's thread knows which of its particles an earlier thread's rows reach.
-  std::vector<int> firstRow;
+  // kPushDoubles an entry: the force and torque arm of the last evaluation, zero while apart.
+  std::vector<double> push;
+  // The entries that list each particle as the second of the pair, in entry order:
+  // incoming[incomingOffsets[j] .. incomingOffsets[j+1]).
+  std::vector<int> incomingOffsets;
+  std::vector<int> incoming;
   long rebuildCount = 0;
 
  private:
   int cellIndex(const Vec3& positionInCavity) const;
   // Counting sort into cells: fills cellOfParticle_, cellStart_, particlesByCell_.
   void binParticles(const ParticleStore& particles, double cavityX);
+  // first, incoming and a cleared push from offsets and neighbors.
+  void indexEntries();
 
   CavityGeometry cavity_;
   double skin_ = 0.0;

@@ -57,7 +57,7 @@ struct DriverProgress {
 };
 
 constexpr std::uint32_t kRunStateMagic = 0x53524447;  // "GDRS"
-constexpr std::uint32_t kRunStateVersion = 1;
+constexpr std::uint32_t kRunStateVersion = 2;
 
 using Clock = std::chrono::steady_clock;
 

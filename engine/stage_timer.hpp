@@ -8,19 +8,19 @@
 namespace granudamp {
 
 struct StageTimes {  // s, accumulated estimates
-  double kick = 0.0;          // both half kicks, particles and primary
-  double drift = 0.0;         // positions, and orientations when they are tracked
-  double cavity = 0.0;        // the cavity's move
-  double neighbor = 0.0;      // the rebuild test, rebuilds and renumbering
-  double gravity = 0.0;       // forces reset to gravity, torques to zero
+  double cavity = 0.0;        // the primary's first half kick and the cavity's move
+  double advance = 0.0;       // the particles' first half kick, drift and rebuild test;
+                              // orientations when they are tracked
+  double neighbor = 0.0;      // rebuilds and renumbering
   double pairContacts = 0.0;  // particle-particle contacts
   double wallContacts = 0.0;  // particle-wall contacts
   double primary = 0.0;       // the walls' work and the primary's forces
-  double checks = 0.0;        // non-finite values and overlaps
+  double checks = 0.0;        // the primary's finite values, the overlaps
+  double finish = 0.0;        // each particle's force summed (gravity and its contacts), the
+                              // finite check, the second half kicks
 
   double total() const {
-    return kick + drift + cavity + neighbor + gravity + pairContacts + wallContacts + primary +
-           checks;
+    return cavity + advance + neighbor + pairContacts + wallContacts + primary + checks + finish;
   }
 };
 

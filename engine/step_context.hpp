@@ -27,6 +27,7 @@ struct ContactCoefficients {
 // The particles' contacts with the six walls, in wall order -x, +x, -y, +y, -z, +z.
 struct WallContacts {
   std::vector<ContactHistory> history;  // 6 per particle
+  std::vector<double> push;             // 6 per particle, kPushDoubles each (contact_stage.hpp)
   std::vector<unsigned char> touching;  // per particle, bit w set while touching wall w
   std::vector<char> outside;            // per particle: ever left the cavity
   unsigned touched = 0;                 // bit w: wall w was touched in the run
@@ -37,13 +38,6 @@ struct WorstOverlap {
   double ratio = 0.0;
   int i = -1;  // particle index
   int j = -1;  // the other particle; j < 0: wall -(j + 1)
-};
-
-// A force and torque to add to one particle, kept in contact order until the additions that
-// come before it in a one-thread loop are made (threads > 1).
-struct ParticleAddition {
-  int particle;
-  Vec3 force, torque;
 };
 
 // The contact stages sum their dissipation by blocks of this many particles (each block's
@@ -57,8 +51,7 @@ inline int ledgerBlocks(int particles) { return (particles + kLedgerBlock - 1) /
 struct ContactScratch {
   ContactLanes lanes;      // the pair stage's
   ContactLanes wallLanes;  // the wall stage's
-  std::vector<ParticleAddition> outgoing;   // to particles of later threads
-  std::vector<ParticleAddition> deferred;   // to own particles that earlier threads reach too
+  std::vector<int> active;  // the contacts a stage evaluates: entries, then wall slots
   WorstOverlap worst;                       // threads > 1: the thread's own record,
   double worstDelta = 0.0;                  // and its overlap (m)
   unsigned wallsTouched = 0;                // bit w: the thread's particles touch wall w
@@ -68,6 +61,7 @@ struct ContactScratch {
 
 struct StepContext {
   double dt;  // s; 0: forces of the present state only (no spring advanced, no work booked)
+  const Vec3& gravity;  // m/s^2
   ParticleStore& particles;
   NeighborList& neighbors;
   WallContacts& walls;

@@ -46,7 +46,7 @@ World::World(const Scene& scene, ParticleStore particles)
       particles_(std::move(particles)),
       coefficients_(contactCoefficients(scene)),
       model_(selectContactModel(scene.contact)),
-      kernel_(laneKernel(model_, scene.contact.precision)),
+      stages_(stageKernels(model_, scene.contact.precision)),
       rotation_(rotates(model_)),
       dt_(scene.time.step),
       excitation_{scene.excitation.amplitude, 2.0 * M_PI * scene.excitation.frequency},
@@ -55,6 +55,7 @@ World::World(const Scene& scene, ParticleStore particles)
   for (const Species& s : scene_.species) maxRadius = std::max(maxRadius, s.radius);
   const int n = particles_.size();
   walls_.history.assign(static_cast<std::size_t>(6 * n), ContactHistory{});
+  walls_.push.assign(static_cast<std::size_t>(6 * kPushDoubles * n), 0.0);
   walls_.touching.assign(static_cast<std::size_t>(n), 0);
   walls_.outside.assign(static_cast<std::size_t>(n), 0);
   blockSums_.assign(static_cast<std::size_t>(ledgerBlocks(n)), DissipationSums{});
@@ -73,6 +74,12 @@ void World::partition() {
   const std::vector<int>& offsets = neighbors_.offsets;
   bounds_.assign(threads + 1, n);
   bounds_[0] = 0;
+  // Each thread's contact stages select into a buffer that holds all their candidates.
+  const std::size_t candidates =
+      std::max(neighbors_.neighbors.size(), 6 * static_cast<std::size_t>(n));
+  for (ContactScratch& s : team_) {
+    if (s.active.size() < candidates) s.active.resize(candidates);
+  }
   if (threads == 1 || static_cast<int>(offsets.size()) != n + 1) return;  // thread 0 owns all
   // Estimated cost, in ns of this machine's one-core step: a particle's own stages, a list
   // entry's distance test, a contact's law (gather, kernel, scatter; touching at the rebuild).
@@ -105,7 +112,8 @@ void World::refreshForces() {
   if (particles_.size() > 0) neighbors_.rebuild(particles_, primary_.position);
   partition();
   StepContext context = stepContext(0.0);
-  computeForces(context);
+  contactForces(context);
+  finish(0.0);
 }
 
 ActiveTerms World::activeTerms() const {
@@ -138,58 +146,89 @@ void World::shiftParticleVelocities(double dx) {
 
 void World::step() {
   timer_.beginStep(step_);
-  kick();
-  timer_.lap(&StageTimes::kick);
+  const double half = 0.5 * dt_;
+  kickPrimary(primary_, scene_.primary, half);
   ++step_;
-  drift();
-  timer_.lap(&StageTimes::drift);
   moveCavity(primary_, excitation_, driveTime(), dt_);
   timer_.lap(&StageTimes::cavity);
-  updateNeighbors();
+  const bool moved = advance(half);
+  timer_.lap(&StageTimes::advance);
+  updateNeighbors(moved);
   timer_.lap(&StageTimes::neighbor);
   StepContext context = stepContext(dt_);
-  computeForces(context);
-  // Before the kick: a non-finite force has not yet spread to the velocities and spins of
-  // the particles it touches, so the check can name the particle it came from.
-  checkState(context);
+  contactForces(context);
+  const CheckPoint at{primary_.drive == CavityDrive::Held, "contact forces", step_, driveTime()};
+  checkPrimaryFinite(at, primary_, scene_.settingNames);
+  maxOverlapRatio_ = std::max(maxOverlapRatio_, context.worst.ratio);
+  const bool overlapped = overlapTooLarge(context, scene_);
   timer_.lap(&StageTimes::checks);
-  kick();
-  timer_.endStep(&StageTimes::kick);
+  // The particles' sums, their check, then the kick: a non-finite force has not yet spread to
+  // the velocities and spins of the particles it touches, so the check can name the particle
+  // it came from. A non-finite value is named before an overlap (an infinite position makes
+  // an infinite overlap), and a step that stops on an overlap kicks nothing, so the
+  // diagnosis sees the velocities the contact saw.
+  if (!finish(overlapped ? 0.0 : half)) {
+    checkParticlesFinite(at, particles_, rotation_, scene_.settingNames);
+  }
+  if (overlapped) checkOverlap(at, context, scene_);
+  kickPrimary(primary_, scene_.primary, half);
+  timer_.endStep(&StageTimes::finish);
 }
 
 StepContext World::stepContext(double dt) {
-  return StepContext{dt,      particles_,    neighbors_,    walls_,
+  return StepContext{dt,      scene_.gravity, particles_,    neighbors_,    walls_,
                      coefficients_,  scene_.cavity, primary_,      scene_.contact.slipVelocity,
                      ledger_, team_, bounds_, blockSums_, WorstOverlap{}, 0.0};
 }
 
-void World::kick() {
-  const double half = 0.5 * dt_;
+bool World::advance(double half) {
   ParticleStore& p = particles_;
-  forEachShare([&](int, int begin, int end) {
-    const int count = end - begin;
-    p.velocity.middleCols(begin, count).noalias() +=
-        half * (p.force.middleCols(begin, count) * p.invMass.segment(begin, count).asDiagonal());
-    if (rotation_) {
-      p.angularVelocity.middleCols(begin, count).noalias() +=
-          half * (p.torque.middleCols(begin, count) *
-                  p.invInertia.segment(begin, count).asDiagonal());
-    }
-  });
-  kickPrimary(primary_, scene_.primary, half);
-}
-
-void World::drift() {
-  ParticleStore& p = particles_;
-  forEachShare([&](int, int begin, int end) {
-    p.position.middleCols(begin, end - begin) += dt_ * p.velocity.middleCols(begin, end - begin);
-  });
+  // A list made for other particles (or none) is rebuilt regardless: the test is not made.
+  const bool listFits = !neighbors_.stale(p.position);
+  const ParticleAdvance pass{p.force.data(),
+                             p.torque.data(),
+                             p.invMass.data(),
+                             p.invInertia.data(),
+                             p.velocity.data(),
+                             p.angularVelocity.data(),
+                             p.position.data(),
+                             listFits ? neighbors_.positionAtBuild().data() : nullptr,
+                             primary_.position - neighbors_.cavityXAtBuild(),
+                             neighbors_.rebuildLimit(),
+                             half,
+                             dt_};
+  forEachShare([&](int t, int begin, int end) { team_[t].flag = stages_.advance(pass, begin, end); });
   // For the eye only: every kOrientationInterval steps, turn by the current (half-step)
   // angular velocity over that interval; 1% of the step's cost instead of 15%.
   constexpr int kOrientationInterval = 8;
   if (trackOrientation_ && rotation_ && step_ % kOrientationInterval == 0) {
     rotateOrientations(kOrientationInterval * dt_);
   }
+  return !listFits ||
+         std::any_of(team_.begin(), team_.end(), [](const ContactScratch& s) { return s.flag; });
+}
+
+bool World::finish(double half) {
+  ParticleStore& p = particles_;
+  const ParticleFinish pass{p.mass.data(),
+                            p.invMass.data(),
+                            p.invInertia.data(),
+                            p.radius.data(),
+                            p.position.data(),
+                            p.velocity.data(),
+                            p.angularVelocity.data(),
+                            p.force.data(),
+                            p.torque.data(),
+                            neighbors_.offsets.data(),
+                            neighbors_.incomingOffsets.data(),
+                            neighbors_.incoming.data(),
+                            neighbors_.push.data(),
+                            walls_.touching.data(),
+                            walls_.push.data(),
+                            {scene_.gravity.x(), scene_.gravity.y(), scene_.gravity.z()},
+                            half};
+  forEachShare([&](int t, int begin, int end) { team_[t].flag = stages_.finish(pass, begin, end); });
+  return std::all_of(team_.begin(), team_.end(), [](const ContactScratch& s) { return s.flag; });
 }
 
 void World::rotateOrientations(double interval) {
@@ -206,15 +245,8 @@ void World::rotateOrientations(double interval) {
   }
 }
 
-void World::updateNeighbors() {
-  if (particles_.size() == 0) return;
-  for (ContactScratch& s : team_) s.flag = false;
-  forEachShare([&](int t, int begin, int end) {
-    team_[t].flag = neighbors_.needsRebuild(particles_.position, primary_.position, begin, end);
-  });
-  if (std::none_of(team_.begin(), team_.end(), [](const ContactScratch& s) { return s.flag; })) {
-    return;
-  }
+void World::updateNeighbors(bool moved) {
+  if (particles_.size() == 0 || !moved) return;
   const int interval = scene_.sortInterval;
   if (interval > 0 && particles_.size() >= kSortMinimum &&
       neighbors_.rebuildCount % interval == 0) {
@@ -224,35 +256,13 @@ void World::updateNeighbors() {
   partition();
 }
 
-void World::computeForces(StepContext& context) {
-  ParticleStore& p = particles_;
-  forEachShare([&](int, int begin, int end) {
-    const int count = end - begin;
-    p.force.middleCols(begin, count).noalias() =
-        scene_.gravity * p.mass.segment(begin, count).transpose();
-    p.torque.middleCols(begin, count).setZero();
-  });
-  timer_.lap(&StageTimes::gravity);
-  addPairForces(model_, kernel_, context);
+void World::contactForces(StepContext& context) {
+  addPairContacts(model_, stages_, context);
   timer_.lap(&StageTimes::pairContacts);
-  addWallForces(model_, kernel_, context);
+  addWallContacts(model_, stages_, context);
   timer_.lap(&StageTimes::wallContacts);
   applyWallForce(primary_, scene_.primary, context.wallForceX, context.dt, ledger_);
   timer_.lap(&StageTimes::primary);
-}
-
-void World::checkState(const StepContext& context) {
-  const CheckPoint at{primary_.drive == CavityDrive::Held, "contact forces", step_, driveTime()};
-  checkPrimaryFinite(at, primary_, scene_.settingNames);
-  forEachShare([&](int t, int begin, int end) {
-    team_[t].flag = particlesFinite(particles_, rotation_, begin, end);
-  });
-  // Only a failed part needs the whole check: it finds and names what went wrong.
-  if (!std::all_of(team_.begin(), team_.end(), [](const ContactScratch& s) { return s.flag; })) {
-    checkParticlesFinite(at, particles_, rotation_, scene_.settingNames);
-  }
-  maxOverlapRatio_ = std::max(maxOverlapRatio_, context.worst.ratio);
-  checkOverlap(at, context, scene_);
 }
 
 namespace {
@@ -295,6 +305,7 @@ void World::sortByCell() {
   permuteElements(p.species, order, t.integers);
   permuteElements(p.id, order, t.integers);
   permuteElements(walls_.history, order, t.wallHistory, 6);
+  permuteElements(walls_.push, order, t.wallPush, 6 * kPushDoubles);
   permuteElements(walls_.touching, order, t.wallTouching);
   permuteElements(walls_.outside, order, t.outside);
   neighbors_.renumber(t.newIndexOf);
@@ -348,6 +359,9 @@ void World::loadState(ByteReader& in) {
   in.values(walls_.touching);
   in.values(walls_.outside);
   walls_.touched = in.value<unsigned>();
+  // The pushes of the saved step were summed already; the next evaluation writes those of the
+  // slots it evaluates, and every other slot is apart.
+  walls_.push.assign(static_cast<std::size_t>(6 * kPushDoubles * n), 0.0);
   if (walls_.history.size() != 6 * static_cast<std::size_t>(n) ||
       walls_.touching.size() != static_cast<std::size_t>(n) ||
       walls_.outside.size() != walls_.touching.size()) {

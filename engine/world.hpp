@@ -79,16 +79,18 @@ class World {
   double maxOverlapRatio() const { return maxOverlapRatio_; }
   int particlesOutside() const;
   long neighborRebuilds() const { return neighbors_.rebuildCount; }
+  // Pairs in the neighbour list (candidates for contact within the skin).
+  long neighborEntries() const { return static_cast<long>(neighbors_.neighbors.size()); }
   // Contacts now: touching pairs plus particle-wall contacts (benchmarks: cost per contact).
   long contactCount() const;
 
  private:
-  // The stages of a step, in order.
-  void kick();
-  void drift();
-  void updateNeighbors();
-  void computeForces(StepContext& context);  // gravity, contacts, primary: timed inside
-  void checkState(const StepContext& context);
+  // The stages of a step, in order (the primary's kicks, the cavity's move and the checks
+  // apart).
+  bool advance(double half);     // first half kick, drift; returns whether a rebuild is due
+  void updateNeighbors(bool moved);
+  void contactForces(StepContext& context);  // pairs, walls, the primary's: timed inside
+  bool finish(double half);      // the particles' sums, check and kick; false: not finite
 
   StepContext stepContext(double dt);
   void partition();
@@ -106,6 +108,7 @@ class World {
     Eigen::VectorXd numbers;
     std::vector<int> integers;
     std::vector<ContactHistory> wallHistory;
+    std::vector<double> wallPush;
     std::vector<unsigned char> wallTouching;
     std::vector<char> outside;
   };
@@ -116,7 +119,7 @@ class World {
   WallContacts walls_;
   ContactCoefficients coefficients_;
   AnyContactModel model_;
-  LaneKernel kernel_;      // the model's contact law at the scene's precision
+  StageKernels stages_;    // the model's contact stages at the scene's precision
   bool rotation_ = false;  // the model integrates spins
   bool trackOrientation_ = false;
   SortScratch sortScratch_;

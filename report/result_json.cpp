@@ -105,15 +105,14 @@ json runResultToJson(const RunResult& r, const LoadedCase& loaded) {
         {"initial", energyStateToJson(r.initialEnergy)},
         {"final", energyStateToJson(r.finalEnergy)}}},
       {"stage_seconds",
-       {{"kick", t.kick},
-        {"drift", t.drift},
-        {"cavity", t.cavity},
+       {{"cavity", t.cavity},
+        {"advance", t.advance},
         {"neighbor", t.neighbor},
-        {"gravity", t.gravity},
         {"pair_contacts", t.pairContacts},
         {"wall_contacts", t.wallContacts},
         {"primary", t.primary},
-        {"checks", t.checks}}},
+        {"checks", t.checks},
+        {"finish", t.finish}}},
   };
 }
 

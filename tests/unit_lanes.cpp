@@ -58,7 +58,7 @@ void expectAvx512MatchesPortable(std::size_t index) {
 TEST(ContactLanes, Avx512KernelGivesThePortableKernelsBits) {
   __builtin_cpu_init();
   if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512dq") ||
-      !__builtin_cpu_supports("avx512vl")) {
+      !__builtin_cpu_supports("avx512vl") || !__builtin_cpu_supports("avx512bw")) {
     GTEST_SKIP() << "this processor has no AVX-512";
   }
   [&]<std::size_t... I>(std::index_sequence<I...>) {

@@ -3,6 +3,7 @@
 
 #include <set>
 
+#include "contact_stage.hpp"
 #include "neighbor_list.hpp"
 #include "placement.hpp"
 #include "scene_builders.hpp"
@@ -50,21 +51,40 @@ TEST(NeighborList, MatchesBruteForceWithMixedSizes) {
   EXPECT_EQ(listed, expected);
 }
 
+// The rebuild test the step's first pass makes as it drifts the particles (at rest here, so
+// the pass moves nothing), for every instruction set's pass.
 TEST(NeighborList, RebuildsOnlyAfterHalfTheSkin) {
   Scene scene = testing::isolatedScene(4);
   ParticleStore p = placeParticles(scene);
   NeighborList list;
   list.configure(scene.cavity, 0.003, 0.001);
   list.rebuild(p, 0.0);
+  const AdvanceParticles advance =
+      stageKernels(AnyContactModel{ContactModel<true, TangentialModel::Mindlin>{}}).advance;
+  const auto moved = [&](double cavityX) {
+    const ParticleAdvance pass{p.force.data(),    p.torque.data(),
+                               p.invMass.data(),  p.invInertia.data(),
+                               p.velocity.data(), p.angularVelocity.data(),
+                               p.position.data(), list.positionAtBuild().data(),
+                               cavityX - list.cavityXAtBuild(), list.rebuildLimit(),
+                               1e-6,              2e-6};
+    return advance(pass, 0, p.size());
+  };
+  EXPECT_FALSE(list.stale(p.position));
   p.position(0, 2) += 0.00049;
-  EXPECT_FALSE(list.needsRebuild(p.position, 0.0));
+  EXPECT_FALSE(moved(0.0));
   p.position(0, 2) += 0.00002;
-  EXPECT_TRUE(list.needsRebuild(p.position, 0.0));
+  EXPECT_TRUE(moved(0.0));
   // Everything moving with the cavity changes no distance.
   p.position(0, 2) -= 0.00051;
   p.position.row(0).array() += 0.01;
-  EXPECT_TRUE(list.needsRebuild(p.position, 0.0));
-  EXPECT_FALSE(list.needsRebuild(p.position, 0.01 - 0.0002));
+  EXPECT_TRUE(moved(0.0));
+  EXPECT_FALSE(moved(0.01 - 0.0002));
+  // Renumbered: stale until rebuilt.
+  std::vector<int> identity(static_cast<std::size_t>(p.size()));
+  for (int i = 0; i < p.size(); ++i) identity[static_cast<std::size_t>(i)] = i;
+  list.renumber(identity);
+  EXPECT_TRUE(list.stale(p.position));
 }
 
 // A full close-packed lattice: no overlap, all inside, seeded; and Figure 8's largest
