@@ -59,65 +59,40 @@ void foldWorst(StepContext& c, const Size& size) {
   c.worst = worst;
 }
 
-// A stage's record of its largest overlap, raised contact by contact in contact order.
-struct OverlapRecord {
-  WorstOverlap worst;
-  double delta = 0.0;  // m
+// A thread's tally into its scratch: the overlap record, the walls' part.
+void keepTally(const StageTally& tally, ContactScratch& s) {
+  s.worst = WorstOverlap{tally.worstRatio, tally.worstI, tally.worstJ};
+  s.worstDelta = tally.worstDelta;
+  s.wallForces = tally.wallForces;
+  s.wallsTouched = tally.wallsTouched;
+}
 
-  void raise(double overlap, double size, int i, int other) {
-    if (overlap > worst.ratio * size) {  // a division only for a new worst contact
-      worst = WorstOverlap{overlap / size, i, other};
-      delta = overlap;
-    }
-  }
-  void keepIn(ContactScratch& s) const {
-    s.worst = worst;
-    s.worstDelta = delta;
-  }
-};
-
-// Thread t's rows: the entries in contact (or in contact at the last evaluation) through the
-// lanes, 64 at a time, each writing its history and push in place; then, in entry order, the
-// ledger, the touching flags and the overlap record. No particle is touched: each
-// particle sums its pushes after every thread's rows (World::finish).
+// Thread t's rows through the lanes (contact_stage.hpp): each contact writes its history and
+// push in place, and no particle is touched; each particle sums its pushes after every
+// thread's rows (World::finish).
 template <class Model>
 void pairContactsOf(StepContext& c, int t, const StageKernels& kernels) {
   NeighborList& list = c.neighbors;
   ContactScratch& s = c.team[t];
   const Range rows{c.bounds[t], c.bounds[t + 1]};
-  DissipationSums* blocks = clearedBlocks(c, rows);
-  const ParticleColumns particles = particleColumns(c.particles);
-  const PairColumns pairs{list.first.data(), list.neighbors.data(), list.touching.data(),
-                          reinterpret_cast<double*>(list.history.data()), list.push.data()};
-  const CoefficientTable table = tableOf(c.coefficients.pair, c.coefficients.speciesCount);
+  const PairColumns pairs{list.first.data(),
+                          list.neighbors.data(),
+                          list.touching.data(),
+                          reinterpret_cast<double*>(list.history.data()),
+                          list.push.data(),
+                          list.incomingSlot.data(),
+                          list.pushIncoming.data()};
+  StageTally tally{clearedBlocks(c, rows)};
   const bool listed = !list.offsets.empty();  // a world without particles has no list
-  const int count = kernels.selectPairs(particles, pairs, listed ? list.offsets[rows.begin] : 0,
-                                        listed ? list.offsets[rows.end] : 0, s.active.data());
-  ContactLanes& lanes = s.lanes;
-  if (table.speciesCount == 1) fillCoefficients(lanes, c.coefficients.pair[0]);
-  const Eigen::VectorXd& radius = c.particles.radius;
-  OverlapRecord record;
-  for (int b = 0; b < count; b += ContactLanes::kWidth) {
-    const int* active = s.active.data() + b;
-    const int batch = std::min(ContactLanes::kWidth, count - b);
-    kernels.pairBatch(particles, table, pairs, active, batch, lanes, c.dt, c.slipVelocity);
-    for (int l = 0; l < batch; ++l) {
-      const int k = active[l];
-      const int i = list.first[k];
-      lanes.book<Model>(l, blocks[i / kLedgerBlock]);
-      const double delta = lanes.delta[l];
-      list.touching[k] = delta > 0.0;
-      if (!(delta > 0.0)) continue;
-      const int j = list.neighbors[k];
-      record.raise(delta, std::min(radius[i], radius[j]), i, j);
-    }
-  }
-  record.keepIn(s);
+  kernels.pairs(particleColumns(c.particles),
+                tableOf(c.coefficients.pair, c.coefficients.speciesCount), pairs,
+                listed ? list.offsets[rows.begin] : 0, listed ? list.offsets[rows.end] : 0,
+                s.active.data(), s.lanes, c.dt, c.slipVelocity, tally);
+  keepTally(tally, s);
 }
 
-// Particles [owned.begin, owned.end) against the walls, like the pairs: the slots in contact
-// through the lanes, then in slot order the ledger, the touching bits, the overlap record,
-// and each touching particle's x force on the walls (for the cavity).
+// Particles [owned.begin, owned.end) against the walls, like the pairs; the tally keeps each
+// touching particle's x force on the walls (for the cavity).
 template <class Model>
 void wallContactsOf(StepContext& c, Range owned, const StageKernels& kernels,
                     ContactScratch& s) {
@@ -129,46 +104,13 @@ void wallContactsOf(StepContext& c, Range owned, const StageKernels& kernels,
                             {cavity.length, cavity.height, cavity.width},
                             {c.primary.position, 0.0, 0.0},
                             {c.primary.velocity, 0.0, 0.0}};  // half step, like the particles'
-  const ParticleColumns particles = particleColumns(c.particles);
-  const CoefficientTable table = tableOf(c.coefficients.wall, c.coefficients.speciesCount);
-  DissipationSums* blocks = clearedBlocks(c, owned);
-  const int count = kernels.selectWalls(particles, columns, owned.begin, owned.end,
-                                        s.active.data(), walls.outside.data());
-  ContactLanes& lanes = s.wallLanes;
-  if (table.speciesCount == 1) fillCoefficients(lanes, c.coefficients.wall[0]);
-  s.wallForceX.clear();
-  unsigned touched = 0;
-  OverlapRecord record;
-  int particle = -1;  // the particle whose x force is being summed
-  double forceX = 0.0;
-  for (int b = 0; b < count; b += ContactLanes::kWidth) {
-    const int* active = s.active.data() + b;
-    const int batch = std::min(ContactLanes::kWidth, count - b);
-    kernels.wallBatch(particles, table, columns, active, batch, lanes, c.dt, c.slipVelocity);
-    for (int l = 0; l < batch; ++l) {
-      const int i = active[l] >> 3, wall = active[l] & 7;  // wallContact(i, wall)
-      lanes.book<Model>(l, blocks[i / kLedgerBlock]);
-      const double delta = lanes.delta[l];
-      const auto bit = static_cast<unsigned char>(1u << wall);
-      unsigned char& touching = walls.touching[i];
-      if (!(delta > 0.0)) {
-        touching = static_cast<unsigned char>(touching & ~bit);
-        continue;
-      }
-      touching |= bit;
-      touched |= bit;
-      record.raise(delta, c.particles.radius[i], i, -(wall + 1));
-      if (i != particle) {
-        if (particle >= 0) s.wallForceX.push_back(forceX);
-        particle = i;
-        forceX = 0.0;
-      }
-      forceX += lanes.forceX[l];
-    }
-  }
-  if (particle >= 0) s.wallForceX.push_back(forceX);
-  record.keepIn(s);
-  s.wallsTouched = touched;
+  StageTally tally{clearedBlocks(c, owned)};
+  tally.wallForceX = s.wallForceX.data();
+  kernels.walls(particleColumns(c.particles),
+                tableOf(c.coefficients.wall, c.coefficients.speciesCount), columns, owned.begin,
+                owned.end, s.active.data(), walls.outside.data(), s.wallLanes, c.dt,
+                c.slipVelocity, tally);
+  keepTally(tally, s);
 }
 
 template <class Model>
@@ -188,7 +130,7 @@ void wallContacts(StepContext& c, const StageKernels& kernels) {
   double wallForceX = 0.0;
   for (const ContactScratch& part : c.team) {
     c.walls.touched |= part.wallsTouched;
-    for (const double fx : part.wallForceX) wallForceX += fx;
+    for (int k = 0; k < part.wallForces; ++k) wallForceX += part.wallForceX[k];
   }
   c.wallForceX = wallForceX;
   bookBlocks<Model>(c);

@@ -29,12 +29,6 @@ inline void loadCoefficients(ContactLanes& lanes, int l, const PairCoefficients&
   lanes.slipDashpot[l] = c.slipDashpot;
 }
 
-// Every lane gets the same coefficients: a stage over contacts of one pair of species fills
-// them once and gathers only geometry and history.
-inline void fillCoefficients(ContactLanes& lanes, const PairCoefficients& c) {
-  for (int l = 0; l < ContactLanes::kWidth; ++l) loadCoefficients(lanes, l, c);
-}
-
 // Lane l of `lanes` gets one contact's geometry and history (its coefficients apart).
 inline void loadLane(ContactLanes& lanes, int l, const Vec3& normal, double overlap,
                      const Vec3& relativeVelocity, const ContactHistory& h) {

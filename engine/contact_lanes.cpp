@@ -52,8 +52,8 @@ StageKernels stageKernels(const AnyContactModel& model, ForcePrecision precision
   const lane_isa::StageTables& s = stages();
   const auto table = static_cast<std::size_t>(precision);
   const std::size_t rotation = rotates(model) ? 1 : 0;
-  return StageKernels{s.selectPairs,         s.selectWalls,         s.pairBatch[table][model.index()],
-                      s.wallBatch[table][model.index()], s.advance[rotation], s.finish[rotation]};
+  return StageKernels{s.pairs[table][model.index()], s.walls[table][model.index()],
+                      s.advance[rotation], s.finish[rotation]};
 }
 
 const char* laneIsa() { return &kernels() == &lane_isa::portable() ? "portable" : "avx512"; }

@@ -42,6 +42,12 @@ struct DissipationSums {
   double normalDamping = 0.0, friction = 0.0;
 };
 
+// The contact stages sum their dissipation by blocks of this many particles (each block's
+// contacts in contact order), and the ledger adds the blocks' sums in block order: the same
+// sums for any thread count (a thread's particles are whole blocks), without a serial pass
+// over every contact.
+inline constexpr int kLedgerBlock = 64;
+
 // Adds one contact's dissipation to `sums` (an EnergyLedger or a DissipationSums): only the
 // terms the model has (the others were never computed).
 template <class Model, class Sums>

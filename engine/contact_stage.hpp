@@ -42,14 +42,17 @@ inline constexpr int kCoefficientDoubles = 8;
 struct PairColumns {
   const int* first;
   const int* second;
-  const unsigned char* touching;  // 1 while in contact after the last evaluation
+  unsigned char* touching;        // 1 while in contact after the last evaluation
   double* history;                // kHistoryDoubles an entry
   double* push;                   // kPushDoubles an entry
+  const int* incomingSlot;        // entry k's push again, for its second particle:
+  double* pushIncoming;           // kPushDoubles at slot incomingSlot[k]
 };
 
-// The wall contacts: six slots a particle (slot 6 i + w, walls -x, +x, -y, +y, -z, +z).
+// The wall contacts: six slots a particle (slot 6 i + w, walls -x, +x, -y, +y, -z, +z); a
+// stage names wall w of particle i as 8 i + w.
 struct WallColumns {
-  const unsigned char* touching;  // a particle's bits: wall w touched after the last evaluation
+  unsigned char* touching;        // a particle's bits: wall w touched after the last evaluation
   double* history;                // kHistoryDoubles a slot
   double* push;                   // kPushDoubles a slot
   double extent[3];               // m, L, H, W
@@ -57,34 +60,42 @@ struct WallColumns {
   double velocity[3];             // m/s, the cavity's (half step)
 };
 
-// Entries [begin, end) in contact or in contact at the last evaluation, in order, into
-// `active`; returns how many.
-using SelectPairs = int (*)(const ParticleColumns& particles, const PairColumns& pairs,
-                            int begin, int end, int* active);
-// A wall contact as a stage names it: particle i against wall w (its slot is 6 i + w).
-inline constexpr int wallContact(int i, int wall) { return 8 * i + wall; }
+// What a contact stage adds up, contact by contact in contact order (so that any team gives
+// the one-thread sums): the dissipation by ledger block, the largest overlap, and for the
+// walls each touching particle's x force on them.
+struct StageTally {
+  DissipationSums* blocks;  // by block of kLedgerBlock particles, zeroed by the caller
+  // The largest overlap as a fraction of the smaller radius: its contact (j < 0: wall
+  // -(j + 1)) and its overlap (m). The stage raises it by the contact-by-contact loop's rule.
+  double worstRatio = 0.0;
+  int worstI = -1, worstJ = -1;
+  double worstDelta = 0.0;
+  // Walls: the x force (N) of each particle that touches one, in particle order; the walls
+  // touched (bit w); the particle being summed.
+  double* wallForceX = nullptr;
+  int wallForces = 0;
+  unsigned wallsTouched = 0;
+  int wallParticle = -1;
+};
 
-// The wall contacts of particles [begin, end) in contact or in contact at the last
-// evaluation (wallContact), in slot order, into `active`; returns how many. Sets outside[i]
-// for a particle past a wall.
-using SelectWalls = int (*)(const ParticleColumns& particles, const WallColumns& walls,
-                            int begin, int end, int* active, char* outside);
-// One batch (count <= ContactLanes::kWidth) of the contacts `active` names: their geometry
-// and history into the lanes, the contact law, the history and push back in place. The lanes
-// keep the overlap (delta <= 0: the contact ended) and the works for the caller's ledger.
-using PairBatch = void (*)(const ParticleColumns& particles, const CoefficientTable& table,
-                           const PairColumns& pairs, const int* active, int count,
-                           ContactLanes& lanes, double dt, double slipVelocity);
-using WallBatch = void (*)(const ParticleColumns& particles, const CoefficientTable& table,
-                           const WallColumns& walls, const int* active, int count,
-                           ContactLanes& lanes, double dt, double slipVelocity);
+// A thread's pair contacts: the entries [begin, end) in contact, or in contact at the last
+// evaluation, through the lanes 64 at a time (their geometry and history in, the contact
+// law, their history and push back in place); then, in entry order, the touching flags and
+// the tally. `active` holds end - begin entries.
+using PairStage = void (*)(const ParticleColumns& particles, const CoefficientTable& table,
+                           const PairColumns& pairs, int begin, int end, int* active,
+                           ContactLanes& lanes, double dt, double slipVelocity, StageTally& tally);
+// A thread's wall contacts, of particles [begin, end), likewise (`active` holds 6 a
+// particle); sets outside[i] for a particle past a wall.
+using WallStage = void (*)(const ParticleColumns& particles, const CoefficientTable& table,
+                           const WallColumns& walls, int begin, int end, int* active,
+                           char* outside, ContactLanes& lanes, double dt, double slipVelocity,
+                           StageTally& tally);
 
 // A scene's stage kernels: one model at one precision, for this machine (laneKernel's choice).
 struct StageKernels {
-  SelectPairs selectPairs;
-  SelectWalls selectWalls;
-  PairBatch pairBatch;
-  WallBatch wallBatch;
+  PairStage pairs;
+  WallStage walls;
   AdvanceParticles advance;
   FinishParticles finish;
 };
@@ -94,15 +105,13 @@ StageKernels stageKernels(const AnyContactModel& model,
 }  // namespace granudamp
 
 namespace granudamp::lane_isa {
-// The batch kernels of each model (AnyContactModel's order), a table a precision, and the
-// selections, one set an instruction set.
-using PairBatchTable = std::array<PairBatch, std::variant_size_v<AnyContactModel>>;
-using WallBatchTable = std::array<WallBatch, std::variant_size_v<AnyContactModel>>;
+// The contact stages of each model (AnyContactModel's order), a table a precision, and the
+// particles' passes, one set an instruction set.
+using PairStageTable = std::array<PairStage, std::variant_size_v<AnyContactModel>>;
+using WallStageTable = std::array<WallStage, std::variant_size_v<AnyContactModel>>;
 struct StageTables {
-  SelectPairs selectPairs;
-  SelectWalls selectWalls;
-  std::array<PairBatchTable, 2> pairBatch;  // a table a precision
-  std::array<WallBatchTable, 2> wallBatch;
+  std::array<PairStageTable, 2> pairs;  // a table a precision
+  std::array<WallStageTable, 2> walls;
   std::array<AdvanceParticles, 2> advance;  // without and with rotation
   std::array<FinishParticles, 2> finish;
 };

@@ -10,14 +10,14 @@
 #if defined(__AVX512F__)
 #include "lane_moves_avx512.hpp"
 #endif
-#include "particle_pass_kernel.hpp"
 
 namespace granudamp::GRANUDAMP_LANE_ISA {
 
+inline constexpr int kVector = 8;  // doubles a vector (AVX-512)
+
 // An entry is evaluated while its spheres overlap or while it was in contact (then it ends).
-// A NaN distance is evaluated too (the step's checks then name it). Scalar, row by row, and
-// without a branch: this processor's gathers (8 doubles in about 7 cycles) cost more than
-// the loads they replace, and whether a pair is in contact is too random to predict.
+// A NaN distance is evaluated too (the step's checks then name it). Without branches: whether
+// a pair is in contact is too random to predict.
 inline int selectPairs(const ParticleColumns& p, const PairColumns& c, int begin, int end,
                        int* active) {
   const double* x = p.position;
@@ -26,7 +26,25 @@ inline int selectPairs(const ParticleColumns& p, const PairColumns& c, int begin
   const int* second = c.second;
   const unsigned char* touching = c.touching;
   int count = 0;
-  for (int k = begin; k < end; ++k) {
+  int k = begin;
+#if defined(__AVX512F__)
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (; k + kVector <= end; k += kVector) {
+    V8 xi[3], xj[3];
+    loadTriples(x, first + k, xi[0], xi[1], xi[2]);
+    loadTriples(x, second + k, xj[0], xj[1], xj[2]);
+    const V8 dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
+    const V8 reach = loadScattered(radius, first + k) + loadScattered(radius, second + k);
+    const __mmask8 near = _mm512_cmp_pd_mask(dx * dx + dy * dy + dz * dz, reach * reach, _CMP_NGE_UQ);
+    const __m128i flags = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(touching + k));
+    const __mmask8 chosen = static_cast<__mmask8>(near | _mm_test_epi8_mask(flags, flags));
+    const __m256i entries =
+        _mm256_maskz_compress_epi32(chosen, _mm256_add_epi32(lane, _mm256_set1_epi32(k)));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(active + count), entries);
+    count += __builtin_popcount(chosen);
+  }
+#endif
+  for (; k < end; ++k) {
     const int i = first[k], j = second[k];
     const double dx = x[3 * j] - x[3 * i];
     const double dy = x[3 * j + 1] - x[3 * i + 1];
@@ -40,20 +58,43 @@ inline int selectPairs(const ParticleColumns& p, const PairColumns& c, int begin
 }
 
 // Wall w of particle i is evaluated while the sphere crosses its plane or while it touched it.
+inline int selectWallsOf(const ParticleColumns& p, const WallColumns& walls, int i, int* active,
+                         int count, char* outside) {
+  const double r = p.radius[i];
+  for (int wall = 0; wall < 6; ++wall) {
+    const int axis = wall / 2;
+    const double at = p.position[3 * i + axis] - walls.offset[axis];
+    const double gap = wall % 2 == 1 ? walls.extent[axis] - at : at;  // t in eq. (5)
+    if (gap >= r && !(walls.touching[i] & (1u << wall))) continue;
+    if (gap < 0.0) outside[i] = 1;
+    active[count++] = 8 * i + wall;  // contact_stage.hpp: wall w of particle i
+  }
+  return count;
+}
+
 inline int selectWalls(const ParticleColumns& p, const WallColumns& walls, int begin, int end,
                        int* active, char* outside) {
   int count = 0;
-  for (int i = begin; i < end; ++i) {
-    const double r = p.radius[i];
-    for (int wall = 0; wall < 6; ++wall) {
-      const int axis = wall / 2;
-      const double at = p.position[3 * i + axis] - walls.offset[axis];
-      const double gap = wall % 2 == 1 ? walls.extent[axis] - at : at;  // t in eq. (5)
-      if (gap >= r && !(walls.touching[i] & (1u << wall))) continue;
-      if (gap < 0.0) outside[i] = 1;
-      active[count++] = wallContact(i, wall);
+  int i = begin;
+#if defined(__AVX512F__)
+  // Eight particles at a time: most touch no wall, and those that do go one by one.
+  for (; i + kVector <= end; i += kVector) {
+    V8 at[3];
+    deinterleave(loadBlock(p.position + 3 * i), at[0], at[1], at[2]);
+    const V8 r = _mm512_loadu_pd(p.radius + i);
+    const __m128i flags = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(walls.touching + i));
+    unsigned any = _mm_test_epi8_mask(flags, flags) & 0xffu;
+    for (int axis = 0; axis < 3; ++axis) {
+      const V8 low = at[axis] - _mm512_set1_pd(walls.offset[axis]);
+      const V8 high = _mm512_set1_pd(walls.extent[axis]) - low;
+      any |= _mm512_cmp_pd_mask(low, r, _CMP_NGE_UQ) | _mm512_cmp_pd_mask(high, r, _CMP_NGE_UQ);
+    }
+    for (unsigned m = any; m != 0; m &= m - 1) {
+      count = selectWallsOf(p, walls, i + __builtin_ctz(m), active, count, outside);
     }
   }
+#endif
+  for (; i < end; ++i) count = selectWallsOf(p, walls, i, active, count, outside);
   return count;
 }
 
@@ -97,8 +138,8 @@ template <bool Rotation, class V>
 // last lane repeated up to a whole vector (so the vector code reads only real contacts).
 struct BatchIndex {
   int record[ContactLanes::kWidth], i[ContactLanes::kWidth], j[ContactLanes::kWidth];
+  int second[ContactLanes::kWidth];  // pairs: the push's slot for the second particle
 };
-inline constexpr int kVector = 8;
 inline int paddedCount(int count) { return (count + kVector - 1) / kVector * kVector; }
 
 // Lane l's history fields and each lane's force record, in record order: history spring x, y,
@@ -131,14 +172,17 @@ template <class Model>
 #endif
 }
 
+// `pushSecond` (pairs; walls: null): the pushes again at the slots at.second.
 template <class Model>
 [[gnu::always_inline]] inline void storeContacts(ContactLanes& b, const BatchIndex& at,
-                                                 int count, double* history, double* push) {
+                                                 int count, double* history, double* push,
+                                                 double* pushSecond) {
 #if defined(__AVX512F__)
   for (int l = 0; l < count; l += kVector) {
     const int lanes = count - l < kVector ? count - l : kVector;
     V8 column[kVector];
     for (int f = 0; f < kHistoryDoubles; ++f) column[f] = _mm512_load_pd(historyField(b, f) + l);
+    transpose8(column);
     storeRecords(history, at.record + l, lanes, column);
     const V8 zero = _mm512_setzero_pd();
     column[0] = _mm512_load_pd(b.forceX + l);
@@ -154,7 +198,9 @@ template <class Model>
       column[5] = nz * tx - nx * tz;
       column[6] = nx * ty - ny * tx;
     }
+    transpose8(column);
     storeRecords(push, at.record + l, lanes, column);
+    if (pushSecond != nullptr) storeRecords(pushSecond, at.second + l, lanes, column);
   }
 #else
   for (int l = 0; l < count; ++l) {
@@ -170,6 +216,9 @@ template <class Model>
     q[4] = Model::kRotation ? ny * tz - nz * ty : 0.0;
     q[5] = Model::kRotation ? nz * tx - nx * tz : 0.0;
     q[6] = Model::kRotation ? nx * ty - ny * tx : 0.0;
+    if (pushSecond != nullptr) {
+      for (int f = 0; f < kPushDoubles; ++f) pushSecond[kPushDoubles * at.second[l] + f] = q[f];
+    }
   }
 #endif
 }
@@ -240,15 +289,8 @@ void gatherPairGeometry(const ParticleColumns& p, const BatchIndex& at, int coun
 
 template <class Model, class Real>
 void evaluatePairBatch(const ParticleColumns& p, const CoefficientTable& table,
-                       const PairColumns& c, const int* active, int count, ContactLanes& b,
+                       const PairColumns& c, const BatchIndex& at, int count, ContactLanes& b,
                        double dt, double slipVelocity) {
-  BatchIndex at{};  // zeroed past the padding: GCC cannot see the reads stay below it
-  for (int l = 0; l < paddedCount(count); ++l) {
-    const int k = active[l < count ? l : count - 1];
-    at.record[l] = k;
-    at.i[l] = c.first[k];
-    at.j[l] = c.second[k];
-  }
   gatherPairGeometry<Model>(p, at, count, b);
   loadHistories<Model>(c.history, at, count, b);
   if (table.speciesCount > 1) {
@@ -259,20 +301,13 @@ void evaluatePairBatch(const ParticleColumns& p, const CoefficientTable& table,
     loadCoefficients(table, row, count, b);
   }
   evaluateLanes<Model, Real>(b, count, dt, slipVelocity);
-  storeContacts<Model>(b, at, count, c.history, c.push);
+  storeContacts<Model>(b, at, count, c.history, c.push, c.pushIncoming);
 }
 
 template <class Model, class Real>
 void evaluateWallBatch(const ParticleColumns& p, const CoefficientTable& table,
-                       const WallColumns& walls, const int* active, int count, ContactLanes& b,
-                       double dt, double slipVelocity) {
-  BatchIndex at{};  // zeroed past the padding: GCC cannot see the reads stay below it
-  for (int l = 0; l < paddedCount(count); ++l) {
-    const int contact = active[l < count ? l : count - 1];
-    at.i[l] = contact >> 3;
-    at.j[l] = contact & 7;  // the wall
-    at.record[l] = 6 * at.i[l] + at.j[l];
-  }
+                       const WallColumns& walls, const BatchIndex& at, int count,
+                       ContactLanes& b, double dt, double slipVelocity) {
   // In locals: the vectorizer gives up on loads from the struct's arrays inside the loop.
   const double ox = walls.offset[0], oy = walls.offset[1], oz = walls.offset[2];
   const double ex = walls.extent[0], ey = walls.extent[1], ez = walls.extent[2];
@@ -318,37 +353,130 @@ void evaluateWallBatch(const ParticleColumns& p, const CoefficientTable& table,
     loadCoefficients(table, row, count, b);
   }
   evaluateLanes<Model, Real>(b, count, dt, slipVelocity);
-  storeContacts<Model>(b, at, count, walls.history, walls.push);
+  storeContacts<Model>(b, at, count, walls.history, walls.push, nullptr);
 }
 
-template <template <class, class> class Batch, class Signature, class Real, std::size_t... I>
-constexpr std::array<Signature, sizeof...(I)> batchTable(std::index_sequence<I...>) {
-  return {&Batch<std::variant_alternative_t<I, AnyContactModel>, Real>::run...};
+}  // namespace granudamp::GRANUDAMP_LANE_ISA
+
+#include "particle_pass_kernel.hpp"
+
+namespace granudamp::GRANUDAMP_LANE_ISA {
+
+// A stage's tally of one batch, in contact order (contact_stage.hpp).
+template <class Model>
+[[gnu::always_inline]] inline void bookLane(const ContactLanes& b, int l, DissipationSums& sums) {
+  if constexpr (Model::kDamping) sums.normalDamping += b.dampingWork[l];
+  if constexpr (Model::kTangential != TangentialModel::None) sums.friction += b.frictionWork[l];
+}
+
+// The contact-by-contact loop's rule: a division only for a new worst contact.
+[[gnu::always_inline]] inline void raiseWorst(StageTally& t, double delta, double size, int i,
+                                              int other) {
+  if (delta > t.worstRatio * size) {
+    t.worstRatio = delta / size;
+    t.worstI = i;
+    t.worstJ = other;
+    t.worstDelta = delta;
+  }
+}
+
+template <class Model>
+void tallyPairs(const ContactLanes& b, const BatchIndex& at, int count, const double* radius,
+                unsigned char* touching, StageTally& t) {
+  for (int l = 0; l < count; ++l) {
+    const int i = at.i[l], j = at.j[l];
+    bookLane<Model>(b, l, t.blocks[i / kLedgerBlock]);
+    const double delta = b.delta[l];
+    touching[at.record[l]] = delta > 0.0;
+    if (!(delta > 0.0)) continue;
+    const double ri = radius[i], rj = radius[j];
+    raiseWorst(t, delta, rj < ri ? rj : ri, i, j);  // std::min's choice
+  }
+}
+
+template <class Model>
+void tallyWalls(const ContactLanes& b, const BatchIndex& at, int count, const double* radius,
+                unsigned char* touching, StageTally& t) {
+  for (int l = 0; l < count; ++l) {
+    const int i = at.i[l], wall = at.j[l];
+    bookLane<Model>(b, l, t.blocks[i / kLedgerBlock]);
+    const double delta = b.delta[l];
+    const auto bit = static_cast<unsigned char>(1u << wall);
+    if (!(delta > 0.0)) {
+      touching[i] = static_cast<unsigned char>(touching[i] & ~bit);
+      continue;
+    }
+    touching[i] = static_cast<unsigned char>(touching[i] | bit);
+    t.wallsTouched |= bit;
+    raiseWorst(t, delta, radius[i], i, -(wall + 1));
+    if (i != t.wallParticle) {
+      t.wallForceX[t.wallForces++] = 0.0;
+      t.wallParticle = i;
+    }
+    t.wallForceX[t.wallForces - 1] += b.forceX[l];
+  }
+}
+
+// The lanes' coefficients once for a stage whose contacts all have table row 0.
+inline void fillCoefficients(const CoefficientTable& table, ContactLanes& b) {
+  int row[ContactLanes::kWidth] = {};
+  loadCoefficients(table, row, ContactLanes::kWidth, b);
 }
 
 template <class Model, class Real>
-struct PairBatchOf {
-  static void run(const ParticleColumns& p, const CoefficientTable& t, const PairColumns& c,
-                  const int* active, int count, ContactLanes& b, double dt, double slip) {
-    evaluatePairBatch<Model, Real>(p, t, c, active, count, b, dt, slip);
+void pairStage(const ParticleColumns& p, const CoefficientTable& table, const PairColumns& c,
+               int begin, int end, int* active, ContactLanes& b, double dt, double slipVelocity,
+               StageTally& tally) {
+  if (table.speciesCount == 1) fillCoefficients(table, b);
+  const int count = selectPairs(p, c, begin, end, active);
+  for (int s = 0; s < count; s += ContactLanes::kWidth) {
+    const int batch = count - s < ContactLanes::kWidth ? count - s : ContactLanes::kWidth;
+    BatchIndex at{};  // zeroed past the padding: GCC cannot see the reads stay below it
+    for (int l = 0; l < paddedCount(batch); ++l) {
+      const int k = active[s + (l < batch ? l : batch - 1)];
+      at.record[l] = k;
+      at.i[l] = c.first[k];
+      at.j[l] = c.second[k];
+      at.second[l] = c.incomingSlot[k];
+    }
+    evaluatePairBatch<Model, Real>(p, table, c, at, batch, b, dt, slipVelocity);
+    tallyPairs<Model>(b, at, batch, p.radius, c.touching, tally);
   }
-};
+}
+
 template <class Model, class Real>
-struct WallBatchOf {
-  static void run(const ParticleColumns& p, const CoefficientTable& t, const WallColumns& w,
-                  const int* active, int count, ContactLanes& b, double dt, double slip) {
-    evaluateWallBatch<Model, Real>(p, t, w, active, count, b, dt, slip);
+void wallStage(const ParticleColumns& p, const CoefficientTable& table, const WallColumns& w,
+               int begin, int end, int* active, char* outside, ContactLanes& b, double dt,
+               double slipVelocity, StageTally& tally) {
+  if (table.speciesCount == 1) fillCoefficients(table, b);
+  const int count = selectWalls(p, w, begin, end, active, outside);
+  for (int s = 0; s < count; s += ContactLanes::kWidth) {
+    const int batch = count - s < ContactLanes::kWidth ? count - s : ContactLanes::kWidth;
+    BatchIndex at{};  // zeroed past the padding: GCC cannot see the reads stay below it
+    for (int l = 0; l < paddedCount(batch); ++l) {
+      const int contact = active[s + (l < batch ? l : batch - 1)];
+      at.i[l] = contact >> 3;
+      at.j[l] = contact & 7;  // the wall
+      at.record[l] = 6 * at.i[l] + at.j[l];
+    }
+    evaluateWallBatch<Model, Real>(p, table, w, at, batch, b, dt, slipVelocity);
+    tallyWalls<Model>(b, at, batch, p.radius, w.touching, tally);
   }
-};
+}
+
+template <class Real, std::size_t... I>
+constexpr lane_isa::PairStageTable pairStages(std::index_sequence<I...>) {
+  return {&pairStage<std::variant_alternative_t<I, AnyContactModel>, Real>...};
+}
+template <class Real, std::size_t... I>
+constexpr lane_isa::WallStageTable wallStages(std::index_sequence<I...>) {
+  return {&wallStage<std::variant_alternative_t<I, AnyContactModel>, Real>...};
+}
 
 inline constexpr auto kModels = std::make_index_sequence<std::variant_size_v<AnyContactModel>>{};
 inline constexpr lane_isa::StageTables kStages = {
-    &selectPairs,
-    &selectWalls,
-    {batchTable<PairBatchOf, PairBatch, double>(kModels),
-     batchTable<PairBatchOf, PairBatch, float>(kModels)},
-    {batchTable<WallBatchOf, WallBatch, double>(kModels),
-     batchTable<WallBatchOf, WallBatch, float>(kModels)},
+    {pairStages<double>(kModels), pairStages<float>(kModels)},
+    {wallStages<double>(kModels), wallStages<float>(kModels)},
     {&advanceParticles<false>, &advanceParticles<true>},
     {&finishParticles<false>, &finishParticles<true>},
 };

@@ -51,11 +51,10 @@ inline Lanes8& operator+=(Lanes8& a, Lanes8 b) { return a = a + b; }
   transpose8(column);
 }
 
-// The first `count` lanes' records back (the columns are changed).
+// Records 0 .. count-1 (rows: transpose8 of the columns) to base + 8 index[l].
 [[gnu::always_inline]] inline void storeRecords(double* base, const int* index, int count,
-                                                V8 (&column)[8]) {
-  transpose8(column);
-  for (int l = 0; l < count; ++l) _mm512_storeu_pd(base + 8 * index[l], column[l]);
+                                                const V8 (&record)[8]) {
+  for (int l = 0; l < count; ++l) _mm512_storeu_pd(base + 8 * index[l], record[l]);
 }
 
 // x, y, z of eight particles (three doubles at base + 3 index[l]) as three vectors.
@@ -81,6 +80,31 @@ inline Lanes8& operator+=(Lanes8& a, Lanes8 b) { return a = a + b; }
 [[gnu::always_inline]] inline V8 loadScattered(const double* base, const int* index) {
   return _mm512_setr_pd(base[index[0]], base[index[1]], base[index[2]], base[index[3]],
                         base[index[4]], base[index[5]], base[index[6]], base[index[7]]);
+}
+
+// Eight particles' columns: three vectors each of a 3 x 8 block as it lies in memory.
+struct Block {
+  V8 v[3];
+};
+inline Block loadBlock(const double* p) {
+  return {{_mm512_loadu_pd(p), _mm512_loadu_pd(p + 8), _mm512_loadu_pd(p + 16)}};
+}
+inline void storeBlock(double* p, const Block& b) {
+  for (int k = 0; k < 3; ++k) _mm512_storeu_pd(p + 8 * k, b.v[k]);
+}
+// The x, y, z of a block's eight particles as three vectors.
+inline void deinterleave(const Block& b, V8& x, V8& y, V8& z) {
+  // Components 3 m + c of the block's 24: from the first two vectors, then the third.
+  const auto pick = [&b](__m512i fromFirstTwo, __mmask8 fromThird, __m512i inThird) {
+    return _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(b.v[0], fromFirstTwo, b.v[1]),
+                                      fromThird, inThird, b.v[2]);
+  };
+  x = pick(_mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), 0xc0,
+           _mm512_setr_epi64(0, 0, 0, 0, 0, 0, 2, 5));
+  y = pick(_mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), 0xe0,
+           _mm512_setr_epi64(0, 0, 0, 0, 0, 0, 3, 6));
+  z = pick(_mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), 0xe0,
+           _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 4, 7));
 }
 
 }  // namespace granudamp::GRANUDAMP_LANE_ISA

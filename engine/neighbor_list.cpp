@@ -162,12 +162,13 @@ void NeighborList::indexEntries() {
   incomingOffsets.assign(static_cast<std::size_t>(n) + 1, 0);
   for (const int j : neighbors) ++incomingOffsets[j + 1];
   for (int j = 0; j < n; ++j) incomingOffsets[j + 1] += incomingOffsets[j];
-  incoming.resize(neighbors.size());
+  incomingSlot.resize(neighbors.size());
   std::vector<int>& fill = oldOffsets_;  // a cursor here; the next rebuild refills it
   fill.assign(incomingOffsets.begin(), incomingOffsets.begin() + n);
-  for (int k = 0; k < entries; ++k) incoming[fill[neighbors[k]]++] = k;
+  for (int k = 0; k < entries; ++k) incomingSlot[k] = fill[neighbors[k]]++;
   // No entry has been evaluated in this order: all apart until the contact stage says.
   push.assign(static_cast<std::size_t>(kPushDoubles) * neighbors.size(), 0.0);
+  pushIncoming.assign(push.size(), 0.0);
 }
 
 void NeighborList::save(ByteWriter& out) const {

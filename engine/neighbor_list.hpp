@@ -51,19 +51,22 @@ class NeighborList {
   std::vector<int> first;  // entry k's row: the pair is (first[k], neighbors[k])
   std::vector<ContactHistory> history;
   std::vector<unsigned char> touching;  // 1 while the pair is in contact (compact, hot)
-  // kPushDoubles an entry: the force and torque arm of the last evaluation, zero while apart.
+  // kPushDoubles an entry: the force and torque arm of the last evaluation, zero while apart,
+  // where the first particle reads it (in its row)...
   std::vector<double> push;
-  // The entries that list each particle as the second of the pair, in entry order:
-  // incoming[incomingOffsets[j] .. incomingOffsets[j+1]).
+  // ...and again where the second reads it: the entries that list particle j as the second
+  // of the pair have the slots [incomingOffsets[j], incomingOffsets[j+1]), in entry order;
+  // entry k's is incomingSlot[k]. Both sums then read their pushes in a row.
   std::vector<int> incomingOffsets;
-  std::vector<int> incoming;
+  std::vector<int> incomingSlot;
+  std::vector<double> pushIncoming;
   long rebuildCount = 0;
 
  private:
   int cellIndex(const Vec3& positionInCavity) const;
   // Counting sort into cells: fills cellOfParticle_, cellStart_, particlesByCell_.
   void binParticles(const ParticleStore& particles, double cavityX);
-  // first, incoming and a cleared push from offsets and neighbors.
+  // first, the incoming slots and cleared pushes from offsets and neighbors.
   void indexEntries();
 
   CavityGeometry cavity_;

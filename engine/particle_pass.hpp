@@ -34,11 +34,12 @@ struct ParticleFinish {
   double* force;             // N, 3 a particle: written
   double* torque;            // N m, 3 a particle: written
   // The pair contacts' pushes (contact_stage.hpp) each particle sums: as the second of a pair,
-  // entries incoming[incomingOffsets[i] .. incomingOffsets[i+1]), then its own row's entries
-  // [rowOffsets[i], rowOffsets[i+1]); then its walls' slots 6 i + w where it touches wall w.
+  // pushIncoming's slots [incomingOffsets[i], incomingOffsets[i+1]), then its own row's
+  // entries [rowOffsets[i], rowOffsets[i+1]) in pairPush; then its walls' slots 6 i + w where
+  // it touches wall w.
   const int* rowOffsets;
   const int* incomingOffsets;
-  const int* incoming;
+  const double* pushIncoming;
   const double* pairPush;
   const unsigned char* wallTouching;
   const double* wallPush;

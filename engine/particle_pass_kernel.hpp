@@ -76,7 +76,7 @@ template <bool Rotation, class T>
   force = triple(as, s.gravity) * s.mass[i];
   torque = zero3(as);
   for (int q = s.incomingOffsets[i]; q < s.incomingOffsets[i + 1]; ++q) {
-    const double* push = s.pairPush + kPushDoubles * s.incoming[q];
+    const double* push = s.pushIncoming + kPushDoubles * q;
     force = force - loadPadded(as, push);
     if constexpr (Rotation) torque = torque + r * loadPadded(as, push + 4);
   }
@@ -117,16 +117,6 @@ inline bool kickOne(const ParticleFinish& s, int i) {
 }
 
 #if defined(__AVX512F__)
-// Eight particles' columns: three vectors each of a 3 x 8 block as it lies in memory.
-struct Block {
-  V8 v[3];
-};
-inline Block loadBlock(const double* p) {
-  return {{_mm512_loadu_pd(p), _mm512_loadu_pd(p + 8), _mm512_loadu_pd(p + 16)}};
-}
-inline void storeBlock(double* p, const Block& b) {
-  for (int k = 0; k < 3; ++k) _mm512_storeu_pd(p + 8 * k, b.v[k]);
-}
 // A value a particle (8 of them) spread over its three components.
 inline Block spread(const double* perParticle) {
   const V8 m = _mm512_loadu_pd(perParticle);
@@ -154,18 +144,10 @@ inline __mmask8 nonFinite(const Block& b) {
 }
 // (x^2 + y^2) + z^2 of each of the eight particles.
 inline V8 squaredNorms(const Block& d) {
-  V8 s[3];
-  for (int k = 0; k < 3; ++k) s[k] = d.v[k] * d.v[k];
-  const auto pick = [&](__m512i fromAb, __mmask8 fromC, __m512i inC) {
-    return _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(s[0], fromAb, s[1]), fromC, inC,
-                                      s[2]);
-  };
-  const V8 x = pick(_mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), 0xc0,
-                    _mm512_setr_epi64(0, 0, 0, 0, 0, 0, 2, 5));
-  const V8 y = pick(_mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), 0xe0,
-                    _mm512_setr_epi64(0, 0, 0, 0, 0, 0, 3, 6));
-  const V8 z = pick(_mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), 0xe0,
-                    _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 4, 7));
+  Block s;
+  for (int k = 0; k < 3; ++k) s.v[k] = d.v[k] * d.v[k];
+  V8 x, y, z;
+  deinterleave(s, x, y, z);
   return x + y + z;
 }
 #endif

@@ -40,11 +40,7 @@ struct WorstOverlap {
   int j = -1;  // the other particle; j < 0: wall -(j + 1)
 };
 
-// The contact stages sum their dissipation by blocks of this many particles (each block's
-// contacts in contact order), and the ledger adds the blocks' sums in block order: the same
-// sums for any thread count (a thread's particles are whole blocks), without a serial pass
-// over every contact.
-inline constexpr int kLedgerBlock = 64;
+// The ledger blocks of `particles` (kLedgerBlock, contact_lanes.hpp).
 inline int ledgerBlocks(int particles) { return (particles + kLedgerBlock - 1) / kLedgerBlock; }
 
 // What one thread of the contact stages works in.
@@ -55,7 +51,10 @@ struct ContactScratch {
   WorstOverlap worst;                       // threads > 1: the thread's own record,
   double worstDelta = 0.0;                  // and its overlap (m)
   unsigned wallsTouched = 0;                // bit w: the thread's particles touch wall w
-  std::vector<double> wallForceX;  // N, each particle's wall force along x, in particle order
+  // N, the wall force along x of each of the thread's particles that touches a wall, in
+  // particle order: wallForceX[0 .. wallForces).
+  std::vector<double> wallForceX;
+  int wallForces = 0;
   bool flag = false;               // a per-thread answer of the world's stages
 };
 

@@ -79,6 +79,7 @@ void World::partition() {
       std::max(neighbors_.neighbors.size(), 6 * static_cast<std::size_t>(n));
   for (ContactScratch& s : team_) {
     if (s.active.size() < candidates) s.active.resize(candidates);
+    s.wallForceX.resize(static_cast<std::size_t>(n));
   }
   if (threads == 1 || static_cast<int>(offsets.size()) != n + 1) return;  // thread 0 owns all
   // Estimated cost, in ns of this machine's one-core step: a particle's own stages, a list
@@ -221,7 +222,7 @@ bool World::finish(double half) {
                             p.torque.data(),
                             neighbors_.offsets.data(),
                             neighbors_.incomingOffsets.data(),
-                            neighbors_.incoming.data(),
+                            neighbors_.pushIncoming.data(),
                             neighbors_.push.data(),
                             walls_.touching.data(),
                             walls_.push.data(),
