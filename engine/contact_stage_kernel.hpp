@@ -362,12 +362,36 @@ void evaluateWallBatch(const ParticleColumns& p, const CoefficientTable& table,
 
 namespace granudamp::GRANUDAMP_LANE_ISA {
 
-// A stage's tally of one batch, in contact order (contact_stage.hpp).
+// A stage's tally of one batch, in contact order (contact_stage.hpp). The ledger block's
+// sums are held in registers while its contacts last (a store and a load a contact would
+// chain each addition to the last through memory).
 template <class Model>
-[[gnu::always_inline]] inline void bookLane(const ContactLanes& b, int l, DissipationSums& sums) {
-  if constexpr (Model::kDamping) sums.normalDamping += b.dampingWork[l];
-  if constexpr (Model::kTangential != TangentialModel::None) sums.friction += b.frictionWork[l];
-}
+class BlockBooks {
+ public:
+  explicit BlockBooks(DissipationSums* blocks) : blocks_(blocks) {}
+  ~BlockBooks() { flush(); }
+  BlockBooks(const BlockBooks&) = delete;
+  BlockBooks& operator=(const BlockBooks&) = delete;
+
+  [[gnu::always_inline]] void book(const ContactLanes& b, int l, int particle) {
+    const int block = particle / kLedgerBlock;
+    if (block != block_) {
+      flush();
+      block_ = block;
+      sums_ = blocks_[block];
+    }
+    if constexpr (Model::kDamping) sums_.normalDamping += b.dampingWork[l];
+    if constexpr (Model::kTangential != TangentialModel::None) sums_.friction += b.frictionWork[l];
+  }
+
+ private:
+  void flush() {
+    if (block_ >= 0) blocks_[block_] = sums_;
+  }
+  DissipationSums* blocks_;
+  DissipationSums sums_;
+  int block_ = -1;
+};
 
 // The contact-by-contact loop's rule: a division only for a new worst contact.
 [[gnu::always_inline]] inline void raiseWorst(StageTally& t, double delta, double size, int i,
@@ -383,9 +407,10 @@ template <class Model>
 template <class Model>
 void tallyPairs(const ContactLanes& b, const BatchIndex& at, int count, const double* radius,
                 unsigned char* touching, StageTally& t) {
+  BlockBooks<Model> books(t.blocks);
   for (int l = 0; l < count; ++l) {
     const int i = at.i[l], j = at.j[l];
-    bookLane<Model>(b, l, t.blocks[i / kLedgerBlock]);
+    books.book(b, l, i);
     const double delta = b.delta[l];
     touching[at.record[l]] = delta > 0.0;
     if (!(delta > 0.0)) continue;
@@ -397,9 +422,10 @@ void tallyPairs(const ContactLanes& b, const BatchIndex& at, int count, const do
 template <class Model>
 void tallyWalls(const ContactLanes& b, const BatchIndex& at, int count, const double* radius,
                 unsigned char* touching, StageTally& t) {
+  BlockBooks<Model> books(t.blocks);
   for (int l = 0; l < count; ++l) {
     const int i = at.i[l], wall = at.j[l];
-    bookLane<Model>(b, l, t.blocks[i / kLedgerBlock]);
+    books.book(b, l, i);
     const double delta = b.delta[l];
     const auto bit = static_cast<unsigned char>(1u << wall);
     if (!(delta > 0.0)) {
