@@ -107,6 +107,20 @@ StudyOptions studyOptions(const Ranks& ranks, const std::string& outDir, int job
 
 }  // namespace
 
+namespace {
+
+// "time: settling 4%, warm-up 31%, measured 55%, other 10% of 178 core-seconds".
+std::string timeSplitLine(const StudyTimeSplit& t) {
+  const auto share = [&t](double part) {
+    return formatFixed(t.cores > 0.0 ? 100.0 * part / t.cores : 0.0, 0) + "%";
+  };
+  return "time: settling " + share(t.settle) + ", warm-up " + share(t.warmup) + ", measured " +
+         share(t.measured) + ", other " + share(t.other()) + " of " + formatValue(t.cores, 3) +
+         " core-seconds";
+}
+
+}  // namespace
+
 // A loaded study into outDir (already prepared): points, plots, report.json, points.csv.
 // With options.ranks, this is rank 0 of an MPI job whose other ranks run runStudyWorker.
 int executeStudy(const StudyPlan& plan, const std::string& stem, const StudyOptions& options) {
@@ -117,6 +131,7 @@ int executeStudy(const StudyPlan& plan, const std::string& stem, const StudyOpti
   if (options.ranks) std::cerr << options.ranks->size() << " ranks x ";
   std::cerr << options.jobs << " jobs\n";
   const StudyOutcome outcome = runStudy(plan, options);
+  std::cerr << timeSplitLine(outcome.time) << "\n";  // the progress log's last line
   const fs::path dir(outDir);
   // The report is written even when plotting fails: the points are what took the time.
   StudyPlots plots;

@@ -24,7 +24,8 @@ PairCoefficients makePairCoefficients(double radiusI, double massI, const Materi
   c.effRadius = std::isinf(radiusJ) ? radiusI : radiusI * radiusJ / (radiusI + radiusJ);
   c.effMass = std::isinf(massJ) ? massI : massI * massJ / (massI + massJ);
   const double eStar = effectiveModulus(matI, matJ);
-  c.kn = givenKn ? *givenKn : 4.0 / 3.0 * std::sqrt(c.effRadius) * eStar;  // eq. (6), (7)
+  c.kn = (givenKn ? *givenKn : 4.0 / 3.0 * std::sqrt(c.effRadius) * eStar) *  // eq. (6), (7)
+         settings.stiffnessScale;
   // Mindlin: k_t = 8 G* a with contact radius a = sqrt(R* delta), while the Hertz normal
   // tangent stiffness is dF/ddelta = 2 E* a. Keeping the ratio 4 G*/E* lets a directly given
   // kn (Table 1) carry the same tangential-to-normal ratio as the materials imply.

@@ -183,6 +183,18 @@ RmsEstimate estimateRms(std::span<const double> blockMeanSquares, double confide
   return r;
 }
 
+RmsEstimate bandEstimate(std::span<const double> blockMeanSquares, const RmsEstimate& e) {
+  RmsEstimate band = e;
+  const auto kept = blockMeanSquares.subspan(static_cast<std::size_t>(e.blocksDeleted));
+  if (kept.empty()) return band;
+  const auto [lowest, highest] = std::minmax_element(kept.begin(), kept.end());
+  band.low = std::sqrt(std::max(0.0, *lowest));
+  band.high = std::sqrt(std::max(0.0, *highest));
+  band.relativeHalfWidth = band.rms > 0.0 ? 0.5 * (band.high - band.low) / band.rms : 0.0;
+  band.band = true;
+  return band;
+}
+
 PooledInterval poolStarts(std::span<const MeanInterval> starts, double confidence) {
   PooledInterval out;
   if (starts.empty()) return out;

@@ -69,9 +69,18 @@ struct RmsEstimate {
   int blocksUsed = 0, blocksDeleted = 0, batchSize = 0, batches = 0;
   bool independentBatches = false, warmupEnded = true, stationary = true;
   double relativeDrift = 0.0;  // of the mean square, halves' difference over the mean
+  bool band = false;  // [low, high] is the kept blocks' band (bandEstimate), not batch means
 };
 RmsEstimate estimateRms(std::span<const double> blockMeanSquares, double confidence,
                         bool deleteWarmup, int minBatches = 10);
+
+// The same estimate with its interval the band of the kept blocks: from the smallest block
+// r.m.s. to the largest (the blocks after e.blocksDeleted). Not a confidence interval: a
+// bound on where the series has been, which holds its mean wherever the series stays. A
+// nearly periodic response (the bed moving with the cavity, a beat dying out) has blocks
+// within a fraction of a per cent whose batches the lag-1 test finds correlated and whose
+// warm-up MSER cannot place; its band shows it precise long before batch means can.
+RmsEstimate bandEstimate(std::span<const double> blockMeanSquares, const RmsEstimate& e);
 
 // Estimates of one quantity from independent starts, pooled: the mean of their means; an
 // interval from their combined standard errors (Welch-Satterthwaite degrees of freedom),

@@ -53,6 +53,11 @@ struct ContactSettings {
   double alpha = 0.077;    // Tsuji's damping constant, eq. (8)
   std::optional<double> stiffnessParticle;  // N/m^1.5; absent: eq. (6) from the materials
   std::optional<double> stiffnessWall;      // N/m^1.5; absent: eq. (7)
+  // Multiplies both normal stiffnesses, given or from the materials (the tangential and the
+  // damping follow): softer contacts last longer, so an "auto" step grows as scale^(-2/5).
+  // 1: the scene's own contacts; the preview preset's 1/3 is a change of the physics
+  // (docs/benchmarks.md measures what it costs and changes).
+  double stiffnessScale = 1.0;
   TangentialModel tangential = TangentialModel::Mindlin;
   bool rotation = true;  // false: friction acts on the centres only, spins stay zero
   // While a Mindlin contact slips, the spring holds the Coulomb force (false), or the

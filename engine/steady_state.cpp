@@ -15,14 +15,38 @@ int nextLookAt(int blocks) {
   return std::max(blocks + 1, static_cast<int>(std::ceil(kLookGrowth * blocks)));
 }
 
+namespace {
+
+// A drift far below the precision asked for is no reason to go on: it bounds what is left
+// of the transient (a mean square's relative drift d moves the r.m.s. by about d / 2).
+bool settled(const RmsEstimate& estimate, const SteadyStateSettings& settings) {
+  return estimate.stationary || std::abs(estimate.relativeDrift) <= settings.precision;
+}
+
+}  // namespace
+
 bool precisionReached(const RmsEstimate& estimate, const SteadyStateSettings& settings) {
-  // A drift far below the precision asked for is no reason to go on: it bounds what is left
-  // of the transient (a mean square's relative drift d moves the r.m.s. by about d / 2).
-  const bool settled =
-      estimate.stationary || std::abs(estimate.relativeDrift) <= settings.precision;
-  return estimate.warmupEnded && estimate.independentBatches && settled &&
+  return estimate.warmupEnded && estimate.independentBatches && settled(estimate, settings) &&
          estimate.blocksUsed >= settings.blocks &&
          estimate.relativeHalfWidth <= settings.precision;
+}
+
+bool bandReached(const RmsEstimate& band, const SteadyStateSettings& settings) {
+  return band.band && settled(band, settings) && band.blocksUsed >= settings.blocks &&
+         band.relativeHalfWidth <= settings.precision;
+}
+
+BlocksJudged judgeBlocks(std::span<const double> blockMeanSquares,
+                         const SteadyStateSettings& settings, bool bandAllowed) {
+  BlocksJudged out{estimateRms(blockMeanSquares, settings.confidence, true)};
+  out.stop = precisionReached(out.estimate, settings);
+  if (!bandAllowed) return out;
+  if (const RmsEstimate band = bandEstimate(blockMeanSquares, out.estimate);
+      !out.stop && bandReached(band, settings)) {
+    out.estimate = band;
+    out.stop = true;
+  }
+  return out;
 }
 
 std::complex<double> bareResponse(const PrimarySystem& p, double frequency) {
@@ -128,10 +152,17 @@ SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings
     const double blockTime = settings.blockPeriods / scene.excitation.frequency;
     const int maxBlocks = std::max(
         settings.blocks, static_cast<int>(std::floor(settings.maxTime / blockTime + 1e-9)));
+    // A base drive that could not start on a closed-form steady state is near resonance: the
+    // rule is first asked once the start has run its resonance time, and the band not at all.
+    const bool resonant = scene.excitation.mode == ExcitationMode::Base &&
+                          !startsOnClosedForm(scene) && !out.rigidStart;
+    const int firstLook = std::max(
+        settings.blocks,
+        resonant ? static_cast<int>(std::ceil(settings.resonanceTime / blockTime - 1e-9)) : 0);
     std::vector<DisplacementBlock> blocks;
     std::vector<double> meanSquares;
     RmsEstimate estimate;
-    int nextLook = settings.blocks;
+    int nextLook = std::min(firstLook, maxBlocks);
     for (int b = 1; b <= maxBlocks && !out.converged; ++b) {
       const DisplacementBlock& block =
           blocks.emplace_back(run.measureTo(std::lround(b * blockTime / dt)));
@@ -140,8 +171,9 @@ SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings
       out.blockRms.push_back(std::sqrt(meanSquares.back()));
       if (b < nextLook && b < maxBlocks) continue;
       nextLook = nextLookAt(b);
-      estimate = estimateRms(meanSquares, settings.confidence, true);
-      out.converged = precisionReached(estimate, settings);
+      const BlocksJudged judged = judgeBlocks(meanSquares, settings, !resonant);
+      estimate = judged.estimate;
+      out.converged = judged.stop;
     }
     measureKeptBlocks(blocks, estimate, settings, dt, run.world().ledger().wallWork, r);
     r.excitedSteps = run.stepsDone();

@@ -22,6 +22,10 @@ struct SteadyStateSettings {
   double confidence = kConfidence;  // of the interval
   int starts = 2;            // independent starts a study pools (one run is one start)
   double maxTime = 8.0;      // s of excitation; stop there with the interval reached
+  // s of excitation a start runs at least near resonance (a base drive that does not start
+  // on the rigid system's steady state): there a bed can hold a plateau for seconds before
+  // it leaves it, which neither rule below can tell from a steady state (docs/studies.md).
+  double resonanceTime = 0.0;
   bool rigidStart = true;    // start where startsOnRigidSteadyState (false: from rest)
 };
 
@@ -31,6 +35,25 @@ struct SteadyStateSettings {
 // settings.blocks blocks are kept, and the interval's relative half-width is within
 // settings.precision.
 bool precisionReached(const RmsEstimate& estimate, const SteadyStateSettings& settings);
+// True when the band of the kept blocks (bandEstimate) may stop the run instead: at least
+// settings.blocks blocks kept, no drift (as above), and every kept block's r.m.s. within the
+// precision: the band's relative half-width at most settings.precision. Asked only when
+// precisionReached is not, and only of a run not near resonance (started on the rigid
+// system's or the bare primary's steady state, or a prescribed cavity), where a response is
+// the forced motion and a dying beat; the run then reports the band as its interval.
+bool bandReached(const RmsEstimate& band, const SteadyStateSettings& settings);
+
+// The estimate of the blocks so far (every block's mean square, in order) and whether the
+// run may stop on it: precisionReached on batch means, or else bandReached, whose band is
+// then the estimate's interval.
+struct BlocksJudged {
+  RmsEstimate estimate;
+  bool stop = false;
+};
+// `bandAllowed`: the run is not near resonance (it started on a closed-form steady state, or
+// the cavity's motion is prescribed), so the band may stop it.
+BlocksJudged judgeBlocks(std::span<const double> blockMeanSquares,
+                         const SteadyStateSettings& settings, bool bandAllowed);
 
 // The rule is asked at settings.blocks blocks and then each time the series has grown by
 // 10%, not after every block: every look is a chance to stop on an interval that happens to

@@ -282,6 +282,7 @@ void readContact(const CaseReader& r, Scene& s, DerivedValues& d, Validator& v) 
   if (r.has("contact.stiffness_particle"))
     c.stiffnessParticle = r.number("contact.stiffness_particle");
   if (r.has("contact.stiffness_wall")) c.stiffnessWall = r.number("contact.stiffness_wall");
+  c.stiffnessScale = r.number("contact.stiffness_scale");
   c.tangential = valueNamed(kTangentialModels, r.get("contact.tangential").get<std::string>());
   c.slipVelocity = r.number("contact.slip_velocity");
   c.rotation = r.get("contact.rotation").get<bool>();

@@ -98,6 +98,11 @@ Schema buildSchema() {
                         "kN particle-particle; absent: eq. (6) from the materials", 0.0, true),
       optionalNumberKey("contact.stiffness_wall", "N/m^1.5",
                         "kN particle-wall; absent: eq. (7) from the materials", 0.0, true),
+      withMax(numberKey("contact.stiffness_scale", scene.contact.stiffnessScale, "-",
+                        "multiplies both kN (given or from the materials): softer contacts, a "
+                        "larger auto step (the preview preset's 1/3 changes the physics)",
+                        0.0, true),
+              1.0, false),
       choiceKey("contact.tangential", nameOf(kTangentialModels, scene.contact.tangential),
                 choiceNames(kTangentialModels),
                 "mindlin: history spring capped by Coulomb; sliding: eq. (9) regularized"),
@@ -128,8 +133,10 @@ Schema buildSchema() {
                         0.0, true),
       numberKey("time.impact_speed", 1.0, "m/s",
                 "largest impact speed the step must resolve (auto step, step limit)", 0.0, true),
+      // Fewer than 10 at time.impact_speed is allowed for the bench's ladder (the impacts a
+      // run meets are slower, so longer); the run warns `steps_per_contact` when they are not.
       withMax(numberKey("time.steps_per_contact", 50.0, "-",
-                        "steps per Hertz contact time for \"auto\"", 10.0, false),
+                        "steps per Hertz contact time for \"auto\"", 6.0, false),
               1.0e6, false),
 
       numberKey("neighbor.skin_ratio", scene.skinRatio, "-", "Verlet skin / largest radius", 0.0,

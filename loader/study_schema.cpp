@@ -82,6 +82,12 @@ Schema buildStudySchema() {
       KeySpec{"steady_state.rigid_start", KeyType::Boolean, true, "",
               "start far from resonance on the rigid system's steady state (primary plus "
               "bed mass) instead of at rest"},
+      withRule(optionalNumberKey("steady_state.resonance_time", "s",
+                                 "excited time a start runs at least where it cannot start on "
+                                 "the rigid system's steady state (near resonance; default: "
+                                 "the preset's)",
+                                 0.0, false),
+               "must be a number >= 0 (s)"),
       withRule(optionalNumberKey("steady_state.max_time", "s",
                                  "excited time after which a point stops with the interval "
                                  "it reached (default: the preset's)",
@@ -96,7 +102,7 @@ Schema buildStudySchema() {
       {"continuation", "continuation has enabled and direction", "must be {enabled, direction}"},
       {"steady_state",
        "steady_state has block_periods, blocks, precision, confidence, starts, rigid_start, "
-       "max_time",
+       "resonance_time, max_time",
        "must be an object"},
   };
   return Schema(std::move(keys), std::move(sections), "");
@@ -241,14 +247,28 @@ const Schema& studySchema() {
 
 const std::vector<FidelityPreset>& fidelityPresets() {
   static const std::vector<FidelityPreset> table = {
+      // The cheapest step within 3% of `paper` on the response ladder (docs/benchmarks.md):
+      // 8 steps a contact at the scene's own stiffness (3x softer contacts cost the same).
       {"preview",
-       {{"time.step", "auto"}, {"time.steps_per_contact", 12}, {"time.settle", 0.2}},
-       // blocks, precision, starts, max_time: measured on fig5a and fig7 (docs/studies.md)
-       {1, 10, 0.05, kConfidence, 2, 3.0},
+       {{"time.step", "auto"}, {"time.steps_per_contact", 8}, {"time.settle", 0.2}},
+       // The criterion: measured on fig5a and fig7 (docs/studies.md).
+       {.blockPeriods = 1,
+        .blocks = 10,
+        .precision = 0.05,
+        .confidence = kConfidence,
+        .starts = 2,
+        .maxTime = 30.0,
+        .resonanceTime = 10.0},
        0.2},
       {"paper",
        {{"time.step", "auto"}, {"time.steps_per_contact", 50}, {"time.settle", 0.5}},
-       {1, 20, 0.01, kConfidence, 2, 30.0},
+       {.blockPeriods = 1,
+        .blocks = 20,
+        .precision = 0.01,
+        .confidence = kConfidence,
+        .starts = 2,
+        .maxTime = 30.0,
+        .resonanceTime = 10.0},
        0.02},
   };
   return table;

@@ -70,9 +70,9 @@ json ladderJson(const BenchLadder& ladder) {
   }
   json out = {{"rungs", rungs}};
   if (!ladder.x.empty()) out["x"] = ladder.x;
-  for (const double tol : {0.01, 0.05}) {
+  for (const double tol : kBenchTolerances) {
     const int k = cheapestWithin(ladder, tol);
-    out[tol == 0.01 ? "cheapest_within_1_percent" : "cheapest_within_5_percent"] =
+    out["cheapest_within_" + std::to_string(std::lround(100.0 * tol)) + "_percent"] =
         k < 0 ? json() : json(ladder.results[k].rung.label);
   }
   return out;
@@ -160,7 +160,7 @@ void printLadder(const BenchLadder& ladder) {
                 r.particleStepsPerSecond, 100.0 * r.error, 100.0 * r.uncertainty,
                 r.resolved ? "differs " : "", r.pareto ? "pareto " : "", r.rung.preset.empty() ? "" : ("[" + r.rung.preset + "]").c_str());
   }
-  for (const double tol : {0.01, 0.05}) {
+  for (const double tol : kBenchTolerances) {
     const int k = cheapestWithin(ladder, tol);
     std::printf("  cheapest within %.0f%%: %s\n", 100.0 * tol,
                 k < 0 ? "none" : ladder.results[k].rung.label.c_str());

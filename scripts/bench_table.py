@@ -26,4 +26,5 @@ for name in ("scene", "response"):
             row += f"{r['peak_frequency_error']:.2f} Hz | "
         print(row + marks + " |")
     print(f"\ncheapest within 1%: {ladder['cheapest_within_1_percent']}; "
+          f"within 3%: {ladder.get('cheapest_within_3_percent')}; "
           f"within 5%: {ladder['cheapest_within_5_percent']}")

@@ -23,8 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Scales both contact stiffnesses of the scene (a bench key, expanded before loading).
-constexpr const char* kStiffnessScale = "stiffness_scale";
+constexpr const char* kStiffnessScale = "contact.stiffness_scale";
 
 BenchRung rung(std::string group, std::string label, json set, std::string preset = "",
                bool reference = false) {
@@ -40,10 +39,10 @@ const std::vector<BenchRung>& sceneRungs() {
   static const std::vector<BenchRung> rungs = [] {
     std::vector<BenchRung> r;
     r.push_back(rung("reference", "100 steps/contact", {{"time.steps_per_contact", 100}}, "", true));
-    for (const int spc : {50, 35, 25, 16, 12, 10}) {
+    for (const int spc : {50, 35, 25, 16, 12, 10, 8}) {
       r.push_back(rung("time step", std::to_string(spc) + " steps/contact",
                    {{"time.steps_per_contact", spc}},
-                   spc == 50 ? "paper" : spc == 12 ? "preview" : ""));
+                   spc == 50 ? "paper" : spc == 8 ? "preview" : ""));
     }
     for (const double scale : {0.3, 0.1, 0.03}) {
       char label[64];
@@ -53,6 +52,8 @@ const std::vector<BenchRung>& sceneRungs() {
     }
     r.push_back(rung("softer contacts", "stiffness x 0.1, 12 steps/contact",
                  {{kStiffnessScale, 0.1}, {"time.steps_per_contact", 12}}));
+    r.push_back(rung("softer contacts", "stiffness / 3, 8 steps/contact",
+                 {{kStiffnessScale, 1.0 / 3.0}, {"time.steps_per_contact", 8}}));
     const json paper = {{"time.steps_per_contact", 50}};
     const auto withPaper = [&](json set) {
       set.update(paper);
@@ -75,23 +76,39 @@ const std::vector<BenchRung>& sceneRungs() {
 }
 
 const std::vector<BenchRung>& responseRungs() {
-  static const std::vector<BenchRung> rungs = {
-      rung("reference", "paper", {{"fidelity", "paper"}}, "paper", true),
-      rung("continuation", "paper, no continuation",
-       {{"fidelity", "paper"}, {"continuation.enabled", false}}),
-      rung("time step", "paper criterion, 25 steps/contact",
-       {{"fidelity", "paper"}, {"time.steps_per_contact", 25}}),
-      rung("time step", "paper criterion, 12 steps/contact",
-       {{"fidelity", "paper"}, {"time.steps_per_contact", 12}}),
-      rung("steady state", "preview criterion, 50 steps/contact",
-       {{"fidelity", "preview"}, {"time.steps_per_contact", 50}}),
-      rung("steady state", "preview, one start", {{"fidelity", "preview"}, {"steady_state.starts", 1}}),
-      rung("steady state", "preview, precision 10%",
-       {{"fidelity", "preview"}, {"steady_state.precision", 0.1}}),
-      rung("preset", "preview", {{"fidelity", "preview"}}, "preview"),
-      rung("continuation", "preview, no continuation",
-       {{"fidelity", "preview"}, {"continuation.enabled", false}}),
-  };
+  // Every rung runs under the study file's own criterion (its steady_state: a precision fine
+  // enough to tell the rungs apart), so that only the model changes: the time step, the
+  // contacts' stiffness (the step following the contact time), the law's precision, one
+  // start instead of two; and last the preview preset as it stands.
+  static const std::vector<BenchRung> rungs = [] {
+    std::vector<BenchRung> r;
+    const auto withPaper = [](json set) {
+      set["fidelity"] = "paper";
+      return set;
+    };
+    r.push_back(rung("reference", "50 steps/contact (paper)",
+                     withPaper({{"time.steps_per_contact", 50}}), "paper", true));
+    for (const int spc : {24, 16, 12, 8}) {
+      r.push_back(rung("time step", std::to_string(spc) + " steps/contact",
+                       withPaper({{"time.steps_per_contact", spc}}), spc == 8 ? "preview" : ""));
+    }
+    for (const double scale : {1.0 / 3.0, 0.1, 1.0 / 30.0}) {
+      char label[64];
+      std::snprintf(label, sizeof label, "stiffness / %.0f, 12 steps/contact", 1.0 / scale);
+      r.push_back(rung("softer contacts", label,
+                       withPaper({{kStiffnessScale, scale}, {"time.steps_per_contact", 12}})));
+    }
+    // The cheapest step and stiffness that kept within 3% (docs/benchmarks.md), together, and
+    // with the law in single precision or one start.
+    r.push_back(rung("softer contacts", "stiffness / 3, 8 steps/contact",
+                     withPaper({{kStiffnessScale, 1.0 / 3.0}, {"time.steps_per_contact", 8}})));
+    r.push_back(rung("precision", "single-precision law, 8 steps/contact",
+                     withPaper({{"contact.precision", "single"}, {"time.steps_per_contact", 8}})));
+    r.push_back(rung("starts", "one start, 8 steps/contact",
+                     withPaper({{"steady_state.starts", 1}, {"time.steps_per_contact", 8}})));
+    r.push_back(rung("preset", "preview", {{"fidelity", "preview"}}, "preview"));
+    return r;
+  }();
   return rungs;
 }
 
@@ -117,18 +134,6 @@ std::vector<std::string> runOverrides(const BenchOptions& options,
   for (std::string& a : assignments(set)) o.push_back(std::move(a));
   o.push_back("particles.seed=" + std::to_string(seed));
   return o;
-}
-
-// A scene rung's case keys, with the stiffness scale turned into the scaled stiffnesses.
-json sceneSettings(const BenchRung& rung, const DerivedValues& reference) {
-  json set = rung.set;
-  if (set.contains(kStiffnessScale)) {
-    const double scale = set[kStiffnessScale].get<double>();
-    set.erase(kStiffnessScale);
-    set["contact.stiffness_particle"] = scale * reference.stiffnessParticle;
-    set["contact.stiffness_wall"] = scale * reference.stiffnessWall;
-  }
-  return set;
 }
 
 const std::vector<const char*> kQuickScene = {"time.settle=0.02", "time.duration=0.1",
@@ -353,7 +358,7 @@ BenchPlan planBench(const BenchOptions& options) {
           {static_cast<int>(k), static_cast<int>(slot), s[slot],
            loadCase(options.sceneCase,
                     runOverrides(options, kQuickScene,
-                                 sceneSettings(sceneRungs()[k], plan.referenceScene.derived),
+                                 sceneRungs()[k].set,
                                  s[slot]))});
     }
   }

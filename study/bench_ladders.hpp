@@ -84,6 +84,9 @@ struct BenchLadder {
 void judgeLadder(BenchLadder& ladder);
 // The fastest rung whose error bound (error + uncertainty) is within `tolerance`; -1: none.
 int cheapestWithin(const BenchLadder& ladder, double tolerance);
+// The tolerances the report names the cheapest rung for: 3% is what `preview` must keep of
+// `paper` on the response (docs/benchmarks.md).
+inline constexpr double kBenchTolerances[] = {0.01, 0.03, 0.05};
 
 // Every run of a bench, loaded and checked.
 struct BenchPlan {

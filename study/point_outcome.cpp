@@ -24,6 +24,7 @@ PointOutcome measuredOutcome(const SteadyRun& s, const LoadedCase& loaded) {
   o.batches = r.rmsInterval.batches;
   o.independentBatches = r.rmsInterval.independentBatches;
   o.warmupEnded = r.rmsInterval.warmupEnded;
+  o.bandInterval = r.rmsInterval.band;
   o.rigidStart = s.rigidStart;
   o.powerInput = r.powerInput;
   o.energyBalanceError = r.balance.relativeError;
@@ -34,6 +35,10 @@ PointOutcome measuredOutcome(const SteadyRun& s, const LoadedCase& loaded) {
   o.timeStep = r.timeStep;
   o.steps = r.settleSteps + r.excitedSteps;
   o.wallSeconds = r.wallSeconds;
+  o.settleWallSeconds = std::max(0.0, r.wallSeconds - r.excitedWallSeconds);
+  o.warmupWallSeconds =
+      s.excitedTime > 0.0 ? r.excitedWallSeconds * s.warmupTime / s.excitedTime : 0.0;
+  o.measuredWallSeconds = std::max(0.0, r.excitedWallSeconds - o.warmupWallSeconds);
   o.particleStepsPerSecond = r.particleStepsPerSecond;
   return o;
 }
@@ -47,6 +52,7 @@ PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts, double confi
   std::vector<MeanInterval> intervals;
   pooled.converged = true;
   pooled.excitedTime = pooled.settleTime = pooled.wallSeconds = 0.0;
+  pooled.settleWallSeconds = pooled.warmupWallSeconds = pooled.measuredWallSeconds = 0.0;
   pooled.steps = 0;
   pooled.powerInput = pooled.particleStepsPerSecond = 0.0;
   const double n = static_cast<double>(starts.size());
@@ -61,6 +67,9 @@ PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts, double confi
     pooled.excitedTime += o.excitedTime;
     pooled.settleTime += o.settleTime;
     pooled.wallSeconds += o.wallSeconds;
+    pooled.settleWallSeconds += o.settleWallSeconds;
+    pooled.warmupWallSeconds += o.warmupWallSeconds;
+    pooled.measuredWallSeconds += o.measuredWallSeconds;
     pooled.steps += o.steps;
     pooled.powerInput += o.powerInput / n;
     pooled.particleStepsPerSecond += o.particleStepsPerSecond / n;
@@ -70,6 +79,7 @@ PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts, double confi
     pooled.batches = std::min(pooled.batches, o.batches);
     pooled.independentBatches = pooled.independentBatches && o.independentBatches;
     pooled.warmupEnded = pooled.warmupEnded && o.warmupEnded;
+    pooled.bandInterval = pooled.bandInterval || o.bandInterval;
     pooled.energyBalanceError = std::max(pooled.energyBalanceError, o.energyBalanceError);
     pooled.maxOverlapRatio = std::max(pooled.maxOverlapRatio, o.maxOverlapRatio);
     pooled.particlesOutside = std::max(pooled.particlesOutside, o.particlesOutside);
@@ -126,6 +136,7 @@ void to_json(json& j, const PointOutcome& o) {
       {"batches", o.batches},
       {"independent_batches", o.independentBatches},
       {"warmup_ended", o.warmupEnded},
+      {"band_interval", o.bandInterval},
       {"rigid_start", o.rigidStart},
       {"starts", o.starts},
       {"multistable", o.multistable},
@@ -144,6 +155,9 @@ void to_json(json& j, const PointOutcome& o) {
       {"time_step", o.timeStep},
       {"steps", o.steps},
       {"wall_seconds", o.wallSeconds},
+      {"settle_wall_seconds", o.settleWallSeconds},
+      {"warmup_wall_seconds", o.warmupWallSeconds},
+      {"measured_wall_seconds", o.measuredWallSeconds},
       {"particle_steps_per_second", o.particleStepsPerSecond},
       {"key", o.key},
       {"continued_from", continuedFrom},
@@ -169,6 +183,7 @@ void from_json(const json& j, PointOutcome& o) {
   j.at("batches").get_to(o.batches);
   j.at("independent_batches").get_to(o.independentBatches);
   j.at("warmup_ended").get_to(o.warmupEnded);
+  j.at("band_interval").get_to(o.bandInterval);
   j.at("rigid_start").get_to(o.rigidStart);
   j.at("starts").get_to(o.starts);
   j.at("multistable").get_to(o.multistable);
@@ -188,6 +203,9 @@ void from_json(const json& j, PointOutcome& o) {
   j.at("time_step").get_to(o.timeStep);
   j.at("steps").get_to(o.steps);
   j.at("wall_seconds").get_to(o.wallSeconds);
+  j.at("settle_wall_seconds").get_to(o.settleWallSeconds);
+  j.at("warmup_wall_seconds").get_to(o.warmupWallSeconds);
+  j.at("measured_wall_seconds").get_to(o.measuredWallSeconds);
   j.at("particle_steps_per_second").get_to(o.particleStepsPerSecond);
 }
 

@@ -33,6 +33,7 @@ struct PointOutcome {
   int blocksUsed = 0, batches = 0;   // blocks in the estimate; batches of its interval
   bool independentBatches = false;   // the batch means passed the lag-1 test
   bool warmupEnded = false;          // MSER's cut lies before the cap: the transient is over
+  bool bandInterval = false;         // a start's interval is its kept blocks' band (bandReached)
   bool rigidStart = false;           // the primary started on the rigid system's steady state
   int starts = 1;                    // independent starts pooled
   bool multistable = false;          // two precise starts' intervals are disjoint
@@ -51,6 +52,10 @@ struct PointOutcome {
   double timeStep = 0.0;             // s
   long steps = 0;                    // settling and excitation
   double wallSeconds = 0.0;
+  // Where wallSeconds went (s): placing and settling the bed; the excitation deleted as
+  // warm-up; the excitation kept (its blocks make the estimate). The excited part is split by
+  // simulated time (a step costs the same in either).
+  double settleWallSeconds = 0.0, warmupWallSeconds = 0.0, measuredWallSeconds = 0.0;
   double particleStepsPerSecond = 0.0;
   std::string key;                   // this point's cache key
   std::string continuedFrom;         // the key of the point it started from; empty: fresh

@@ -371,6 +371,7 @@ void readSteadyState(const json& document, StudyPlan& plan, Validator& v) {
     if (key == "starts") ss.starts = value.get<int>();
     if (key == "rigid_start") ss.rigidStart = value.get<bool>();
     if (key == "max_time") ss.maxTime = value;
+    if (key == "resonance_time") ss.resonanceTime = value;
   }
 }
 
@@ -426,7 +427,7 @@ void fillResolved(StudyPlan& plan, const std::string& baseName) {
   r["steady_state"] = {{"block_periods", ss.blockPeriods}, {"blocks", ss.blocks},
                        {"precision", ss.precision},         {"confidence", ss.confidence},
                        {"starts", ss.starts},               {"rigid_start", ss.rigidStart},
-                       {"max_time", ss.maxTime}};
+                       {"resonance_time", ss.resonanceTime}, {"max_time", ss.maxTime}};
   if (peak) {
     r["frequency"] = {{"values", plan.frequency.coarse}, {"tolerance", plan.frequency.tolerance}};
   }

@@ -54,7 +54,7 @@ std::string pointKey(const json& resolvedCase, const SteadyStateSettings& s,
   return contentKey({{"case", resolvedCase},
                      {"steady_state",
                       {s.blockPeriods, s.blocks, s.precision, s.confidence, s.maxTime,
-                       s.rigidStart}},
+                       s.rigidStart, s.resonanceTime}},
                      {"start", startKey}});
 }
 
@@ -394,6 +394,11 @@ StudyOutcome assembleOutcome(const StudyPlan& plan, std::vector<JobResult> resul
     load.points += static_cast<int>(job.points.size());
     load.busySeconds += job.busySeconds;
     for (StudyPointRecord& r : job.points) {
+      if (!r.reused && !r.outcome.failed()) {
+        outcome.time.settle += r.outcome.settleWallSeconds;
+        outcome.time.warmup += r.outcome.warmupWallSeconds;
+        outcome.time.measured += r.outcome.measuredWallSeconds;
+      }
       const auto same = std::find_if(starts.begin(), starts.end(), [&](const auto& point) {
         const StudyPointRecord& p = point.front();
         return p.curve == r.curve && p.direction == r.direction && p.x == r.x &&
@@ -427,6 +432,7 @@ StudyOutcome assembleOutcome(const StudyPlan& plan, std::vector<JobResult> resul
   outcome.ranks = std::move(ranks);
   outcome.wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  for (const RankLoad& r : outcome.ranks) outcome.time.cores += r.threads * outcome.wallSeconds;
   return outcome;
 }
 

@@ -5,6 +5,7 @@
 // written at once to DIR/points/KEY.json (and KEY.state, its end state for continuation),
 // keyed by a hash of its resolved case, the steady-state settings, the point it continues
 // from and the code version; a rerun reuses what is there and runs the rest.
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -56,12 +57,22 @@ struct RankLoad {  // what one process did, for the load balance
   double busySeconds = 0.0;  // summed over its threads, time spent in jobs
 };
 
+// Where a study's time went, in core-seconds: the runs of the points run now (not reused)
+// split as PointOutcome splits them, and the rest of the cores' time (the planning, the
+// writes, the cores a job left idle).
+struct StudyTimeSplit {
+  double settle = 0.0, warmup = 0.0, measured = 0.0;
+  double cores = 0.0;  // threads times the wall time, summed over ranks
+  double other() const { return std::max(0.0, cores - settle - warmup - measured); }
+};
+
 struct StudyOutcome {
   std::vector<StudyPointRecord> points;  // in the plan's order, whatever the job count
   std::vector<StudyPeak> peaks;
   std::vector<std::string> failures;     // one line per failed point
   int ran = 0, reused = 0;
   double wallSeconds = 0.0;
+  StudyTimeSplit time;
   std::vector<RankLoad> ranks;           // by rank; one entry without MPI
   int stoppedBy = 0;  // the signal that stopped the study before its end (points missing); 0: none
 };

@@ -30,6 +30,7 @@ json comparableReport(json report) {
   report.erase("machine");
   report["summary"].erase("wall_seconds");
   report["summary"].erase("ranks");
+  report["summary"].erase("time");
   return report;
 }
 

@@ -42,6 +42,42 @@ TEST_F(Cli, StudyWritesReportWithContractKeys) {
   EXPECT_EQ(csv.rfind("curve,direction,role,excitation.frequency,rms_displacement", 0), 0u);
 }
 
+// Where the time went: each point's wall time split into settling, warm-up and measured
+// blocks; the study's core-seconds into those and the rest; the progress log ends with it.
+TEST_F(Cli, StudyReportsWhereItsTimeWent) {
+  const std::string study = write("study.json", smallStudy());
+  const Outcome o = granudamp("study " + study + " --out " + (dir_ / "out").string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const json report = readJson(dir_ / "out" / "report.json");
+  double settle = 0.0, warmup = 0.0, measured = 0.0;
+  for (const json& p : report["points"]) {
+    const double parts = p["settle_wall_seconds"].get<double>() +
+                         p["warmup_wall_seconds"].get<double>() +
+                         p["measured_wall_seconds"].get<double>();
+    EXPECT_NEAR(parts, p["wall_seconds"].get<double>(), 1e-9);
+    settle += p["settle_wall_seconds"].get<double>();
+    warmup += p["warmup_wall_seconds"].get<double>();
+    measured += p["measured_wall_seconds"].get<double>();
+  }
+  // Only the chain's first point settles; every point measures.
+  EXPECT_GT(report["points"][0]["settle_wall_seconds"].get<double>(),
+            report["points"][1]["settle_wall_seconds"].get<double>());
+  const json& time = report["summary"]["time"];
+  EXPECT_NEAR(time["settle_seconds"].get<double>(), settle, 1e-9);
+  EXPECT_NEAR(time["warmup_seconds"].get<double>(), warmup, 1e-9);
+  EXPECT_NEAR(time["measured_seconds"].get<double>(), measured, 1e-9);
+  EXPECT_GT(measured, 0.0);
+  const double cores = time["core_seconds"].get<double>();
+  EXPECT_NEAR(cores, report["summary"]["wall_seconds"].get<double>() *
+                         report["summary"]["ranks"][0]["threads"].get<double>(),
+              1e-9 * cores);
+  EXPECT_NEAR(time["other_seconds"].get<double>(), cores - settle - warmup - measured,
+              1e-9 * cores);
+  const std::string log = o.err.substr(o.err.rfind('\n', o.err.size() - 2) + 1);
+  EXPECT_EQ(log.rfind("time: settling ", 0), 0u) << o.err;
+  EXPECT_NE(log.find("core-seconds"), std::string::npos) << log;
+}
+
 TEST_F(Cli, ScenesWithoutParticlesRunOneStart) {
   // Deterministic in either mode: a second start would repeat the first and halve the
   // interval's variance for nothing. A peak study runs its starts inside one job.

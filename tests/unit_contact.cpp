@@ -40,6 +40,27 @@ TEST(ContactCoefficients, HertzStiffnessFollowsEquationsSixAndSeven) {
   EXPECT_NEAR(given.kt / given.kn, same.kt / same.kn, 1e-12);
 }
 
+// contact.stiffness_scale multiplies kn, given or from the materials; the tangential
+// stiffness keeps its ratio and both dashpots follow sqrt(kn) (eq. 8), so the restitution,
+// a function of alpha alone, is kept.
+TEST(ContactCoefficients, StiffnessScaleSoftensEveryTermAndKeepsTheRestitution) {
+  ContactSettings settings;
+  ContactSettings softer = settings;
+  softer.stiffnessScale = 1.0 / 3.0;
+  const double r = 0.003, m = 1e-3;
+  for (const std::optional<double> given : {std::optional<double>{}, std::optional<double>{1e7}}) {
+    const PairCoefficients c = makePairCoefficients(r, m, kSteel, r, m, kSteel, settings, given);
+    const PairCoefficients s = makePairCoefficients(r, m, kSteel, r, m, kSteel, softer, given);
+    EXPECT_NEAR(s.kn / c.kn, 1.0 / 3.0, 1e-15);
+    EXPECT_NEAR(s.kt / c.kt, 1.0 / 3.0, 1e-15);
+    EXPECT_NEAR(s.dampN / c.dampN, std::sqrt(1.0 / 3.0), 1e-15);
+    EXPECT_NEAR(s.dampT / c.dampT, std::sqrt(1.0 / 3.0), 1e-15);
+    // The contact lasts 3^(2/5) as long; the same alpha is the same restitution.
+    EXPECT_NEAR(hertzContactTime(s.kn, s.effMass, 1.0) / hertzContactTime(c.kn, c.effMass, 1.0),
+                std::pow(3.0, 0.4), 1e-12);
+  }
+}
+
 struct Probe {
   PairCoefficients c;
   ContactHistory h;

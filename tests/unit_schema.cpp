@@ -1,6 +1,7 @@
 // The case schema and its documentation stay in step.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -69,6 +70,21 @@ TEST(Schema, AnEmptyCaseResolvesToTheSchemasDefaults) {
   // (a literal: the schema's fallback and the resolved case come from the same constant).
   EXPECT_EQ(loaded.derived.particleCount, 200);
   EXPECT_EQ(loaded.resolved["particles"]["count"], 200);
+}
+
+// Softer contacts last longer, so the auto step grows with them: 3^(2/5) for a third.
+TEST(Schema, StiffnessScaleLengthensTheContactAndTheAutoStep) {
+  nlohmann::json doc = {{"contact", {{"stiffness_particle", 1e7}, {"stiffness_wall", 1.3e7}}}};
+  const LoadedCase full = resolveCase(doc, "full.json");
+  doc["contact"]["stiffness_scale"] = 1.0 / 3.0;
+  const LoadedCase softer = resolveCase(doc, "softer.json");
+  EXPECT_NEAR(softer.derived.stiffnessParticle, 1e7 / 3.0, 1e-6);
+  EXPECT_NEAR(softer.derived.stiffnessWall, 1.3e7 / 3.0, 1e-6);
+  EXPECT_NEAR(softer.derived.contactTime / full.derived.contactTime, std::pow(3.0, 0.4), 1e-12);
+  EXPECT_NEAR(softer.derived.timeStep / full.derived.timeStep, std::pow(3.0, 0.4), 1e-12);
+  EXPECT_EQ(softer.derived.restitution, full.derived.restitution);
+  doc["contact"]["stiffness_scale"] = 1.5;
+  EXPECT_THROW(resolveCase(doc, "stiffer.json"), CaseError);
 }
 
 TEST(Schema, MisspelledCaseKeyGetsTheNearestKey) {

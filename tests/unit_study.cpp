@@ -31,8 +31,9 @@ struct Verdict {
 };
 
 // Samples x(t) block by block, as runSteadyState does, until the precision is reached.
+// `bandAllowed`: as a run not near resonance (the band may stop it).
 Verdict judge(const std::function<double(double)>& x, const SteadyStateSettings& settings,
-              int maxBlocks) {
+              int maxBlocks, bool bandAllowed = true) {
   const long blockSteps = std::lround(settings.blockPeriods / kFrequency / kDt);
   Verdict v;
   std::vector<double>& meanSquares = v.meanSquares;
@@ -47,8 +48,9 @@ Verdict judge(const std::function<double(double)>& x, const SteadyStateSettings&
     v.blocks = b + 1;
     if (v.blocks < nextLook) continue;
     nextLook = nextLookAt(v.blocks);
-    v.estimate = estimateRms(meanSquares, settings.confidence, true);
-    v.converged = precisionReached(v.estimate, settings);
+    const BlocksJudged judged = judgeBlocks(meanSquares, settings, bandAllowed);
+    v.estimate = judged.estimate;
+    v.converged = judged.stop;
   }
   return v;
 }
@@ -103,6 +105,72 @@ TEST(SteadyState, StoppingRuleNeedsEveryCondition) {
   e = good;
   e.relativeHalfWidth = 1.01 * settings.precision;
   EXPECT_FALSE(precisionReached(e, settings)) << "interval too wide";
+}
+
+// The band rule likewise: a band that meets every condition stops, one that misses any does
+// not, and a batch-means estimate is never taken for a band.
+TEST(SteadyState, BandRuleNeedsEveryCondition) {
+  const SteadyStateSettings settings = criterion();
+  RmsEstimate good;
+  good.band = true;
+  good.stationary = true;
+  good.blocksUsed = settings.blocks;
+  good.relativeHalfWidth = settings.precision;
+  EXPECT_TRUE(bandReached(good, settings));
+  RmsEstimate e = good;
+  e.band = false;
+  EXPECT_FALSE(bandReached(e, settings)) << "batch means, not a band";
+  e = good;
+  e.blocksUsed = settings.blocks - 1;
+  EXPECT_FALSE(bandReached(e, settings)) << "fewer blocks kept than asked";
+  e = good;
+  e.stationary = false;
+  e.relativeDrift = 2.0 * settings.precision;
+  EXPECT_FALSE(bandReached(e, settings)) << "drifting";
+  e.relativeDrift = 0.5 * settings.precision;
+  EXPECT_TRUE(bandReached(e, settings)) << "a drift below the precision is no reason";
+  e = good;
+  e.relativeHalfWidth = 1.01 * settings.precision;
+  EXPECT_FALSE(bandReached(e, settings)) << "band too wide";
+}
+
+// The band spans the kept blocks' r.m.s., the warm-up left out, around the same estimate.
+TEST(SteadyState, BandIsTheHullOfTheKeptBlocks) {
+  const std::vector<double> meanSquares = {9.0, 0.25, 1.0, 1.21, 0.81, 1.0};
+  RmsEstimate e;
+  e.rms = 1.0;
+  e.blocksDeleted = 2;
+  e.blocksUsed = 4;
+  const RmsEstimate band = bandEstimate(meanSquares, e);
+  EXPECT_TRUE(band.band);
+  EXPECT_DOUBLE_EQ(band.low, 0.9);
+  EXPECT_DOUBLE_EQ(band.high, 1.1);
+  EXPECT_DOUBLE_EQ(band.relativeHalfWidth, 0.1);
+  EXPECT_EQ(band.rms, 1.0);
+  EXPECT_EQ(band.blocksUsed, 4);
+}
+
+// A beat of 1% dying over 3 s (the free vibration a rigid start leaves, 1.45 Hz from the
+// drive): its blocks swing in step, so batch means find them correlated and MSER no end to
+// the warm-up for many seconds, though every block lies within 1.5% of the steady r.m.s.
+// The band stops it at the first look, and holds the steady r.m.s.
+TEST(SteadyState, DyingBeatStopsOnItsBand) {
+  const auto x = [](double t) {
+    return std::sin(kOmega * t) +
+           0.01 * std::exp(-t / 3.0) * std::sin(2.0 * M_PI * (kFrequency - 1.45) * t);
+  };
+  SteadyStateSettings settings = criterion();
+  settings.precision = 0.07;
+  const Verdict v = judge(x, settings, 300);
+  ASSERT_TRUE(v.converged);
+  EXPECT_TRUE(v.estimate.band);
+  EXPECT_LE(v.blocks, 15);  // within the first looks (10, 11, 13, 15)
+  EXPECT_FALSE(precisionReached(estimateRms(v.meanSquares, settings.confidence, true), settings))
+      << "batch means alone would go on";
+  const double exact = std::sqrt(0.5);
+  EXPECT_LE(v.estimate.low, exact);
+  EXPECT_GE(v.estimate.high, exact);
+  EXPECT_LT(v.estimate.relativeHalfWidth, 0.015);
 }
 
 TEST(SteadyState, SlowDecayIsDeletedAsWarmUp) {
@@ -258,6 +326,29 @@ TEST(SteadyStateRun, RigidStartCutsTheTransient) {
   EXPECT_GE(rest.run.rmsInterval.high, rigid.run.rmsInterval.low);
   EXPECT_LT(rigid.run.balance.relativeError, 1e-3);
   EXPECT_EQ(rigid.run.particlesOutside, 0);
+}
+
+// A base drive that does not start on the rigid steady state (near resonance; here from
+// rest, with a damper heavy enough for the run to settle at once) is first judged once it has
+// run its resonance time, and never on its band; a rigid start is held back by nothing.
+TEST(SteadyStateRun, NearResonanceAStartRunsItsResonanceTime) {
+  Scene scene = rigidScene();
+  scene.primary.damping = 5.0;  // 2M/c = 0.12 s
+  SteadyStateSettings settings = rigidSettings();
+  settings.precision = 0.5;  // any interval will do
+  settings.maxTime = 6.0;
+  settings.rigidStart = false;
+  const SteadyRun free = runSteadyState(scene, settings);
+  ASSERT_TRUE(free.converged);
+  settings.resonanceTime = free.excitedTime + 0.5;
+  const SteadyRun held = runSteadyState(scene, settings);
+  ASSERT_TRUE(held.converged);
+  EXPECT_GE(held.excitedTime, settings.resonanceTime);
+  EXPECT_FALSE(held.run.rmsInterval.band);
+  settings.rigidStart = true;
+  const SteadyRun rigid = runSteadyState(scene, settings);
+  EXPECT_TRUE(rigid.rigidStart);
+  EXPECT_LT(rigid.excitedTime, settings.resonanceTime);
 }
 
 TEST(SteadyStateRun, ContinuingFromASteadyStateNeedsNoSettling) {
@@ -815,7 +906,8 @@ TEST(StudyFile, UnknownKeyFarFromAnyListsTheKnownOnes) {
   study["steady_state"] = {{"convergence_window", 3}};
   EXPECT_EQ(studyProblems(study),
             "study.json: /steady_state/convergence_window: unknown key; steady_state has "
-            "block_periods, blocks, precision, confidence, starts, rigid_start, max_time");
+            "block_periods, blocks, precision, confidence, starts, rigid_start, resonance_time, "
+            "max_time");
 }
 
 TEST(StudyFile, StudyKeysKeepTheirOwnRules) {

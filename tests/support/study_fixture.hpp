@@ -25,8 +25,10 @@ inline nlohmann::json readJson(const fs::path& path) {
 // The points without what depends on the machine's speed.
 inline nlohmann::json comparable(nlohmann::json points) {
   for (nlohmann::json& p : points) {
-    p.erase("wall_seconds");
-    p.erase("particle_steps_per_second");
+    for (const char* timing : {"wall_seconds", "settle_wall_seconds", "warmup_wall_seconds",
+                               "measured_wall_seconds", "particle_steps_per_second"}) {
+      p.erase(timing);
+    }
   }
   return points;
 }
