@@ -22,7 +22,7 @@ struct Curve {
   std::string label;
   std::vector<double> x, y;  // as in report.json (SI); NaN for failed points
   std::vector<double> low, high;  // each y's confidence interval (y itself when absent)
-  json parameters;           // the curve's swept keys, from its first point
+  json parameters = json::object();  // the curve's swept keys, from its first point
   bool bare = false;         // a curve without particles
 };
 
@@ -196,10 +196,17 @@ ClaimCheck claim(int number, const char* figures, const char* statement) {
 }
 
 // A study is judged only when all its points succeeded.
+// A figure's report when every point is done: a study stopped early (a signal) or with a
+// failed point judges nothing.
 const json* study(const ReproductionData& data, const std::string& name) {
   const auto it = data.studies.find(name);
-  if (it == data.studies.end() || failedPoints(curvesOf(it->second)) > 0) return nullptr;
-  return &it->second;
+  if (it == data.studies.end()) return nullptr;
+  const json& report = it->second;
+  const std::vector<Curve> curves = curvesOf(report);
+  const bool complete = report.value("summary", json::object()).value("complete", true) &&
+                        std::none_of(curves.begin(), curves.end(),
+                                     [](const Curve& c) { return c.x.empty(); });
+  return complete && failedPoints(curves) == 0 ? &report : nullptr;
 }
 
 std::string list(const std::vector<std::string>& parts, const char* separator = "; ") {

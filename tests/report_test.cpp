@@ -350,6 +350,20 @@ TEST(Claims, ResponseAndOptimumAgainstMassRatio) {
   EXPECT_EQ(verdict(data, 3), ClaimVerdict::Fail);  // optima 70, 70, 70: not up
 }
 
+// A study stopped before its first point (a SIGTERM'd reproduce) has curves without points:
+// its findings are not run, and judging them throws nothing.
+TEST(Claims, CurvesWithoutPointsAreNotRun) {
+  ReproductionData data;
+  json stopped = {{"points", json::array()}, {"curves", json::array()}};
+  for (const char* label : {"lambda = 0.092", "lambda = 0.115"}) {
+    stopped["curves"].push_back({{"label", label}, {"curve", label}, {"direction", "up"},
+                                 {"x", json::array()}, {"y", json::array()}});
+  }
+  data.studies["fig7"] = stopped;
+  EXPECT_EQ(verdict(data, 2), ClaimVerdict::NotRun);
+  EXPECT_EQ(verdict(data, 3), ClaimVerdict::NotRun);
+}
+
 TEST(Claims, RadiusMovesTheOptimumAndMattersWhenShort) {
   ReproductionData data;
   const auto curve = [](const char* label, double r, std::vector<double> y) {
