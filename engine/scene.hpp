@@ -55,7 +55,7 @@ struct ContactSettings {
   std::optional<double> stiffnessWall;      // N/m^1.5; absent: eq. (7)
   // Multiplies both normal stiffnesses, given or from the materials (the tangential and the
   // damping follow): softer contacts last longer, so an "auto" step grows as scale^(-2/5).
-  // 1: the scene's own contacts; the preview preset's 1/3 is a change of the physics
+  // 1: the scene's own contacts; anything less changes the physics, so no preset uses it
   // (docs/benchmarks.md measures what it costs and changes).
   double stiffnessScale = 1.0;
   TangentialModel tangential = TangentialModel::Mindlin;

@@ -100,7 +100,7 @@ Schema buildSchema() {
                         "kN particle-wall; absent: eq. (7) from the materials", 0.0, true),
       withMax(numberKey("contact.stiffness_scale", scene.contact.stiffnessScale, "-",
                         "multiplies both kN (given or from the materials): softer contacts, a "
-                        "larger auto step (the preview preset's 1/3 changes the physics)",
+                        "larger auto step; it changes the physics, so no preset uses it",
                         0.0, true),
               1.0, false),
       choiceKey("contact.tangential", nameOf(kTangentialModels, scene.contact.tangential),
