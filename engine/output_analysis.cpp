@@ -236,4 +236,19 @@ PooledInterval poolStarts(std::span<const MeanInterval> starts, double confidenc
   return out;
 }
 
+PooledInterval poolRmsStarts(std::span<const MeanInterval> startsRms, double confidence) {
+  std::vector<MeanInterval> meanSquares(startsRms.begin(), startsRms.end());
+  for (MeanInterval& m : meanSquares) {
+    const double square = m.mean * m.mean, high = m.high * m.high;
+    m.low = m.low > 0.0 ? m.low * m.low : 2.0 * square - high;
+    m.mean = square;
+    m.high = high;
+  }
+  PooledInterval pooled = poolStarts(meanSquares, confidence);
+  pooled.mean = std::sqrt(std::max(0.0, pooled.mean));
+  pooled.low = std::sqrt(std::max(0.0, pooled.low));
+  pooled.high = std::sqrt(std::max(0.0, pooled.high));
+  return pooled;
+}
+
 }  // namespace granudamp

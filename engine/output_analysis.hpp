@@ -40,6 +40,9 @@ struct MeanInterval {
   bool stationary = true;
   double drift = 0.0;  // second half's mean less the first's
   double halfWidth() const { return 0.5 * (high - low); }
+  // Fewer than two batches have no spread to estimate: [low, high] is the value itself, which
+  // is no interval, and reports must say there is none rather than print it as exact.
+  bool hasInterval() const { return batches >= 2; }
 };
 
 // Batch means over `series` (warm-up already deleted): batch sizes 1, 2, 4, ... while at
@@ -47,8 +50,8 @@ struct MeanInterval {
 // z_{0.95} / sqrt(k) (one-sided: positive correlation is what narrows an interval falsely)
 // is used; when none passes, the largest is, with independentBatches false. The interval is
 // mean +- t_{k-1} s / sqrt(k) at `confidence`, s^2 inflated by (1 + r) / (1 - r) for the
-// correlation r left between the batches. Fewer than 2 observations: a zero-width
-// interval at the value, not independent.
+// correlation r left between the batches. Fewer than 2 observations: no interval
+// (hasInterval() false; low = high = the value), not independent.
 MeanInterval batchMeansInterval(std::span<const double> series, double confidence,
                                 int minBatches = 10);
 
@@ -70,6 +73,7 @@ struct RmsEstimate {
   bool independentBatches = false, warmupEnded = true, stationary = true;
   double relativeDrift = 0.0;  // of the mean square, halves' difference over the mean
   bool band = false;  // [low, high] is the kept blocks' band (bandEstimate), not batch means
+  bool hasInterval() const { return batches >= 2; }  // as MeanInterval's
 };
 RmsEstimate estimateRms(std::span<const double> blockMeanSquares, double confidence,
                         bool deleteWarmup, int minBatches = 10);
@@ -92,5 +96,12 @@ struct PooledInterval {
   bool disagree = false;
 };
 PooledInterval poolStarts(std::span<const MeanInterval> starts, double confidence);
+
+// Starts' r.m.s. estimates pooled. Each start's interval is the square root of its mean
+// square's, which is symmetric where the root's is not, so the starts are pooled on the
+// mean-square scale (poolStarts) and the root taken after: the value is the root of the
+// mean of the starts' mean squares, the r.m.s. of all their blocks. A low end that the root
+// clipped at 0 is restored from the high end (the mean square's interval is symmetric).
+PooledInterval poolRmsStarts(std::span<const MeanInterval> startsRms, double confidence);
 
 }  // namespace granudamp

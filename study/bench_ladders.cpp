@@ -261,7 +261,7 @@ void summarize(BenchResult& r) {
   for (std::size_t v = 0; v < values; ++v) {
     std::vector<MeanInterval> column;
     for (const BenchSample* s : ok) column.push_back(s->values[v]);
-    const PooledInterval p = poolStarts(column, kConfidence);
+    const PooledInterval p = poolRmsStarts(column, kConfidence);
     r.mean[v] = p.mean;
     r.halfWidth[v] = 0.5 * (p.high - p.low);
     relative.push_back(p.mean > 0.0 ? r.halfWidth[v] / p.mean : 0.0);

@@ -84,7 +84,7 @@ PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts, double confi
     pooled.maxOverlapRatio = std::max(pooled.maxOverlapRatio, o.maxOverlapRatio);
     pooled.particlesOutside = std::max(pooled.particlesOutside, o.particlesOutside);
   }
-  const PooledInterval p = poolStarts(intervals, confidence);
+  const PooledInterval p = poolRmsStarts(intervals, confidence);
   pooled.rmsDisplacement = p.mean;
   pooled.rmsCiLow = p.low;
   pooled.rmsCiHigh = p.high;

@@ -65,9 +65,10 @@ struct PointOutcome {
 
 // A finished steady-state run of a point.
 PointOutcome measuredOutcome(const SteadyRun& run, const LoadedCase& loaded);
-// The starts of one point pooled (output_analysis.hpp's poolStarts): the estimate is the
-// mean of theirs, times and steps add up, the worst of each check is kept, converged only if
-// every start reached its precision. A failed start fails the point. One start: itself.
+// The starts of one point pooled (output_analysis.hpp's poolRmsStarts): the estimate is the
+// root of the mean of their mean squares; times and steps add up, the worst of each check is
+// kept, converged only if every start reached its precision. A failed start fails the point.
+// One start: itself.
 PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts, double confidence);
 // A point that could not be run (an unstable simulation, particles that do not fit).
 PointOutcome failedOutcome(std::string error);

@@ -67,8 +67,10 @@ TEST_F(Cli, QuickBenchWritesBothLaddersAndPlots) {
       EXPECT_GT(rung["particle_steps_per_second"].get<double>(), 0.0);
       if (std::string(ladder) == "scene") {
         const double rms = rung["rms_displacement"].get<double>();
-        EXPECT_NEAR(rms, 0.5 * (samples[0]["rms_displacement"].get<double>() +
-                                samples[1]["rms_displacement"].get<double>()), 1e-15) << rung["label"];
+        // Seeds pooled as r.m.s. values: the root of the mean of their squares.
+        const double a = samples[0]["rms_displacement"].get<double>();
+        const double b = samples[1]["rms_displacement"].get<double>();
+        EXPECT_NEAR(rms, std::sqrt(0.5 * (a * a + b * b)), 1e-15) << rung["label"];
         const double ref = reference["rms_displacement"].get<double>();
         EXPECT_NEAR(rung["error"].get<double>(), std::abs(rms - ref) / ref, 1e-12) << rung["label"];
       } else {

@@ -2,6 +2,7 @@
 // interval's coverage on AR(1) series, MSER on a decay, and the pooling of starts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -121,6 +122,54 @@ TEST(PoolStarts, DisjointStartsAreFlaggedAndSpanned) {
   EXPECT_TRUE(p.disagree);
   EXPECT_NEAR(p.low, 4.44, 1e-12);
   EXPECT_NEAR(p.high, 6.07, 1e-12);
+}
+
+// An r.m.s. interval as estimateRms makes one: the roots of a symmetric mean-square interval.
+MeanInterval rmsOf(double meanSquare, double half, int batches) {
+  MeanInterval m = interval(meanSquare, half, batches);
+  m.mean = std::sqrt(m.mean);
+  m.low = std::sqrt(std::max(0.0, m.low));
+  m.high = std::sqrt(m.high);
+  return m;
+}
+
+TEST(EstimateRms, OneBlockHasNoInterval) {
+  // One period is a value without a spread: no interval, not a zero-width one.
+  const std::vector<double> one = {4.0};
+  EXPECT_FALSE(estimateRms(one, 0.95, false).hasInterval());
+  EXPECT_DOUBLE_EQ(estimateRms(one, 0.95, false).rms, 2.0);
+  const std::vector<double> two = {4.0, 4.4};
+  const RmsEstimate e = estimateRms(two, 0.95, false);
+  EXPECT_TRUE(e.hasInterval());
+  EXPECT_LT(e.low, e.rms);
+  EXPECT_GT(e.high, e.rms);
+}
+
+TEST(PoolRmsStarts, PoolsTheMeanSquaresThenTakesTheRoot) {
+  // r.m.s. 1.0 [0.63, 1.26] and 1.2 [0.92, 1.45]: asymmetric, as roots are. The pooled value
+  // is the root of the mean mean square, sqrt(1.22), not the mean of the roots (1.1).
+  const std::vector<MeanInterval> rms = {rmsOf(1.00, 0.6, 20), rmsOf(1.44, 0.6, 20)};
+  const std::vector<MeanInterval> squares = {interval(1.00, 0.6, 20), interval(1.44, 0.6, 20)};
+  const PooledInterval p = poolRmsStarts(rms, 0.95);
+  const PooledInterval q = poolStarts(squares, 0.95);
+  EXPECT_FALSE(p.disagree);
+  EXPECT_NEAR(p.mean, std::sqrt(1.22), 1e-12);
+  EXPECT_NEAR(p.low, std::sqrt(q.low), 1e-12);
+  EXPECT_NEAR(p.high, std::sqrt(q.high), 1e-12);
+  // Two equal standard errors, 38 Welch degrees of freedom: the mean square's half-width
+  // is t_38 / t_19 * 0.6 / sqrt(2).
+  const double half = studentTQuantile(0.975, 38) / studentTQuantile(0.975, 19) * 0.6 / std::sqrt(2.0);
+  EXPECT_NEAR(p.high * p.high - 1.22, half, 1e-9);
+}
+
+TEST(PoolRmsStarts, ALowEndClippedAtZeroIsRestoredFromTheHighEnd) {
+  // Mean square 0.01 +- 0.02: the root's low end is 0, not sqrt(-0.01). Pooled alone the
+  // start keeps its own interval, which it would not if 0 were squared back.
+  const std::vector<MeanInterval> one = {rmsOf(0.01, 0.02, 12)};
+  const PooledInterval p = poolRmsStarts(one, 0.95);
+  EXPECT_NEAR(p.mean, 0.1, 1e-12);
+  EXPECT_EQ(p.low, 0.0);
+  EXPECT_NEAR(p.high, std::sqrt(0.03), 1e-12);
 }
 
 TEST(EstimateRms, IntervalOfTheRootFollowsFromTheMeanSquare) {

@@ -445,7 +445,8 @@ TEST(PooledOutcome, TwoPreciseStartsThatDisagreeAreMultistable) {
   const PointOutcome agree =
       pooledOutcome({start(5.00e-3, 0.04, true), start(5.10e-3, 0.04, true)}, 0.95);
   EXPECT_FALSE(agree.multistable);
-  EXPECT_NEAR(agree.rmsDisplacement, 5.05e-3, 1e-15);
+  // The root of the mean of the mean squares, not the mean of the roots (5.05e-3).
+  EXPECT_NEAR(agree.rmsDisplacement, std::sqrt(0.5 * (5.00e-3 * 5.00e-3 + 5.10e-3 * 5.10e-3)), 1e-15);
   EXPECT_LT(agree.rmsCiRel, 0.04);
   EXPECT_TRUE(agree.converged);
 }
@@ -751,7 +752,8 @@ TEST(PeakSearch, TiedCoarseMaximaAreBothCandidates) {
 namespace granudamp {
 namespace {
 
-// Seeds' values, each measured to within +-`relative` (95%, 20 batches).
+// Seeds' r.m.s. values as runs report them: the roots of a mean-square interval of
+// +-2 `relative` (95%, 20 batches), so about +-`relative` on the r.m.s.
 BenchResult rung(const std::string& label, const std::vector<std::vector<double>>& seedValues,
                  double seconds, double relative = 0.0) {
   BenchResult r;
@@ -764,8 +766,8 @@ BenchResult rung(const std::string& label, const std::vector<std::vector<double>
     for (const double value : v) {
       MeanInterval& m = s.values.emplace_back();
       m.mean = value;
-      m.low = value * (1.0 - relative);
-      m.high = value * (1.0 + relative);
+      m.low = value * std::sqrt(1.0 - 2.0 * relative);
+      m.high = value * std::sqrt(1.0 + 2.0 * relative);
       m.batches = 20;
     }
     s.seconds = seconds;
@@ -786,11 +788,13 @@ TEST(BenchLadder, ErrorsIntervalsAndParetoFront) {
   l.results.push_back(rung("far", {{1.21}, {1.21}}, 1.0));         // 19.8% off, cheapest
   l.results.push_back(rung("dominated", {{1.11}, {1.11}}, 6.0));   // slower and worse than close
   judgeLadder(l);
-  EXPECT_NEAR(l.results[0].relativeHalfWidth, 0.01 / 1.01, 1e-12);
-  EXPECT_NEAR(l.results[1].error, 0.02 / 1.01, 1e-12);
-  EXPECT_NEAR(l.results[1].uncertainty, 0.01 / 1.01, 1e-12);  // hypot(0, reference's)
+  // The reference: the root of the mean square, its interval the hull [1.00, 1.02].
+  const double reference = std::sqrt(0.5 * (1.0 + 1.02 * 1.02));
+  EXPECT_NEAR(l.results[0].relativeHalfWidth, 0.01 / reference, 1e-12);
+  EXPECT_NEAR(l.results[1].error, (1.03 - reference) / reference, 1e-12);
+  EXPECT_NEAR(l.results[1].uncertainty, 0.01 / reference, 1e-12);  // hypot(0, reference's)
   EXPECT_TRUE(l.results[1].resolved);
-  EXPECT_NEAR(l.results[2].error, 0.20 / 1.01, 1e-12);
+  EXPECT_NEAR(l.results[2].error, (1.21 - reference) / reference, 1e-12);
   EXPECT_TRUE(l.results[0].pareto);
   EXPECT_TRUE(l.results[1].pareto);
   EXPECT_TRUE(l.results[2].pareto);
@@ -810,14 +814,19 @@ TEST(BenchLadder, ErrorIsJudgedAgainstTheCombinedIntervals) {
   l.results.push_back(rung("noisy", {{1.02}, {1.02}}, 1.0, 0.03));
   l.results.push_back(rung("precise", {{1.02}, {1.02}}, 2.0, 0.01));
   judgeLadder(l);
-  // Two seeds of +-1% (dof 19 each) pool to about +-1% / sqrt 2 (Welch: dof 38).
+  // Two seeds whose mean squares are known to +-2 relative (dof 19 each) pool to
+  // +-2 relative t_38 / t_19 / sqrt 2 on the mean square (Welch: dof 38), then the root.
   const double t19 = studentTQuantile(0.975, 19), t38 = studentTQuantile(0.975, 38);
-  const double refHalf = t38 * std::sqrt(2.0) * (0.01 / t19) / 2.0;
-  EXPECT_NEAR(l.results[0].relativeHalfWidth, refHalf, 1e-9);
+  const auto pooledHalf = [&](double value, double relative) {
+    const double square = 2.0 * relative * t38 / t19 / std::sqrt(2.0);
+    return value * 0.5 * (std::sqrt(1.0 + square) - std::sqrt(1.0 - square));
+  };
+  const double refHalf = pooledHalf(1.0, 0.01);
+  EXPECT_NEAR(l.results[0].relativeHalfWidth, refHalf, 1e-12);
   EXPECT_NEAR(l.results[1].error, 0.02, 1e-12);
-  EXPECT_NEAR(l.results[1].uncertainty, std::hypot(3.0 * 1.02 * refHalf, refHalf), 1e-9);
+  EXPECT_NEAR(l.results[1].uncertainty, std::hypot(pooledHalf(1.02, 0.03), refHalf), 1e-12);
   EXPECT_FALSE(l.results[1].resolved);
-  EXPECT_NEAR(l.results[2].uncertainty, std::hypot(1.02 * refHalf, refHalf), 1e-9);
+  EXPECT_NEAR(l.results[2].uncertainty, std::hypot(pooledHalf(1.02, 0.01), refHalf), 1e-12);
   EXPECT_TRUE(l.results[2].resolved);
   EXPECT_EQ(cheapestWithin(l, 0.04), 2);  // noisy: 2% + 2.2% > 4%; precise: 2% + 1% <= 4%
 }
@@ -853,7 +862,9 @@ TEST(BenchLadder, ResponseBoundIsTheLargerOfCurveAndPeak) {
   EXPECT_NEAR(r.curveError, 0.05 / 3.0, 1e-12);
   EXPECT_NEAR(r.peakError, 0.05, 1e-12);
   EXPECT_NEAR(r.error, 0.05, 1e-12);
-  const double peakUncertainty = std::hypot(0.019, 0.02) / 2.0;  // half-widths over ref. peak
+  // Half-widths over the reference's peak; one seed: each rung's own root interval.
+  const double half = 0.5 * (std::sqrt(1.02) - std::sqrt(0.98));
+  const double peakUncertainty = std::hypot(1.9 * half, 2.0 * half) / 2.0;
   EXPECT_NEAR(r.error + r.uncertainty, 0.05 + peakUncertainty, 1e-12);
   EXPECT_TRUE(r.resolved);
   EXPECT_EQ(cheapestWithin(l, 0.06), 0);  // 5% + 1.4% > 6%: only the reference

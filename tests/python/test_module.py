@@ -52,7 +52,9 @@ def test_run_returns_result_json_as_attributes_and_writes_it_with_out(tmp_path):
     written = json.loads((tmp_path / "run" / "result.json").read_text())
     assert result.json == written
     assert result.rms_displacement == written["rms_displacement"] > 0
-    assert result.rms_ci_low <= result.rms_displacement <= result.rms_ci_high
+    # 0.2 s hold too few periods for an interval: None, never a zero-width one that reads as exact.
+    assert result.interval_batches < 2
+    assert result.rms_ci_low is None and result.rms_ci_high is None and result.rms_ci_rel is None
     assert isinstance(result.measurement_window, numpy.ndarray)
     assert result.measurement_window[1] == pytest.approx(0.2)
     # The same bits as the command line's run of the same case (docs/results.md's hash).
