@@ -170,9 +170,10 @@ TEST_F(Cli, BothDirectionsRunTwoChainsEachFromItsOwnNeighbour) {
   ASSERT_EQ(chains["up"].size(), 3u);
   ASSERT_EQ(chains["down"].size(), 3u);
   for (auto& [direction, points] : chains) {
-    std::sort(points.begin(), points.end(), [&](const json& a, const json& b) {
+    const bool up = direction == "up";  // a lambda may not capture a structured binding
+    std::sort(points.begin(), points.end(), [up](const json& a, const json& b) {
       const double fa = a["excitation.frequency"], fb = b["excitation.frequency"];
-      return direction == "up" ? fa < fb : fa > fb;
+      return up ? fa < fb : fa > fb;
     });
     EXPECT_TRUE(points[0]["continued_from"].is_null()) << direction;
     for (std::size_t k = 1; k < points.size(); ++k) {
