@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <optional>
+#include <variant>
 
 namespace granudamp {
 
@@ -57,53 +58,19 @@ Schema buildStudySchema() {
               "each point starts from the state of the point before it"},
       withChoiceRule(choiceKey("continuation.direction", "up", {"up", "down", "both"},
                                "direction of the sweep along x (both: two curves)")),
-      literalInteger("steady_state.block_periods",
-                     "excitation periods per block, the unit of the analysed series (default: "
-                     "the preset's)",
-                     1, 1000, "must be an integer from 1 to 1000"),
-      literalInteger("steady_state.blocks",
-                     "blocks kept after the warm-up before a point may stop (default: the "
-                     "preset's)",
-                     10, 100000, "must be an integer from 10 to 100000"),
-      withRule(withMax(optionalNumberKey("steady_state.precision", "-",
-                                         "relative half-width of the r.m.s.'s interval a "
-                                         "point stops at (default: the preset's)",
-                                         0.0, true),
-                       0.5, false),
-               "must be a number above 0 and at most 0.5"),
-      withRule(withMax(optionalNumberKey("steady_state.confidence", "-",
-                                         "confidence level of every interval (default 0.95)",
-                                         0.5, true),
-                       1.0, true),
-               "must be a number above 0.5 and below 1"),
-      literalInteger("steady_state.starts",
-                     "independent starts pooled at each point (default: the preset's)", 1, 64,
-                     "must be an integer from 1 to 64"),
-      KeySpec{"steady_state.rigid_start", KeyType::Boolean, true, "",
-              "start far from resonance on the rigid system's steady state (primary plus "
-              "bed mass) instead of at rest"},
-      withRule(optionalNumberKey("steady_state.resonance_time", "s",
-                                 "excited time a start runs at least where it cannot start on "
-                                 "the rigid system's steady state (near resonance; default: "
-                                 "the preset's)",
-                                 0.0, false),
-               "must be a number >= 0 (s)"),
-      withRule(optionalNumberKey("steady_state.max_time", "s",
-                                 "excited time after which a point stops with the interval "
-                                 "it reached (default: the preset's)",
-                                 0.0, true),
-               "must be a positive number (s)"),
   };
+  std::string steadyStateNames;
+  for (const SteadyStateKey& k : steadyStateKeys()) {
+    keys.push_back(k.spec);
+    steadyStateNames += (steadyStateNames.empty() ? "" : ", ") + std::string(k.name);
+  }
   std::vector<SchemaSection> sections = {
       {"",
        "a study has schema_version, kind, title, base, set, fidelity, x, frequency, curves, "
        "grid, continuation, steady_state",
        "must be an object"},
       {"continuation", "continuation has enabled and direction", "must be {enabled, direction}"},
-      {"steady_state",
-       "steady_state has block_periods, blocks, precision, confidence, starts, rigid_start, "
-       "resonance_time, max_time",
-       "must be an object"},
+      {"steady_state", "steady_state has " + steadyStateNames, "must be an object"},
   };
   return Schema(std::move(keys), std::move(sections), "");
 }
@@ -208,6 +175,72 @@ std::vector<nlohmann::json> readRange(const nlohmann::json& range, const std::st
 }
 
 }  // namespace
+
+// The criterion's keys, in the order the docs list them.
+const std::vector<SteadyStateKey>& steadyStateKeys() {
+  static const std::vector<SteadyStateKey> keys = {
+      {"block_periods", &SteadyStateSettings::blockPeriods,
+        literalInteger("steady_state.block_periods",
+                       "excitation periods per block, the unit of the analysed series (default: "
+                       "the preset's)",
+                       1, 1000, "must be an integer from 1 to 1000")},
+      {"blocks", &SteadyStateSettings::blocks,
+        literalInteger("steady_state.blocks",
+                       "blocks kept after the warm-up before a point may stop (default: the "
+                       "preset's)",
+                       10, 100000, "must be an integer from 10 to 100000")},
+      {"precision", &SteadyStateSettings::precision,
+        withRule(withMax(optionalNumberKey("steady_state.precision", "-",
+                                           "relative half-width of the r.m.s.'s interval a "
+                                           "point stops at (default: the preset's)",
+                                           0.0, true),
+                         0.5, false),
+                 "must be a number above 0 and at most 0.5")},
+      {"confidence", &SteadyStateSettings::confidence,
+        withRule(withMax(optionalNumberKey("steady_state.confidence", "-",
+                                           "confidence level of every interval (default 0.95)",
+                                           0.5, true),
+                         1.0, true),
+                 "must be a number above 0.5 and below 1")},
+      {"starts", &SteadyStateSettings::starts,
+        literalInteger("steady_state.starts",
+                       "independent starts pooled at each point (default: the preset's)", 1, 64,
+                       "must be an integer from 1 to 64")},
+      {"rigid_start", &SteadyStateSettings::rigidStart,
+        KeySpec{"steady_state.rigid_start", KeyType::Boolean, true, "",
+                "start far from resonance on the rigid system's steady state (primary plus "
+                "bed mass) instead of at rest"}},
+      {"resonance_time", &SteadyStateSettings::resonanceTime,
+        withRule(optionalNumberKey("steady_state.resonance_time", "s",
+                                   "excited time a start runs at least where it cannot start on "
+                                   "the rigid system's steady state (near resonance; default: "
+                                   "the preset's)",
+                                   0.0, false),
+                 "must be a number >= 0 (s)")},
+      {"max_time", &SteadyStateSettings::maxTime,
+        withRule(optionalNumberKey("steady_state.max_time", "s",
+                                   "excited time after which a point stops with the interval "
+                                   "it reached (default: the preset's)",
+                                   0.0, true),
+                 "must be a positive number (s)")},
+  };
+  return keys;
+}
+
+nlohmann::json steadyStateValue(const SteadyStateSettings& s, const SteadyStateKey& key) {
+  return std::visit([&](auto member) { return nlohmann::json(s.*member); }, key.field);
+}
+
+void setSteadyStateValue(SteadyStateSettings& s, const SteadyStateKey& key,
+                         const nlohmann::json& value) {
+  std::visit([&](auto member) { value.get_to(s.*member); }, key.field);
+}
+
+nlohmann::json steadyStateJson(const SteadyStateSettings& s) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const SteadyStateKey& k : steadyStateKeys()) out[k.name] = steadyStateValue(s, k);
+  return out;
+}
 
 const Schema& curveSchema() {
   static const Schema schema(

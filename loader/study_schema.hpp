@@ -4,6 +4,7 @@
 // docs/studies.md.
 #include <nlohmann/json.hpp>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "schema.hpp"
@@ -13,6 +14,24 @@
 namespace granudamp {
 
 const Schema& studySchema();
+
+// One key under steady_state: its name there, the setting it fills, its schema entry. The list
+// is the one description of the criterion's keys: the schema, the study reader and writer and
+// a point's cache key all walk it.
+struct SteadyStateKey {
+  const char* name;
+  std::variant<int SteadyStateSettings::*, double SteadyStateSettings::*,
+               bool SteadyStateSettings::*>
+      field;
+  KeySpec spec;
+};
+const std::vector<SteadyStateKey>& steadyStateKeys();
+nlohmann::json steadyStateValue(const SteadyStateSettings& s, const SteadyStateKey& key);
+// Stores a value the schema has checked.
+void setSteadyStateValue(SteadyStateSettings& s, const SteadyStateKey& key,
+                         const nlohmann::json& value);
+// Every key's value by name: the resolved study's steady_state, a point's cache key.
+nlohmann::json steadyStateJson(const SteadyStateSettings& s);
 
 // A fidelity preset fixes the case's time keys and the steady-state criterion; the study
 // file and --set override any of them. Values and their reasons: docs/studies.md.

@@ -364,14 +364,9 @@ void readSteadyState(const json& document, StudyPlan& plan, Validator& v) {
       continue;
     }
     if (!v.checkMember("steady_state", key, value)) continue;
-    if (key == "block_periods") ss.blockPeriods = value.get<int>();
-    if (key == "blocks") ss.blocks = value.get<int>();
-    if (key == "precision") ss.precision = value;
-    if (key == "confidence") ss.confidence = value;
-    if (key == "starts") ss.starts = value.get<int>();
-    if (key == "rigid_start") ss.rigidStart = value.get<bool>();
-    if (key == "max_time") ss.maxTime = value;
-    if (key == "resonance_time") ss.resonanceTime = value;
+    for (const SteadyStateKey& k : steadyStateKeys()) {
+      if (key == k.name) setSteadyStateValue(ss, k, value);
+    }
   }
 }
 
@@ -411,7 +406,6 @@ void fillResolved(StudyPlan& plan, const std::string& baseName) {
   for (const StudyCurve& c : plan.curves) {
     curvesJson.push_back({{"label", c.label}, {"set", c.settings}});
   }
-  const SteadyStateSettings& ss = plan.steadyState;
   json& r = plan.resolved;
   r["schema_version"] = 1;
   r["kind"] = peak ? "peak_over_frequency" : "frequency_response";
@@ -424,10 +418,7 @@ void fillResolved(StudyPlan& plan, const std::string& baseName) {
   r["continuation"] = {
       {"enabled", plan.continuation},
       {"direction", plan.directions.size() == 2 ? "both" : directionName(plan.directions[0])}};
-  r["steady_state"] = {{"block_periods", ss.blockPeriods}, {"blocks", ss.blocks},
-                       {"precision", ss.precision},         {"confidence", ss.confidence},
-                       {"starts", ss.starts},               {"rigid_start", ss.rigidStart},
-                       {"resonance_time", ss.resonanceTime}, {"max_time", ss.maxTime}};
+  r["steady_state"] = steadyStateJson(plan.steadyState);
   if (peak) {
     r["frequency"] = {{"values", plan.frequency.coarse}, {"tolerance", plan.frequency.tolerance}};
   }

@@ -24,6 +24,7 @@
 #include "stop_signals.hpp"
 #include "study_jobs.hpp"
 #include "study_ranks.hpp"
+#include "study_schema.hpp"
 
 namespace granudamp {
 
@@ -52,9 +53,7 @@ SteadyStateSettings perStartSettings(const SteadyStateSettings& study, int start
 std::string pointKey(const json& resolvedCase, const SteadyStateSettings& s,
                      const std::string& startKey) {
   return contentKey({{"case", resolvedCase},
-                     {"steady_state",
-                      {s.blockPeriods, s.blocks, s.precision, s.confidence, s.maxTime,
-                       s.rigidStart, s.resonanceTime}},
+                     {"steady_state", steadyStateJson(s)},
                      {"start", startKey}});
 }
 

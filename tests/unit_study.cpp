@@ -960,5 +960,25 @@ TEST(StudyFile, IntervalKeysAreCheckedAndTheOldCriterionIsNamed) {
             "half-width, e.g. 0.03) instead");
 }
 
+// Each steady_state key lands in its own setting and is written back under its own name:
+// the one table (study_schema.hpp) wires all of them, so a crossed pair would show here.
+TEST(StudyFile, EverySteadyStateKeyIsReadIntoItsSettingAndWrittenBack) {
+  nlohmann::json study = smallStudy();
+  study["steady_state"] = {{"block_periods", 3}, {"blocks", 17},         {"precision", 0.04},
+                           {"confidence", 0.9},  {"starts", 5},          {"rigid_start", false},
+                           {"resonance_time", 7.5}, {"max_time", 12.5}};
+  const StudyPlan plan = resolveStudy(study, "study.json", ".", {});
+  const SteadyStateSettings& s = plan.steadyState;
+  EXPECT_EQ(s.blockPeriods, 3);
+  EXPECT_EQ(s.blocks, 17);
+  EXPECT_EQ(s.precision, 0.04);
+  EXPECT_EQ(s.confidence, 0.9);
+  EXPECT_EQ(s.starts, 5);
+  EXPECT_FALSE(s.rigidStart);
+  EXPECT_EQ(s.resonanceTime, 7.5);
+  EXPECT_EQ(s.maxTime, 12.5);
+  EXPECT_EQ(plan.resolved["steady_state"], study["steady_state"]);
+}
+
 }  // namespace
 }  // namespace granudamp
