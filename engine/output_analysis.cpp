@@ -65,9 +65,11 @@ double average(std::span<const double> x) {
 
 }  // namespace
 
-double normalQuantile(double p) {
-  return invert([](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }, p, -40.0, 40.0);
-}
+double normalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+
+double normalPdf(double z) { return std::exp(-0.5 * z * z) / std::sqrt(2.0 * M_PI); }
+
+double normalQuantile(double p) { return invert(normalCdf, p, -40.0, 40.0); }
 
 double studentTQuantile(double p, int dof) {
   return invert([dof](double t) { return studentTCdf(t, dof); }, p, -1e7, 1e7);

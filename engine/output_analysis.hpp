@@ -11,9 +11,11 @@ namespace granudamp {
 // The confidence level of every interval a run reports unless a study asks for another.
 inline constexpr double kConfidence = 0.95;
 
-// Quantiles: the standard normal's, and Student's t with `dof` degrees of freedom (its
-// distribution function by the incomplete beta's continued fraction, inverted by bisection;
-// within 1e-4 of tables).
+// The standard normal's distribution, density and quantile, and Student's t quantile with
+// `dof` degrees of freedom (its distribution function by the incomplete beta's continued
+// fraction, inverted by bisection; within 1e-4 of tables). The project's only copies.
+double normalCdf(double z);
+double normalPdf(double z);
 double normalQuantile(double p);
 double studentTQuantile(double p, int dof);
 

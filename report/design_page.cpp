@@ -9,6 +9,7 @@
 #include "file_io.hpp"
 #include "html.hpp"
 #include "number_format.hpp"
+#include "output_analysis.hpp"
 #include "case_loader.hpp"
 #include "plot.hpp"
 #include "study_plots.hpp"
@@ -105,7 +106,9 @@ PlotSpec objectivePlot(const DesignPlan& plan, const DesignOutcome& outcome, con
   const json& along = report["surrogate"][axis.key];
   PlotSeries mean, low, high;
   mean.label = "surrogate, the others at the best design";
-  low.label = "surrogate's 95% band";
+  // The surrogate is Gaussian: its band is the normal one at the intervals' confidence.
+  const double z = normalQuantile(0.5 + 0.5 * kConfidence);
+  low.label = "surrogate's " + formatValue(100.0 * kConfidence) + "% band";
   high.label = "";
   mean.lineOnly = low.lineOnly = high.lineOnly = true;
   low.dashed = high.dashed = true;
@@ -114,8 +117,8 @@ PlotSpec objectivePlot(const DesignPlan& plan, const DesignOutcome& outcome, con
     const double m = along["mean"][k].get<double>(), sd = along["sd"][k].get<double>();
     for (PlotSeries* s : {&mean, &low, &high}) s->x.push_back(x);
     mean.y.push_back(1e3 * m);
-    low.y.push_back(1e3 * (m - 1.96 * sd));
-    high.y.push_back(1e3 * (m + 1.96 * sd));
+    low.y.push_back(1e3 * (m - z * sd));
+    high.y.push_back(1e3 * (m + z * sd));
   }
   spec.series = {evaluations, mean, low, high};
   fitRanges(spec);

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "output_analysis.hpp"
+
 namespace granudamp {
 
 namespace {
@@ -49,9 +51,6 @@ std::vector<double> design(const std::vector<DesignAxis>& axes, long k, std::siz
   }
   return x;
 }
-
-double normalPdf(double z) { return std::exp(-0.5 * z * z) / std::sqrt(2.0 * M_PI); }
-double normalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
 }  // namespace
 
