@@ -1,11 +1,11 @@
 # Writes code_version.hpp: the project version and a digest of the sources that compute a
-# study point (the engine, the case loader, the study plan and runner), so that cached points are
-# reused only by code that would compute them the same way, while changes to plots, pages
-# or documentation keep the cache. Runs at every build; the header is rewritten only when
+# study point (the engine, the case loader, the study plan, runner and jobs, the points'
+# keys, store and outcome), so that cached points are reused only by code that would
+# compute them the same way, while changes to plots, pages or documentation keep the cache. Runs at every build; the header is rewritten only when
 # the version changed.
 file(GLOB sources ${SOURCE_DIR}/engine/*.?pp ${SOURCE_DIR}/loader/*.?pp
      ${SOURCE_DIR}/study/study_plan*.?pp ${SOURCE_DIR}/study/study_runner.?pp
-     ${SOURCE_DIR}/study/point_outcome.?pp)
+     ${SOURCE_DIR}/study/study_jobs.?pp ${SOURCE_DIR}/study/point_*.?pp)
 list(SORT sources)
 set(all "")
 foreach(source IN LISTS sources)

@@ -11,12 +11,16 @@ add_library(granudamp_study STATIC
   design_search.cpp
   launch_environment.cpp
   peak_search.cpp
+  point_keys.cpp
   point_outcome.cpp
+  point_store.cpp
   checkpoint_file.cpp
   progress.cpp
   stop_signals.cpp
   record_cache.cpp
   study_start.cpp
+  study_jobs.cpp
+  study_outcome.cpp
   study_plan.cpp
   study_runner.cpp
   ${study_ranks_source}

@@ -4,18 +4,13 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <numeric>
 #include <optional>
-#include <sstream>
-#include <unistd.h>
 
 #include "case_loader.hpp"
 #include "checkpoint_file.hpp"
-#include "code_version.hpp"
 #include "parallel_for.hpp"
 #include "peak_search.hpp"
 #include "progress.hpp"
@@ -24,42 +19,11 @@
 #include "stop_signals.hpp"
 #include "study_jobs.hpp"
 #include "study_ranks.hpp"
-#include "study_schema.hpp"
 
 namespace granudamp {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
-
-std::string contentKey(const json& identity) {
-  const std::string text = json{{"identity", identity}, {"code", GRANUDAMP_CODE_VERSION}}.dump();
-  const std::uint64_t hash = fnv1a(text.data(), text.size());
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
-  return hex;
-}
-
-int independentStarts(const StudyPlan& plan, const LoadedCase& point) {
-  return point.derived.particleCount > 0 ? plan.steadyState.starts : 1;
-}
-
-SteadyStateSettings perStartSettings(const SteadyStateSettings& study, int starts) {
-  SteadyStateSettings one = study;
-  one.precision = std::min(0.5, study.precision * std::sqrt(static_cast<double>(starts)));
-  one.starts = 1;
-  return one;
-}
-
-std::string pointKey(const json& resolvedCase, const SteadyStateSettings& s,
-                     const std::string& startKey) {
-  return contentKey({{"case", resolvedCase},
-                     {"steady_state", steadyStateJson(s)},
-                     {"start", startKey}});
-}
-
-std::string studyFingerprint(const StudyPlan& plan) {
-  return contentKey({{"study", plan.resolved}, {"base", plan.baseCase}});
-}
 
 // Where a point starts: fresh (empty key) or from a finished point's end state, read only
 // when a point that continues from it actually runs.
@@ -67,43 +31,6 @@ struct StudyExecution::ChainLink {
   std::string key;
   std::optional<ContinuationState> state;
 };
-
-DirectoryStore::DirectoryStore(const std::string& outDir, Progress& progress)
-    : points_(fs::path(outDir) / "points"), progress_(progress) {}
-
-std::optional<PointOutcome> DirectoryStore::finished(const std::string& key) {
-  if (!points_.hasState(key)) return std::nullopt;
-  if (std::optional<json> cached = points_.record(key)) {
-    try {
-      return cached->get<PointOutcome>();
-    } catch (const json::exception&) {
-    }
-  }
-  return std::nullopt;  // an unreadable or foreign point file is run again (and rewritten)
-}
-
-std::vector<unsigned char> DirectoryStore::endState(const std::string& key) {
-  std::vector<unsigned char> bytes = points_.state(key);
-  try {
-    (void)ContinuationState::fromBytes(bytes);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(points_.statePath(key).string() + ": " + e.what() +
-                             "; delete it and its .json to run that point again");
-  }
-  return bytes;
-}
-
-void DirectoryStore::done(const std::string& key, const PointOutcome& outcome,
-                          const std::vector<unsigned char>* endState,
-                          const std::string& description, bool reused) {
-  if (!reused && !outcome.failed()) {
-    // The state first: a point file promises that its state is there.
-    if (endState) points_.writeState(key, *endState);
-    points_.writeRecord(key, outcome);
-  }
-  ++(reused ? reused_ : ran_);
-  progress_.pointDone(description, reused);
-}
 
 StudyExecution::StudyExecution(const StudyPlan& plan, PointStore& store, long stopAfterRuns,
                                int startThreads)
@@ -314,158 +241,6 @@ std::string StudyExecution::describe(const StudyPointRecord& r) const {
           (o.converged ? "precise after " : "NOT precise after ") +
           formatValue(o.excitedTime, 3) + " s (" + formatValue(o.wallSeconds, 3) + " s wall)";
   return text;
-}
-
-namespace {
-// A curve's first point, resolved: what its particle count and starts are judged by.
-LoadedCase firstPoint(const StudyPlan& plan, int curve) {
-  return resolveCase(
-      pointCase(plan, plan.curves[curve], plan.xValues.front(),
-                plan.kind == StudyKind::PeakOverFrequency ? plan.frequency.coarse.front()
-                                                          : plan.xValues.front()),
-      plan.source);
-}
-}  // namespace
-
-std::vector<Job> planJobs(const StudyPlan& plan) {
-  std::vector<Job> jobs;
-  for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
-    const LoadedCase first = firstPoint(plan, c);
-    const double particles = 10.0 + first.derived.particleCount;
-    const int starts = independentStarts(plan, first);
-    for (const SweepDirection d : plan.directions) {
-      std::vector<double> xs = plan.xValues;
-      if (d == SweepDirection::Down) std::reverse(xs.begin(), xs.end());
-      if (plan.kind == StudyKind::PeakOverFrequency) {
-        const double cost =
-            particles * static_cast<double>(plan.frequency.coarse.size()) * starts;
-        for (const double x : xs) jobs.push_back(Job{c, d, {x}, cost});
-        continue;
-      }
-      // The starts of a sweep are chains of their own, run side by side.
-      for (int j = 0; j < starts; ++j) {
-        if (plan.continuation) {
-          jobs.push_back(Job{c, d, xs, particles * static_cast<double>(xs.size()), j});
-        } else {
-          for (const double f : xs) jobs.push_back(Job{c, d, {f}, particles, j});
-        }
-      }
-    }
-  }
-  return jobs;
-}
-
-int expectedRuns(const StudyPlan& plan) {
-  const int perCurve =
-      plan.kind == StudyKind::FrequencyResponse
-          ? static_cast<int>(plan.xValues.size())
-          : static_cast<int>(plan.xValues.size()) *
-                (static_cast<int>(plan.frequency.coarse.size()) +
-                 refinementEvaluations(
-                     (plan.frequency.coarse.back() - plan.frequency.coarse.front()) * 2.0 /
-                         static_cast<double>(plan.frequency.coarse.size() - 1),
-                     plan.frequency.tolerance));
-  int runs = 0;  // a point of S starts is S runs
-  for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
-    runs += perCurve * static_cast<int>(plan.directions.size()) *
-            independentStarts(plan, firstPoint(plan, c));
-  }
-  return runs;
-}
-
-std::vector<int> jobOrder(const std::vector<Job>& jobs) {
-  std::vector<int> order(jobs.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return jobs[a].cost > jobs[b].cost; });
-  return order;
-}
-
-StudyOutcome assembleOutcome(const StudyPlan& plan, std::vector<JobResult> results,
-                             const DirectoryStore& store, std::vector<RankLoad> ranks,
-                             std::chrono::steady_clock::time_point begin) {
-  StudyOutcome outcome;
-  // The starts of each point, in start order, by where the point's first start was seen.
-  std::vector<std::vector<StudyPointRecord>> starts;
-  for (JobResult& job : results) {
-    RankLoad& load = ranks.at(job.rank);
-    ++load.jobs;
-    load.points += static_cast<int>(job.points.size());
-    load.busySeconds += job.busySeconds;
-    for (StudyPointRecord& r : job.points) {
-      if (!r.reused && !r.outcome.failed()) {
-        outcome.time.settle += r.outcome.settleWallSeconds;
-        outcome.time.warmup += r.outcome.warmupWallSeconds;
-        outcome.time.measured += r.outcome.measuredWallSeconds;
-      }
-      const auto same = std::find_if(starts.begin(), starts.end(), [&](const auto& point) {
-        const StudyPointRecord& p = point.front();
-        return p.curve == r.curve && p.direction == r.direction && p.x == r.x &&
-               p.frequency == r.frequency;
-      });
-      (same == starts.end() ? starts.emplace_back() : *same).push_back(std::move(r));
-    }
-    for (const StudyPeak& p : job.peaks) outcome.peaks.push_back(p);
-  }
-  for (std::vector<StudyPointRecord>& point : starts) {
-    std::sort(point.begin(), point.end(),
-              [](const auto& a, const auto& b) { return a.start < b.start; });
-    std::vector<PointOutcome> outcomes;
-    bool reused = true;
-    for (const StudyPointRecord& r : point) {
-      outcomes.push_back(r.outcome);
-      reused = reused && r.reused;
-    }
-    StudyPointRecord& r = outcome.points.emplace_back(std::move(point.front()));
-    r.start = 0;
-    r.reused = reused;
-    r.outcome = pooledOutcome(outcomes, plan.steadyState.confidence);
-    if (r.outcome.failed()) {
-      outcome.failures.push_back("curve '" + plan.curves[r.curve].label + "', " + plan.xKey +
-                                 " = " + formatValue(r.x) + ", f = " +
-                                 formatValue(r.frequency) + " Hz: " + *r.outcome.error);
-    }
-  }
-  outcome.ran = store.ran();
-  outcome.reused = store.reused();
-  outcome.ranks = std::move(ranks);
-  outcome.wallSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-  for (const RankLoad& r : outcome.ranks) outcome.time.cores += r.threads * outcome.wallSeconds;
-  return outcome;
-}
-
-std::string hostName() {
-  char host[256] = {};
-  gethostname(host, sizeof host - 1);
-  return host;
-}
-
-std::vector<const StudyPointRecord*> sortedPoints(const StudyOutcome& outcome, int curve,
-                                                  SweepDirection direction) {
-  std::vector<const StudyPointRecord*> points;
-  for (const StudyPointRecord& r : outcome.points) {
-    if (r.curve == curve && r.direction == direction) points.push_back(&r);
-  }
-  std::sort(points.begin(), points.end(),
-            [](const auto* a, const auto* b) { return a->x < b->x; });
-  return points;
-}
-
-int widenedPeaks(const StudyOutcome& outcome) {
-  return static_cast<int>(std::count_if(outcome.peaks.begin(), outcome.peaks.end(),
-                                        [](const StudyPeak& p) { return p.widened; }));
-}
-
-std::vector<StudyPeak> sortedPeaks(const StudyOutcome& outcome, int curve,
-                                   SweepDirection direction) {
-  std::vector<StudyPeak> peaks;
-  for (const StudyPeak& p : outcome.peaks) {
-    if (p.curve == curve && p.direction == direction) peaks.push_back(p);
-  }
-  std::sort(peaks.begin(), peaks.end(),
-            [](const StudyPeak& a, const StudyPeak& b) { return a.x < b.x; });
-  return peaks;
 }
 
 StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options) {
