@@ -84,6 +84,23 @@ MUTANTS = [
     ("wall work: the walls' force of the step before left out of the trapezoid", "engine/primary_state.cpp",
      "ledger.wallWork += 0.5 * (s.wallForceX + wallForceX)",
      "ledger.wallWork += 0.5 * (wallForceX + wallForceX)"),
+    # The stopping rule's and the estimators' thresholds, each loosened (issue 31).
+    ("MSER: the warm-up over wherever the minimum lies (cap n/2 dropped)", "engine/output_analysis.cpp",
+     "best < n / 2};", "best <= n};"),
+    ("lag-1 test of the batch means at twice its bound", "engine/output_analysis.cpp",
+     "r1 <= normalQuantile(0.95) / std::sqrt", "r1 <= 2.0 * normalQuantile(0.95) / std::sqrt"),
+    ("drift bound two half-widths -> four", "engine/output_analysis.cpp",
+     "std::abs(out.drift) <= 2.0 * out.halfWidth();", "std::abs(out.drift) <= 4.0 * out.halfWidth();"),
+    ("a drift below twice the precision taken as settled", "engine/steady_state.cpp",
+     "std::abs(estimate.relativeDrift) <= settings.precision;",
+     "std::abs(estimate.relativeDrift) <= 2.0 * settings.precision;"),
+    ("batch means stop at 1.5 times the precision", "engine/steady_state.cpp",
+     "estimate.relativeHalfWidth <= settings.precision;",
+     "estimate.relativeHalfWidth <= 1.5 * settings.precision;"),
+    ("the band stops at 1.5 times the precision", "engine/steady_state.cpp",
+     "band.relativeHalfWidth <= settings.precision;", "band.relativeHalfWidth <= 1.5 * settings.precision;"),
+    ("batch means' variance not inflated for the correlation left", "engine/output_analysis.cpp",
+     "(1.0 + residual) / (1.0 - residual)", "1.0"),
 ]
 
 # The fast programs first: most bugs fail them, and the slower CLI tests only run on the rest.
