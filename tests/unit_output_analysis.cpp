@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "output_analysis.hpp"
@@ -72,6 +73,55 @@ TEST(BatchMeans, GrowsBatchesUntilTheyAreIndependent) {
   // Too short to tell: no batch size passes, and the estimate says so.
   const MeanInterval shortOne = batchMeansInterval(std::span(x).first(30), 0.95);
   EXPECT_FALSE(shortOne.independentBatches);
+}
+
+// Lag-1 autocorrelation of a series, the textbook estimate (an independent copy of the one
+// batchMeansInterval uses).
+double lagOne(std::span<const double> x) {
+  double mean = 0.0;
+  for (const double v : x) mean += v / static_cast<double>(x.size());
+  double lagged = 0.0, spread = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    spread += (x[i] - mean) * (x[i] - mean);
+    if (i > 0) lagged += (x[i] - mean) * (x[i - 1] - mean);
+  }
+  return lagged / spread;
+}
+
+TEST(BatchMeans, BlocksCorrelatedBeyondTheLagOneBoundAreBatched) {
+  // 400 blocks whose lag-1 correlation lies between the bound z_0.95 / sqrt(400) = 0.082
+  // and twice it: single blocks are not independent, so batches of two or more are used.
+  std::mt19937_64 random(11);
+  std::normal_distribution<double> noise;
+  std::vector<double> x(400);
+  double v = 0.0;
+  for (double& xi : x) xi = 1.0 + (v = 0.12 * v + noise(random));
+  const double bound = normalQuantile(0.95) / std::sqrt(400.0);
+  const double r1 = lagOne(x);
+  ASSERT_GT(r1, bound);
+  ASSERT_LT(r1, 2.0 * bound);
+  EXPECT_GE(batchMeansInterval(x, 0.95).batchSize, 2);
+}
+
+// Independent blocks (alternating +-1 about 10, lag-1 correlation near -1, so single blocks
+// are batches) with a step of `step` at the middle: the halves' means differ by the step.
+MeanInterval steppedSeries(double step) {
+  std::vector<double> x(400);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = 10.0 + (i % 2 == 0 ? 1.0 : -1.0) + (i >= x.size() / 2 ? step : 0.0);
+  }
+  return batchMeansInterval(x, 0.95);
+}
+
+TEST(BatchMeans, ADriftBeyondTwoHalfWidthsIsNotStationary) {
+  // A step of three half-widths is drift; one of one and a half is not.
+  const MeanInterval three = steppedSeries(0.298);
+  ASSERT_EQ(three.batchSize, 1);
+  EXPECT_NEAR(three.drift / three.halfWidth(), 3.0, 0.1);
+  EXPECT_FALSE(three.stationary);
+  const MeanInterval oneAndHalf = steppedSeries(0.148);
+  EXPECT_NEAR(oneAndHalf.drift / oneAndHalf.halfWidth(), 1.5, 0.1);
+  EXPECT_TRUE(oneAndHalf.stationary);
 }
 
 TEST(Mser, DeletesADecayAndNothingOfASteadySeries) {

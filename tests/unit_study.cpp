@@ -98,7 +98,7 @@ TEST(SteadyState, StoppingRuleNeedsEveryCondition) {
   EXPECT_FALSE(precisionReached(e, settings)) << "correlated batches";
   e = good;
   e.stationary = false;
-  e.relativeDrift = 2.0 * settings.precision;
+  e.relativeDrift = 1.01 * settings.precision;
   EXPECT_FALSE(precisionReached(e, settings)) << "drifting";
   e.relativeDrift = 0.5 * settings.precision;
   EXPECT_TRUE(precisionReached(e, settings)) << "a drift below the precision is no reason";
@@ -125,7 +125,7 @@ TEST(SteadyState, BandRuleNeedsEveryCondition) {
   EXPECT_FALSE(bandReached(e, settings)) << "fewer blocks kept than asked";
   e = good;
   e.stationary = false;
-  e.relativeDrift = 2.0 * settings.precision;
+  e.relativeDrift = 1.01 * settings.precision;
   EXPECT_FALSE(bandReached(e, settings)) << "drifting";
   e.relativeDrift = 0.5 * settings.precision;
   EXPECT_TRUE(bandReached(e, settings)) << "a drift below the precision is no reason";
