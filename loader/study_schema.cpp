@@ -227,10 +227,6 @@ const std::vector<SteadyStateKey>& steadyStateKeys() {
   return keys;
 }
 
-nlohmann::json steadyStateValue(const SteadyStateSettings& s, const SteadyStateKey& key) {
-  return std::visit([&](auto member) { return nlohmann::json(s.*member); }, key.field);
-}
-
 void setSteadyStateValue(SteadyStateSettings& s, const SteadyStateKey& key,
                          const nlohmann::json& value) {
   std::visit([&](auto member) { value.get_to(s.*member); }, key.field);
@@ -238,7 +234,9 @@ void setSteadyStateValue(SteadyStateSettings& s, const SteadyStateKey& key,
 
 nlohmann::json steadyStateJson(const SteadyStateSettings& s) {
   nlohmann::json out = nlohmann::json::object();
-  for (const SteadyStateKey& k : steadyStateKeys()) out[k.name] = steadyStateValue(s, k);
+  for (const SteadyStateKey& k : steadyStateKeys()) {
+    out[k.name] = std::visit([&](auto member) { return nlohmann::json(s.*member); }, k.field);
+  }
   return out;
 }
 

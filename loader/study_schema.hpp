@@ -26,7 +26,6 @@ struct SteadyStateKey {
   KeySpec spec;
 };
 const std::vector<SteadyStateKey>& steadyStateKeys();
-nlohmann::json steadyStateValue(const SteadyStateSettings& s, const SteadyStateKey& key);
 // Stores a value the schema has checked.
 void setSteadyStateValue(SteadyStateSettings& s, const SteadyStateKey& key,
                          const nlohmann::json& value);
