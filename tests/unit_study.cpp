@@ -74,6 +74,27 @@ TEST(SteadyState, PureSineStopsAtTheFewestBlocks) {
   EXPECT_LT(v.estimate.relativeHalfWidth, 1e-6);
 }
 
+using StoppingRule = bool (*)(const RmsEstimate&, const SteadyStateSettings&);
+
+// The conditions both rules share, each missed in turn from an estimate that meets them all:
+// enough kept blocks, no drift beyond the precision, an interval (or band) narrow enough.
+void expectSharedConditions(StoppingRule rule, const RmsEstimate& good,
+                            const SteadyStateSettings& settings) {
+  EXPECT_TRUE(rule(good, settings));
+  RmsEstimate e = good;
+  e.blocksUsed = settings.blocks - 1;
+  EXPECT_FALSE(rule(e, settings)) << "fewer blocks kept than asked";
+  e = good;
+  e.stationary = false;
+  e.relativeDrift = 1.01 * settings.precision;
+  EXPECT_FALSE(rule(e, settings)) << "drifting";
+  e.relativeDrift = 0.5 * settings.precision;
+  EXPECT_TRUE(rule(e, settings)) << "a drift below the precision is no reason";
+  e = good;
+  e.relativeHalfWidth = 1.01 * settings.precision;
+  EXPECT_FALSE(rule(e, settings)) << "interval too wide";
+}
+
 // Every condition of the stopping rule is needed: an estimate that meets all of them stops,
 // and one that misses any single one (fewer kept blocks than asked after the warm-up's
 // deletion, a warm-up not over, correlated batches, a drift beyond the precision, an interval
@@ -86,25 +107,13 @@ TEST(SteadyState, StoppingRuleNeedsEveryCondition) {
   good.stationary = true;
   good.blocksUsed = settings.blocks;
   good.relativeHalfWidth = settings.precision;
-  EXPECT_TRUE(precisionReached(good, settings));
+  expectSharedConditions(precisionReached, good, settings);
   RmsEstimate e = good;
-  e.blocksUsed = settings.blocks - 1;
-  EXPECT_FALSE(precisionReached(e, settings)) << "fewer blocks kept than asked";
-  e = good;
   e.warmupEnded = false;
   EXPECT_FALSE(precisionReached(e, settings)) << "warm-up not over";
   e = good;
   e.independentBatches = false;
   EXPECT_FALSE(precisionReached(e, settings)) << "correlated batches";
-  e = good;
-  e.stationary = false;
-  e.relativeDrift = 1.01 * settings.precision;
-  EXPECT_FALSE(precisionReached(e, settings)) << "drifting";
-  e.relativeDrift = 0.5 * settings.precision;
-  EXPECT_TRUE(precisionReached(e, settings)) << "a drift below the precision is no reason";
-  e = good;
-  e.relativeHalfWidth = 1.01 * settings.precision;
-  EXPECT_FALSE(precisionReached(e, settings)) << "interval too wide";
 }
 
 // The band rule likewise: a band that meets every condition stops, one that misses any does
@@ -116,22 +125,10 @@ TEST(SteadyState, BandRuleNeedsEveryCondition) {
   good.stationary = true;
   good.blocksUsed = settings.blocks;
   good.relativeHalfWidth = settings.precision;
-  EXPECT_TRUE(bandReached(good, settings));
+  expectSharedConditions(bandReached, good, settings);
   RmsEstimate e = good;
   e.band = false;
   EXPECT_FALSE(bandReached(e, settings)) << "batch means, not a band";
-  e = good;
-  e.blocksUsed = settings.blocks - 1;
-  EXPECT_FALSE(bandReached(e, settings)) << "fewer blocks kept than asked";
-  e = good;
-  e.stationary = false;
-  e.relativeDrift = 1.01 * settings.precision;
-  EXPECT_FALSE(bandReached(e, settings)) << "drifting";
-  e.relativeDrift = 0.5 * settings.precision;
-  EXPECT_TRUE(bandReached(e, settings)) << "a drift below the precision is no reason";
-  e = good;
-  e.relativeHalfWidth = 1.01 * settings.precision;
-  EXPECT_FALSE(bandReached(e, settings)) << "band too wide";
 }
 
 // The band spans the kept blocks' r.m.s., the warm-up left out, around the same estimate.
