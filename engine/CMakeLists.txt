@@ -6,6 +6,7 @@ add_library(granudamp_engine STATIC
   contact_law.cpp
   continuation_state.cpp
   diagnostics.cpp
+  interval.cpp
   neighbor_list.cpp
   output_analysis.cpp
   placement.cpp

@@ -6,10 +6,9 @@
 #include <span>
 #include <vector>
 
-namespace granudamp {
+#include "interval.hpp"
 
-// The confidence level of every interval a run reports unless a study asks for another.
-inline constexpr double kConfidence = 0.95;
+namespace granudamp {
 
 // The standard normal's distribution, density and quantile, and Student's t quantile with
 // `dof` degrees of freedom (its distribution function by the incomplete beta's continued

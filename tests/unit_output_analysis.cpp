@@ -237,5 +237,24 @@ TEST(EstimateRms, IntervalOfTheRootFollowsFromTheMeanSquare) {
   EXPECT_LT(e.relativeHalfWidth, 0.002);
 }
 
+TEST(Interval, ALabelNamesItsOwnConfidence) {
+  EXPECT_EQ(confidenceLabel(0.95), "95%");
+  EXPECT_EQ(confidenceLabel(0.99), "99%");
+  EXPECT_EQ(confidenceLabel(0.995), "99.5%");
+}
+
+TEST(Interval, AValueAloneHasNoIntervalAndAZeroValueNoRelativeWidth) {
+  const Interval alone = pointValue(3.0);
+  EXPECT_FALSE(alone.exists());
+  EXPECT_EQ(alone.low, 3.0);
+  EXPECT_EQ(alone.high, 3.0);
+  const Interval spread{2.0, 1.5, 2.5, 0.9, 7.0};
+  EXPECT_TRUE(spread.exists());
+  EXPECT_DOUBLE_EQ(spread.relativeHalfWidth(), 0.25);
+  EXPECT_DOUBLE_EQ((Interval{0.0, -1.0, 1.0, 0.95, 3.0}).relativeHalfWidth(), 0.0);
+  EXPECT_TRUE(spread.disjointFrom(Interval{3.0, 2.6, 3.4, 0.95, 3.0}));
+  EXPECT_FALSE(spread.disjointFrom(Interval{3.0, 2.5, 3.4, 0.95, 3.0}));
+}
+
 }  // namespace
 }  // namespace granudamp
