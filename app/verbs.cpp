@@ -134,15 +134,16 @@ int executeStudy(const StudyPlan& plan, const std::string& stem, const StudyOpti
   std::cerr << timeSplitLine(outcome.time) << "\n";  // the progress log's last line
   const fs::path dir(outDir);
   // The report is written even when plotting fails: the points are what took the time.
+  const std::vector<CurveSeries> curves = curveSeries(plan, outcome);
   StudyPlots plots;
   std::string plotProblem;
   try {
-    plots = renderStudyPlots(plan, outcome, outDir, stem);
+    plots = renderStudyPlots(plan, curves, outDir, stem);
   } catch (const PlotError& e) {
     plotProblem = e.what();
   }
   writeFileAtomically((dir / "report.json").string(),
-                      studyReportJson(plan, outcome, plots).dump(1) + "\n");
+                      studyReportJson(plan, outcome, curves, plots).dump(1) + "\n");
   writeFileAtomically((dir / "points.csv").string(), studyPointsCsv(plan, outcome));
   int converged = 0, multistable = 0;
   for (const StudyPointRecord& r : outcome.points) {
@@ -359,8 +360,8 @@ int designCommand(const Ranks& ranks, const std::string& designPath, const std::
     const DesignEvaluation& e = so_far.evaluations.back();
     std::fprintf(stderr, "design %zu: %s: peak %s m [%s, %s] at %.3f Hz (%d points, %d runs cached)\n",
                  so_far.evaluations.size(), e.settings.dump().c_str(),
-                 formatValue(e.peak.rms, 4).c_str(), formatValue(e.peak.rmsCiLow, 4).c_str(),
-                 formatValue(e.peak.rmsCiHigh, 4).c_str(), e.peak.frequency, e.points, e.reused);
+                 formatValue(e.peak.rms.value, 4).c_str(), formatValue(e.peak.rms.low, 4).c_str(),
+                 formatValue(e.peak.rms.high, 4).c_str(), e.peak.frequency, e.points, e.reused);
     });
   } catch (const RunStopped& e) {
     std::cerr << "granudamp: stopped by signal " << StopSignals::signal() << " (" << e.what()

@@ -3,7 +3,7 @@
 # keys, store and outcome), so that cached points are reused only by code that would
 # compute them the same way, while changes to plots, pages or documentation keep the cache. Runs at every build; the header is rewritten only when
 # the version changed.
-file(GLOB sources ${SOURCE_DIR}/engine/*.?pp ${SOURCE_DIR}/loader/*.?pp
+file(GLOB sources ${SOURCE_DIR}/engine/*.?pp ${SOURCE_DIR}/engine/statistics/*.?pp ${SOURCE_DIR}/loader/*.?pp
      ${SOURCE_DIR}/study/study_plan*.?pp ${SOURCE_DIR}/study/study_runner.?pp
      ${SOURCE_DIR}/study/study_jobs.?pp ${SOURCE_DIR}/study/point_*.?pp)
 list(SORT sources)

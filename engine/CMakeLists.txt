@@ -6,17 +6,21 @@ add_library(granudamp_engine STATIC
   contact_law.cpp
   continuation_state.cpp
   diagnostics.cpp
-  interval.cpp
   neighbor_list.cpp
-  output_analysis.cpp
   placement.cpp
   primary_state.cpp
   run_driver.cpp
   simulation.cpp
   steady_state.cpp
   world.cpp
+  # The statistics module: the interval type, the distributions, the estimators of a series
+  # and every combination of intervals, in a folder of its own.
+  statistics/distributions.cpp
+  statistics/interval.cpp
+  statistics/output_analysis.cpp
 )
-target_include_directories(granudamp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(granudamp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                                  ${CMAKE_CURRENT_SOURCE_DIR}/statistics)
 target_link_libraries(granudamp_engine PUBLIC Eigen3::Eigen)
 # Threads over one large bed (World's team); without OpenMP a world runs on one thread.
 if(OpenMP_CXX_FOUND)

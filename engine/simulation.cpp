@@ -100,13 +100,10 @@ RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder,
     // The user chose the window: nothing is deleted. Blocks differ by a step at most, so the
     // window's r.m.s. and the blocks' may differ in the last digits; the interval holds both.
     r.rmsInterval = estimateRms(meanSquares, kConfidence, false);
-    r.rmsInterval.low = std::min(r.rmsInterval.low, r.rmsDisplacement);
-    r.rmsInterval.high = std::max(r.rmsInterval.high, r.rmsDisplacement);
-    r.rmsInterval.rms = r.rmsDisplacement;
-    r.rmsInterval.relativeHalfWidth =
-        samples > 0 && r.rmsDisplacement > 0.0
-            ? 0.5 * (r.rmsInterval.high - r.rmsInterval.low) / r.rmsDisplacement
-            : 0.0;
+    Interval& rms = r.rmsInterval.rms;
+    rms.low = std::min(rms.low, r.rmsDisplacement);
+    rms.high = std::max(rms.high, r.rmsDisplacement);
+    rms.value = r.rmsDisplacement;
     r.maxDisplacement = window.maxAbs;
     const double windowLength = r.window.end - r.window.start;
     r.powerInput = windowLength > 0.0

@@ -28,12 +28,12 @@ bool settled(const RmsEstimate& estimate, const SteadyStateSettings& settings) {
 bool precisionReached(const RmsEstimate& estimate, const SteadyStateSettings& settings) {
   return estimate.warmupEnded && estimate.independentBatches && settled(estimate, settings) &&
          estimate.blocksUsed >= settings.blocks &&
-         estimate.relativeHalfWidth <= settings.precision;
+         estimate.rms.relativeHalfWidth() <= settings.precision;
 }
 
 bool bandReached(const RmsEstimate& band, const SteadyStateSettings& settings) {
   return band.band && settled(band, settings) && band.blocksUsed >= settings.blocks &&
-         band.relativeHalfWidth <= settings.precision;
+         band.rms.relativeHalfWidth() <= settings.precision;
 }
 
 BlocksJudged judgeBlocks(std::span<const double> blockMeanSquares,
@@ -113,7 +113,7 @@ void measureKeptBlocks(std::span<const DisplacementBlock> blocks, const RmsEstim
   r.window.start = static_cast<double>(r.window.firstStep) * dt;
   r.window.end = static_cast<double>(r.window.lastStep) * dt;
   r.window.periods = static_cast<int>(measured.size()) * settings.blockPeriods;
-  r.rmsDisplacement = estimate.rms;
+  r.rmsDisplacement = estimate.rms.value;
   r.rmsInterval = estimate;
   r.powerInput = (wallWork - measured.front().wallWorkBefore) / (r.window.end - r.window.start);
 }

@@ -3,6 +3,7 @@
 add_library(granudamp_report STATIC
   bench_report.cpp
   claims.cpp
+  curve_series.cpp
   design_page.cpp
   design_report.cpp
   plot.cpp

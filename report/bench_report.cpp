@@ -25,13 +25,13 @@ json ladderJson(const BenchLadder& ladder) {
       if (!s.failure.empty()) {
         j["error"] = s.failure;
       } else if (ladder.x.empty()) {
-        j["rms_displacement"] = s.values.front().mean;
+        j["rms_displacement"] = s.values.front().value;
         j["rms_ci_low"] = s.values.front().low;
         j["rms_ci_high"] = s.values.front().high;
       } else {
         json y = json::array(), low = json::array(), high = json::array();
-        for (const MeanInterval& v : s.values) {
-          y.push_back(v.mean);
+        for (const Interval& v : s.values) {
+          y.push_back(v.value);
           low.push_back(v.low);
           high.push_back(v.high);
         }

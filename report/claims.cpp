@@ -515,8 +515,8 @@ FloorCount floorCount(std::span<const TrajectoryFrame> frames, double frequency)
   if (!means.empty()) f.mean = mean(means);
   if (f.periods < 2) return f;  // no interval from one period: open both ways
   // The periods' means as batches, grown as a point's are when neighbours correlate.
-  const MeanInterval m = batchMeansInterval(means, kConfidence, 2);
-  f.mean = m.mean;
+  const Interval m = batchMeansInterval(means, kConfidence, 2).mean;
+  f.mean = m.value;
   f.low = m.low;
   f.high = m.high;
   return f;

@@ -77,9 +77,9 @@ PlotSeries responseSeries(const std::string& label, const DesignEvaluation& e) {
   s.label = label;
   for (const StudyPointRecord* r : points) {
     s.x.push_back(r->frequency);
-    s.y.push_back(1e3 * r->outcome.rmsDisplacement);
-    s.yLow.push_back(1e3 * r->outcome.rmsCiLow);
-    s.yHigh.push_back(1e3 * r->outcome.rmsCiHigh);
+    s.y.push_back(1e3 * r->outcome.rms.value);
+    s.yLow.push_back(1e3 * r->outcome.rms.low);
+    s.yHigh.push_back(1e3 * r->outcome.rms.high);
     s.converged.push_back(r->outcome.converged);
   }
   return s;
@@ -99,9 +99,9 @@ PlotSpec objectivePlot(const DesignPlan& plan, const DesignOutcome& outcome, con
   evaluations.pointsOnly = true;
   for (const DesignEvaluation& e : outcome.evaluations) {
     evaluations.x.push_back(e.x[a]);
-    evaluations.y.push_back(1e3 * e.peak.rms);
-    evaluations.yLow.push_back(1e3 * e.peak.rmsCiLow);
-    evaluations.yHigh.push_back(1e3 * e.peak.rmsCiHigh);
+    evaluations.y.push_back(1e3 * e.peak.rms.value);
+    evaluations.yLow.push_back(1e3 * e.peak.rms.low);
+    evaluations.yHigh.push_back(1e3 * e.peak.rms.high);
   }
   const json& along = report["surrogate"][axis.key];
   PlotSeries mean, low, high;
@@ -214,7 +214,7 @@ std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome
     const DesignEvaluation& e = outcome.evaluations[k];
     html << "<tr><td>" << k + 1 << (k == outcome.best.index ? " (best)" : "") << "</td>";
     for (const DesignAxis& a : plan.axes) html << "<td>" << escaped(settingText(e.settings[a.key])) << "</td>";
-    html << "<td>" << mm(e.peak.rms) << " " << interval(e.peak.rmsCiLow, e.peak.rmsCiHigh)
+    html << "<td>" << mm(e.peak.rms.value) << " " << interval(e.peak.rms.low, e.peak.rms.high)
          << "</td><td>" << formatValue(e.peak.frequency, 4) << "</td><td>" << e.points
          << "</td></tr>\n";
   }

@@ -16,9 +16,9 @@ constexpr double kNearBest = 0.03;
 
 json evaluationJson(const DesignEvaluation& e) {
   json j = e.settings;
-  j["objective"] = e.peak.rms;
-  j["objective_ci_low"] = e.peak.rmsCiLow;
-  j["objective_ci_high"] = e.peak.rmsCiHigh;
+  j["objective"] = e.peak.rms.value;
+  j["objective_ci_low"] = e.peak.rms.low;
+  j["objective_ci_high"] = e.peak.rms.high;
   j["peak_frequency"] = e.peak.frequency;
   j["peak_frequency_low"] = e.peak.frequencyLow;
   j["peak_frequency_high"] = e.peak.frequencyHigh;
@@ -143,7 +143,7 @@ json designReportJson(const DesignPlan& plan, const DesignOutcome& outcome) {
   if (plan.objective == DesignObjective::Peak && baseMode &&
       base.contains("/excitation/amplitude"_json_pointer)) {
     const double zeta = equivalentDampingRatio(
-        best.peak.rms, base["/excitation/amplitude"_json_pointer].get<double>());
+        best.peak.rms.value, base["/excitation/amplitude"_json_pointer].get<double>());
     b["equivalent_damping_ratio"] = std::isnan(zeta) ? json() : json(zeta);
   }
   j["best"] = b;

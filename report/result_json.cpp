@@ -40,8 +40,8 @@ json wallsTouched(unsigned bits) {
 }
 
 // One number of the r.m.s. interval, or null where the window has too few periods for one.
-json intervalEnd(const RmsEstimate& e, double value) {
-  return e.hasInterval() ? json(value) : json(nullptr);
+json intervalEnd(const Interval& e, double value) {
+  return e.exists() ? json(value) : json(nullptr);
 }
 
 }  // namespace
@@ -62,9 +62,9 @@ json runResultToJson(const RunResult& r, const LoadedCase& loaded) {
       {"measurement_periods", r.window.periods},
       // The window's periods are the blocks of the interval; the user chose the window, so
       // no warm-up is deleted from it, and a run is one start.
-      {"rms_ci_low", intervalEnd(r.rmsInterval, r.rmsInterval.low)},
-      {"rms_ci_high", intervalEnd(r.rmsInterval, r.rmsInterval.high)},
-      {"rms_ci_rel", intervalEnd(r.rmsInterval, r.rmsInterval.relativeHalfWidth)},
+      {"rms_ci_low", intervalEnd(r.rmsInterval.rms, r.rmsInterval.rms.low)},
+      {"rms_ci_high", intervalEnd(r.rmsInterval.rms, r.rmsInterval.rms.high)},
+      {"rms_ci_rel", intervalEnd(r.rmsInterval.rms, r.rmsInterval.rms.relativeHalfWidth())},
       {"interval_batches", r.rmsInterval.batches},
       {"independent_batches", r.rmsInterval.independentBatches},
       {"warmup_time", 0.0},

@@ -1,8 +1,10 @@
 #include "study_plots.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <utility>
 
 #include "case_loader.hpp"
 #include "case_schema.hpp"
@@ -53,8 +55,30 @@ std::optional<PlotSeries> bareCurve(const StudyPlan& plan, const StudyCurve& cur
                     curve.label + ", closed form");
 }
 
+// A curve's r.m.s. (mm) against x, and for a peak study its peak frequency (Hz; the bars
+// the search's last bracket, where the maximum lies).
+std::pair<PlotSeries, PlotSeries> seriesOf(const CurveSeries& curve, double xScale) {
+  PlotSeries s, f;
+  s.label = f.label = curve.label;
+  for (const CurvePoint& p : curve.points) {
+    s.x.push_back(p.x * xScale);
+    s.y.push_back(p.measured ? 1e3 * p.rms.value : kNaN);
+    s.yLow.push_back(p.measured ? 1e3 * p.rms.low : kNaN);
+    s.yHigh.push_back(p.measured ? 1e3 * p.rms.high : kNaN);
+    s.converged.push_back(p.converged);
+    if (!curve.peaks) continue;
+    f.x.push_back(p.x * xScale);
+    f.y.push_back(p.measured ? p.frequency : kNaN);
+    f.yLow.push_back(p.measured ? p.frequencyLow : kNaN);
+    f.yHigh.push_back(p.measured ? p.frequencyHigh : kNaN);
+    f.converged.push_back(p.converged);
+  }
+  s.bare = curve.bare && !curve.peaks;
+  return {s, f};
+}
+
 // The response plot and, for a peak study, the peak-frequency plot.
-std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const StudyOutcome& outcome) {
+std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const std::vector<CurveSeries>& curves) {
   const Axis xAxis = axisFor(plan.xKey);
   const std::string title = plan.title.empty() ? plan.source : plan.title;
   const bool peak = plan.kind == StudyKind::PeakOverFrequency;
@@ -65,46 +89,18 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const StudyOutcome& 
   PlotSpec frequency = response;
   frequency.yLabel = "peak frequency [Hz]";
   std::vector<PlotSeries> bare;
-  for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
-    for (const SweepDirection d : plan.directions) {
-      PlotSeries s, f;
-      s.label = f.label = curveLabel(plan, c, d);
-      if (!peak) {
-        const std::vector<const StudyPointRecord*> points = sortedPoints(outcome, c, d);
-        for (const StudyPointRecord* r : points) {
-          s.x.push_back(r->x * xAxis.scale);
-          const PointOutcome& o = r->outcome;
-          s.y.push_back(o.failed() ? kNaN : 1e3 * o.rmsDisplacement);
-          s.yLow.push_back(o.failed() ? kNaN : 1e3 * o.rmsCiLow);
-          s.yHigh.push_back(o.failed() ? kNaN : 1e3 * o.rmsCiHigh);
-          s.converged.push_back(o.converged);
-        }
-        s.bare = !points.empty() && !points.front()->outcome.failed() &&
-                 points.front()->outcome.particleCount == 0;
-        if (s.bare && d == plan.directions.front()) {
-          if (auto line = bareCurve(plan, plan.curves[c], plan.xValues.front(),
-                                       plan.xValues.back())) {
-            bare.push_back(std::move(*line));
-          }
-        }
-      } else {
-        for (const StudyPeak& p : sortedPeaks(outcome, c, d)) {
-          s.x.push_back(p.x * xAxis.scale);
-          s.y.push_back(p.found ? 1e3 * p.rms : kNaN);
-          s.yLow.push_back(p.found ? 1e3 * p.rmsCiLow : kNaN);
-          s.yHigh.push_back(p.found ? 1e3 * p.rmsCiHigh : kNaN);
-          s.converged.push_back(p.found && p.converged);
-          f.x.push_back(p.x * xAxis.scale);
-          f.y.push_back(p.found ? p.frequency : kNaN);
-          // The search's last bracket: where the maximum lies.
-          f.yLow.push_back(p.found ? p.frequencyLow : kNaN);
-          f.yHigh.push_back(p.found ? p.frequencyHigh : kNaN);
-          f.converged.push_back(p.found && p.converged);
-        }
-      }
-      response.series.push_back(s);
-      frequency.series.push_back(f);
+  for (const CurveSeries& curve : curves) {
+    auto [s, f] = seriesOf(curve, xAxis.scale);
+    // The closed form once a bare curve, drawn after every simulated one.
+    if (s.bare && curve.direction == plan.directions.front()) {
+      const auto c = std::find_if(plan.curves.begin(), plan.curves.end(),
+                                  [&](const StudyCurve& k) { return k.label == curve.curve; });
+      std::optional<PlotSeries> line;
+      if (c != plan.curves.end()) line = bareCurve(plan, *c, plan.xValues.front(), plan.xValues.back());
+      if (line) bare.push_back(std::move(*line));
     }
+    response.series.push_back(std::move(s));
+    frequency.series.push_back(std::move(f));
   }
   for (PlotSeries& s : bare) response.series.push_back(std::move(s));
   fitRanges(response);
@@ -145,9 +141,9 @@ PlotSeries bareSeries(const PrimarySystem& primary, double amplitude, double fMi
   return s;
 }
 
-StudyPlots renderStudyPlots(const StudyPlan& plan, const StudyOutcome& outcome,
+StudyPlots renderStudyPlots(const StudyPlan& plan, const std::vector<CurveSeries>& curves,
                             const std::string& dir, const std::string& stem) {
-  const std::vector<PlotSpec> specs = studyPlotSpecs(plan, outcome);
+  const std::vector<PlotSpec> specs = studyPlotSpecs(plan, curves);
   StudyPlots plots;
   renderPlot(specs[0], dir, stem);
   plots.curves = stem + ".png";

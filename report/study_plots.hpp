@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "curve_series.hpp"
 #include "plot.hpp"
 #include "scene.hpp"
 #include "study_plan.hpp"
@@ -23,7 +24,7 @@ PlotSeries bareSeries(const PrimarySystem& primary, double amplitude, double fMi
                       const std::string& label);
 
 // Draws them into DIR as STEM.png (and STEM_peak_frequency.png) with their scripts.
-StudyPlots renderStudyPlots(const StudyPlan& plan, const StudyOutcome& outcome,
+StudyPlots renderStudyPlots(const StudyPlan& plan, const std::vector<CurveSeries>& curves,
                             const std::string& dir, const std::string& stem);
 
 }  // namespace granudamp

@@ -37,7 +37,8 @@ json pointJson(const StudyPlan& plan, const StudyPointRecord& r) {
   for (const auto& [key, value] : plan.curves[r.curve].settings.items()) p[key] = value;
   p[plan.xKey] = r.x;
   p["excitation.frequency"] = r.frequency;
-  const json outcome = r.outcome;
+  json outcome = r.outcome;
+  for (const char* omitted : kReportOmits) outcome.erase(omitted);
   for (const auto& [key, value] : outcome.items()) p[key] = value;
   if (!r.outcome.failed()) {
     const LoadedCase loaded =
@@ -48,73 +49,23 @@ json pointJson(const StudyPlan& plan, const StudyPointRecord& r) {
     facts.energyBalanceError = o.energyBalanceError;
     facts.particlesOutside = o.particlesOutside;
     facts.reachedPrecision = o.converged;
-    facts.relativeHalfWidth = o.rmsCiRel;
+    facts.relativeHalfWidth = o.rms.relativeHalfWidth();
     facts.precision = plan.steadyState.precision;
     p["warnings"] = warningsJson(runWarnings(loaded, facts));
   }
   return p;
 }
 
-json curvesJson(const StudyPlan& plan, const StudyOutcome& outcome, const StudyPlots& plots) {
+// report.json's curves: each with the x key and the PNGs that draw it.
+json curvesJson(const StudyPlan& plan, const std::vector<CurveSeries>& series,
+                const StudyPlots& plots) {
   json curves = json::array();
-  for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
-    for (const SweepDirection d : plan.directions) {
-      json x = json::array(), y = json::array(), converged = json::array();
-      json low = json::array(), high = json::array(), multistable = json::array();
-      json curve = {{"label", curveLabel(plan, c, d)},
-                    {"curve", plan.curves[c].label},
-                    {"direction", directionName(d)},
-                    {"x_key", plan.xKey},
-                    {"y_key", "rms_displacement"},
-                    {"png", plots.curves}};
-      if (plan.kind == StudyKind::FrequencyResponse) {
-        const std::vector<const StudyPointRecord*> points = sortedPoints(outcome, c, d);
-        for (const StudyPointRecord* r : points) {
-          x.push_back(r->x);
-          const PointOutcome& o = r->outcome;
-          y.push_back(o.failed() ? json(nullptr) : json(o.rmsDisplacement));
-          low.push_back(o.failed() ? json(nullptr) : json(o.rmsCiLow));
-          high.push_back(o.failed() ? json(nullptr) : json(o.rmsCiHigh));
-          converged.push_back(o.converged);
-          multistable.push_back(o.multistable);
-        }
-      } else {
-        json frequency = json::array(), bracketed = json::array(), candidates = json::array();
-        json widened = json::array();
-        json frequencyLow = json::array(), frequencyHigh = json::array();
-        const auto found = [](const StudyPeak& p, double v) {
-          return p.found ? json(v) : json(nullptr);
-        };
-        for (const StudyPeak& p : sortedPeaks(outcome, c, d)) {
-          x.push_back(p.x);
-          y.push_back(found(p, p.rms));
-          low.push_back(found(p, p.rmsCiLow));
-          high.push_back(found(p, p.rmsCiHigh));
-          frequency.push_back(found(p, p.frequency));
-          frequencyLow.push_back(found(p, p.frequencyLow));
-          frequencyHigh.push_back(found(p, p.frequencyHigh));
-          converged.push_back(p.found && p.converged);
-          multistable.push_back(p.found && p.multistable);
-          bracketed.push_back(p.found && p.bracketed);
-          candidates.push_back(p.found ? json(p.candidates) : json(nullptr));
-          widened.push_back(p.found && p.widened);
-        }
-        curve["peak_frequency"] = frequency;
-        curve["peak_frequency_low"] = frequencyLow;
-        curve["peak_frequency_high"] = frequencyHigh;
-        curve["peak_frequency_png"] = plots.peakFrequency;
-        curve["peak_bracketed"] = bracketed;
-        curve["peak_candidates"] = candidates;
-        curve["peak_widened"] = widened;
-      }
-      curve["x"] = x;
-      curve["y"] = y;
-      curve["y_ci_low"] = low;
-      curve["y_ci_high"] = high;
-      curve["converged"] = converged;
-      curve["multistable"] = multistable;
-      curves.push_back(curve);
-    }
+  for (const CurveSeries& s : series) {
+    json curve = curveJson(s);
+    curve["x_key"] = plan.xKey;
+    curve["png"] = plots.curves;
+    if (s.peaks) curve["peak_frequency_png"] = plots.peakFrequency;
+    curves.push_back(std::move(curve));
   }
   return curves;
 }
@@ -148,7 +99,7 @@ json machineJson() {
 }
 
 json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
-                     const StudyPlots& plots) {
+                     const std::vector<CurveSeries>& series, const StudyPlots& plots) {
   json points = json::array();
   int converged = 0, multistable = 0;
   std::vector<double> relative;  // of the measured points' intervals
@@ -156,7 +107,7 @@ json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
     points.push_back(pointJson(plan, r));
     if (r.outcome.converged) ++converged;
     if (r.outcome.multistable) ++multistable;
-    if (!r.outcome.failed()) relative.push_back(r.outcome.rmsCiRel);
+    if (!r.outcome.failed()) relative.push_back(r.outcome.rms.relativeHalfWidth());
   }
   std::sort(relative.begin(), relative.end());
   const json medianRelative =
@@ -208,7 +159,7 @@ json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
           {"core_seconds", outcome.time.cores}}},
         {"ranks", ranks}}},
       {"points", points},
-      {"curves", curvesJson(plan, outcome, plots)},
+      {"curves", curvesJson(plan, series, plots)},
   };
 }
 

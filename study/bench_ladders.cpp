@@ -145,7 +145,7 @@ const std::vector<const char*> kQuickResponse = {"x.values=[11.25]", "steady_sta
 // One scene run as the cache keeps it (DIR/scene/KEY.json).
 struct SceneRecord {
   double rmsDisplacement = 0.0, wallSeconds = 0.0, particleSteps = 0.0;
-  double rmsCiLow = 0.0, rmsCiHigh = 0.0;  // the window's interval (95%)
+  double rmsCiLow = 0.0, rmsCiHigh = 0.0;  // the window's interval (at kConfidence)
   int batches = 0;
   double timeStep = 0.0, energyBalanceError = 0.0, maxOverlapRatio = 0.0;  // for a reader
 };
@@ -193,8 +193,8 @@ BenchSample runSceneSample(const BenchOptions& options, const LoadedCase& loaded
                            r.wallSeconds,
                            static_cast<double>(r.particleCount) *
                                static_cast<double>(r.settleSteps + r.excitedSteps),
-                           r.rmsInterval.low,
-                           r.rmsInterval.high,
+                           r.rmsInterval.rms.low,
+                           r.rmsInterval.rms.high,
                            r.rmsInterval.batches,
                            r.timeStep,
                            r.balance.relativeError,
@@ -206,10 +206,8 @@ BenchSample runSceneSample(const BenchOptions& options, const LoadedCase& loaded
       return s;
     }
   }
-  s.values = {MeanInterval{.mean = record->rmsDisplacement,
-                           .low = record->rmsCiLow,
-                           .high = record->rmsCiHigh,
-                           .batches = record->batches}};
+  s.values = {Interval{record->rmsDisplacement, record->rmsCiLow, record->rmsCiHigh, kConfidence,
+                       record->batches >= 2 ? record->batches - 1.0 : 0.0}};
   s.seconds = record->wallSeconds;
   s.particleSteps = record->particleSteps;
   return s;
@@ -232,8 +230,7 @@ BenchSample runResponseSample(const BenchOptions& options, const StudyPlan& plan
   for (const StudyPointRecord* p : sortedPoints(outcome, 0, SweepDirection::Up)) {
     x.push_back(p->x);
     const PointOutcome& r = p->outcome;
-    s.values.push_back(MeanInterval{
-        .mean = r.rmsDisplacement, .low = r.rmsCiLow, .high = r.rmsCiHigh, .batches = r.batches});
+    s.values.push_back(r.rms);
     s.seconds += r.wallSeconds;
     s.particleSteps += static_cast<double>(r.particleCount) * static_cast<double>(r.steps);
     s.converged = s.converged && r.converged;
@@ -259,12 +256,12 @@ void summarize(BenchResult& r) {
   r.halfWidth.assign(values, 0.0);
   std::vector<double> relative;
   for (std::size_t v = 0; v < values; ++v) {
-    std::vector<MeanInterval> column;
+    std::vector<Interval> column;
     for (const BenchSample* s : ok) column.push_back(s->values[v]);
-    const PooledInterval p = poolRmsStarts(column, kConfidence);
-    r.mean[v] = p.mean;
-    r.halfWidth[v] = 0.5 * (p.high - p.low);
-    relative.push_back(p.mean > 0.0 ? r.halfWidth[v] / p.mean : 0.0);
+    const Interval p = poolRmsStarts(column).interval;
+    r.mean[v] = p.value;
+    r.halfWidth[v] = p.halfWidth();
+    relative.push_back(p.relativeHalfWidth());
   }
   r.relativeHalfWidth = mean(relative);
   double seconds = 0.0, steps = 0.0;
@@ -285,11 +282,10 @@ void judgeLadder(BenchLadder& ladder) {
     r.judged = !r.failed && !ref.failed && r.mean.size() == ref.mean.size() &&
                (ladder.x.empty() || ladder.x.size() == ref.mean.size());
     if (!r.judged) continue;
-    // Each deviation's uncertainty: the rung's and the reference's half-widths in quadrature,
-    // relative to the reference. Rung and reference run the same seeds, so their errors may
-    // be correlated: quadrature then overstates the uncertainty (errs on the safe side).
+    // Each deviation's uncertainty, relative to the reference: the rung's and the reference's
+    // combined (differenceHalfWidth; they run the same seeds).
     const auto combined = [&](std::size_t v, std::size_t refV) {
-      return (&r == &ref ? r.halfWidth[v] : std::hypot(r.halfWidth[v], ref.halfWidth[refV])) /
+      return (&r == &ref ? r.halfWidth[v] : differenceHalfWidth(r.halfWidth[v], ref.halfWidth[refV])) /
              ref.mean[refV];
     };
     std::vector<double> deviations, uncertainties;

@@ -43,8 +43,8 @@ const std::vector<BenchRung>& responseRungs();
 struct BenchSample {  // one seed of one rung
   int seed = 0;
   // scene: {the r.m.s. over the window}; response: the curve's r.m.s. at each x; each with
-  // its 95% interval and batch count, as the run reported it
-  std::vector<MeanInterval> values;
+  // its interval, as the run reported it
+  std::vector<Interval> values;
   double seconds = 0.0;        // simulation time on one core (response: sum over its points)
   double particleSteps = 0.0;
   bool converged = true;       // response: every point steady
@@ -56,10 +56,10 @@ struct BenchResult {
   BenchRung rung;
   std::vector<BenchSample> samples;
   std::vector<double> mean;       // per value, the seeds pooled
-  std::vector<double> halfWidth;  // per value, of the pooled 95% interval (m)
+  std::vector<double> halfWidth;  // per value, of the pooled interval (m)
   double relativeHalfWidth = 0.0; // over the mean, averaged over values
   double error = 0.0;           // relative, against the reference (see the file comment)
-  // Relative, of the error at 95%: the rung's and the reference's half-widths combined
+  // Relative, of the error at kConfidence: the rung's and the reference's half-widths combined
   // in quadrature (for the curve, averaged over its values like the error). A response's
   // error is the larger of curve and peak error, and error + uncertainty the larger of their
   // bounds.

@@ -148,16 +148,9 @@ StudyPlan evaluationPlan(const DesignPlan& plan, const std::vector<double>& x) {
   return resolveStudy(evaluationStudy(plan, x), plan.source, plan.directory, plan.studyOverrides);
 }
 
-// The points' intervals are two-sided at the study's confidence: their half-width in
-// standard errors.
-double intervalZ(const StudyPlan& study) {
-  return normalQuantile(0.5 + 0.5 * study.steadyState.confidence);
-}
-
 // A design's objective from its study: the peak found, or the band's r.m.s. (with the band's
 // largest point as its frequency); none when a point failed.
-std::optional<StudyPeak> objectiveOf(const DesignPlan& plan, const StudyPlan& study,
-                                     const StudyOutcome& run) {
+std::optional<StudyPeak> objectiveOf(const DesignPlan& plan, const StudyOutcome& run) {
   if (!run.failures.empty()) return std::nullopt;
   if (plan.objective == DesignObjective::Peak) {
     if (run.peaks.empty() || !run.peaks.front().found) return std::nullopt;
@@ -166,21 +159,18 @@ std::optional<StudyPeak> objectiveOf(const DesignPlan& plan, const StudyPlan& st
   const std::vector<const StudyPointRecord*> points = sortedPoints(run, 0, SweepDirection::Up);
   if (points.size() < 2) return std::nullopt;
   std::vector<double> frequencies;
-  std::vector<IntervalValue> rms;
+  std::vector<Interval> rms;
   StudyPeak band;
   band.found = band.converged = band.bracketed = true;
   const StudyPointRecord* largest = points.front();
   for (const StudyPointRecord* r : points) {
     frequencies.push_back(r->frequency);
-    rms.push_back({r->outcome.rmsDisplacement, r->outcome.rmsCiLow, r->outcome.rmsCiHigh});
+    rms.push_back(r->outcome.rms);
     band.converged = band.converged && r->outcome.converged;
     band.multistable = band.multistable || r->outcome.multistable;
-    if (r->outcome.rmsDisplacement > largest->outcome.rmsDisplacement) largest = r;
+    if (r->outcome.rms.value > largest->outcome.rms.value) largest = r;
   }
-  const IntervalValue value = bandRms(frequencies, rms, intervalZ(study));
-  band.rms = value.value;
-  band.rmsCiLow = value.low;
-  band.rmsCiHigh = value.high;
+  band.rms = bandRms(frequencies, rms);
   band.frequency = band.frequencyLow = band.frequencyHigh = largest->frequency;
   band.evaluations = static_cast<int>(points.size());
   return band;
@@ -406,18 +396,17 @@ DesignOutcome runDesign(const DesignPlan& plan, const StudyOptions& options,
     outcome.coreSeconds += e.coreSeconds;
     outcome.ran += run.ran;
     outcome.reused += run.reused;
-    const std::optional<StudyPeak> objective = objectiveOf(plan, study, run);
+    const std::optional<StudyPeak> objective = objectiveOf(plan, run);
     if (!objective) {
       for (const std::string& f : run.failures) outcome.failures.push_back(f);
       if (run.failures.empty()) outcome.failures.push_back("design " + e.settings.dump() + ": no peak");
       break;
     }
     e.peak = *objective;
-    // The interval's half-width as a standard error; a deterministic point (no particles)
+    // The interval's standard error, at its own dof; a deterministic point (no particles)
     // gets a floor so that the surrogate stays well posed.
-    const double sigma = std::max((e.peak.rmsCiHigh - e.peak.rmsCiLow) / (2.0 * intervalZ(study)),
-                                  1e-4 * e.peak.rms);
-    outcome.observations.push_back(Observation{e.x, e.peak.rms, sigma});
+    const double sigma = std::max(standardError(e.peak.rms), 1e-4 * e.peak.rms.value);
+    outcome.observations.push_back(Observation{e.x, e.peak.rms.value, sigma});
     outcome.evaluations.push_back(std::move(e));
     outcome.best = bestDesign(plan.axes, outcome.observations);
     outcome.wallSeconds =

@@ -12,23 +12,20 @@ constexpr double kGolden = 0.38196601125010515;  // (3 - sqrt 5) / 2
 
 struct Evaluated {
   double frequency;
-  IntervalValue estimate;
+  Interval estimate;
 };
 
 // The value and frequency intervals from every point evaluated; `best` is the reported one.
 void widenToCandidates(const std::vector<Evaluated>& points, std::size_t best,
                        PeakSearchResult& result) {
-  result.valueLow = result.valueHigh = -INFINITY;
-  for (const Evaluated& p : points) {
-    result.valueLow = std::max(result.valueLow, p.estimate.low);
-    result.valueHigh = std::max(result.valueHigh, p.estimate.high);
-  }
-  // A point whose high end is below some point's low end cannot be the maximum.
+  std::vector<Interval> estimates;
+  for (const Evaluated& p : points) estimates.push_back(p.estimate);
+  result.value = maximumHull(estimates);
   const double searchLow = result.bracketLow, searchHigh = result.bracketHigh;
   result.candidates = 0;
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Evaluated& p = points[k];
-    if (k != best && !(p.estimate.high > result.valueLow)) continue;
+    if (k != best && !mayBeLargest(p.estimate, result.value)) continue;
     ++result.candidates;
     result.bracketLow = std::min(result.bracketLow, p.frequency);
     result.bracketHigh = std::max(result.bracketHigh, p.frequency);
@@ -44,7 +41,7 @@ int refinementEvaluations(double width, double tolerance) {
 }
 
 PeakSearchResult findPeak(std::span<const double> coarse, double tolerance,
-                          const std::function<IntervalValue(double)>& response, double start) {
+                          const std::function<Interval(double)>& response, double start) {
   PeakSearchResult result;
   if (coarse.empty()) return result;
   std::vector<Evaluated> points;  // coarse ones sorted by frequency, then refinements
@@ -113,31 +110,8 @@ PeakSearchResult findPeak(std::span<const double> coarse, double tolerance,
     result.bracketHigh = high;
   }
   result.frequency = points[best].frequency;
-  result.value = points[best].estimate.value;
   widenToCandidates(points, best, result);
   return result;
-}
-
-IntervalValue bandRms(std::span<const double> frequencies, std::span<const IntervalValue> rms,
-                      double z) {
-  // B^2 = sum w_i y_i^2 / W; dB/dy_i = w_i y_i / (W B).
-  double weightSum = 0.0, meanSquare = 0.0, variance = 0.0;
-  std::vector<double> weights(frequencies.size(), 0.0);
-  for (std::size_t i = 0; i + 1 < frequencies.size(); ++i) {
-    const double half = 0.5 * (frequencies[i + 1] - frequencies[i]);
-    weights[i] += half;
-    weights[i + 1] += half;
-    weightSum += 2.0 * half;
-  }
-  for (std::size_t i = 0; i < rms.size(); ++i) meanSquare += weights[i] * rms[i].value * rms[i].value;
-  const double band = std::sqrt(meanSquare / weightSum);
-  for (std::size_t i = 0; i < rms.size(); ++i) {
-    const double sigma = (rms[i].high - rms[i].low) / (2.0 * z);
-    const double slope = weights[i] * rms[i].value / (weightSum * band);
-    variance += slope * slope * sigma * sigma;
-  }
-  const double halfWidth = z * std::sqrt(variance);
-  return {band, band - halfWidth, band + halfWidth};
 }
 
 }  // namespace granudamp

@@ -8,24 +8,20 @@
 #include <functional>
 #include <span>
 
-namespace granudamp {
+#include "interval.hpp"
 
-struct IntervalValue {  // an estimate and its confidence interval
-  double value = 0.0, low = 0.0, high = 0.0;
-};
+namespace granudamp {
 
 struct PeakSearchResult {
   double frequency = 0.0;  // Hz, of the largest value evaluated
-  double value = 0.0;
-  // Where the largest value lies, [largest low end, largest high end] over the points: the
-  // true maximum of the points simulated is in it when each point's interval holds its own.
-  double valueLow = 0.0, valueHigh = 0.0;
+  // The largest value evaluated, and where the maximum lies: the points' maximumHull.
+  Interval value;
   bool bracketed = false;  // false: the coarse maximum is at an end of the range, not refined
   // Hz, where the maximum lies: the search's last bracket (unbracketed, the coarse
   // neighbours of the end it lies at), widened to every candidate. Empty `coarse`: all zero.
   double bracketLow = 0.0, bracketHigh = 0.0;
-  // The best point and every point whose interval reaches above valueLow (the largest low
-  // end): those the intervals cannot tell from the maximum. The last bracket's own probes
+  // The best point and every point whose interval reaches above the hull's low end
+  // (mayBeLargest): those the intervals cannot tell from the maximum. The last bracket's own probes
   // are usually among them (they lie within the tolerance of the best).
   int candidates = 1;
   // A candidate lies outside the search's last bracket: the intervals, not the tolerance,
@@ -46,17 +42,10 @@ struct PeakSearchResult {
 // largest value is at an edge that is not the range's end. It brackets the maximum in half
 // the width the whole pass would, unless the response has a second, larger maximum outside.
 PeakSearchResult findPeak(std::span<const double> coarse, double tolerance,
-                          const std::function<IntervalValue(double)>& response,
+                          const std::function<Interval(double)>& response,
                           double start = NAN);
 
 // Evaluations the refinement needs from a bracket of `width` (for progress estimates).
 int refinementEvaluations(double width, double tolerance);
-
-// The r.m.s. over a band from its points (increasing frequency, at least two): the square
-// root of the mean square over the band by the trapezoid rule, as if the excitation frequency
-// were spread evenly over it. Its interval from the points' own, taken as independent
-// normal errors (half-width / z each) propagated to first order, at the same z.
-IntervalValue bandRms(std::span<const double> frequencies, std::span<const IntervalValue> rms,
-                      double z);
 
 }  // namespace granudamp

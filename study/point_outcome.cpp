@@ -9,16 +9,14 @@ using nlohmann::json;
 PointOutcome measuredOutcome(const SteadyRun& s, const LoadedCase& loaded) {
   const RunResult& r = s.run;
   PointOutcome o;
-  o.rmsDisplacement = r.rmsDisplacement;
+  o.rms = r.rmsInterval.rms;
+  o.rms.value = r.rmsDisplacement;
   o.maxDisplacement = r.maxDisplacement;
   o.converged = s.converged;
   o.excitedTime = s.excitedTime;
   o.settleTime = static_cast<double>(r.settleSteps) * r.timeStep;
   o.measurementWindow = {r.window.start, r.window.end};
   o.blockRms = s.blockRms;
-  o.rmsCiLow = r.rmsInterval.low;
-  o.rmsCiHigh = r.rmsInterval.high;
-  o.rmsCiRel = r.rmsInterval.relativeHalfWidth;
   o.warmupTime = s.warmupTime;
   o.blocksUsed = r.rmsInterval.blocksUsed;
   o.batches = r.rmsInterval.batches;
@@ -43,13 +41,13 @@ PointOutcome measuredOutcome(const SteadyRun& s, const LoadedCase& loaded) {
   return o;
 }
 
-PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts, double confidence) {
+PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts) {
   if (starts.size() == 1) return starts.front();
   for (const PointOutcome& o : starts) {
     if (o.failed()) return o;
   }
   PointOutcome pooled = starts.front();
-  std::vector<MeanInterval> intervals;
+  std::vector<Interval> intervals;
   pooled.converged = true;
   pooled.excitedTime = pooled.settleTime = pooled.wallSeconds = 0.0;
   pooled.settleWallSeconds = pooled.warmupWallSeconds = pooled.measuredWallSeconds = 0.0;
@@ -58,10 +56,8 @@ PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts, double confi
   const double n = static_cast<double>(starts.size());
   for (std::size_t j = 0; j < starts.size(); ++j) {
     const PointOutcome& o = starts[j];
-    intervals.push_back(MeanInterval{
-        .mean = o.rmsDisplacement, .low = o.rmsCiLow, .high = o.rmsCiHigh, .batches = o.batches});
-    pooled.startResults.push_back(StartSummary{static_cast<int>(j), o.rmsDisplacement,
-                                               o.rmsCiLow, o.rmsCiHigh, o.batches,
+    intervals.push_back(o.rms);
+    pooled.startResults.push_back(StartSummary{static_cast<int>(j), o.rms, o.batches,
                                                o.converged, o.excitedTime, o.key});
     pooled.converged = pooled.converged && o.converged;
     pooled.excitedTime += o.excitedTime;
@@ -84,11 +80,8 @@ PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts, double confi
     pooled.maxOverlapRatio = std::max(pooled.maxOverlapRatio, o.maxOverlapRatio);
     pooled.particlesOutside = std::max(pooled.particlesOutside, o.particlesOutside);
   }
-  const PooledInterval p = poolRmsStarts(intervals, confidence);
-  pooled.rmsDisplacement = p.mean;
-  pooled.rmsCiLow = p.low;
-  pooled.rmsCiHigh = p.high;
-  pooled.rmsCiRel = p.mean > 0.0 ? 0.5 * (p.high - p.low) / p.mean : 0.0;
+  const PooledStarts p = poolRmsStarts(intervals);
+  pooled.rms = p.interval;
   // Starts still in their transient may disagree for that alone: their hull is the
   // interval, but only precise starts that disagree show two states.
   pooled.multistable = p.disagree && pooled.converged;
@@ -103,17 +96,18 @@ PointOutcome failedOutcome(std::string error) {
 }
 
 void to_json(json& j, const StartSummary& s) {
-  j = {{"start", s.start},         {"rms_displacement", s.rms}, {"rms_ci_low", s.low},
-       {"rms_ci_high", s.high},    {"batches", s.batches},      {"converged", s.converged},
+  j = {{"start", s.start},         {"rms_displacement", s.rms.value}, {"rms_ci_low", s.rms.low},
+       {"rms_ci_high", s.rms.high}, {"batches", s.batches},           {"converged", s.converged},
        {"excited_time", s.excitedTime}, {"key", s.key}};
 }
 
 void from_json(const json& j, StartSummary& s) {
   j.at("start").get_to(s.start);
-  j.at("rms_displacement").get_to(s.rms);
-  j.at("rms_ci_low").get_to(s.low);
-  j.at("rms_ci_high").get_to(s.high);
+  j.at("rms_displacement").get_to(s.rms.value);
+  j.at("rms_ci_low").get_to(s.rms.low);
+  j.at("rms_ci_high").get_to(s.rms.high);
   j.at("batches").get_to(s.batches);
+  s.rms.dof = s.batches >= 2 ? s.batches - 1 : 0;
   j.at("converged").get_to(s.converged);
   j.at("excited_time").get_to(s.excitedTime);
   j.at("key").get_to(s.key);
@@ -127,10 +121,12 @@ void to_json(json& j, const PointOutcome& o) {
     return;
   }
   j = {
-      {"rms_displacement", o.rmsDisplacement},
-      {"rms_ci_low", o.rmsCiLow},
-      {"rms_ci_high", o.rmsCiHigh},
-      {"rms_ci_rel", o.rmsCiRel},
+      {"rms_displacement", o.rms.value},
+      {"rms_ci_low", o.rms.low},
+      {"rms_ci_high", o.rms.high},
+      {"rms_ci_rel", o.rms.relativeHalfWidth()},
+      {"rms_ci_confidence", o.rms.confidence},
+      {"rms_ci_dof", o.rms.dof},
       {"warmup_time", o.warmupTime},
       {"blocks_used", o.blocksUsed},
       {"batches", o.batches},
@@ -174,10 +170,11 @@ void from_json(const json& j, PointOutcome& o) {
     o.error = j.at("error").get<std::string>();
     return;
   }
-  j.at("rms_displacement").get_to(o.rmsDisplacement);
-  j.at("rms_ci_low").get_to(o.rmsCiLow);
-  j.at("rms_ci_high").get_to(o.rmsCiHigh);
-  j.at("rms_ci_rel").get_to(o.rmsCiRel);
+  j.at("rms_displacement").get_to(o.rms.value);
+  j.at("rms_ci_low").get_to(o.rms.low);
+  j.at("rms_ci_high").get_to(o.rms.high);
+  j.at("rms_ci_confidence").get_to(o.rms.confidence);
+  j.at("rms_ci_dof").get_to(o.rms.dof);
   j.at("warmup_time").get_to(o.warmupTime);
   j.at("blocks_used").get_to(o.blocksUsed);
   j.at("batches").get_to(o.batches);
@@ -188,6 +185,7 @@ void from_json(const json& j, PointOutcome& o) {
   j.at("starts").get_to(o.starts);
   j.at("multistable").get_to(o.multistable);
   if (j.contains("start_results")) j.at("start_results").get_to(o.startResults);
+  for (StartSummary& start : o.startResults) start.rms.confidence = o.rms.confidence;
   j.at("max_displacement").get_to(o.maxDisplacement);
   j.at("converged").get_to(o.converged);
   j.at("excited_time").get_to(o.excitedTime);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "case_loader.hpp"
+#include "interval.hpp"
 #include "steady_state.hpp"
 
 namespace granudamp {
@@ -16,7 +17,7 @@ namespace granudamp {
 // One start's estimate, kept in a pooled point (report.json's start_results).
 struct StartSummary {
   int start = 0;  // 0 is the study's own seed; start j runs with particles.seed + j
-  double rms = 0.0, low = 0.0, high = 0.0;  // m
+  Interval rms;  // m; dof: the batches' less one
   int batches = 0;
   bool converged = false;
   double excitedTime = 0.0;  // s
@@ -26,9 +27,9 @@ struct StartSummary {
 struct PointOutcome {
   std::optional<std::string> error;  // set: the point failed, nothing below is measured
   bool converged = false;            // the precision asked for reached before max_time
-  double rmsDisplacement = 0.0;      // m, the estimate: over the blocks after the warm-up
-  double rmsCiLow = 0.0, rmsCiHigh = 0.0;  // m, its confidence interval
-  double rmsCiRel = 0.0;             // half-width over the estimate
+  // m, the estimate over the blocks after the warm-up and its confidence interval (dof: the
+  // batches' less one, pooled starts' Welch's; read back from JSON, derived again)
+  Interval rms;
   double warmupTime = 0.0;           // s of excitation deleted as transient
   int blocksUsed = 0, batches = 0;   // blocks in the estimate; batches of its interval
   bool independentBatches = false;   // the batch means passed the lag-1 test
@@ -69,15 +70,21 @@ PointOutcome measuredOutcome(const SteadyRun& run, const LoadedCase& loaded);
 // root of the mean of their mean squares; times and steps add up, the worst of each check is
 // kept, converged only if every start reached its precision. A failed start fails the point.
 // One start: itself.
-PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts, double confidence);
+PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts);
 // A point that could not be run (an unstable simulation, particles that do not fit).
 PointOutcome failedOutcome(std::string error);
 
 void to_json(nlohmann::json& j, const StartSummary& s);
+// The interval's confidence is the point's (from_json of PointOutcome sets it).
 void from_json(const nlohmann::json& j, StartSummary& s);
-// A failed point keeps only error, converged, key and continued_from, as it always has.
+// A failed point keeps only error, converged, key and continued_from, as it always has. The
+// interval's confidence and dof are written too (rms_ci_confidence, rms_ci_dof): a pooled
+// point's dof cannot be derived from the rest. The report leaves them out (kReportOmits).
 void to_json(nlohmann::json& j, const PointOutcome& o);
 // Throws nlohmann::json::exception when a measured point lacks a field.
 void from_json(const nlohmann::json& j, PointOutcome& o);
+// The keys of a point's JSON that report.json leaves out: the interval's make-up, which the
+// report states once for the study (its confidence) and the point cache needs for pooling.
+inline constexpr std::array<const char*, 2> kReportOmits{"rms_ci_confidence", "rms_ci_dof"};
 
 }  // namespace granudamp

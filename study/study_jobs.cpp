@@ -114,7 +114,7 @@ StudyOutcome assembleOutcome(const StudyPlan& plan, std::vector<JobResult> resul
     StudyPointRecord& r = outcome.points.emplace_back(std::move(point.front()));
     r.start = 0;
     r.reused = reused;
-    r.outcome = pooledOutcome(outcomes, plan.steadyState.confidence);
+    r.outcome = pooledOutcome(outcomes);
     if (r.outcome.failed()) {
       outcome.failures.push_back("curve '" + plan.curves[r.curve].label + "', " + plan.xKey +
                                  " = " + formatValue(r.x) + ", f = " +

@@ -26,10 +26,10 @@ struct StudyPeak {  // peak studies: one per curve, direction and x
   SweepDirection direction = SweepDirection::Up;
   double x = 0.0;
   bool found = false;  // false when a point of the search failed
-  double frequency = 0.0, rms = 0.0;
-  // Hz and m: where the peak may lie, every candidate held (see PeakSearchResult)
+  double frequency = 0.0;
+  // Hz: where the peak may lie, every candidate held (see PeakSearchResult)
   double frequencyLow = 0.0, frequencyHigh = 0.0;
-  double rmsCiLow = 0.0, rmsCiHigh = 0.0;
+  Interval rms;  // m: the largest value and the hull of the candidates' intervals
   bool bracketed = false, converged = false, multistable = false;
   int evaluations = 0;
   int candidates = 1;  // points the intervals cannot tell from the maximum

@@ -28,8 +28,10 @@ using nlohmann::json;
 NLOHMANN_JSON_SERIALIZE_ENUM(SweepDirection, {{SweepDirection::Up, "up"}, {SweepDirection::Down, "down"}})
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPointRecord, curve, direction, role, x, frequency, start,
                                    outcome, reused)
+// (A peak's interval has the finite dof of its points: JSON has no infinity.)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Interval, value, low, high, confidence, dof)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPeak, curve, direction, x, found, frequency, rms,
-                                   frequencyLow, frequencyHigh, rmsCiLow, rmsCiHigh, bracketed,
+                                   frequencyLow, frequencyHigh, bracketed,
                                    converged, multistable, evaluations, candidates, widened)
 
 namespace {

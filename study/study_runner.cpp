@@ -84,7 +84,7 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
   std::vector<int> evaluationOf;  // of each record: which call of the search made it
   int calls = 0;
   const auto response = [&](double f) {
-    if (failed) return IntervalValue{};  // the search is already void; run nothing more
+    if (failed) return Interval{};  // the search is already void; run nothing more
     const int call = calls++;
     // The starts are independent chains: they run side by side on the threads this job has
     // to itself, and are taken in order after (the same records whatever the thread count).
@@ -117,10 +117,9 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
       records.push_back(std::move(runs[j]));
       evaluationOf.push_back(call);
     }
-    if (failed) return IntervalValue{};
-    pooled.emplace_back(f, pooledOutcome(starts, plan_.steadyState.confidence));
-    const PointOutcome& o = pooled.back().second;
-    return IntervalValue{o.rmsDisplacement, o.rmsCiLow, o.rmsCiHigh};
+    if (failed) return Interval{};
+    pooled.emplace_back(f, pooledOutcome(starts));
+    return pooled.back().second.rms;
   };
   PeakSearchResult found;
   try {
@@ -141,8 +140,6 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
   peak.frequencyLow = found.bracketLow;
   peak.frequencyHigh = found.bracketHigh;
   peak.rms = found.value;
-  peak.rmsCiLow = found.valueLow;
-  peak.rmsCiHigh = found.valueHigh;
   peak.bracketed = found.bracketed;
   peak.candidates = found.candidates;
   peak.widened = found.widened;
@@ -236,8 +233,8 @@ std::string StudyExecution::describe(const StudyPointRecord& r) const {
   text += ", f = " + formatValue(r.frequency, 5) + " Hz: ";
   const PointOutcome& o = r.outcome;
   if (o.failed()) return text + "FAILED: " + *o.error;
-  text += "rms " + formatValue(1e3 * o.rmsDisplacement, 4) + " mm +- " +
-          formatFixed(100.0 * o.rmsCiRel, 1) + "%, " +
+  text += "rms " + formatValue(1e3 * o.rms.value, 4) + " mm +- " +
+          formatFixed(100.0 * o.rms.relativeHalfWidth(), 1) + "%, " +
           (o.converged ? "precise after " : "NOT precise after ") +
           formatValue(o.excitedTime, 3) + " s (" + formatValue(o.wallSeconds, 3) + " s wall)";
   return text;

@@ -92,7 +92,7 @@ TEST_F(Cli, TimeSeriesAgreesWithResultJson) {
   for (std::size_t b = 0; b < blockSquares.size(); ++b) meanSquares.push_back(blockSquares[b] / blockRows[b]);
   const granudamp::RmsEstimate blocks = granudamp::estimateRms(meanSquares, 0.95, false);
   const double halfWidth = 0.5 * (r["rms_ci_high"].get<double>() - r["rms_ci_low"].get<double>());
-  EXPECT_NEAR(0.5 * (blocks.high - blocks.low) / halfWidth, 1.0, 0.1);
+  EXPECT_NEAR(blocks.rms.halfWidth() / halfWidth, 1.0, 0.1);
   // The power column is the mean since the row before: over the window's rows it averages
   // to power_input (the rows start within a sample of the window).
   const double interval = static_cast<double>(every) * dt;  // s, between rows

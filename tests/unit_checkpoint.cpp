@@ -51,8 +51,8 @@ RunResult resumeFrom(const Scene& scene, const State& state) {
 void expectSameBits(const RunResult& a, const RunResult& b) {
   EXPECT_EQ(a.stateHash, b.stateHash);
   EXPECT_EQ(a.rmsDisplacement, b.rmsDisplacement);
-  EXPECT_EQ(a.rmsInterval.low, b.rmsInterval.low);
-  EXPECT_EQ(a.rmsInterval.high, b.rmsInterval.high);
+  EXPECT_EQ(a.rmsInterval.rms.low, b.rmsInterval.rms.low);
+  EXPECT_EQ(a.rmsInterval.rms.high, b.rmsInterval.rms.high);
   EXPECT_EQ(a.maxDisplacement, b.maxDisplacement);
   EXPECT_EQ(a.powerInput, b.powerInput);
   EXPECT_EQ(a.balance.residual, b.balance.residual);

@@ -42,7 +42,7 @@ double coverage(double phi, int length, int series, unsigned seed) {
       v = phi * v + noise(random);
       xi = mean + v;
     }
-    const MeanInterval m = batchMeansInterval(x, 0.95);
+    const Interval m = batchMeansInterval(x, 0.95).mean;
     covered += m.low <= mean && mean <= m.high;
   }
   return static_cast<double>(covered) / series;
@@ -145,20 +145,17 @@ TEST(Mser, DeletesADecayAndNothingOfASteadySeries) {
   EXPECT_FALSE(mserTruncation(rising).warmupEnded);
 }
 
-MeanInterval interval(double mean, double half, int batches) {
-  MeanInterval m;
-  m.mean = mean;
-  m.low = mean - half;
-  m.high = mean + half;
-  m.batches = batches;
-  return m;
+// A start's interval as batch means make one: t's at batches - 1 degrees of freedom.
+Interval interval(double mean, double half, int batches) {
+  return Interval{mean, mean - half, mean + half, 0.95, batches - 1.0};
 }
 
 TEST(PoolStarts, AgreeingStartsNarrowTheInterval) {
-  const std::vector<MeanInterval> starts = {interval(1.00, 0.04, 20), interval(1.02, 0.04, 20)};
-  const PooledInterval p = poolStarts(starts, 0.95);
-  EXPECT_FALSE(p.disagree);
-  EXPECT_NEAR(p.mean, 1.01, 1e-12);
+  const std::vector<Interval> starts = {interval(1.00, 0.04, 20), interval(1.02, 0.04, 20)};
+  const PooledStarts pooled = poolStarts(starts);
+  const Interval& p = pooled.interval;
+  EXPECT_FALSE(pooled.disagree);
+  EXPECT_NEAR(p.value, 1.01, 1e-12);
   // Two equal standard errors: the pooled one is 1/sqrt(2) of each (t barely changes).
   EXPECT_NEAR(0.5 * (p.high - p.low), 0.04 / std::sqrt(2.0), 0.002);
   EXPECT_LE(p.low, 1.00);
@@ -167,17 +164,17 @@ TEST(PoolStarts, AgreeingStartsNarrowTheInterval) {
 
 TEST(PoolStarts, DisjointStartsAreFlaggedAndSpanned) {
   // Two states of one damper (both sweep directions at 11.25 Hz: 5.92 against 4.56 mm).
-  const std::vector<MeanInterval> starts = {interval(5.92, 0.15, 20), interval(4.56, 0.12, 20)};
-  const PooledInterval p = poolStarts(starts, 0.95);
+  const std::vector<Interval> starts = {interval(5.92, 0.15, 20), interval(4.56, 0.12, 20)};
+  const PooledStarts p = poolStarts(starts);
   EXPECT_TRUE(p.disagree);
-  EXPECT_NEAR(p.low, 4.44, 1e-12);
-  EXPECT_NEAR(p.high, 6.07, 1e-12);
+  EXPECT_NEAR(p.interval.low, 4.44, 1e-12);
+  EXPECT_NEAR(p.interval.high, 6.07, 1e-12);
 }
 
 // An r.m.s. interval as estimateRms makes one: the roots of a symmetric mean-square interval.
-MeanInterval rmsOf(double meanSquare, double half, int batches) {
-  MeanInterval m = interval(meanSquare, half, batches);
-  m.mean = std::sqrt(m.mean);
+Interval rmsOf(double meanSquare, double half, int batches) {
+  Interval m = interval(meanSquare, half, batches);
+  m.value = std::sqrt(m.value);
   m.low = std::sqrt(std::max(0.0, m.low));
   m.high = std::sqrt(m.high);
   return m;
@@ -187,23 +184,24 @@ TEST(EstimateRms, OneBlockHasNoInterval) {
   // One period is a value without a spread: no interval, not a zero-width one.
   const std::vector<double> one = {4.0};
   EXPECT_FALSE(estimateRms(one, 0.95, false).hasInterval());
-  EXPECT_DOUBLE_EQ(estimateRms(one, 0.95, false).rms, 2.0);
+  EXPECT_DOUBLE_EQ(estimateRms(one, 0.95, false).rms.value, 2.0);
   const std::vector<double> two = {4.0, 4.4};
-  const RmsEstimate e = estimateRms(two, 0.95, false);
-  EXPECT_TRUE(e.hasInterval());
-  EXPECT_LT(e.low, e.rms);
-  EXPECT_GT(e.high, e.rms);
+  const Interval e = estimateRms(two, 0.95, false).rms;
+  EXPECT_TRUE(e.exists());
+  EXPECT_LT(e.low, e.value);
+  EXPECT_GT(e.high, e.value);
 }
 
 TEST(PoolRmsStarts, PoolsTheMeanSquaresThenTakesTheRoot) {
   // r.m.s. 1.0 [0.63, 1.26] and 1.2 [0.92, 1.45]: asymmetric, as roots are. The pooled value
   // is the root of the mean mean square, sqrt(1.22), not the mean of the roots (1.1).
-  const std::vector<MeanInterval> rms = {rmsOf(1.00, 0.6, 20), rmsOf(1.44, 0.6, 20)};
-  const std::vector<MeanInterval> squares = {interval(1.00, 0.6, 20), interval(1.44, 0.6, 20)};
-  const PooledInterval p = poolRmsStarts(rms, 0.95);
-  const PooledInterval q = poolStarts(squares, 0.95);
-  EXPECT_FALSE(p.disagree);
-  EXPECT_NEAR(p.mean, std::sqrt(1.22), 1e-12);
+  const std::vector<Interval> rms = {rmsOf(1.00, 0.6, 20), rmsOf(1.44, 0.6, 20)};
+  const std::vector<Interval> squares = {interval(1.00, 0.6, 20), interval(1.44, 0.6, 20)};
+  const PooledStarts pooled = poolRmsStarts(rms);
+  const Interval& p = pooled.interval;
+  const Interval q = poolStarts(squares).interval;
+  EXPECT_FALSE(pooled.disagree);
+  EXPECT_NEAR(p.value, std::sqrt(1.22), 1e-12);
   EXPECT_NEAR(p.low, std::sqrt(q.low), 1e-12);
   EXPECT_NEAR(p.high, std::sqrt(q.high), 1e-12);
   // Two equal standard errors, 38 Welch degrees of freedom: the mean square's half-width
@@ -215,9 +213,9 @@ TEST(PoolRmsStarts, PoolsTheMeanSquaresThenTakesTheRoot) {
 TEST(PoolRmsStarts, ALowEndClippedAtZeroIsRestoredFromTheHighEnd) {
   // Mean square 0.01 +- 0.02: the root's low end is 0, not sqrt(-0.01). Pooled alone the
   // start keeps its own interval, which it would not if 0 were squared back.
-  const std::vector<MeanInterval> one = {rmsOf(0.01, 0.02, 12)};
-  const PooledInterval p = poolRmsStarts(one, 0.95);
-  EXPECT_NEAR(p.mean, 0.1, 1e-12);
+  const std::vector<Interval> one = {rmsOf(0.01, 0.02, 12)};
+  const Interval p = poolRmsStarts(one).interval;
+  EXPECT_NEAR(p.value, 0.1, 1e-12);
   EXPECT_EQ(p.low, 0.0);
   EXPECT_NEAR(p.high, std::sqrt(0.03), 1e-12);
 }
@@ -228,13 +226,13 @@ TEST(EstimateRms, IntervalOfTheRootFollowsFromTheMeanSquare) {
   std::normal_distribution<double> noise;
   std::vector<double> squares;
   for (int i = 0; i < 100; ++i) squares.push_back(2.0 + 0.02 * noise(random));
-  const RmsEstimate e = estimateRms(squares, 0.95, true);
-  EXPECT_NEAR(e.rms, std::sqrt(2.0), 0.002);
-  EXPECT_LT(e.low, e.rms);
-  EXPECT_GT(e.high, e.rms);
-  EXPECT_NEAR(e.relativeHalfWidth, 0.5 * (e.high - e.low) / e.rms, 1e-15);
+  const Interval e = estimateRms(squares, 0.95, true).rms;
+  EXPECT_NEAR(e.value, std::sqrt(2.0), 0.002);
+  EXPECT_LT(e.low, e.value);
+  EXPECT_GT(e.high, e.value);
+  EXPECT_NEAR(e.relativeHalfWidth(), 0.5 * (e.high - e.low) / e.value, 1e-15);
   // The mean square's half-width h maps to about h / (2 rms^2) relative.
-  EXPECT_LT(e.relativeHalfWidth, 0.002);
+  EXPECT_LT(e.relativeHalfWidth(), 0.002);
 }
 
 TEST(Interval, ALabelNamesItsOwnConfidence) {

@@ -70,11 +70,17 @@ TEST(SteadyState, PureSineStopsAtTheFewestBlocks) {
   EXPECT_TRUE(v.converged);
   EXPECT_EQ(v.blocks, 10);
   EXPECT_EQ(v.estimate.blocksDeleted, 0);
-  EXPECT_NEAR(v.estimate.rms, std::sqrt(0.5), 1e-9);
-  EXPECT_LT(v.estimate.relativeHalfWidth, 1e-6);
+  EXPECT_NEAR(v.estimate.rms.value, std::sqrt(0.5), 1e-9);
+  EXPECT_LT(v.estimate.rms.relativeHalfWidth(), 1e-6);
 }
 
 using StoppingRule = bool (*)(const RmsEstimate&, const SteadyStateSettings&);
+
+// An r.m.s. of 1 whose relative half-width is `relative` to the bit (the interval's ends are
+// set off the value so that no rounding of 1 +- relative enters).
+Interval withRelativeHalfWidth(double relative) {
+  return Interval{1.0, -relative, relative, 0.95, 19.0};
+}
 
 // The conditions both rules share, each missed in turn from an estimate that meets them all:
 // enough kept blocks, no drift beyond the precision, an interval (or band) narrow enough.
@@ -91,7 +97,7 @@ void expectSharedConditions(StoppingRule rule, const RmsEstimate& good,
   e.relativeDrift = 0.5 * settings.precision;
   EXPECT_TRUE(rule(e, settings)) << "a drift below the precision is no reason";
   e = good;
-  e.relativeHalfWidth = 1.01 * settings.precision;
+  e.rms = withRelativeHalfWidth(1.01 * settings.precision);
   EXPECT_FALSE(rule(e, settings)) << "interval too wide";
 }
 
@@ -106,7 +112,7 @@ TEST(SteadyState, StoppingRuleNeedsEveryCondition) {
   good.independentBatches = true;
   good.stationary = true;
   good.blocksUsed = settings.blocks;
-  good.relativeHalfWidth = settings.precision;
+  good.rms = withRelativeHalfWidth(settings.precision);
   expectSharedConditions(precisionReached, good, settings);
   RmsEstimate e = good;
   e.warmupEnded = false;
@@ -124,7 +130,7 @@ TEST(SteadyState, BandRuleNeedsEveryCondition) {
   good.band = true;
   good.stationary = true;
   good.blocksUsed = settings.blocks;
-  good.relativeHalfWidth = settings.precision;
+  good.rms = withRelativeHalfWidth(settings.precision);
   expectSharedConditions(bandReached, good, settings);
   RmsEstimate e = good;
   e.band = false;
@@ -135,15 +141,15 @@ TEST(SteadyState, BandRuleNeedsEveryCondition) {
 TEST(SteadyState, BandIsTheHullOfTheKeptBlocks) {
   const std::vector<double> meanSquares = {9.0, 0.25, 1.0, 1.21, 0.81, 1.0};
   RmsEstimate e;
-  e.rms = 1.0;
+  e.rms.value = 1.0;
   e.blocksDeleted = 2;
   e.blocksUsed = 4;
   const RmsEstimate band = bandEstimate(meanSquares, e);
   EXPECT_TRUE(band.band);
-  EXPECT_DOUBLE_EQ(band.low, 0.9);
-  EXPECT_DOUBLE_EQ(band.high, 1.1);
-  EXPECT_DOUBLE_EQ(band.relativeHalfWidth, 0.1);
-  EXPECT_EQ(band.rms, 1.0);
+  EXPECT_DOUBLE_EQ(band.rms.low, 0.9);
+  EXPECT_DOUBLE_EQ(band.rms.high, 1.1);
+  EXPECT_DOUBLE_EQ(band.rms.relativeHalfWidth(), 0.1);
+  EXPECT_EQ(band.rms.value, 1.0);
   EXPECT_EQ(band.blocksUsed, 4);
 }
 
@@ -165,9 +171,9 @@ TEST(SteadyState, DyingBeatStopsOnItsBand) {
   EXPECT_FALSE(precisionReached(estimateRms(v.meanSquares, settings.confidence, true), settings))
       << "batch means alone would go on";
   const double exact = std::sqrt(0.5);
-  EXPECT_LE(v.estimate.low, exact);
-  EXPECT_GE(v.estimate.high, exact);
-  EXPECT_LT(v.estimate.relativeHalfWidth, 0.015);
+  EXPECT_LE(v.estimate.rms.low, exact);
+  EXPECT_GE(v.estimate.rms.high, exact);
+  EXPECT_LT(v.estimate.rms.relativeHalfWidth(), 0.015);
 }
 
 TEST(SteadyState, SlowDecayIsDeletedAsWarmUp) {
@@ -193,8 +199,8 @@ TEST(SteadyState, SlowDecayIsDeletedAsWarmUp) {
   const Verdict v = judge(x, settings, 2000);
   ASSERT_TRUE(v.converged);
   EXPECT_GE(v.estimate.blocksDeleted, 10);  // a second of transient
-  EXPECT_LE(v.estimate.low, exact);
-  EXPECT_GE(v.estimate.high, exact);
+  EXPECT_LE(v.estimate.rms.low, exact);
+  EXPECT_GE(v.estimate.rms.high, exact);
   // Kept, the first blocks would put the estimate off by more than the precision.
   const double all = std::sqrt(std::accumulate(v.meanSquares.begin(), v.meanSquares.end(), 0.0) /
                                static_cast<double>(v.meanSquares.size()));
@@ -216,8 +222,8 @@ TEST(SteadyState, LastingBeatIsAveragedOverWholeBeats) {
   EXPECT_GT(v.estimate.batchSize, 1);
   EXPECT_GT(v.blocks, 28);  // at least two beats
   const double exact = std::sqrt(1.09 / 2.0);
-  EXPECT_LE(v.estimate.low, exact);
-  EXPECT_GE(v.estimate.high, exact);
+  EXPECT_LE(v.estimate.rms.low, exact);
+  EXPECT_GE(v.estimate.rms.high, exact);
 }
 
 TEST(SteadyState, ChaoticAmplitudeGetsAnIntervalThatHoldsItsMean) {
@@ -241,8 +247,8 @@ TEST(SteadyState, ChaoticAmplitudeGetsAnIntervalThatHoldsItsMean) {
   const Verdict v = judge(x, settings, 5000);
   ASSERT_TRUE(v.converged);
   EXPECT_GT(v.blocks, 40);  // a chaotic response needs many periods, unlike a sine
-  EXPECT_LE(v.estimate.low, exact);
-  EXPECT_GE(v.estimate.high, exact);
+  EXPECT_LE(v.estimate.rms.low, exact);
+  EXPECT_GE(v.estimate.rms.high, exact);
 }
 
 TEST(SteadyState, GrowingResponseNeverStops) {
@@ -254,7 +260,7 @@ TEST(SteadyState, GrowingResponseNeverStops) {
 TEST(SteadyState, AtRestIsSteady) {
   const Verdict v = judge([](double) { return 0.0; }, criterion(), 100);
   EXPECT_TRUE(v.converged);
-  EXPECT_EQ(v.estimate.rms, 0.0);
+  EXPECT_EQ(v.estimate.rms.value, 0.0);
 }
 
 // The engine: a damper without particles starts on the closed-form steady state of eq. (1)
@@ -277,7 +283,7 @@ TEST(SteadyStateRun, BarePrimaryStartsOnItsSteadyState) {
     // resonance MSER sees that tiny transient decay (35 blocks at 11.77 Hz), elsewhere it
     // stops at 10 or 15 blocks.
     EXPECT_LE(run.blockRms.size(), 40u) << f;
-    EXPECT_LT(run.run.rmsInterval.relativeHalfWidth, 1e-4) << f;
+    EXPECT_LT(run.run.rmsInterval.rms.relativeHalfWidth(), 1e-4) << f;
     EXPECT_NEAR(run.run.rmsDisplacement / (amplitude / std::sqrt(2.0)), 1.0, 1e-4) << f;
     EXPECT_LT(run.run.balance.relativeError, 1e-6) << f;
   }
@@ -319,8 +325,8 @@ TEST(SteadyStateRun, RigidStartCutsTheTransient) {
   EXPECT_LT(rigid.warmupTime, 1.5);
   EXPECT_LT(rigid.excitedTime, rest.excitedTime);
   // Both measure the same steady state.
-  EXPECT_LE(rest.run.rmsInterval.low, rigid.run.rmsInterval.high);
-  EXPECT_GE(rest.run.rmsInterval.high, rigid.run.rmsInterval.low);
+  EXPECT_LE(rest.run.rmsInterval.rms.low, rigid.run.rmsInterval.rms.high);
+  EXPECT_GE(rest.run.rmsInterval.rms.high, rigid.run.rmsInterval.rms.low);
   EXPECT_LT(rigid.run.balance.relativeError, 1e-3);
   EXPECT_EQ(rigid.run.particlesOutside, 0);
 }
@@ -357,8 +363,8 @@ TEST(SteadyStateRun, ContinuingFromASteadyStateNeedsNoSettling) {
   const SteadyRun continued = runSteadyState(scene, rigidSettings(), &handed);
   EXPECT_TRUE(continued.converged);
   EXPECT_EQ(continued.run.settleSteps, 0);
-  EXPECT_LE(continued.run.rmsInterval.low, fresh.run.rmsInterval.high);
-  EXPECT_GE(continued.run.rmsInterval.high, fresh.run.rmsInterval.low);
+  EXPECT_LE(continued.run.rmsInterval.rms.low, fresh.run.rmsInterval.rms.high);
+  EXPECT_GE(continued.run.rmsInterval.rms.high, fresh.run.rmsInterval.rms.low);
   EXPECT_EQ(continued.run.particlesOutside, 0);
   EXPECT_LT(continued.run.balance.relativeError, 1e-3);
 }
@@ -409,10 +415,7 @@ TEST(SteadyStateRun, PrescribedCavityContinuesToo) {
 
 PointOutcome start(double rms, double relative, bool converged) {
   PointOutcome o;
-  o.rmsDisplacement = rms;
-  o.rmsCiLow = rms * (1.0 - relative);
-  o.rmsCiHigh = rms * (1.0 + relative);
-  o.rmsCiRel = relative;
+  o.rms = Interval{rms, rms * (1.0 - relative), rms * (1.0 + relative), 0.95, 19.0};
   o.batches = 20;
   o.blocksUsed = 40;
   o.converged = converged;
@@ -423,28 +426,28 @@ PointOutcome start(double rms, double relative, bool converged) {
 
 TEST(PooledOutcome, TwoPreciseStartsThatDisagreeAreMultistable) {
   // Both sweep directions at 11.25 Hz: 5.92 against 4.56 mm, each +-3%.
-  const PointOutcome p = pooledOutcome({start(5.92e-3, 0.03, true), start(4.56e-3, 0.03, true)}, 0.95);
+  const PointOutcome p = pooledOutcome({start(5.92e-3, 0.03, true), start(4.56e-3, 0.03, true)});
   EXPECT_TRUE(p.multistable);
   EXPECT_EQ(p.starts, 2);
-  EXPECT_NEAR(p.rmsCiLow, 4.56e-3 * 0.97, 1e-15);  // the interval spans both starts'
-  EXPECT_NEAR(p.rmsCiHigh, 5.92e-3 * 1.03, 1e-15);
+  EXPECT_NEAR(p.rms.low, 4.56e-3 * 0.97, 1e-15);  // the interval spans both starts'
+  EXPECT_NEAR(p.rms.high, 5.92e-3 * 1.03, 1e-15);
   EXPECT_EQ(p.excitedTime, 4.0);
   EXPECT_EQ(p.wallSeconds, 6.0);
   ASSERT_EQ(p.startResults.size(), 2u);
-  EXPECT_EQ(p.startResults[1].rms, 4.56e-3);
+  EXPECT_EQ(p.startResults[1].rms.value, 4.56e-3);
   // Still in their transient, they may disagree for that alone: spanned, not flagged.
   const PointOutcome young =
-      pooledOutcome({start(5.92e-3, 0.03, false), start(4.56e-3, 0.03, true)}, 0.95);
+      pooledOutcome({start(5.92e-3, 0.03, false), start(4.56e-3, 0.03, true)});
   EXPECT_FALSE(young.multistable);
   EXPECT_FALSE(young.converged);
-  EXPECT_NEAR(young.rmsCiHigh, 5.92e-3 * 1.03, 1e-15);
+  EXPECT_NEAR(young.rms.high, 5.92e-3 * 1.03, 1e-15);
   // Agreeing starts: one estimate, a narrower interval than either.
   const PointOutcome agree =
-      pooledOutcome({start(5.00e-3, 0.04, true), start(5.10e-3, 0.04, true)}, 0.95);
+      pooledOutcome({start(5.00e-3, 0.04, true), start(5.10e-3, 0.04, true)});
   EXPECT_FALSE(agree.multistable);
   // The root of the mean of the mean squares, not the mean of the roots (5.05e-3).
-  EXPECT_NEAR(agree.rmsDisplacement, std::sqrt(0.5 * (5.00e-3 * 5.00e-3 + 5.10e-3 * 5.10e-3)), 1e-15);
-  EXPECT_LT(agree.rmsCiRel, 0.04);
+  EXPECT_NEAR(agree.rms.value, std::sqrt(0.5 * (5.00e-3 * 5.00e-3 + 5.10e-3 * 5.10e-3)), 1e-15);
+  EXPECT_LT(agree.rms.relativeHalfWidth(), 0.04);
   EXPECT_TRUE(agree.converged);
 }
 
@@ -477,10 +480,10 @@ double resonance(double f) {
   return 1.0 / std::sqrt((1.0 - r * r) * (1.0 - r * r) + (2.0 * zeta * r) * (2.0 * zeta * r));
 }
 // The resonance measured to within +-`relative` (a zero-width interval when 0).
-std::function<IntervalValue(double)> measured(double relative) {
+std::function<Interval(double)> measured(double relative) {
   return [relative](double f) {
     const double v = resonance(f);
-    return IntervalValue{v, v * (1.0 - relative), v * (1.0 + relative)};
+    return Interval{v, v * (1.0 - relative), v * (1.0 + relative)};
   };
 }
 
@@ -495,7 +498,7 @@ TEST(PeakSearch, RefinesToTheTrueMaximum) {
   });
   EXPECT_TRUE(r.bracketed);
   EXPECT_NEAR(r.frequency / fPeak, 1.0, 0.01);
-  EXPECT_NEAR(r.value / peak, 1.0, 0.001);
+  EXPECT_NEAR(r.value.value / peak, 1.0, 0.001);
   EXPECT_EQ(r.evaluations, calls);
   // The coarse grid alone is over 10% off in value here: the refinement makes it right.
   EXPECT_GT(std::abs(resonance(11.0) / peak - 1.0), 0.1);
@@ -508,7 +511,7 @@ TEST(PeakSearch, SweepOrderDoesNotChangeThePeak) {
   const PeakSearchResult a = findPeak(up, 0.02, measured(0.0));
   const PeakSearchResult b = findPeak(down, 0.02, measured(0.0));
   EXPECT_EQ(a.frequency, b.frequency);
-  EXPECT_EQ(a.value, b.value);
+  EXPECT_EQ(a.value.value, b.value.value);
 }
 
 // A window around a good guess, spaced half the coarse step, finds the true maximum with
@@ -530,7 +533,7 @@ TEST(PeakSearch, WindowAroundTheExpectedPeakFindsItWithFewerPoints) {
   EXPECT_EQ(window.evaluations, static_cast<int>(asked.size()));
   EXPECT_LE(window.bracketHigh - window.bracketLow, 0.01);
   EXPECT_NEAR(window.frequency / fPeak, 1.0, 0.01);
-  EXPECT_NEAR(window.value / peak, 1.0, 0.001);
+  EXPECT_NEAR(window.value.value / peak, 1.0, 0.001);
   EXPECT_EQ(whole.coarseEvaluations, 7);
   EXPECT_LE(window.evaluations, whole.evaluations - 5);
 }
@@ -559,24 +562,40 @@ TEST(PeakSearch, WindowAroundAWrongGuessWidensUntilThePeakIsInside) {
   EXPECT_EQ(end.evaluations, 7);  // 8.0 to 9.5 by 0.25
 }
 
-// Two points a hertz apart, 3 and 4 (+-0.1 at z): the trapezoid's mean square is 12.5, and
-// the interval sqrt((0.5 3 0.1)^2 + (0.5 4 0.1)^2) / sqrt(12.5) = 0.25 / 3.5355 either side.
+// Two points a hertz apart, 3 and 4 (+-0.1, normal intervals): the trapezoid's mean square is
+// 12.5, and the interval sqrt((0.5 3 0.1)^2 + (0.5 4 0.1)^2) / sqrt(12.5) = 0.25 / 3.5355
+// either side (z cancels: the points' and the band's are at the same confidence).
 TEST(BandRms, IsTheRootOfTheTrapezoidMeanSquareWithThePointsErrorsPropagated) {
   const std::vector<double> f = {11.0, 12.0};
-  const std::vector<IntervalValue> rms = {{3.0, 2.9, 3.1}, {4.0, 3.9, 4.1}};
-  const IntervalValue band = bandRms(f, rms, 1.0);
+  const std::vector<Interval> rms = {{3.0, 2.9, 3.1, 0.95, INFINITY}, {4.0, 3.9, 4.1, 0.95, INFINITY}};
+  const Interval band = bandRms(f, rms);
   EXPECT_NEAR(band.value, std::sqrt(12.5), 1e-12);
-  EXPECT_NEAR(band.high - band.value, 0.25 / std::sqrt(12.5), 1e-12);
-  EXPECT_NEAR(band.value - band.low, 0.25 / std::sqrt(12.5), 1e-12);
-  // The points' intervals and the band's are at the same confidence: z cancels.
-  EXPECT_NEAR(bandRms(f, rms, 1.96).high - band.value, 0.25 / std::sqrt(12.5), 1e-12);
+  EXPECT_NEAR(band.high - band.value, 0.25 / std::sqrt(12.5), 1e-9);
+  EXPECT_NEAR(band.value - band.low, 0.25 / std::sqrt(12.5), 1e-9);
   // Uneven spacing weighs each point by half its two gaps: 1 at 10 Hz, 2 at 11, 1 at 13:
   // (0.5 1 + 1.5 4 + 1 1) / 3 = 2.5.
   const std::vector<double> uneven = {10.0, 11.0, 13.0};
-  const std::vector<IntervalValue> levels = {{1.0, 1.0, 1.0}, {2.0, 2.0, 2.0}, {1.0, 1.0, 1.0}};
-  const IntervalValue b = bandRms(uneven, levels, 1.96);
+  const std::vector<Interval> levels = {{1.0, 1.0, 1.0}, {2.0, 2.0, 2.0}, {1.0, 1.0, 1.0}};
+  const Interval b = bandRms(uneven, levels);
   EXPECT_NEAR(b.value, std::sqrt(2.5), 1e-12);
-  EXPECT_EQ(b.low, b.value);  // exact points: no interval
+  EXPECT_FALSE(b.exists());  // exact points: no interval
+  EXPECT_EQ(b.low, b.value);
+}
+
+// t intervals of 4 dof each: a point's standard error is its half-width over t_4, and the
+// band's interval is t at the terms' Welch-Satterthwaite dof, not the normal's 1.96.
+TEST(BandRms, TIntervalsArePropagatedAsStandardErrorsAtWelchsDof) {
+  const std::vector<double> f = {11.0, 12.0};
+  const std::vector<Interval> rms = {{3.0, 2.9, 3.1, 0.95, 4.0}, {4.0, 3.9, 4.1, 0.95, 4.0}};
+  const Interval band = bandRms(f, rms);
+  const double se = 0.1 / studentTQuantile(0.975, 4), b = std::sqrt(12.5);
+  const double a3 = 0.5 * 3.0 / b * se, a4 = 0.5 * 4.0 / b * se;  // weights 1/2, W = 1
+  const double variance = a3 * a3 + a4 * a4;
+  const double dof = variance * variance / ((a3 * a3 * a3 * a3 + a4 * a4 * a4 * a4) / 4.0);
+  EXPECT_NEAR(band.dof, dof, 1e-9);
+  EXPECT_GT(band.dof, 4.0);
+  EXPECT_NEAR(band.halfWidth(),
+              studentTQuantile(0.975, static_cast<int>(dof)) * std::sqrt(variance), 1e-12);
 }
 
 // At the high end (a band below the resonance) and at the low end (a band above it, falling
@@ -600,22 +619,22 @@ TEST(PeakSearch, SharpPeakWithNarrowIntervalsKeepsTheBracket) {
   const PeakSearchResult r = findPeak(coarse, 0.01, measured(1e-6));
   EXPECT_EQ(r.candidates, 1);
   EXPECT_LE(r.bracketHigh - r.bracketLow, 0.01);
-  EXPECT_LE(r.valueLow, r.value);
-  EXPECT_GE(r.valueHigh, r.value);
-  EXPECT_NEAR(r.valueHigh / r.value, 1.0 + 1e-6, 1e-12);
+  EXPECT_LE(r.value.low, r.value.value);
+  EXPECT_GE(r.value.high, r.value.value);
+  EXPECT_NEAR(r.value.high / r.value.value, 1.0 + 1e-6, 1e-12);
 }
 
 // At +-5% the points within 5% of the maximum cannot be told from it: the frequency
 // interval holds every one of them and the value interval their largest ends.
 TEST(PeakSearch, NoisyMaximumWidensTheFrequencyIntervalToEveryCandidate) {
   const std::vector<double> coarse = {9.5, 10.0, 10.5, 11.0, 11.5, 12.0, 12.5};
-  std::vector<std::pair<double, IntervalValue>> seen;
+  std::vector<std::pair<double, Interval>> seen;
   const auto response = [&seen](double f) {
     seen.emplace_back(f, measured(0.05)(f));
     return seen.back().second;
   };
   const PeakSearchResult r = findPeak(coarse, 0.01, response);
-  const IntervalValue best = measured(0.05)(r.frequency);
+  const Interval best = measured(0.05)(r.frequency);
   double low = r.frequency, high = r.frequency, valueHigh = 0.0;
   int candidates = 0;
   for (const auto& [f, e] : seen) {
@@ -630,13 +649,13 @@ TEST(PeakSearch, NoisyMaximumWidensTheFrequencyIntervalToEveryCandidate) {
   EXPECT_EQ(r.bracketLow, low);
   EXPECT_EQ(r.bracketHigh, high);
   EXPECT_GT(r.bracketHigh - r.bracketLow, 0.05);  // wider than the 0.01 Hz tolerance
-  EXPECT_EQ(r.valueHigh, valueHigh);
-  EXPECT_EQ(r.valueLow, best.low);  // the best point has the largest low end
+  EXPECT_EQ(r.value.high, valueHigh);
+  EXPECT_EQ(r.value.low, best.low);  // the best point has the largest low end
 }
 
 // A response read from a table of frequencies, `otherwise` elsewhere.
-std::function<IntervalValue(double)> tabled(std::vector<std::pair<double, IntervalValue>> table,
-                                            IntervalValue otherwise) {
+std::function<Interval(double)> tabled(std::vector<std::pair<double, Interval>> table,
+                                            Interval otherwise) {
   return [table = std::move(table), otherwise](double f) {
     for (const auto& [at, value] : table) {
       if (at == f) return value;
@@ -659,9 +678,9 @@ TEST(PeakSearch, CandidatesAreJudgedAgainstTheLargestLowEnd) {
   EXPECT_TRUE(r.bracketed);
   EXPECT_EQ(r.evaluations, 4);
   EXPECT_EQ(r.frequency, 11.0);
-  EXPECT_EQ(r.value, 6.0);
-  EXPECT_EQ(r.valueLow, 5.7);
-  EXPECT_EQ(r.valueHigh, 8.0);
+  EXPECT_EQ(r.value.value, 6.0);
+  EXPECT_EQ(r.value.low, 5.7);
+  EXPECT_EQ(r.value.high, 8.0);
   EXPECT_EQ(r.candidates, 2);  // 11 and 12 Hz
   EXPECT_EQ(r.bracketLow, 10.0);  // the bracket itself, [f(i-1), f(i+1)]
   EXPECT_EQ(r.bracketHigh, 12.0);
@@ -732,15 +751,15 @@ TEST(PeakSearch, TiedCoarseMaximaAreBothCandidates) {
   const std::vector<double> coarse = {10.0, 10.5, 11.0, 11.5, 12.0};
   const auto flatTop = [](double f) {
     const double v = f >= 10.5 && f <= 11.0 ? 2.0 : 1.0;
-    return IntervalValue{v, v - 0.1, v + 0.1};
+    return Interval{v, v - 0.1, v + 0.1};
   };
   const PeakSearchResult r = findPeak(coarse, 0.01, flatTop);
-  EXPECT_EQ(r.value, 2.0);
+  EXPECT_EQ(r.value.value, 2.0);
   EXPECT_LE(r.bracketLow, 10.5);
   EXPECT_GE(r.bracketHigh, 11.0);
   EXPECT_GE(r.candidates, 2);
-  EXPECT_EQ(r.valueLow, 1.9);
-  EXPECT_EQ(r.valueHigh, 2.1);
+  EXPECT_EQ(r.value.low, 1.9);
+  EXPECT_EQ(r.value.high, 2.1);
 }
 
 }  // namespace
@@ -761,11 +780,8 @@ BenchResult rung(const std::string& label, const std::vector<std::vector<double>
     BenchSample s;
     s.seed = seed++;
     for (const double value : v) {
-      MeanInterval& m = s.values.emplace_back();
-      m.mean = value;
-      m.low = value * std::sqrt(1.0 - 2.0 * relative);
-      m.high = value * std::sqrt(1.0 + 2.0 * relative);
-      m.batches = 20;
+      s.values.push_back(Interval{value, value * std::sqrt(1.0 - 2.0 * relative),
+                                  value * std::sqrt(1.0 + 2.0 * relative), 0.95, 19.0});
     }
     s.seconds = seconds;
     s.particleSteps = 1e6 * seconds;

@@ -6,17 +6,10 @@
 #include <span>
 #include <vector>
 
+#include "distributions.hpp"
 #include "interval.hpp"
 
 namespace granudamp {
-
-// The standard normal's distribution, density and quantile, and Student's t quantile with
-// `dof` degrees of freedom (its distribution function by the incomplete beta's continued
-// fraction, inverted by bisection; within 1e-4 of tables). The project's only copies.
-double normalCdf(double z);
-double normalPdf(double z);
-double normalQuantile(double p);
-double studentTQuantile(double p, int dof);
 
 // MSER-m: the number of leading observations to delete, a whole number of batches of m,
 // minimizing sum (Z_i - mean)^2 / (k - d)^2 over the k batch means Z_i kept (White 1997),
@@ -31,7 +24,7 @@ struct Truncation {
 Truncation mserTruncation(std::span<const double> series, int batch = kMserBatch);
 
 struct MeanInterval {
-  double mean = 0.0, low = 0.0, high = 0.0;  // the confidence interval of the mean
+  Interval mean;       // the mean and its confidence interval (dof: batches - 1)
   int used = 0;        // observations in the estimate (after the warm-up)
   int batchSize = 0;   // observations per batch
   int batches = 0;
@@ -40,10 +33,10 @@ struct MeanInterval {
   // standard error of their difference is twice that of the whole): no drift is left.
   bool stationary = true;
   double drift = 0.0;  // second half's mean less the first's
-  double halfWidth() const { return 0.5 * (high - low); }
+  double halfWidth() const { return mean.halfWidth(); }
   // Fewer than two batches have no spread to estimate: [low, high] is the value itself, which
   // is no interval, and reports must say there is none rather than print it as exact.
-  bool hasInterval() const { return batches >= 2; }
+  bool hasInterval() const { return mean.exists(); }
 };
 
 // Batch means over `series` (warm-up already deleted): batch sizes 1, 2, 4, ... while at
@@ -68,13 +61,12 @@ SeriesEstimate estimateMean(std::span<const double> series, double confidence,
 // of the mean square, its square root (a monotone map keeps the confidence). With
 // `deleteWarmup` the leading blocks MSER names are dropped first.
 struct RmsEstimate {
-  double rms = 0.0, low = 0.0, high = 0.0;  // m
-  double relativeHalfWidth = 0.0;          // (high - low) / 2 / rms; 0 at rest
+  Interval rms;  // m; dof: the batches' less one (the band's too, see bandEstimate)
   int blocksUsed = 0, blocksDeleted = 0, batchSize = 0, batches = 0;
   bool independentBatches = false, warmupEnded = true, stationary = true;
   double relativeDrift = 0.0;  // of the mean square, halves' difference over the mean
   bool band = false;  // [low, high] is the kept blocks' band (bandEstimate), not batch means
-  bool hasInterval() const { return batches >= 2; }  // as MeanInterval's
+  bool hasInterval() const { return rms.exists(); }  // as MeanInterval's
 };
 RmsEstimate estimateRms(std::span<const double> blockMeanSquares, double confidence,
                         bool deleteWarmup, int minBatches = 10);
@@ -84,25 +76,9 @@ RmsEstimate estimateRms(std::span<const double> blockMeanSquares, double confide
 // bound on where the series has been, which holds its mean wherever the series stays. A
 // nearly periodic response (the bed moving with the cavity, a beat dying out) has blocks
 // within a fraction of a per cent whose batches the lag-1 test finds correlated and whose
-// warm-up MSER cannot place; its band shows it precise long before batch means can.
+// warm-up MSER cannot place; its band shows it precise long before batch means can. The band
+// keeps the batches' dof: pooled with other starts (poolStarts) its half-width is read as a
+// t interval's, which, the band being wider than the mean's interval, errs wide.
 RmsEstimate bandEstimate(std::span<const double> blockMeanSquares, const RmsEstimate& e);
-
-// Estimates of one quantity from independent starts, pooled: the mean of their means; an
-// interval from their combined standard errors (Welch-Satterthwaite degrees of freedom),
-// widened to hold every start's mean; `disagree` when two starts' own intervals are
-// disjoint, and then the interval spans all the starts' intervals (the value depends on
-// the state the damper sits in, which one run's interval cannot say).
-struct PooledInterval {
-  double mean = 0.0, low = 0.0, high = 0.0;
-  bool disagree = false;
-};
-PooledInterval poolStarts(std::span<const MeanInterval> starts, double confidence);
-
-// Starts' r.m.s. estimates pooled. Each start's interval is the square root of its mean
-// square's, which is symmetric where the root's is not, so the starts are pooled on the
-// mean-square scale (poolStarts) and the root taken after: the value is the root of the
-// mean of the starts' mean squares, the r.m.s. of all their blocks. A low end that the root
-// clipped at 0 is restored from the high end (the mean square's interval is symmetric).
-PooledInterval poolRmsStarts(std::span<const MeanInterval> startsRms, double confidence);
 
 }  // namespace granudamp

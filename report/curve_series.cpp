@@ -1,0 +1,147 @@
+#include "curve_series.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace granudamp {
+
+using nlohmann::json;
+
+namespace {
+
+CurvePoint responsePoint(const StudyPointRecord& r) {
+  CurvePoint p;
+  p.x = r.x;
+  p.measured = !r.outcome.failed();
+  p.rms = r.outcome.rms;
+  p.converged = r.outcome.converged;
+  p.multistable = r.outcome.multistable;
+  return p;
+}
+
+CurvePoint peakPoint(const StudyPeak& peak) {
+  CurvePoint p;
+  p.x = peak.x;
+  p.measured = peak.found;
+  p.rms = peak.rms;
+  p.converged = peak.found && peak.converged;
+  p.multistable = peak.found && peak.multistable;
+  p.frequency = peak.frequency;
+  p.frequencyLow = peak.frequencyLow;
+  p.frequencyHigh = peak.frequencyHigh;
+  p.bracketed = peak.found && peak.bracketed;
+  p.widened = peak.found && peak.widened;
+  p.candidates = peak.candidates;
+  return p;
+}
+
+// A measured value, or null where the point failed.
+json orNull(const CurvePoint& p, double value) { return p.measured ? json(value) : json(nullptr); }
+
+double numberOrNaN(const json& v) {
+  return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+std::vector<CurveSeries> curveSeries(const StudyPlan& plan, const StudyOutcome& outcome) {
+  std::vector<CurveSeries> all;
+  const bool peaks = plan.kind == StudyKind::PeakOverFrequency;
+  for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
+    for (const SweepDirection d : plan.directions) {
+      CurveSeries s{curveLabel(plan, c, d), plan.curves[c].label, d, peaks, false,
+                    plan.curves[c].settings, {}};
+      // Bare: the curve's first point (the report's order) ran without particles.
+      const auto first = std::find_if(outcome.points.begin(), outcome.points.end(),
+                                      [&](const StudyPointRecord& r) {
+                                        return r.curve == c && r.direction == d;
+                                      });
+      s.bare = first != outcome.points.end() && !first->outcome.failed() &&
+               first->outcome.particleCount == 0;
+      if (peaks) {
+        for (const StudyPeak& p : sortedPeaks(outcome, c, d)) s.points.push_back(peakPoint(p));
+      } else {
+        for (const StudyPointRecord* r : sortedPoints(outcome, c, d)) {
+          s.points.push_back(responsePoint(*r));
+        }
+      }
+      all.push_back(std::move(s));
+    }
+  }
+  return all;
+}
+
+json curveJson(const CurveSeries& s) {
+  json x = json::array(), y = json::array(), low = json::array(), high = json::array();
+  json converged = json::array(), multistable = json::array();
+  json frequency = json::array(), frequencyLow = json::array(), frequencyHigh = json::array();
+  json bracketed = json::array(), candidates = json::array(), widened = json::array();
+  for (const CurvePoint& p : s.points) {
+    x.push_back(p.x);
+    y.push_back(orNull(p, p.rms.value));
+    low.push_back(orNull(p, p.rms.low));
+    high.push_back(orNull(p, p.rms.high));
+    converged.push_back(p.converged);
+    multistable.push_back(p.multistable);
+    frequency.push_back(orNull(p, p.frequency));
+    frequencyLow.push_back(orNull(p, p.frequencyLow));
+    frequencyHigh.push_back(orNull(p, p.frequencyHigh));
+    bracketed.push_back(p.bracketed);
+    candidates.push_back(p.measured ? json(p.candidates) : json(nullptr));
+    widened.push_back(p.widened);
+  }
+  json curve = {{"label", s.label},     {"curve", s.curve},         {"direction", directionName(s.direction)},
+                {"y_key", "rms_displacement"}, {"x", x},           {"y", y},
+                {"y_ci_low", low},      {"y_ci_high", high},        {"converged", converged},
+                {"multistable", multistable}};
+  if (s.peaks) {
+    curve["peak_frequency"] = frequency;
+    curve["peak_frequency_low"] = frequencyLow;
+    curve["peak_frequency_high"] = frequencyHigh;
+    curve["peak_bracketed"] = bracketed;
+    curve["peak_candidates"] = candidates;
+    curve["peak_widened"] = widened;
+  }
+  return curve;
+}
+
+std::vector<CurveSeries> curveSeriesOfReport(const json& report) {
+  const double confidence = report.value("/summary/confidence"_json_pointer, kConfidence);
+  std::vector<CurveSeries> all;
+  for (const json& c : report.at("curves")) {
+    CurveSeries s;
+    s.label = c.at("label");
+    s.curve = c.at("curve");
+    s.direction = c.value("direction", "up") == "down" ? SweepDirection::Down : SweepDirection::Up;
+    s.peaks = c.contains("peak_frequency");
+    for (std::size_t i = 0; i < c.at("x").size(); ++i) {
+      CurvePoint p;
+      p.x = c["x"][i];
+      p.measured = c["y"][i].is_number();
+      // The report holds no dof: read back, intervals are compared, never combined.
+      p.rms = Interval{numberOrNaN(c["y"][i]), numberOrNaN(c["y_ci_low"][i]),
+                       numberOrNaN(c["y_ci_high"][i]), confidence, INFINITY};
+      p.converged = c["converged"][i];
+      p.multistable = c["multistable"][i];
+      if (s.peaks) {
+        p.frequency = numberOrNaN(c["peak_frequency"][i]);
+        p.frequencyLow = numberOrNaN(c["peak_frequency_low"][i]);
+        p.frequencyHigh = numberOrNaN(c["peak_frequency_high"][i]);
+        p.bracketed = c["peak_bracketed"][i];
+        p.widened = c["peak_widened"][i];
+        p.candidates = c["peak_candidates"][i].is_number() ? c["peak_candidates"][i].get<int>() : 0;
+      }
+      s.points.push_back(p);
+    }
+    for (const json& point : report.at("points")) {
+      if (point.at("curve") != c.at("curve") || point.at("direction") != c.at("direction")) continue;
+      s.settings = point;
+      s.bare = point.value("particle_count", -1) == 0;
+      break;
+    }
+    all.push_back(std::move(s));
+  }
+  return all;
+}
+
+}  // namespace granudamp
