@@ -2,10 +2,18 @@
 # (gnuplot), the reproduction page and the paper's findings, the fidelity ladders' tables.
 add_library(granudamp_report STATIC
   bench_report.cpp
+  claim_judging.cpp
   claims.cpp
   curve_series.cpp
   design_page.cpp
   design_report.cpp
+  findings/acrylic_peaks_lowest.cpp
+  findings/damping_lowers_peak.cpp
+  findings/floor_contacts_grow_with_length.cpp
+  findings/height_and_width_matter_little.cpp
+  findings/optimum_rises_with_mass_ratio.cpp
+  findings/radius_moves_optimum.cpp
+  findings/response_falls_with_mass_ratio.cpp
   plot.cpp
   reproduction_page.cpp
   result_json.cpp

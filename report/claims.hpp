@@ -1,15 +1,17 @@
 #pragma once
-// The paper's qualitative findings, each checked against our numbers and their 95%
-// intervals: PASS where the intervals separate the way the finding says, FAIL where they
+// The paper's qualitative findings, each checked against our numbers and their intervals: PASS where the intervals separate the way the finding says, FAIL where they
 // contradict it, UNDECIDED where they overlap (with the precision that would decide it), or
-// "not run" when the figures it needs are missing. Each check reads
-// report.json documents (and Figure 6's floor counts), so synthetic reports test it.
+// "not run" when the figures it needs are missing. Each check reads finished studies'
+// report.json documents (their curves typed, curve_series.hpp) and Figure 6's floor counts,
+// so synthetic reports test it. The machinery is in claim_judging.hpp, the findings under
+// findings/.
 #include <map>
 #include <span>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "interval.hpp"
 #include "trajectory_file.hpp"
 
 namespace granudamp {
@@ -25,14 +27,14 @@ struct ClaimCheck {
   double neededPrecision = 0.0;  // UNDECIDED: the relative half-width that would decide it
 };
 
-// Particles on the floor over a run's recorded frames: the mean, and its 95% interval with
-// one excitation period a batch (the count swings with the phase, so only whole periods are
-// independent samples of it).
+// Particles on the floor over a run's recorded frames (wholePeriodMean: the count swings with
+// the phase, so only whole periods are independent samples of it), in a cavity `length` long.
 struct FloorCount {
-  double mean = 0.0, low = 0.0, high = 0.0;
-  int periods = 0;  // whole periods recorded; fewer than 2: no interval (-inf, inf)
+  Interval count;   // at kConfidence
+  int periods = 0;  // whole periods recorded; fewer than 2: no interval
+  double length = 0.0;  // m
 };
-FloorCount floorCount(std::span<const TrajectoryFrame> frames, double frequency);
+FloorCount floorCount(std::span<const TrajectoryFrame> frames, double frequency, double length);
 
 struct ReproductionData {
   std::map<std::string, nlohmann::json> studies;  // figure name ("fig7") -> report.json

@@ -114,22 +114,29 @@ std::vector<CurveSeries> curveSeriesOfReport(const json& report) {
     s.curve = c.at("curve");
     s.direction = c.value("direction", "up") == "down" ? SweepDirection::Down : SweepDirection::Up;
     s.peaks = c.contains("peak_frequency");
+    // Optional columns (a report of an older version, a hand-made one): an absent interval
+    // is the value's own, an absent flag false.
+    const auto column = [&c](const char* key, std::size_t i, const json& otherwise) {
+      return c.contains(key) ? c[key][i] : otherwise;
+    };
     for (std::size_t i = 0; i < c.at("x").size(); ++i) {
       CurvePoint p;
       p.x = c["x"][i];
-      p.measured = c["y"][i].is_number();
+      const json& y = c.at("y")[i];
+      p.measured = y.is_number();
       // The report holds no dof: read back, intervals are compared, never combined.
-      p.rms = Interval{numberOrNaN(c["y"][i]), numberOrNaN(c["y_ci_low"][i]),
-                       numberOrNaN(c["y_ci_high"][i]), confidence, INFINITY};
-      p.converged = c["converged"][i];
-      p.multistable = c["multistable"][i];
+      p.rms = Interval{numberOrNaN(y), numberOrNaN(column("y_ci_low", i, y)),
+                       numberOrNaN(column("y_ci_high", i, y)), confidence, INFINITY};
+      p.converged = column("converged", i, false).get<bool>();
+      p.multistable = column("multistable", i, false).get<bool>();
       if (s.peaks) {
         p.frequency = numberOrNaN(c["peak_frequency"][i]);
-        p.frequencyLow = numberOrNaN(c["peak_frequency_low"][i]);
-        p.frequencyHigh = numberOrNaN(c["peak_frequency_high"][i]);
-        p.bracketed = c["peak_bracketed"][i];
-        p.widened = c["peak_widened"][i];
-        p.candidates = c["peak_candidates"][i].is_number() ? c["peak_candidates"][i].get<int>() : 0;
+        p.frequencyLow = numberOrNaN(column("peak_frequency_low", i, nullptr));
+        p.frequencyHigh = numberOrNaN(column("peak_frequency_high", i, nullptr));
+        p.bracketed = column("peak_bracketed", i, false).get<bool>();
+        p.widened = column("peak_widened", i, false).get<bool>();
+        const json candidates = column("peak_candidates", i, nullptr);
+        p.candidates = candidates.is_number() ? candidates.get<int>() : 0;
       }
       s.points.push_back(p);
     }

@@ -61,7 +61,7 @@ ReproductionData readReproduction(const std::string& dir) {
       }
     } else if (fs::exists(folder / "trajectory.json")) {
       const Trajectory t = readTrajectory(folder.string(), false);
-      if (!t.frames.empty()) data.floorContacts[f.name] = floorCount(t.frames, t.frequency);
+      if (!t.frames.empty()) data.floorContacts[f.name] = floorCount(t.frames, t.frequency, t.length);
     }
   }
   return data;
@@ -260,9 +260,10 @@ std::string writeReproductionPage(const std::string& dir, const ReproductionData
            << std::round(result.value("rms_displacement", 0.0) * 1e5) / 100.0 << " mm; wall time " << seconds(result.value("wall_seconds", 0.0));
       if (floor != data.floorContacts.end()) {
         const FloorCount& n = floor->second;
-        html << "; " << formatFixed(n.mean, 1) << " particles on the floor over the recorded frames";
-        if (n.periods >= 2) {
-          html << " [" << formatFixed(n.low, 1) << ", " << formatFixed(n.high, 1) << "] (95%, over "
+        html << "; " << formatFixed(n.count.value, 1) << " particles on the floor over the recorded frames";
+        if (n.count.exists()) {
+          html << " [" << formatFixed(n.count.low, 1) << ", " << formatFixed(n.count.high, 1) << "] ("
+               << confidenceLabel(n.count.confidence) << ", over "
                << n.periods << " periods)";
         } else {
           html << " (no interval: fewer than 2 whole periods recorded)";
@@ -324,7 +325,9 @@ std::string writeReproductionReport(const std::string& dir, const ReproductionDa
   }
   json floor = json::object();
   for (const auto& [name, n] : data.floorContacts) {
-    floor[name] = {{"mean", n.mean}, {"ci_low", n.low}, {"ci_high", n.high}, {"periods", n.periods}};
+    const auto end = [&n](double v) { return n.count.exists() ? json(v) : json(nullptr); };
+    floor[name] = {{"mean", n.count.value}, {"ci_low", end(n.count.low)}, {"ci_high", end(n.count.high)},
+                   {"periods", n.periods}};
   }
   const json report = {{"points", points},      {"curves", curves},
                        {"findings", findings},  {"floor_contacts", floor},

@@ -393,16 +393,16 @@ TEST(Claims, AcrylicPeaksAtTheLowestFrequency) {
   ReproductionData data;
   data.studies["fig3a"] = report({{"no damper", {}, kFrequencies, {1e-3, 9e-3, 1e-3}, 0},
                                   {"lead", {}, kFrequencies, {1e-3, 3e-3, 1e-3}},
-                                  {"acrylic resin", {}, kFrequencies, {3e-3, 2e-3, 1e-3}}});
+                                  {"acrylic resin", {{"particles.material", "acrylic"}}, kFrequencies, {3e-3, 2e-3, 1e-3}}});
   EXPECT_EQ(verdict(data, 6), ClaimVerdict::Pass);
   data.studies["fig3a"] = report({{"lead", {}, kFrequencies, {3e-3, 1e-3, 1e-3}},
-                                  {"acrylic resin", {}, kFrequencies, {3e-3, 2e-3, 1e-3}}});
+                                  {"acrylic resin", {{"particles.material", "acrylic"}}, kFrequencies, {3e-3, 2e-3, 1e-3}}});
   EXPECT_EQ(verdict(data, 6), ClaimVerdict::Fail);  // a tie is not lower
   // A tie with one metal fails it, even when another metal's peak may lie anywhere from 10
   // to 12 Hz (judged against that one alone it would be undecided).
   data.studies["fig3a"] = report({{"lead", {}, kFrequencies, {2.9e-3, 3e-3, 2.9e-3}, 200, 0.05},
                                   {"steel", {}, kFrequencies, {1e-3, 3e-3, 1e-3}},
-                                  {"acrylic resin", {}, kFrequencies, {1e-3, 3e-3, 1e-3}}});
+                                  {"acrylic resin", {{"particles.material", "acrylic"}}, kFrequencies, {1e-3, 3e-3, 1e-3}}});
   EXPECT_EQ(verdict(data, 6), ClaimVerdict::Fail);
 }
 
@@ -430,34 +430,35 @@ TEST(Claims, FloorCountIsJudgedOverWholePeriods) {
     times.push_back(0.25 * i + (i % 3 == 1 ? 1e-9 : -1e-9));
     counts.push_back(i == 16 ? 99 : pattern[(i / 4) % 2 * 2 + i % 2]);  // the last: partial
   }
-  const FloorCount f = floorCount(frames(times, counts), 1.0);
+  const FloorCount f = floorCount(frames(times, counts), 1.0, 0.078);
   EXPECT_EQ(f.periods, 4);
-  EXPECT_DOUBLE_EQ(f.mean, 35.0);
+  EXPECT_DOUBLE_EQ(f.count.value, 35.0);
   const double s = std::sqrt(4.0 * 25.0 / 3.0);
   const double half = studentTQuantile(0.975, 3) * s / 2.0;
-  EXPECT_NEAR(f.low, 35.0 - half, 1e-9);
-  EXPECT_NEAR(f.high, 35.0 + half, 1e-9);
+  EXPECT_NEAR(f.count.low, 35.0 - half, 1e-9);
+  EXPECT_NEAR(f.count.high, 35.0 + half, 1e-9);
 }
 
 // Less than two whole periods, or frames with no spacing: no interval, so no verdict.
 TEST(Claims, FloorCountWithoutTwoPeriodsDecidesNothing) {
   const std::vector<double> times = {0.0, 0.25, 0.5, 0.75, 1.0, 1.25};
   const std::vector<int> counts = {10, 50, 10, 50, 20, 60};
-  const FloorCount one = floorCount(frames(times, counts), 1.0);
+  const FloorCount one = floorCount(frames(times, counts), 1.0, 0.078);
   EXPECT_EQ(one.periods, 1);
-  EXPECT_DOUBLE_EQ(one.mean, 30.0);
-  EXPECT_EQ(one.low, -INFINITY);
-  EXPECT_EQ(one.high, INFINITY);
+  EXPECT_DOUBLE_EQ(one.count.value, 30.0);
+  EXPECT_FALSE(one.count.exists());
   const std::vector<double> same = {0.5, 0.5, 0.5};
   const std::vector<int> three = {1, 2, 3};
-  const FloorCount none = floorCount(frames(same, three), 1.0);
+  const FloorCount none = floorCount(frames(same, three), 1.0, 0.058);
   EXPECT_EQ(none.periods, 0);
   ReproductionData data;
   data.floorContacts = {{"fig6a", one}, {"fig6b", none}};
   EXPECT_EQ(verdict(data, 7), ClaimVerdict::Undecided);
 }
 
-FloorCount count(double mean, double half) { return {mean, mean - half, mean + half, 4}; }
+FloorCount count(double mean, double half) {
+  return {Interval{mean, mean - half, mean + half, 0.95, 3.0}, 4, 0.078};
+}
 
 TEST(Claims, FloorContactsGrowWithTheLength) {
   ReproductionData data;

@@ -101,6 +101,16 @@ MeanInterval batchMeansInterval(std::span<const double> series, double confidenc
   return out;
 }
 
+MeanInterval wholePeriodMean(std::span<const double> samples, std::size_t perPeriod,
+                             double confidence) {
+  std::vector<double> means;
+  for (std::size_t begin = 0; perPeriod > 0 && begin + perPeriod <= samples.size();
+       begin += perPeriod) {
+    means.push_back(average(samples.subspan(begin, perPeriod)));
+  }
+  return batchMeansInterval(means, confidence, 2);
+}
+
 SeriesEstimate estimateMean(std::span<const double> series, double confidence,
                             int minBatches) {
   SeriesEstimate e;

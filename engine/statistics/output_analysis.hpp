@@ -49,6 +49,13 @@ struct MeanInterval {
 MeanInterval batchMeansInterval(std::span<const double> series, double confidence,
                                 int minBatches = 10);
 
+// The mean of a quantity sampled `perPeriod` times a period of a periodic drive (a count that
+// swings with the phase, so only whole periods are independent samples of it): the whole
+// periods' means (a last, partial period left out) as the series of batchMeansInterval, with
+// batches of as few as 2. `used` is the number of whole periods; fewer than 2: no interval.
+MeanInterval wholePeriodMean(std::span<const double> samples, std::size_t perPeriod,
+                             double confidence);
+
 // Warm-up deletion and the interval together: what a point's estimate is.
 struct SeriesEstimate {
   Truncation warmup;
