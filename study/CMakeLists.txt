@@ -7,6 +7,8 @@ if(MPI_CXX_FOUND)
 endif()
 add_library(granudamp_study STATIC
   bench_ladders.cpp
+  bench_rungs.cpp
+  bench_samples.cpp
   design_plan.cpp
   design_search.cpp
   launch_environment.cpp

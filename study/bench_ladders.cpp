@@ -7,12 +7,10 @@
 #include <mutex>
 #include <optional>
 
+#include "bench_samples.hpp"
 #include "case_loader.hpp"
 #include "parallel_for.hpp"
-#include "record_cache.hpp"
-#include "simulation.hpp"
 #include "output_analysis.hpp"
-#include "simulation_error.hpp"
 #include "statistics.hpp"
 #include "study_runner.hpp"
 
@@ -20,97 +18,6 @@ namespace granudamp {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
-
-namespace {
-
-constexpr const char* kStiffnessScale = "contact.stiffness_scale";
-
-BenchRung rung(std::string group, std::string label, json set, std::string preset = "",
-               bool reference = false) {
-  return {std::move(group), std::move(label), std::move(set), std::move(preset), reference};
-}
-
-}  // namespace
-
-const std::vector<BenchRung>& sceneRungs() {
-  // The reference resolves each contact with 100 steps. The time-step rungs change the step;
-  // the softer-contact rungs the stiffness and the step (the point of softer springs); the
-  // others one thing from the paper preset's 50 steps per contact.
-  static const std::vector<BenchRung> rungs = [] {
-    std::vector<BenchRung> r;
-    r.push_back(rung("reference", "100 steps/contact", {{"time.steps_per_contact", 100}}, "", true));
-    for (const int spc : {50, 35, 25, 16, 12, 10, 8}) {
-      r.push_back(rung("time step", std::to_string(spc) + " steps/contact",
-                   {{"time.steps_per_contact", spc}},
-                   spc == 50 ? "paper" : spc == 8 ? "preview" : ""));
-    }
-    for (const double scale : {0.3, 0.1, 0.03}) {
-      char label[64];
-      std::snprintf(label, sizeof label, "stiffness x %g, 25 steps/contact", scale);
-      r.push_back(rung("softer contacts", label,
-                   {{kStiffnessScale, scale}, {"time.steps_per_contact", 25}}));
-    }
-    r.push_back(rung("softer contacts", "stiffness x 0.1, 12 steps/contact",
-                 {{kStiffnessScale, 0.1}, {"time.steps_per_contact", 12}}));
-    r.push_back(rung("softer contacts", "stiffness / 3, 8 steps/contact",
-                 {{kStiffnessScale, 1.0 / 3.0}, {"time.steps_per_contact", 8}}));
-    const json paper = {{"time.steps_per_contact", 50}};
-    const auto withPaper = [&](json set) {
-      set.update(paper);
-      return set;
-    };
-    r.push_back(rung("model terms", "no rotation", withPaper({{"contact.rotation", false}})));
-    r.push_back(rung("model terms", "sliding law (eq. 9)", withPaper({{"contact.tangential", "sliding"}})));
-    r.push_back(rung("model terms", "frictionless", withPaper({{"contact.friction", 0.0}})));
-    r.push_back(rung("model terms", "no normal damping (e = 1)", withPaper({{"contact.alpha", 0.0}})));
-    r.push_back(rung("precision", "single-precision contact law",
-                 withPaper({{"contact.precision", "single"}})));
-    for (const double skin : {0.05, 0.5, 1.0}) {
-      char label[48];
-      std::snprintf(label, sizeof label, "skin %g r", skin);
-      r.push_back(rung("neighbour skin", label, withPaper({{"neighbor.skin_ratio", skin}})));
-    }
-    return r;
-  }();
-  return rungs;
-}
-
-const std::vector<BenchRung>& responseRungs() {
-  // Every rung runs under the study file's own criterion (its steady_state: a precision fine
-  // enough to tell the rungs apart), so that only the model changes: the time step, the
-  // contacts' stiffness (the step following the contact time), the law's precision, one
-  // start instead of two; and last the preview preset as it stands.
-  static const std::vector<BenchRung> rungs = [] {
-    std::vector<BenchRung> r;
-    const auto withPaper = [](json set) {
-      set["fidelity"] = "paper";
-      return set;
-    };
-    r.push_back(rung("reference", "50 steps/contact (paper)",
-                     withPaper({{"time.steps_per_contact", 50}}), "paper", true));
-    for (const int spc : {24, 16, 12, 8}) {
-      r.push_back(rung("time step", std::to_string(spc) + " steps/contact",
-                       withPaper({{"time.steps_per_contact", spc}}), spc == 8 ? "preview" : ""));
-    }
-    for (const double scale : {1.0 / 3.0, 0.1, 1.0 / 30.0}) {
-      char label[64];
-      std::snprintf(label, sizeof label, "stiffness / %.0f, 12 steps/contact", 1.0 / scale);
-      r.push_back(rung("softer contacts", label,
-                       withPaper({{kStiffnessScale, scale}, {"time.steps_per_contact", 12}})));
-    }
-    // The cheapest step and stiffness that kept within 3% (docs/benchmarks.md), together, and
-    // with the law in single precision or one start.
-    r.push_back(rung("softer contacts", "stiffness / 3, 8 steps/contact",
-                     withPaper({{kStiffnessScale, 1.0 / 3.0}, {"time.steps_per_contact", 8}})));
-    r.push_back(rung("precision", "single-precision law, 8 steps/contact",
-                     withPaper({{"contact.precision", "single"}, {"time.steps_per_contact", 8}})));
-    r.push_back(rung("starts", "one start, 8 steps/contact",
-                     withPaper({{"steady_state.starts", 1}, {"time.steps_per_contact", 8}})));
-    r.push_back(rung("preset", "preview", {{"fidelity", "preview"}}, "preview"));
-    return r;
-  }();
-  return rungs;
-}
 
 namespace {
 
@@ -141,103 +48,6 @@ const std::vector<const char*> kQuickScene = {"time.settle=0.02", "time.duration
 // (A response point runs at least steady_state.blocks blocks, whatever max_time says.)
 const std::vector<const char*> kQuickResponse = {"x.values=[11.25]", "steady_state.max_time=0.3",
                                                  "steady_state.blocks=10", "time.settle=0.02"};
-
-// One scene run as the cache keeps it (DIR/scene/KEY.json).
-struct SceneRecord {
-  double rmsDisplacement = 0.0, wallSeconds = 0.0, particleSteps = 0.0;
-  double rmsCiLow = 0.0, rmsCiHigh = 0.0;  // the window's interval (at kConfidence)
-  int batches = 0;
-  double timeStep = 0.0, energyBalanceError = 0.0, maxOverlapRatio = 0.0;  // for a reader
-};
-
-json sceneRecordJson(const SceneRecord& r) {
-  return {{"rms_displacement", r.rmsDisplacement},
-          {"rms_ci_low", r.rmsCiLow},
-          {"rms_ci_high", r.rmsCiHigh},
-          {"interval_batches", r.batches},
-          {"wall_seconds", r.wallSeconds},
-          {"particle_steps", r.particleSteps},
-          {"time_step", r.timeStep},
-          {"energy_balance_error", r.energyBalanceError},
-          {"max_overlap_ratio", r.maxOverlapRatio}};
-}
-
-// A cached record with what the ladder reads; nullopt: missing or damaged, run it again.
-std::optional<SceneRecord> cachedSceneRecord(const RecordCache& cache, const std::string& key) {
-  const std::optional<json> j = cache.record(key);
-  if (!j) return std::nullopt;
-  for (const char* field : {"rms_displacement", "wall_seconds", "particle_steps", "rms_ci_low",
-                            "rms_ci_high", "interval_batches"}) {
-    if (!j->contains(field) || !(*j)[field].is_number()) return std::nullopt;
-  }
-  SceneRecord r;
-  r.rmsDisplacement = (*j)["rms_displacement"].get<double>();
-  r.rmsCiLow = (*j)["rms_ci_low"].get<double>();
-  r.rmsCiHigh = (*j)["rms_ci_high"].get<double>();
-  r.batches = (*j)["interval_batches"].get<int>();
-  r.wallSeconds = (*j)["wall_seconds"].get<double>();
-  r.particleSteps = (*j)["particle_steps"].get<double>();
-  return r;
-}
-
-BenchSample runSceneSample(const BenchOptions& options, const LoadedCase& loaded, int seed) {
-  BenchSample s;
-  s.seed = seed;
-  const RecordCache cache(fs::path(options.outDir) / "scene");
-  const std::string key = contentKey({{"bench", "scene"}, {"case", loaded.resolved}});
-  std::optional<SceneRecord> record = cachedSceneRecord(cache, key);
-  if (!record) {
-    try {
-      const RunResult r = runSimulation(loaded.scene);
-      record = SceneRecord{r.rmsDisplacement,
-                           r.wallSeconds,
-                           static_cast<double>(r.particleCount) *
-                               static_cast<double>(r.settleSteps + r.excitedSteps),
-                           r.rmsInterval.rms.low,
-                           r.rmsInterval.rms.high,
-                           r.rmsInterval.batches,
-                           r.timeStep,
-                           r.balance.relativeError,
-                           r.maxOverlapRatio};
-      cache.writeRecord(key, sceneRecordJson(*record));
-      s.simulated = 1;
-    } catch (const SimulationError& e) {
-      s.failure = e.what();
-      return s;
-    }
-  }
-  s.values = {Interval{record->rmsDisplacement, record->rmsCiLow, record->rmsCiHigh, kConfidence,
-                       record->batches >= 2 ? record->batches - 1.0 : 0.0}};
-  s.seconds = record->wallSeconds;
-  s.particleSteps = record->particleSteps;
-  return s;
-}
-
-BenchSample runResponseSample(const BenchOptions& options, const StudyPlan& plan, int seed,
-                              std::vector<double>& x) {
-  StudyOptions so;
-  so.outDir = (fs::path(options.outDir) / "response").string();
-  so.jobs = 1;
-  const StudyOutcome outcome = runStudy(plan, so);
-  BenchSample s;
-  s.seed = seed;
-  if (!outcome.failures.empty()) {
-    s.failure = outcome.failures.front();
-    return s;
-  }
-  s.simulated = outcome.ran;
-  x.clear();
-  for (const StudyPointRecord* p : sortedPoints(outcome, 0, SweepDirection::Up)) {
-    x.push_back(p->x);
-    const PointOutcome& r = p->outcome;
-    s.values.push_back(r.rms);
-    s.seconds += r.wallSeconds;
-    s.particleSteps += static_cast<double>(r.particleCount) * static_cast<double>(r.steps);
-    s.converged = s.converged && r.converged;
-  }
-  return s;
-}
-
 
 // Per value: the seeds' estimates pooled as a study pools starts (the mean of their means,
 // an interval from their combined standard errors that holds every seed's mean).
