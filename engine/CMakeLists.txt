@@ -15,6 +15,8 @@ add_library(granudamp_engine STATIC
   simulation.cpp
   steady_state.cpp
   world.cpp
+  world_sort.cpp
+  world_state.cpp
 )
 target_include_directories(granudamp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granudamp_engine PUBLIC Eigen3::Eigen)
