@@ -128,27 +128,29 @@ void NeighborList::rebuild(const ParticleStore& particles, double cavityX) {
     std::sort(neighbors.begin() + static_cast<long>(rowStart), neighbors.end());
     offsets[i + 1] = static_cast<int>(neighbors.size());
   }
-  // Carry contact history over: both rows are sorted by j, so a merge finds the survivors.
   history.assign(neighbors.size(), ContactHistory{});
   touching.assign(neighbors.size(), 0);
-  if (haveOld) {
-    for (int i = 0; i < n; ++i) {
-      int o = oldOffsets_[i];
-      const int oEnd = oldOffsets_[i + 1];
-      for (int k = offsets[i]; k < offsets[i + 1] && o < oEnd; ++k) {
-        while (o < oEnd && oldNeighbors_[o] < neighbors[k]) ++o;
-        if (o < oEnd && oldNeighbors_[o] == neighbors[k] && oldTouching_[o]) {
-          history[k] = oldHistory_[o];
-          touching[k] = 1;
-        }
-      }
-    }
-  }
+  if (haveOld) carryHistory(n);
   indexEntries();
   positionAtBuild_ = particles.position;
   cavityXAtBuild_ = cavityX;
   stale_ = false;
   ++rebuildCount;
+}
+
+// Both rows are sorted by j, so a merge finds the survivors.
+void NeighborList::carryHistory(int n) {
+  for (int i = 0; i < n; ++i) {
+    int o = oldOffsets_[i];
+    const int oEnd = oldOffsets_[i + 1];
+    for (int k = offsets[i]; k < offsets[i + 1] && o < oEnd; ++k) {
+      while (o < oEnd && oldNeighbors_[o] < neighbors[k]) ++o;
+      if (o < oEnd && oldNeighbors_[o] == neighbors[k] && oldTouching_[o]) {
+        history[k] = oldHistory_[o];
+        touching[k] = 1;
+      }
+    }
+  }
 }
 
 void NeighborList::indexEntries() {

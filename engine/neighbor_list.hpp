@@ -66,6 +66,9 @@ class NeighborList {
   int cellIndex(const Vec3& positionInCavity) const;
   // Counting sort into cells: fills cellOfParticle_, cellStart_, particlesByCell_.
   void binParticles(const ParticleStore& particles, double cavityX);
+  // The history and touching flags of the entries that were in contact in the old list (the
+  // old* scratch, n particles) carried over to theirs in the new one.
+  void carryHistory(int n);
   // first, the incoming slots and cleared pushes from offsets and neighbors.
   void indexEntries();
 
