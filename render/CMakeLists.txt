@@ -7,6 +7,7 @@ find_package(PNG REQUIRED)
 
 add_library(granudamp_render STATIC
   frame_renderer.cpp
+  gl_program.cpp
   glyph_atlas.cpp
   osmesa_context.cpp
   png_io.cpp

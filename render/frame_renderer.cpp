@@ -7,8 +7,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
+#include "gl_program.hpp"
 #include "glyph_atlas.hpp"
 #include "number_format.hpp"
 #include "offscreen_context.hpp"
@@ -44,43 +44,6 @@ Camera frameCamera(const FrameScene& s, ViewChoice view, int width, int height) 
   return c;
 }
 
-namespace {
-
-GLuint compile(GLenum type, const char* source) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    throw RenderError(std::string("shader compilation failed: ") + log);
-  }
-  return shader;
-}
-
-GLuint link(const char* vertex, const char* fragment) {
-  const GLuint program = glCreateProgram();
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex), fs = compile(GL_FRAGMENT_SHADER, fragment);
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    throw RenderError(std::string("shader link failed: ") + log);
-  }
-  return program;
-}
-
-
-}  // namespace
-
 struct FrameRenderer::Impl {
   int width, height;
   ViewChoice view;
@@ -96,9 +59,9 @@ struct FrameRenderer::Impl {
   Impl(int w, int h, ViewChoice v) : width(w), height(h), view(v) {
     MaskedFloatingPointTraps masked;
     createFramebuffers(w, h);
-    sphereProgram = link(shaders::kSphereVertex, shaders::kSphereFragment);
-    flatProgram = link(shaders::kFlatVertex, shaders::kFlatFragment);
-    overlayProgram = link(shaders::kOverlayVertex, shaders::kOverlayFragment);
+    sphereProgram = linkProgram(shaders::kSphereVertex, shaders::kSphereFragment);
+    flatProgram = linkProgram(shaders::kFlatVertex, shaders::kFlatFragment);
+    overlayProgram = linkProgram(shaders::kOverlayVertex, shaders::kOverlayFragment);
     createVertexArrays();
     text = std::make_unique<GlyphAtlas>(std::max(10, h / 30));
     smallText = std::make_unique<GlyphAtlas>(std::max(9, h / 40));
@@ -247,6 +210,33 @@ struct FrameRenderer::Impl {
     glDrawArrays(GL_LINES, 36, 24);
   }
 
+  // Vertical bar in the top-right corner, minimum at the bottom, with its range and label.
+  void layoutColourBar(const ColourBar& colourBar, const std::array<float, 4>& ink,
+                       std::vector<GlyphQuadVertex>& bar, std::vector<GlyphQuadVertex>& labels) {
+    const float w = 0.025f * static_cast<float>(height), h = 0.3f * static_cast<float>(height);
+    const float x0 = static_cast<float>(width) - 0.1f * static_cast<float>(height) - w;
+    const float y0 = 0.08f * static_cast<float>(height);
+    const int segments = 32;
+    for (int k = 0; k < segments; ++k) {
+      const float t0 = static_cast<float>(k) / static_cast<float>(segments);
+      const float t1 = static_cast<float>(k + 1) / static_cast<float>(segments);
+      const auto c0 = colourMap(t0), c1 = colourMap(t1);
+      const float ya = y0 + h * (1 - t0), yb = y0 + h * (1 - t1);
+      const GlyphQuadVertex a{x0, ya, c0[0], c0[1], c0[2], 1, 0, 0},
+          b{x0 + w, ya, c0[0], c0[1], c0[2], 1, 0, 0}, cc{x0 + w, yb, c1[0], c1[1], c1[2], 1, 0, 0},
+          d{x0, yb, c1[0], c1[1], c1[2], 1, 0, 0};
+      bar.insert(bar.end(), {a, b, cc, a, cc, d});
+    }
+    const float labelX = x0 + w * 1.3f;
+    const float line = static_cast<float>(smallText->lineHeight());
+    smallText->layout(formatValue(colourBar.max, 3), labelX, y0 + 0.3f * line, ink, labels);
+    smallText->layout(formatValue(colourBar.min, 3), labelX, y0 + h + 0.3f * line, ink, labels);
+    const float labelWidth = smallText->width(colourBar.label);
+    smallText->layout(colourBar.label,
+                      static_cast<float>(width) - labelWidth - 0.02f * static_cast<float>(height),
+                      y0 + h + 1.5f * line, ink, labels);
+  }
+
   void drawOverlay(const FrameScene& s) {
     overlay.clear();
     const std::array<float, 4> ink{0.1f, 0.1f, 0.12f, 1.0f};
@@ -258,31 +248,7 @@ struct FrameRenderer::Impl {
     const std::size_t textVertices = overlay.size();
     std::vector<GlyphQuadVertex> bar;
     std::vector<GlyphQuadVertex> labels;
-    if (s.colourBar.shown) {
-      // Vertical bar in the top-right corner, minimum at the bottom.
-      const float w = 0.025f * static_cast<float>(height), h = 0.3f * static_cast<float>(height);
-      const float x0 = static_cast<float>(width) - 0.1f * static_cast<float>(height) - w;
-      const float y0 = 0.08f * static_cast<float>(height);
-      const int segments = 32;
-      for (int k = 0; k < segments; ++k) {
-        const float t0 = static_cast<float>(k) / static_cast<float>(segments);
-        const float t1 = static_cast<float>(k + 1) / static_cast<float>(segments);
-        const auto c0 = colourMap(t0), c1 = colourMap(t1);
-        const float ya = y0 + h * (1 - t0), yb = y0 + h * (1 - t1);
-        const GlyphQuadVertex a{x0, ya, c0[0], c0[1], c0[2], 1, 0, 0},
-            b{x0 + w, ya, c0[0], c0[1], c0[2], 1, 0, 0}, cc{x0 + w, yb, c1[0], c1[1], c1[2], 1, 0, 0},
-            d{x0, yb, c1[0], c1[1], c1[2], 1, 0, 0};
-        bar.insert(bar.end(), {a, b, cc, a, cc, d});
-      }
-      const float labelX = x0 + w * 1.3f;
-      const float line = static_cast<float>(smallText->lineHeight());
-      smallText->layout(formatValue(s.colourBar.max, 3), labelX, y0 + 0.3f * line, ink, labels);
-      smallText->layout(formatValue(s.colourBar.min, 3), labelX, y0 + h + 0.3f * line, ink, labels);
-      const float labelWidth = smallText->width(s.colourBar.label);
-      smallText->layout(s.colourBar.label,
-                        static_cast<float>(width) - labelWidth - 0.02f * static_cast<float>(height),
-                        y0 + h + 1.5f * line, ink, labels);
-    }
+    if (s.colourBar.shown) layoutColourBar(s.colourBar, ink, bar, labels);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
