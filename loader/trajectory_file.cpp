@@ -34,6 +34,53 @@ TrajectoryFrame frameOf(const json& f) {
                          f.at("floor_contacts").get<int>(), f.at("floor_overlaps").get<int>()};
 }
 
+// The index's description of the sequence, checked, without the records.
+Trajectory readIndex(const fs::path& indexPath) {
+  std::ifstream in(indexPath);
+  if (!in) {
+    throw TrajectoryError(indexPath.string() +
+                          ": no trajectory here (run a case with output.trajectory.enabled)");
+  }
+  json index;
+  try {
+    index = json::parse(in);
+  } catch (const json::exception& e) {
+    throw TrajectoryError(indexPath.string() + ": not valid JSON: " + e.what());
+  }
+  Trajectory t;
+  try {
+    if (!index.is_object() || index.value("format", "") != "granudamp-trajectory") {
+      throw TrajectoryError(indexPath.string() + ": not a granudamp trajectory index");
+    }
+    const json& version = index.at("version");
+    if (!version.is_number_integer() || version.get<int>() != kTrajectoryVersion) {
+      throw TrajectoryError(indexPath.string() + ": trajectory format version " + version.dump() +
+                            " is not supported (this granudamp reads version " +
+                            std::to_string(kTrajectoryVersion) + "); rerun the case to record it again");
+    }
+    t.particleCount = index.at("particle_count").get<int>();
+    for (const json& r : index.at("radii")) t.radii.push_back(r.get<float>());
+    t.length = index.at("cavity").at("length").get<double>();
+    t.height = index.at("cavity").at("height").get<double>();
+    t.width = index.at("cavity").at("width").get<double>();
+    const std::string mode = index.at("excitation").at("mode").get<std::string>();
+    if (mode != "base" && mode != "prescribed") {
+      throw TrajectoryError(indexPath.string() + ": unknown excitation mode '" + mode + "'");
+    }
+    t.mode = mode == "base" ? ExcitationMode::Base : ExcitationMode::Prescribed;
+    t.amplitude = index.at("excitation").at("amplitude").get<double>();
+    t.frequency = index.at("excitation").at("frequency").get<double>();
+    for (const json& f : index.at("frames")) t.frames.push_back(frameOf(f));
+  } catch (const json::exception& e) {
+    throw TrajectoryError(indexPath.string() + ": malformed index: " + e.what());
+  }
+  if (static_cast<int>(t.radii.size()) != t.particleCount) {
+    throw TrajectoryError(indexPath.string() + ": radii and particle_count disagree");
+  }
+  if (t.frames.empty()) throw TrajectoryError(indexPath.string() + ": holds no frames");
+  return t;
+}
+
 }  // namespace
 
 int countNearFloor(const float* records, const std::vector<float>& radii, float reach) {
@@ -131,49 +178,7 @@ void TrajectoryWriter::finish() {
 }
 
 Trajectory readTrajectory(const std::string& dir, bool withRecords) {
-  const fs::path indexPath = fs::path(dir) / "trajectory.json";
-  std::ifstream in(indexPath);
-  if (!in) {
-    throw TrajectoryError(indexPath.string() +
-                          ": no trajectory here (run a case with output.trajectory.enabled)");
-  }
-  json index;
-  try {
-    index = json::parse(in);
-  } catch (const json::exception& e) {
-    throw TrajectoryError(indexPath.string() + ": not valid JSON: " + e.what());
-  }
-  Trajectory t;
-  try {
-    if (!index.is_object() || index.value("format", "") != "granudamp-trajectory") {
-      throw TrajectoryError(indexPath.string() + ": not a granudamp trajectory index");
-    }
-    const json& version = index.at("version");
-    if (!version.is_number_integer() || version.get<int>() != kTrajectoryVersion) {
-      throw TrajectoryError(indexPath.string() + ": trajectory format version " + version.dump() +
-                            " is not supported (this granudamp reads version " +
-                            std::to_string(kTrajectoryVersion) + "); rerun the case to record it again");
-    }
-    t.particleCount = index.at("particle_count").get<int>();
-    for (const json& r : index.at("radii")) t.radii.push_back(r.get<float>());
-    t.length = index.at("cavity").at("length").get<double>();
-    t.height = index.at("cavity").at("height").get<double>();
-    t.width = index.at("cavity").at("width").get<double>();
-    const std::string mode = index.at("excitation").at("mode").get<std::string>();
-    if (mode != "base" && mode != "prescribed") {
-      throw TrajectoryError(indexPath.string() + ": unknown excitation mode '" + mode + "'");
-    }
-    t.mode = mode == "base" ? ExcitationMode::Base : ExcitationMode::Prescribed;
-    t.amplitude = index.at("excitation").at("amplitude").get<double>();
-    t.frequency = index.at("excitation").at("frequency").get<double>();
-    for (const json& f : index.at("frames")) t.frames.push_back(frameOf(f));
-  } catch (const json::exception& e) {
-    throw TrajectoryError(indexPath.string() + ": malformed index: " + e.what());
-  }
-  if (static_cast<int>(t.radii.size()) != t.particleCount) {
-    throw TrajectoryError(indexPath.string() + ": radii and particle_count disagree");
-  }
-  if (t.frames.empty()) throw TrajectoryError(indexPath.string() + ": holds no frames");
+  Trajectory t = readIndex(fs::path(dir) / "trajectory.json");
   const fs::path binaryPath = fs::path(dir) / "trajectory.bin";
   const std::size_t expected =
       t.frames.size() * static_cast<std::size_t>(t.particleCount) * kFloatsPerParticle;
