@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <complex>
+#include <optional>
 #include <vector>
 
 namespace granudamp::reference {
@@ -43,6 +44,35 @@ inline Eigen::Matrix2d freePropagator(const Oscillator& o, double tau) {
   Eigen::Matrix2d phi;
   phi << c + sigma / wd * s, s / wd, -wn * wn / wd * s, c - sigma / wd * s;
   return decay * phi;
+}
+
+// The two-impact motion with impact phase `root` and unknowns z (x1, v-, v+, y; the
+// primary's steady response amp sin(w t + lag)) if it is physical: the particle leaves the +x
+// wall towards -x and never reaches a wall between the two impacts (its position relative to
+// the cavity stays inside); then also the r.m.s. of x over a half period (over a period, by
+// the antisymmetry).
+inline std::optional<TwoImpactSolution> physicalTwoImpact(const Oscillator& o, double d,
+                                                          double amp, double lag, double omega,
+                                                          double root, const Eigen::Vector4d& z) {
+  const double half = M_PI / omega;
+  const double x1 = z[0], vPlus = z[2], y = z[3];
+  bool valid = y < 0.0 && z[1] < -y;
+  double sumSquares = 0.0;
+  const int samples = 2000;
+  const Eigen::Vector2d sp(amp * std::sin(root + lag), amp * omega * std::cos(root + lag));
+  const Eigen::Vector2d transient = Eigen::Vector2d(x1, vPlus) - sp;
+  for (int s = 0; s < samples; ++s) {
+    const double tau = half * (s + 0.5) / samples;
+    const double x = amp * std::sin(root + omega * tau + lag) +
+                     (freePropagator(o, tau) * transient)[0];
+    sumSquares += x * x;
+    const double relative = (x1 + 0.5 * d + y * tau) - x;  // particle minus cavity centre
+    if (std::abs(relative) > 0.5 * d * (1.0 + 1e-9) && s > 0 && s < samples - 1) {
+      valid = false;
+    }
+  }
+  if (!valid) return std::nullopt;
+  return TwoImpactSolution{root, x1, std::sqrt(sumSquares / samples), -y};
 }
 
 // All symmetric two-impact solutions for base excitation u = a sin(w t) of a primary carrying
@@ -96,28 +126,9 @@ inline std::vector<TwoImpactSolution> twoImpactSolutions(const Oscillator& o, do
         ((solve(mid).residual < 0.0) == loNegative ? lo : hi) = mid;
       }
       const double root = 0.5 * (lo + hi);
-      const Linear l = solve(root);
-      const double x1 = l.z[0], vPlus = l.z[2], y = l.z[3];
-      // Physical: the particle leaves the +x wall towards -x and never reaches a wall
-      // between the two impacts (its position relative to the cavity stays inside).
-      bool valid = y < 0.0 && l.z[1] < -y;
-      double sumSquares = 0.0;
-      const int samples = 2000;
-      const Eigen::Vector2d sp(amp * std::sin(root + lag), amp * omega * std::cos(root + lag));
-      const Eigen::Vector2d transient = Eigen::Vector2d(x1, vPlus) - sp;
-      for (int s = 0; s < samples; ++s) {
-        const double tau = half * (s + 0.5) / samples;
-        const double x = amp * std::sin(root + omega * tau + lag) +
-                         (freePropagator(o, tau) * transient)[0];
-        sumSquares += x * x;
-        const double relative = (x1 + 0.5 * d + y * tau) - x;  // particle minus cavity centre
-        if (std::abs(relative) > 0.5 * d * (1.0 + 1e-9) && s > 0 && s < samples - 1) {
-          valid = false;
-        }
-      }
-      if (valid) {
-        out.push_back(TwoImpactSolution{root, x1, std::sqrt(sumSquares / samples), -y});
-      }
+      const std::optional<TwoImpactSolution> found =
+          physicalTwoImpact(o, d, amp, lag, omega, root, solve(root).z);
+      if (found) out.push_back(*found);
     }
     previous = now;
     previousPhase = phase;
