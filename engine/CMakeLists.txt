@@ -13,6 +13,8 @@ add_library(granudamp_engine STATIC
   simulation.cpp
   steady_state.cpp
   world.cpp
+  world_sort.cpp
+  world_state.cpp
   # The statistics module: the interval type, the distributions, the estimators of a series
   # and every combination of intervals, in a folder of its own.
   statistics/distributions.cpp
