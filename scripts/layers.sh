@@ -23,17 +23,21 @@ below() {  # the layers a source of layer $1 may include, itself among them
   esac
 }
 
+# A header in a layer's subfolder (engine/statistics/, report/findings/) is included by its
+# name alone (the subfolder on the include path) or by its path in the layer.
 declare -A layerOf
+register() {  # name layer
+  if [ -n "${layerOf[$1]:-}" ] && [ "${layerOf[$1]}" != "$2" ]; then
+    echo "layers: $1 is a header of both ${layerOf[$1]} and $2" >&2
+    exit 2
+  fi
+  layerOf[$1]="$2"
+}
 for layer in $layers; do
-  for header in "$layer"/*.hpp; do
-    [ -e "$header" ] || continue
-    name="${header#"$layer"/}"
-    if [ -n "${layerOf[$name]:-}" ]; then
-      echo "layers: $name is a header of both ${layerOf[$name]} and $layer" >&2
-      exit 2
-    fi
-    layerOf[$name]="$layer"
-  done
+  while IFS= read -r header; do
+    register "${header#"$layer"/}" "$layer"
+    register "$(basename "$header")" "$layer"
+  done < <(find "$layer" -name '*.hpp' | sort)
 done
 
 # Generated into study's build folder (study/CMakeLists.txt).
@@ -42,8 +46,7 @@ layerOf[code_version.hpp]=study
 violations=0
 for layer in $layers; do
   allowed=" $(below "$layer") "
-  for source in "$layer"/*.cpp "$layer"/*.hpp; do
-    [ -e "$source" ] || continue
+  while IFS= read -r source; do
     while IFS= read -r name; do
       owner="${layerOf[$name]:-}"
       [ -n "$owner" ] || continue
@@ -52,7 +55,7 @@ for layer in $layers; do
         violations=$((violations + 1))
       fi
     done < <(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$source")
-  done
+  done < <(find "$layer" -name '*.cpp' -o -name '*.hpp' | sort)
 done
 if [ "$violations" -gt 0 ]; then
   echo "layers: $violations includes go up a layer" >&2
