@@ -102,6 +102,22 @@ MUTANTS = [
      "band.rms.relativeHalfWidth() <= 1.5 * settings.precision;"),
     ("batch means' variance not inflated for the correlation left", "engine/statistics/output_analysis.cpp",
      "(1.0 + residual) / (1.0 - residual)", "1.0"),
+    # The statistics module's combinations of intervals, each loosened (issue 31).
+    ("pooled starts: the interval not widened to hold every start's value", "engine/statistics/interval.cpp",
+     "    pooled.low = std::min(pooled.low, m.value);\n    pooled.high = std::max(pooled.high, m.value);\n", ""),
+    ("pooled starts: touching intervals taken for two states", "engine/statistics/interval.cpp",
+     "highestLow > lowestHigh;", "highestLow >= lowestHigh;"),
+    ("pooled starts: Welch's degrees of freedom one more", "engine/statistics/interval.cpp",
+     "std::floor(variance * variance / dofDenominator + 1e-9))",
+     "std::floor(variance * variance / dofDenominator + 1e-9) + 1.0)"),
+    ("a standard error at the normal's quantile whatever its dof", "engine/statistics/interval.cpp",
+     "x.halfWidth() / twoSidedQuantile(x.confidence, x.dof)", "x.halfWidth() / twoSidedQuantile(x.confidence, INFINITY)"),
+    ("a maximum's hull from the smallest low end", "engine/statistics/interval.cpp",
+     "if (!lowEnd || e.low > lowEnd->low) lowEnd = &e;", "if (!lowEnd || e.low < lowEnd->low) lowEnd = &e;"),
+    ("a band's r.m.s.: one point's error for all of them", "engine/statistics/interval.cpp",
+     "    variance += term;", "    variance = term;"),
+    ("Figure 6's frames a period truncated, not rounded", "report/claims.cpp",
+     "std::round(perPeriodExact)", "std::floor(perPeriodExact)"),
 ]
 
 # The fast programs first: most bugs fail them, and the slower CLI tests only run on the rest.

@@ -171,6 +171,29 @@ TEST(PoolStarts, DisjointStartsAreFlaggedAndSpanned) {
   EXPECT_NEAR(p.interval.high, 6.07, 1e-12);
 }
 
+// Starts 1.00 and 1.15, each +-0.10 at 19 dof: their pooled interval 1.075 +- 0.07 would
+// leave both starts' values out; it is widened to hold them. Intervals that touch are not
+// disjoint: no second state.
+TEST(PoolStarts, TheIntervalHoldsEveryStartsValueAndTouchingIntervalsAgree) {
+  const std::vector<Interval> apart = {interval(1.00, 0.10, 20), interval(1.15, 0.10, 20)};
+  const PooledStarts p = poolStarts(apart);
+  EXPECT_FALSE(p.disagree);
+  EXPECT_DOUBLE_EQ(p.interval.low, 1.00);
+  EXPECT_DOUBLE_EQ(p.interval.high, 1.15);
+  const std::vector<Interval> touching = {interval(1.0, 0.25, 20), interval(1.5, 0.25, 20)};
+  EXPECT_FALSE(poolStarts(touching).disagree);
+}
+
+// A start without an interval adds no standard error and no degrees of freedom; with none
+// among them the pooled dof is 1 (the most conservative t), never 0.
+TEST(PoolStarts, WelchDofCountsOnlyStartsWithAnInterval) {
+  const std::vector<Interval> one = {interval(2.0, 0.1, 11), pointValue(2.0)};
+  const Interval p = poolStarts(one).interval;
+  EXPECT_DOUBLE_EQ(p.dof, 10.0);
+  // The standard error is the one start's, halved (the mean of two).
+  EXPECT_NEAR(p.halfWidth(), 0.05, 1e-12);
+}
+
 // An r.m.s. interval as estimateRms makes one: the roots of a symmetric mean-square interval.
 Interval rmsOf(double meanSquare, double half, int batches) {
   Interval m = interval(meanSquare, half, batches);
