@@ -118,7 +118,9 @@ granudamp_library_test(unit_study unit granudamp_study unit_study.cpp COST 100)
 granudamp_library_test(unit_design unit granudamp_study unit_design.cpp)
 granudamp_library_test(unit_output_analysis unit granudamp_engine unit_output_analysis.cpp)
 
-granudamp_library_test(report_test unit granudamp_report report_test.cpp)
+granudamp_library_test(report_test unit granudamp_report
+                       claims_test.cpp design_report_test.cpp plot_test.cpp
+                       reproduction_page_test.cpp run_warnings_test.cpp)
 target_link_libraries(report_test PRIVATE granudamp_render)  # reads the plots back as PNG
 granudamp_library_test(render_test render granudamp_render render_test.cpp)
 target_compile_definitions(render_test PRIVATE GRANUDAMP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden")
