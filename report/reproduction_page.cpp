@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <sstream>
 #include <vector>
 
 #include "case_loader.hpp"
 #include "file_io.hpp"
 #include "html.hpp"
+#include "interval.hpp"
 #include "number_format.hpp"
 #include "trajectory_file.hpp"
 
@@ -179,10 +181,22 @@ window.addEventListener("load", function () {
 });
 )";
 
-}  // namespace
+// The levels of the studies' intervals (each its resolved steady_state.confidence; one that
+// names none was made at the default) as the introduction names them: "95%", or "90% or 95%"
+// where the studies asked for different ones.
+std::string confidenceLevels(const ReproductionData& data) {
+  std::set<double> levels;
+  for (const auto& [name, report] : data.studies) {
+    levels.insert(report.value("/study/steady_state/confidence"_json_pointer, kConfidence));
+  }
+  if (levels.empty()) levels.insert(kConfidence);
+  std::string text;
+  for (const double c : levels) text += (text.empty() ? "" : " or ") + confidenceLabel(c);
+  return text;
+}
 
-std::string writeReproductionPage(const std::string& dir, const ReproductionData& data,
-                                  const std::vector<ClaimCheck>& claims) {
+// The page's head (style, self-check), its title and the introduction.
+std::string pageOpening(const ReproductionData& data) {
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
        << "<title>granudamp: reproduction of Saeki (2002)</title>\n<style>" << kPageStyle
@@ -190,11 +204,15 @@ std::string writeReproductionPage(const std::string& dir, const ReproductionData
   html << "<h1>Impact damping with granular materials: reproduction of Saeki (2002)</h1>\n";
   html << "<p>Made by granudamp. Each figure below is our simulation of the paper's; the "
           "findings the paper states are checked against our numbers at the end. Every "
-          "point carries a 95% confidence interval (error bars; docs/studies.md says how it is "
-          "computed); a finding is PASS only where the intervals separate the way it says, "
-          "FAIL where they contradict it, and UNDECIDED where they overlap, with the precision "
-          "that would decide it.</p>\n";
+          "point carries a " << confidenceLevels(data) << " confidence interval (error bars; "
+          "docs/studies.md says how it is computed); a finding is PASS only where the "
+          "intervals separate the way it says, FAIL where they contradict it, and UNDECIDED "
+          "where they overlap, with the precision that would decide it.</p>\n";
+  return html.str();
+}
 
+std::string findingsTable(const std::vector<ClaimCheck>& claims) {
+  std::ostringstream html;
   html << "<h2>Findings</h2>\n<table class=\"claims\">\n";
   for (const ClaimCheck& c : claims) {
     const char* css = c.verdict == ClaimVerdict::NotRun ? "notrun" : verdictName(c.verdict);
@@ -203,89 +221,130 @@ std::string writeReproductionPage(const std::string& dir, const ReproductionData
          << escaped(c.evidence) << "</td></tr>\n";
   }
   html << "</table>\n";
+  return html.str();
+}
 
+// A study's points in a paragraph: how many converged and how precise, its fidelity and
+// times, links to its files, and its points' warnings.
+std::string studySummary(const PaperFigure& f, const json& report) {
+  double simulated = 0.0;
+  int converged = 0, multistable = 0;
+  std::vector<double> relative;
+  const json points = report.value("points", json::array());
+  for (const json& p : points) {
+    simulated += p.value("wall_seconds", 0.0);
+    converged += p.value("converged", false);
+    multistable += p.value("multistable", false);
+    if (p.contains("rms_ci_rel")) relative.push_back(p["rms_ci_rel"].get<double>());
+  }
+  std::sort(relative.begin(), relative.end());
+  const json summary = report.value("summary", json::object());
+  const json study = report.value("study", json::object());
+  std::ostringstream html;
+  html << "<p>" << points.size() << " points (" << converged << " within +-"
+       << formatValue(100.0 * study.value("steady_state", json::object()).value("precision", 0.0), 3)
+       << "%, " << multistable << " multistable";
+  if (!relative.empty()) {
+    html << "; interval half-width median " << formatFixed(100.0 * relative[relative.size() / 2], 1)
+         << "%, worst " << formatFixed(100.0 * relative.back(), 1) << "%";
+  }
+  html << "), fidelity <b>" << escaped(report.value("fidelity", "")) << "</b>; "
+       << "simulation time of the points " << seconds(simulated)
+       << ", wall time of the last invocation " << seconds(summary.value("wall_seconds", 0.0))
+       << " (" << summary.value("ran", 0) << " points run, " << summary.value("reused", 0)
+       << " reused). <a href=\"" << f.name << "/report.json\">report.json</a>, <a href=\""
+       << f.name << "/points.csv\">points.csv</a>.</p>\n"
+       << warningsParagraph(countWarnings(points), points.size()) << "\n";
+  return html.str();
+}
+
+// A study's figure: its title and caption, the summary, its first curve's plots, its settings.
+std::string studySection(const PaperFigure& f, const json& report) {
+  std::ostringstream html;
+  html << "<h2 id=\"" << f.name << "\">" << escaped(report.value("title", f.name))
+       << "</h2>\n<p class=\"caption\">" << escaped(f.caption) << "</p>\n"
+       << studySummary(f, report);
+  const json curves = report.value("curves", json::array());
+  for (const char* key : {"png", "peak_frequency_png"}) {
+    if (curves.empty()) break;
+    const json& curve = curves.front();
+    if (curve.contains(key) && curve[key].is_string() && !curve[key].get<std::string>().empty()) {
+      html << image(std::string(f.name) + "/" + curve[key].get<std::string>(), f.caption) << "\n";
+    }
+  }
+  html << studyParameters(report) << "\n";
+  return html.str();
+}
+
+// Figure 6's run in a sentence: its r.m.s., its wall time and the particles on the floor.
+std::string runSummary(const json& result, const FloorCount* floor) {
+  std::ostringstream html;
+  html << "<p>r.m.s. displacement "
+       << std::round(result.value("rms_displacement", 0.0) * 1e5) / 100.0 << " mm; wall time "
+       << seconds(result.value("wall_seconds", 0.0));
+  if (floor) {
+    html << "; " << formatFixed(floor->mean, 1) << " particles on the floor over the recorded frames";
+    if (floor->periods >= 2) {
+      // floorCount's interval is at the default level (claims.hpp).
+      html << " [" << formatFixed(floor->low, 1) << ", " << formatFixed(floor->high, 1) << "] ("
+           << confidenceLabel(kConfidence) << ", over " << floor->periods << " periods)";
+    } else {
+      html << " (no interval: fewer than 2 whole periods recorded)";
+    }
+  }
+  html << ".</p>\n";
+  return html.str();
+}
+
+// Figure 6's frames: the looping video (the contact sheet its poster) and the contact sheet.
+std::string runFrames(const PaperFigure& f, const fs::path& folder) {
+  std::ostringstream html;
+  const std::string frames = std::string(f.name) + "/frames/";
+  const bool sheet = fs::exists(folder / "frames" / "contact_sheet.png");
+  if (fs::exists(folder / "frames" / "flow.mp4")) {
+    // Looping and muted, so browsers play it on their own; the contact sheet until then.
+    html << "<video src=\"" << escaped(frames + "flow.mp4") << "\""
+         << (sheet ? " poster=\"" + escaped(frames + "contact_sheet.png") + "\"" : "")
+         << " autoplay loop muted playsinline controls style=\"max-width: 100%\"></video>\n"
+         << "<p class=\"caption\">The recorded periods, one a second (<a href=\""
+         << escaped(frames + "flow.mp4") << "\">flow.mp4</a>, H.264; <a href=\""
+         << escaped(frames + "flow.webp") << "\">flow.webp</a>, a looping animation).</p>\n";
+  }
+  if (sheet) {
+    html << "<p>One period, 0 to 315 degrees of the excitation phase:</p>\n"
+         << image(frames + "contact_sheet.png", f.caption) << "\n";
+  }
+  return html.str();
+}
+
+// A run's figure (Figure 6): title, caption, the run, its frames, warnings and settings.
+std::string runSection(const PaperFigure& f, const fs::path& folder, const json& result,
+                       const ReproductionData& data) {
+  const auto floor = data.floorContacts.find(f.name);
+  std::ostringstream html;
+  html << "<h2 id=\"" << f.name << "\">Figure 6(" << f.name[4]
+       << "): behaviour of the granular materials</h2>\n"
+       << "<p class=\"caption\">" << escaped(f.caption) << "</p>\n"
+       << runSummary(result, floor == data.floorContacts.end() ? nullptr : &floor->second)
+       << runFrames(f, folder)
+       << warningsParagraph(result.value("warnings", json::array()), 0) << "\n"
+       << runParameters(result) << "\n";
+  return html.str();
+}
+
+}  // namespace
+
+std::string writeReproductionPage(const std::string& dir, const ReproductionData& data,
+                                  const std::vector<ClaimCheck>& claims) {
+  std::ostringstream html;
+  html << pageOpening(data) << findingsTable(claims);
   for (const PaperFigure& f : paperFigures()) {
     const fs::path folder = fs::path(dir) / f.name;
     if (f.study) {
       const auto it = data.studies.find(f.name);
-      if (it == data.studies.end()) continue;
-      const json& report = it->second;
-      html << "<h2 id=\"" << f.name << "\">" << escaped(report.value("title", f.name))
-           << "</h2>\n<p class=\"caption\">" << escaped(f.caption) << "</p>\n";
-      double simulated = 0.0;
-      int converged = 0, multistable = 0;
-      std::vector<double> relative;
-      const json points = report.value("points", json::array());
-      for (const json& p : points) {
-        simulated += p.value("wall_seconds", 0.0);
-        converged += p.value("converged", false);
-        multistable += p.value("multistable", false);
-        if (p.contains("rms_ci_rel")) relative.push_back(p["rms_ci_rel"].get<double>());
-      }
-      std::sort(relative.begin(), relative.end());
-      const json summary = report.value("summary", json::object());
-      const json study = report.value("study", json::object());
-      html << "<p>" << points.size() << " points (" << converged << " within +-"
-           << formatValue(100.0 * study.value("steady_state", json::object())
-                                      .value("precision", 0.0), 3)
-           << "%, " << multistable << " multistable";
-      if (!relative.empty()) {
-        html << "; interval half-width median " << formatFixed(100.0 * relative[relative.size() / 2], 1)
-             << "%, worst " << formatFixed(100.0 * relative.back(), 1) << "%";
-      }
-      html << "), fidelity <b>" << escaped(report.value("fidelity", "")) << "</b>; "
-           << "simulation time of the points " << seconds(simulated)
-           << ", wall time of the last invocation " << seconds(summary.value("wall_seconds", 0.0))
-           << " (" << summary.value("ran", 0) << " points run, " << summary.value("reused", 0)
-           << " reused). <a href=\"" << f.name << "/report.json\">report.json</a>, <a href=\""
-           << f.name << "/points.csv\">points.csv</a>.</p>\n"
-           << warningsParagraph(countWarnings(points), points.size()) << "\n";
-      const json curves = report.value("curves", json::array());
-      for (const char* key : {"png", "peak_frequency_png"}) {
-        if (curves.empty()) break;
-        const json& curve = curves.front();
-        if (curve.contains(key) && curve[key].is_string() && !curve[key].get<std::string>().empty()) {
-          html << image(std::string(f.name) + "/" + curve[key].get<std::string>(), f.caption) << "\n";
-        }
-      }
-      html << studyParameters(report) << "\n";
-    } else {
-      if (!fs::exists(folder / "result.json")) continue;
-      const json result = readJsonFile((folder / "result.json").string());
-      html << "<h2 id=\"" << f.name << "\">Figure 6(" << f.name[4]
-           << "): behaviour of the granular materials</h2>\n"
-           << "<p class=\"caption\">" << escaped(f.caption) << "</p>\n";
-      const auto floor = data.floorContacts.find(f.name);
-      html << "<p>r.m.s. displacement "
-           << std::round(result.value("rms_displacement", 0.0) * 1e5) / 100.0 << " mm; wall time " << seconds(result.value("wall_seconds", 0.0));
-      if (floor != data.floorContacts.end()) {
-        const FloorCount& n = floor->second;
-        html << "; " << formatFixed(n.mean, 1) << " particles on the floor over the recorded frames";
-        if (n.periods >= 2) {
-          html << " [" << formatFixed(n.low, 1) << ", " << formatFixed(n.high, 1) << "] (95%, over "
-               << n.periods << " periods)";
-        } else {
-          html << " (no interval: fewer than 2 whole periods recorded)";
-        }
-      }
-      html << ".</p>\n";
-      const std::string frames = std::string(f.name) + "/frames/";
-      const bool sheet = fs::exists(folder / "frames" / "contact_sheet.png");
-      if (fs::exists(folder / "frames" / "flow.mp4")) {
-        // Looping and muted, so browsers play it on their own; the contact sheet until then.
-        html << "<video src=\"" << escaped(frames + "flow.mp4") << "\""
-             << (sheet ? " poster=\"" + escaped(frames + "contact_sheet.png") + "\"" : "")
-             << " autoplay loop muted playsinline controls style=\"max-width: 100%\"></video>\n"
-             << "<p class=\"caption\">The recorded periods, one a second (<a href=\""
-             << escaped(frames + "flow.mp4") << "\">flow.mp4</a>, H.264; <a href=\""
-             << escaped(frames + "flow.webp") << "\">flow.webp</a>, a looping animation).</p>\n";
-      }
-      if (sheet) {
-        html << "<p>One period, 0 to 315 degrees of the excitation phase:</p>\n"
-             << image(frames + "contact_sheet.png", f.caption) << "\n";
-      }
-      html << warningsParagraph(result.value("warnings", json::array()), 0) << "\n"
-           << runParameters(result) << "\n";
+      if (it != data.studies.end()) html << studySection(f, it->second);
+    } else if (fs::exists(folder / "result.json")) {
+      html << runSection(f, folder, readJsonFile((folder / "result.json").string()), data);
     }
   }
   html << "</body>\n</html>\n";
