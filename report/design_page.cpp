@@ -8,6 +8,7 @@
 
 #include "file_io.hpp"
 #include "html.hpp"
+#include "interval.hpp"
 #include "number_format.hpp"
 #include "output_analysis.hpp"
 #include "case_loader.hpp"
@@ -66,6 +67,12 @@ std::vector<std::size_t> shownDesigns(const DesignPlan& plan, const DesignOutcom
   return shown;
 }
 
+// The level of every design's interval: its study's steady_state.confidence (a plan that names
+// none runs at the default).
+double designConfidence(const DesignPlan& plan) {
+  return plan.resolved.value("/study/steady_state/confidence"_json_pointer, kConfidence);
+}
+
 // One design's response around its peak: the peak search's points, by frequency, in mm.
 PlotSeries responseSeries(const std::string& label, const DesignEvaluation& e) {
   std::vector<const StudyPointRecord*> points;
@@ -95,7 +102,7 @@ PlotSpec objectivePlot(const DesignPlan& plan, const DesignOutcome& outcome, con
   spec.xLabel = axis.key;
   spec.yLabel = objectiveName(plan) + " of x (mm)";
   PlotSeries evaluations;
-  evaluations.label = "evaluations (95% intervals)";
+  evaluations.label = "evaluations (" + confidenceLabel(designConfidence(plan)) + " intervals)";
   evaluations.pointsOnly = true;
   for (const DesignEvaluation& e : outcome.evaluations) {
     evaluations.x.push_back(e.x[a]);
@@ -130,10 +137,7 @@ PlotSpec objectivePlot(const DesignPlan& plan, const DesignOutcome& outcome, con
 
 std::string interval(double low, double high) { return "[" + mm(low) + ", " + mm(high) + "]"; }
 
-}  // namespace
-
-std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome,
-                            const json& report, const std::string& dir) {
+std::string pageOpening(const DesignPlan& plan, const DesignOutcome& outcome, const json& report) {
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
        << "<title>granudamp design: " << escaped(plan.title) << "</title>\n<style>"
@@ -142,17 +146,18 @@ std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome
        << " points of a budget of " << plan.budgetPoints << " (" << outcome.ran
        << " runs simulated now, " << outcome.reused << " read from the cache); stopped: "
        << escaped(report.value("stopped", std::string())) << ".</p>\n";
-  if (outcome.evaluations.empty()) {
-    html << "<p>No design was evaluated.</p>\n</body>\n</html>\n";
-    const std::string path = (fs::path(dir) / "index.html").string();
-    writeFileAtomically(path, html.str());
-    return path;
-  }
-  const json& best = report["best"];
+  return html.str();
+}
+
+// The best design with its interval and peak frequency, its equivalent damping, and the
+// ranges of each variable the surrogate cannot tell from it.
+std::string bestDesignSection(const DesignPlan& plan, const json& best) {
+  std::ostringstream html;
   html << "<h2>The best design</h2>\n<p>" << escaped(designLabel(plan, best))
        << ": " << objectiveName(plan) << " " << mm(best["objective"].get<double>()) << " mm "
        << interval(best["objective_ci_low"].get<double>(), best["objective_ci_high"].get<double>())
-       << " (95%), largest at " << formatValue(best["peak_frequency"].get<double>(), 4) << " Hz";
+       << " (" << confidenceLabel(designConfidence(plan)) << "), largest at "
+       << formatValue(best["peak_frequency"].get<double>(), 4) << " Hz";
   if (best.contains("equivalent_damping_ratio") && best["equivalent_damping_ratio"].is_number()) {
     html << "; the primary system alone would need a damping ratio of "
          << formatValue(best["equivalent_damping_ratio"].get<double>(), 3)
@@ -166,15 +171,13 @@ std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome
          << " within 3% of the best (the surrogate, the others at the best)</li>\n";
   }
   html << "</ul>\n";
-  std::vector<std::string> problems;
-  const auto draw = [&](const PlotSpec& spec, const std::string& stem, const std::string& alt) {
-    try {
-      renderPlot(spec, dir, stem);
-      html << image(stem + ".png", alt) << "\n";
-    } catch (const PlotError& e) {
-      problems.push_back(e.what());
-    }
-  };
+  return html.str();
+}
+
+// The frequency responses of the best design, the runners-up and the structure without
+// damper over the same frequencies (its resonance runs off the top; fitRanges clips it and
+// says so).
+PlotSpec responsePlot(const DesignPlan& plan, const DesignOutcome& outcome) {
   PlotSpec response;
   response.title = "frequency response: the best design, the runners-up, no damper";
   response.xLabel = "excitation frequency (Hz)";
@@ -185,8 +188,6 @@ std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome
     response.series.push_back(
         responseSeries((k == 0 ? "best: " : "") + designLabel(plan, e.settings), e));
   }
-  // The structure without damper over the same frequencies (its resonance runs off the top;
-  // fitRanges clips it and says so).
   const LoadedCase base = resolveCase(plan.baseCase, plan.source);
   if (base.scene.excitation.mode == ExcitationMode::Base && !response.series.empty()) {
     double fMin = INFINITY, fMax = -INFINITY;
@@ -198,7 +199,24 @@ std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome
                                          fMin, fMax, "without damper, closed form"));
   }
   fitRanges(response);
-  draw(response, "response",
+  return response;
+}
+
+// The plots drawn into `dir` and shown, the response first, then the objective along each
+// continuous variable; a plot gnuplot could not draw is named instead.
+std::string plotsSection(const DesignPlan& plan, const DesignOutcome& outcome, const json& report,
+                         const std::string& dir) {
+  std::ostringstream html;
+  std::vector<std::string> problems;
+  const auto draw = [&](const PlotSpec& spec, const std::string& stem, const std::string& alt) {
+    try {
+      renderPlot(spec, dir, stem);
+      html << image(stem + ".png", alt) << "\n";
+    } catch (const PlotError& e) {
+      problems.push_back(e.what());
+    }
+  };
+  draw(responsePlot(plan, outcome), "response",
        "frequency response of the best design, the runners-up and the structure without damper");
   for (std::size_t a = 0; a < plan.axes.size(); ++a) {
     if (plan.axes[a].discrete()) continue;
@@ -206,10 +224,15 @@ std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome
          objectiveName(plan) + " against " + plan.axes[a].key);
   }
   for (const std::string& p : problems) html << "<p>No plot: " << escaped(p) << "</p>\n";
+  return html.str();
+}
+
+std::string evaluationsTable(const DesignPlan& plan, const DesignOutcome& outcome) {
+  std::ostringstream html;
   html << "<h2>Evaluations</h2>\n<table>\n<tr><th>#</th>";
   for (const DesignAxis& a : plan.axes) html << "<th>" << escaped(a.key) << "</th>";
-  html << "<th>" << objectiveName(plan)
-       << " (mm, 95%)</th><th>largest at (Hz)</th><th>points</th></tr>\n";
+  html << "<th>" << objectiveName(plan) << " (mm, " << confidenceLabel(designConfidence(plan))
+       << ")</th><th>largest at (Hz)</th><th>points</th></tr>\n";
   for (std::size_t k = 0; k < outcome.evaluations.size(); ++k) {
     const DesignEvaluation& e = outcome.evaluations[k];
     html << "<tr><td>" << k + 1 << (k == outcome.best.index ? " (best)" : "") << "</td>";
@@ -218,9 +241,25 @@ std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome
          << "</td><td>" << formatValue(e.peak.frequency, 4) << "</td><td>" << e.points
          << "</td></tr>\n";
   }
-  html << "</table>\n</body>\n</html>\n";
+  html << "</table>\n";
+  return html.str();
+}
+
+}  // namespace
+
+std::string writeDesignPage(const DesignPlan& plan, const DesignOutcome& outcome,
+                            const json& report, const std::string& dir) {
+  std::string html = pageOpening(plan, outcome, report);
+  if (outcome.evaluations.empty()) {
+    html += "<p>No design was evaluated.</p>\n";
+  } else {
+    html += bestDesignSection(plan, report["best"]);
+    html += plotsSection(plan, outcome, report, dir);
+    html += evaluationsTable(plan, outcome);
+  }
+  html += "</body>\n</html>\n";
   const std::string path = (fs::path(dir) / "index.html").string();
-  writeFileAtomically(path, html.str());
+  writeFileAtomically(path, html);
   return path;
 }
 

@@ -122,6 +122,7 @@ granudamp_library_test(report_test unit granudamp_report
                        claims_test.cpp design_report_test.cpp plot_test.cpp
                        reproduction_page_test.cpp run_warnings_test.cpp)
 target_link_libraries(report_test PRIVATE granudamp_render)  # reads the plots back as PNG
+target_compile_definitions(report_test PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
 granudamp_library_test(render_test render granudamp_render render_test.cpp)
 target_compile_definitions(render_test PRIVATE GRANUDAMP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 

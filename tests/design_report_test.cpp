@@ -1,14 +1,23 @@
-// design.json's numbers (report/design_report): the equivalent damping ratio against the
-// oscillator it inverts.
+// design.json's numbers and the design page (report/design_report, report/design_page): the
+// equivalent damping ratio against the oscillator it inverts, and the page's intervals named at
+// the level the design's study asked for.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 
+#include "design_page.hpp"
 #include "design_report.hpp"
 
 namespace granudamp {
 namespace {
+
+namespace fs = std::filesystem;
 
 // The equivalent damping ratio inverts the base-excited oscillator's resonance peak: peaks
 // found by scanning |X/U| over frequency (independent of the closed-form peak it inverts)
@@ -26,6 +35,49 @@ TEST(EquivalentDamping, InvertsTheBaseExcitedOscillatorsPeak) {
     EXPECT_NEAR(equivalentDampingRatio(rms, amplitude), zeta, 1e-4 * zeta) << zeta;
   }
   EXPECT_TRUE(std::isnan(equivalentDampingRatio(0.5 * amplitude / std::sqrt(2.0), amplitude)));
+}
+
+// A design of the cavity length at steady_state.confidence 0.9, evaluated (by hand: no run)
+// at three lengths, each its peak found from three points: the best design's interval, the
+// evaluations' table and the plot's legend name 90%, never the default's 95%.
+TEST(DesignPage, NamesTheConfidenceTheDesignAskedFor) {
+  const fs::path dir = fs::temp_directory_path() / ("granudamp-design-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path file = dir / "design.json";
+  std::ofstream(file) << R"({"kind": "design", "base": ")" GRANUDAMP_CASES R"(/table1.json",
+    "frequency": {"from": 11.0, "to": 12.0, "step": 0.5, "tolerance": 0.5},
+    "variables": {"cavity.length": {"from": 0.03, "to": 0.09}}, "budget": {"points": 9}})";
+  const DesignPlan plan = loadDesign(file.string(), {"steady_state.confidence=0.9"});
+  DesignOutcome outcome;
+  for (const double length : {0.03, 0.06, 0.09}) {
+    DesignEvaluation e;
+    e.x = {length};
+    e.settings = designSettings(plan, e.x);
+    e.peak.rms = 1e-3 * (2.0 + 100.0 * std::abs(length - 0.06));
+    e.peak.rmsCiLow = 0.95 * e.peak.rms;
+    e.peak.rmsCiHigh = 1.05 * e.peak.rms;
+    e.peak.frequency = 11.5;
+    for (const double f : {11.0, 11.5, 12.0}) {
+      StudyPointRecord& r = e.records.emplace_back();
+      r.frequency = f;
+      r.outcome.rmsDisplacement = f == 11.5 ? e.peak.rms : 0.8 * e.peak.rms;
+      r.outcome.rmsCiLow = 0.95 * r.outcome.rmsDisplacement;
+      r.outcome.rmsCiHigh = 1.05 * r.outcome.rmsDisplacement;
+    }
+    e.points = 3;
+    outcome.observations.push_back(Observation{e.x, e.peak.rms, 0.03 * e.peak.rms});
+    outcome.evaluations.push_back(e);
+  }
+  outcome.best = bestDesign(plan.axes, outcome.observations);
+  std::ifstream in(writeDesignPage(plan, outcome, designReportJson(plan, outcome), dir.string()));
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ifstream script(dir / "objective_length.gp");
+  const std::string gp((std::istreambuf_iterator<char>(script)), std::istreambuf_iterator<char>());
+  fs::remove_all(dir);
+  EXPECT_NE(page.find("] (90%), largest at"), std::string::npos) << page;
+  EXPECT_NE(page.find("(mm, 90%)"), std::string::npos);
+  EXPECT_EQ(page.find("95%"), std::string::npos);
+  EXPECT_NE(gp.find("evaluations (90% intervals)"), std::string::npos);
 }
 
 }  // namespace
