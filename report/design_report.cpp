@@ -66,6 +66,44 @@ json surrogateAlong(const DesignPlan& plan, const Surrogate& s, const std::vecto
   return out;
 }
 
+// Each design variable: its key, and its levels (by name when categorical) or its range.
+json variablesJson(const DesignPlan& plan) {
+  json variables = json::array();
+  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+    const DesignAxis& axis = plan.axes[a];
+    json v = {{"key", axis.key}};
+    if (axis.categorical) {
+      v["levels"] = plan.labels[a];
+    } else if (axis.discrete()) {
+      v["levels"] = axis.levels;
+    } else {
+      v["from"] = axis.low;
+      v["to"] = axis.high;
+    }
+    variables.push_back(v);
+  }
+  return variables;
+}
+
+// The best design's evaluation with the surrogate's prediction there, the ranges near it
+// (`nearBest`, surrogateAlong's) and, for a peak under base excitation, its equivalent damping.
+json bestJson(const DesignPlan& plan, const DesignOutcome& outcome, const json& nearBest) {
+  const DesignEvaluation& best = outcome.evaluations[outcome.best.index];
+  json b = evaluationJson(best);
+  b["surrogate_mean"] = outcome.best.prediction.mean;
+  b["surrogate_sd"] = outcome.best.prediction.sd;
+  b["within_3_percent"] = nearBest;
+  const json& base = plan.baseCase;
+  const bool baseMode = base.value("/excitation/mode"_json_pointer, std::string("base")) == "base";
+  if (plan.objective == DesignObjective::Peak && baseMode &&
+      base.contains("/excitation/amplitude"_json_pointer)) {
+    const double zeta = equivalentDampingRatio(
+        best.peak.rms, base["/excitation/amplitude"_json_pointer].get<double>());
+    b["equivalent_damping_ratio"] = std::isnan(zeta) ? json() : json(zeta);
+  }
+  return b;
+}
+
 }  // namespace
 
 double equivalentDampingRatio(double peakRms, double amplitude) {
@@ -93,20 +131,7 @@ json designReportJson(const DesignPlan& plan, const DesignOutcome& outcome) {
   j["title"] = plan.title;
   j["design_file"] = plan.source;
   j["objective"] = plan.objective == DesignObjective::Peak ? "peak" : "band_rms";
-  j["variables"] = json::array();
-  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
-    const DesignAxis& axis = plan.axes[a];
-    json v = {{"key", axis.key}};
-    if (axis.categorical) {
-      v["levels"] = plan.labels[a];
-    } else if (axis.discrete()) {
-      v["levels"] = axis.levels;
-    } else {
-      v["from"] = axis.low;
-      v["to"] = axis.high;
-    }
-    j["variables"].push_back(v);
-  }
+  j["variables"] = variablesJson(plan);
   j["fixed"] = plan.fixed;
   j["evaluations"] = json::array();
   for (const DesignEvaluation& e : outcome.evaluations) j["evaluations"].push_back(evaluationJson(e));
@@ -126,27 +151,15 @@ json designReportJson(const DesignPlan& plan, const DesignOutcome& outcome) {
   j["failures"] = outcome.failures;
   j["wall_seconds"] = outcome.wallSeconds;
   if (outcome.evaluations.empty()) return j;
-  const DesignEvaluation& best = outcome.evaluations[outcome.best.index];
-  json b = evaluationJson(best);
-  b["surrogate_mean"] = outcome.best.prediction.mean;
-  b["surrogate_sd"] = outcome.best.prediction.sd;
   const Surrogate surrogate(plan.axes, outcome.observations);
+  const std::vector<double>& best = outcome.evaluations[outcome.best.index].x;
   json nearBest = json::object();
   json along = json::object();
   for (std::size_t a = 0; a < plan.axes.size(); ++a) {
     along[plan.axes[a].key] =
-        surrogateAlong(plan, surrogate, best.x, a, outcome.best.prediction.mean, nearBest);
+        surrogateAlong(plan, surrogate, best, a, outcome.best.prediction.mean, nearBest);
   }
-  b["within_3_percent"] = nearBest;
-  const json& base = plan.baseCase;
-  const bool baseMode = base.value("/excitation/mode"_json_pointer, std::string("base")) == "base";
-  if (plan.objective == DesignObjective::Peak && baseMode &&
-      base.contains("/excitation/amplitude"_json_pointer)) {
-    const double zeta = equivalentDampingRatio(
-        best.peak.rms, base["/excitation/amplitude"_json_pointer].get<double>());
-    b["equivalent_damping_ratio"] = std::isnan(zeta) ? json() : json(zeta);
-  }
-  j["best"] = b;
+  j["best"] = bestJson(plan, outcome, nearBest);
   j["surrogate"] = along;
   return j;
 }

@@ -44,11 +44,46 @@ json intervalEnd(const RmsEstimate& e, double value) {
   return e.hasInterval() ? json(value) : json(nullptr);
 }
 
+json activeTermsJson(const ActiveTerms& a) {
+  return json{{"particle_contacts", a.particleContacts},
+              {"wall_contacts", a.wallContacts},
+              {"normal_damping", a.normalDamping},
+              {"friction", a.friction},
+              {"rotation", a.rotation},
+              {"gravity", a.gravity},
+              {"primary_system", a.primary},
+              {"walls_touched", wallsTouched(a.wallsTouched)}};
+}
+
+// The energy balance, the ledger's terms and the energies at the start and the end.
+json energyJson(const RunResult& r) {
+  return json{{"work_in", r.balance.workIn},
+              {"stored_change", r.balance.storedChange},
+              {"dissipated", r.balance.dissipated},
+              {"residual", r.balance.residual},
+              {"support_work", r.ledger.supportWork},
+              {"wall_work", r.ledger.wallWork},
+              {"normal_damping", r.ledger.normalDamping},
+              {"friction", r.ledger.friction},
+              {"primary_damping", r.ledger.primaryDamping},
+              {"initial", energyStateToJson(r.initialEnergy)},
+              {"final", energyStateToJson(r.finalEnergy)}};
+}
+
+json stageSecondsJson(const StageTimes& t) {
+  return json{{"cavity", t.cavity},
+              {"advance", t.advance},
+              {"neighbor", t.neighbor},
+              {"pair_contacts", t.pairContacts},
+              {"wall_contacts", t.wallContacts},
+              {"primary", t.primary},
+              {"checks", t.checks},
+              {"finish", t.finish}};
+}
+
 }  // namespace
 
 json runResultToJson(const RunResult& r, const LoadedCase& loaded) {
-  const ActiveTerms& a = r.active;
-  const StageTimes& t = r.stageTimes;
   std::ostringstream hash;
   hash << std::hex << r.stateHash;
   return json{
@@ -88,36 +123,9 @@ json runResultToJson(const RunResult& r, const LoadedCase& loaded) {
       {"warnings", warningsJson(runWarnings(loaded, runFacts(r)))},
       {"neighbor_rebuilds", r.neighborRebuilds},
       {"state_hash", hash.str()},
-      {"active_terms",
-       {{"particle_contacts", a.particleContacts},
-        {"wall_contacts", a.wallContacts},
-        {"normal_damping", a.normalDamping},
-        {"friction", a.friction},
-        {"rotation", a.rotation},
-        {"gravity", a.gravity},
-        {"primary_system", a.primary},
-        {"walls_touched", wallsTouched(a.wallsTouched)}}},
-      {"energy",
-       {{"work_in", r.balance.workIn},
-        {"stored_change", r.balance.storedChange},
-        {"dissipated", r.balance.dissipated},
-        {"residual", r.balance.residual},
-        {"support_work", r.ledger.supportWork},
-        {"wall_work", r.ledger.wallWork},
-        {"normal_damping", r.ledger.normalDamping},
-        {"friction", r.ledger.friction},
-        {"primary_damping", r.ledger.primaryDamping},
-        {"initial", energyStateToJson(r.initialEnergy)},
-        {"final", energyStateToJson(r.finalEnergy)}}},
-      {"stage_seconds",
-       {{"cavity", t.cavity},
-        {"advance", t.advance},
-        {"neighbor", t.neighbor},
-        {"pair_contacts", t.pairContacts},
-        {"wall_contacts", t.wallContacts},
-        {"primary", t.primary},
-        {"checks", t.checks},
-        {"finish", t.finish}}},
+      {"active_terms", activeTermsJson(r.active)},
+      {"energy", energyJson(r)},
+      {"stage_seconds", stageSecondsJson(r.stageTimes)},
   };
 }
 

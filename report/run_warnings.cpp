@@ -33,11 +33,7 @@ double speedForOverlap(const PairCoefficients& c, double overlap) {
 
 std::string percent(double fraction) { return formatValue(100.0 * fraction, 3) + "%"; }
 
-}  // namespace
-
-std::vector<RunWarning> runWarnings(const LoadedCase& loaded, const RunFacts& facts) {
-  std::vector<RunWarning> out;
-  const bool particles = loaded.derived.particleCount > 0;
+void addOverlapWarning(const RunFacts& facts, std::vector<RunWarning>& out) {
   if (facts.maxOverlapRatio > kHertzOverlapLimit) {
     out.push_back({"hertz_overlap",
                    "the largest overlap is " + percent(facts.maxOverlapRatio) +
@@ -46,9 +42,13 @@ std::vector<RunWarning> runWarnings(const LoadedCase& loaded, const RunFacts& fa
                        "trusted there (a stiffer contact keeps overlaps small)",
                    facts.maxOverlapRatio, kHertzOverlapLimit});
   }
-  if (particles && facts.maxOverlapRatio > 0.0) {
-    // The impact speed the largest overlap means, and its contact time in steps: the step
-    // rule applied to the speeds the run met, not to time.impact_speed's guess.
+}
+
+// The impact speed the largest overlap means, and its contact time in steps: the step rule
+// applied to the speeds the run met, not to time.impact_speed's guess.
+void addStepsPerContactWarning(const LoadedCase& loaded, const RunFacts& facts,
+                               std::vector<RunWarning>& out) {
+  if (loaded.derived.particleCount > 0 && facts.maxOverlapRatio > 0.0) {
     const Coefficients c = coefficients(loaded, false);
     const double overlap = facts.maxOverlapRatio * loaded.scene.species.front().radius;
     double contactTime = INFINITY, speed = 0.0;
@@ -71,45 +71,57 @@ std::vector<RunWarning> runWarnings(const LoadedCase& loaded, const RunFacts& fa
                      steps, kLeastStepsPerContact});
     }
   }
-  if (std::abs(facts.energyBalanceError) > kEnergyBalanceLimit) {
+}
+
+void addEnergyBalanceWarning(const RunFacts& facts, std::vector<RunWarning>& out) {
+  const double error = std::abs(facts.energyBalanceError);
+  if (error > kEnergyBalanceLimit) {
     out.push_back({"energy_balance",
-                   "the energy balance is off by " + percent(std::abs(facts.energyBalanceError)) +
-                       " of the work put in, above " + percent(kEnergyBalanceLimit) +
+                   "the energy balance is off by " + percent(error) + " of the work put in, above " +
+                       percent(kEnergyBalanceLimit) +
                        ": the step is too coarse for the forces (a smaller time.step)",
-                   std::abs(facts.energyBalanceError), kEnergyBalanceLimit});
+                   error, kEnergyBalanceLimit});
   }
-  if (particles) {
-    // A stiffness given in the case against what the named materials' E and nu give.
-    const Coefficients given = coefficients(loaded, false), material = coefficients(loaded, true);
-    const struct {
-      const char* key;
-      bool set;
-      double given, material;
-    } stiffnesses[] = {
-        {"contact.stiffness_particle", loaded.scene.contact.stiffnessParticle.has_value(),
-         given.pair.kn, material.pair.kn},
-        {"contact.stiffness_wall", loaded.scene.contact.stiffnessWall.has_value(), given.wall.kn,
-         material.wall.kn},
-    };
-    for (const auto& k : stiffnesses) {
-      const double ratio = k.given / k.material;
-      if (!k.set || (ratio <= kStiffnessMaterialFactor && ratio >= 1.0 / kStiffnessMaterialFactor)) {
-        continue;
-      }
-      out.push_back({"stiffness_material",
-                     std::string(k.key) + " " + formatValue(k.given, 3) + " N/m^1.5 is " +
-                         formatValue(ratio, 3) + " times what the materials' E and nu give (" +
-                         formatValue(k.material, 3) +
-                         ", eq. (6)/(7)): the contact is not the material named (remove the "
-                         "key to use the material's)",
-                     ratio, kStiffnessMaterialFactor});
+}
+
+// A stiffness given in the case against what the named materials' E and nu give.
+void addStiffnessWarnings(const LoadedCase& loaded, std::vector<RunWarning>& out) {
+  if (loaded.derived.particleCount <= 0) return;  // no species to take the coefficients of
+  const Coefficients given = coefficients(loaded, false), material = coefficients(loaded, true);
+  const struct {
+    const char* key;
+    bool set;
+    double given, material;
+  } stiffnesses[] = {
+      {"contact.stiffness_particle", loaded.scene.contact.stiffnessParticle.has_value(),
+       given.pair.kn, material.pair.kn},
+      {"contact.stiffness_wall", loaded.scene.contact.stiffnessWall.has_value(), given.wall.kn,
+       material.wall.kn},
+  };
+  for (const auto& k : stiffnesses) {
+    const double ratio = k.given / k.material;
+    if (!k.set || (ratio <= kStiffnessMaterialFactor && ratio >= 1.0 / kStiffnessMaterialFactor)) {
+      continue;
     }
+    out.push_back({"stiffness_material",
+                   std::string(k.key) + " " + formatValue(k.given, 3) + " N/m^1.5 is " +
+                       formatValue(ratio, 3) + " times what the materials' E and nu give (" +
+                       formatValue(k.material, 3) +
+                       ", eq. (6)/(7)): the contact is not the material named (remove the "
+                       "key to use the material's)",
+                   ratio, kStiffnessMaterialFactor});
   }
+}
+
+void addEscapeWarning(const RunFacts& facts, std::vector<RunWarning>& out) {
   if (facts.particlesOutside > 0) {
     out.push_back({"particles_escaped",
                    std::to_string(facts.particlesOutside) + " particles left the cavity",
                    static_cast<double>(facts.particlesOutside), 0.0});
   }
+}
+
+void addPrecisionWarning(const RunFacts& facts, std::vector<RunWarning>& out) {
   if (facts.reachedPrecision && !*facts.reachedPrecision) {
     out.push_back({"not_precise",
                    "the point did not reach its precision: its r.m.s. is known to +-" +
@@ -117,6 +129,18 @@ std::vector<RunWarning> runWarnings(const LoadedCase& loaded, const RunFacts& fa
                        " (a longer steady_state.max_time)",
                    facts.relativeHalfWidth, facts.precision});
   }
+}
+
+}  // namespace
+
+std::vector<RunWarning> runWarnings(const LoadedCase& loaded, const RunFacts& facts) {
+  std::vector<RunWarning> out;
+  addOverlapWarning(facts, out);
+  addStepsPerContactWarning(loaded, facts, out);
+  addEnergyBalanceWarning(facts, out);
+  addStiffnessWarnings(loaded, out);
+  addEscapeWarning(facts, out);
+  addPrecisionWarning(facts, out);
   return out;
 }
 
