@@ -8,6 +8,7 @@
 
 #include "code_version.hpp"
 #include "file_io.hpp"
+#include "interval.hpp"
 #include "plot.hpp"
 #include "study_report.hpp"
 
@@ -80,41 +81,44 @@ json ladderJson(const BenchLadder& ladder) {
 
 namespace {
 
-void plotLadder(const BenchLadder& ladder, const std::string& title, const std::string& dir) {
-  constexpr double kFloor = 5e-4;  // errors below 0.05% sit on the axis (far below the intervals)
-  PlotSpec spec;
-  spec.title = title;
-  spec.xLabel = ladder.x.empty() ? "simulation time per run [s, one core]"
-                                 : "simulation time per curve [s, one core]";
-  spec.yLabel = "error [%]";
-  spec.xLog = spec.yLog = true;
+// Errors below 0.05% sit on the axis (far below the intervals).
+constexpr double kErrorFloor = 5e-4;
+
+// An error as the plot draws it: in per cent, on the floor when below it.
+double plottedPercent(double error) { return 100.0 * std::max(error, kErrorFloor); }
+
+// The groups of the judged rungs, in the ladder's order.
+std::vector<std::string> judgedGroups(const BenchLadder& ladder) {
   std::vector<std::string> groups;
-  double tMin = INFINITY, tMax = 0.0, eMax = 0.0;
   for (const BenchResult& r : ladder.results) {
-    if (!r.judged) continue;
-    if (std::find(groups.begin(), groups.end(), r.rung.group) == groups.end()) {
+    if (r.judged && std::find(groups.begin(), groups.end(), r.rung.group) == groups.end()) {
       groups.push_back(r.rung.group);
     }
-    tMin = std::min(tMin, r.seconds);
-    tMax = std::max(tMax, r.seconds);
-    eMax = std::max(eMax, r.error);
   }
-  if (groups.empty()) return;
-  const auto percent = [&](double e) { return 100.0 * std::max(e, kFloor); };
-  for (const std::string& g : groups) {
-    PlotSeries s;
-    s.label = g == "reference" ? "reference (error 0)" : g;
-    s.pointsOnly = true;
-    for (const BenchResult& r : ladder.results) {
-      if (!r.judged || r.rung.group != g) continue;
-      s.x.push_back(r.seconds);
-      s.y.push_back(percent(r.error));
-      s.yLow.push_back(percent(r.error - r.uncertainty));
-      s.yHigh.push_back(percent(r.error + r.uncertainty));
-      if (!r.rung.preset.empty()) spec.labels.push_back({r.seconds, percent(r.error), r.rung.preset + " preset"});
+  return groups;
+}
+
+// One group's judged rungs with their errors' intervals; a rung named by a preset gets a label
+// in `labels`.
+PlotSeries groupSeries(const BenchLadder& ladder, const std::string& group,
+                       std::vector<PlotLabel>& labels) {
+  PlotSeries s;
+  s.label = group == "reference" ? "reference (error 0)" : group;
+  s.pointsOnly = true;
+  for (const BenchResult& r : ladder.results) {
+    if (!r.judged || r.rung.group != group) continue;
+    s.x.push_back(r.seconds);
+    s.y.push_back(plottedPercent(r.error));
+    s.yLow.push_back(plottedPercent(r.error - r.uncertainty));
+    s.yHigh.push_back(plottedPercent(r.error + r.uncertainty));
+    if (!r.rung.preset.empty()) {
+      labels.push_back({r.seconds, plottedPercent(r.error), r.rung.preset + " preset"});
     }
-    spec.series.push_back(std::move(s));
   }
+  return s;
+}
+
+PlotSeries paretoSeries(const BenchLadder& ladder) {
   std::vector<const BenchResult*> front;
   for (const BenchResult& r : ladder.results) {
     if (r.pareto) front.push_back(&r);
@@ -126,23 +130,50 @@ void plotLadder(const BenchLadder& ladder, const std::string& title, const std::
   pareto.lineOnly = true;
   for (const BenchResult* r : front) {
     pareto.x.push_back(r->seconds);
-    pareto.y.push_back(percent(r->error));
+    pareto.y.push_back(plottedPercent(r->error));
   }
-  spec.series.push_back(std::move(pareto));
+  return pareto;
+}
+
+// The reference's relative half-width across the plot: errors below it are noise. The
+// ladders' intervals are at the default level (bench_ladders.cpp).
+PlotSeries referenceNoise(const BenchResult& reference, double xMin, double xMax) {
+  PlotSeries noise;
+  noise.label = "reference's interval (" + confidenceLabel(kConfidence) + ", half-width)";
+  noise.lineOnly = true;
+  noise.dashed = true;
+  noise.x = {xMin, xMax};
+  const double level = plottedPercent(reference.relativeHalfWidth);
+  noise.y = {level, level};
+  return noise;
+}
+
+void plotLadder(const BenchLadder& ladder, const std::string& title, const std::string& dir) {
+  const std::vector<std::string> groups = judgedGroups(ladder);
+  if (groups.empty()) return;
+  double tMin = INFINITY, tMax = 0.0, eMax = 0.0;
+  for (const BenchResult& r : ladder.results) {
+    if (!r.judged) continue;
+    tMin = std::min(tMin, r.seconds);
+    tMax = std::max(tMax, r.seconds);
+    eMax = std::max(eMax, r.error);
+  }
+  PlotSpec spec;
+  spec.title = title;
+  spec.xLabel = ladder.x.empty() ? "simulation time per run [s, one core]"
+                                 : "simulation time per curve [s, one core]";
+  spec.yLabel = "error [%]";
+  spec.xLog = spec.yLog = true;
+  for (const std::string& g : groups) spec.series.push_back(groupSeries(ladder, g, spec.labels));
+  spec.series.push_back(paretoSeries(ladder));
   const BenchResult& ref = ladder.results.front();
   spec.xMin = tMin / 1.5;
   spec.xMax = tMax * 1.5;
-  PlotSeries noise;
-  noise.label = "reference's interval (95%, half-width)";
-  noise.lineOnly = true;
-  noise.dashed = true;
-  noise.x = {spec.xMin, spec.xMax};
-  noise.y = {percent(ref.relativeHalfWidth), percent(ref.relativeHalfWidth)};
-  spec.series.push_back(std::move(noise));
-  spec.yMin = 100.0 * kFloor / 2.0;
-  spec.yMax = std::max(percent(eMax), percent(ref.relativeHalfWidth)) * 2.0;
-  spec.note = "reference: " + ref.rung.label +
-              "; bars: the error's 95% interval; errors below 0.05% drawn at 0.05%";
+  spec.series.push_back(referenceNoise(ref, spec.xMin, spec.xMax));
+  spec.yMin = 100.0 * kErrorFloor / 2.0;
+  spec.yMax = std::max(plottedPercent(eMax), plottedPercent(ref.relativeHalfWidth)) * 2.0;
+  spec.note = "reference: " + ref.rung.label + "; bars: the error's " +
+              confidenceLabel(kConfidence) + " interval; errors below 0.05% drawn at 0.05%";
   renderPlot(spec, dir, "bench_" + ladder.name);
 }
 
