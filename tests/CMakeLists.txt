@@ -92,7 +92,9 @@ granudamp_test(unit_neighbor unit unit_neighbor.cpp)
 granudamp_test(unit_allocation unit unit_allocation.cpp)
 granudamp_test(unit_checkpoint unit unit_checkpoint.cpp COST 30)
 
-granudamp_library_test(stability_test stability granudamp_loader stability_test.cpp COST 25)
+granudamp_library_test(stability_test stability granudamp_loader
+                       stability_bed_test.cpp stability_contacts_test.cpp stability_energy_test.cpp
+                       stability_nonfinite_test.cpp stability_primary_test.cpp COST 25)
 target_compile_definitions(stability_test PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
 
 # The loaders' fuzz target: its corpus is replayed in every build (CI); a clang build with
