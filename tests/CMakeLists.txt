@@ -92,7 +92,9 @@ granudamp_test(unit_neighbor unit unit_neighbor.cpp)
 granudamp_test(unit_allocation unit unit_allocation.cpp)
 granudamp_test(unit_checkpoint unit unit_checkpoint.cpp COST 30)
 
-granudamp_library_test(stability_test stability granudamp_loader stability_test.cpp COST 25)
+granudamp_library_test(stability_test stability granudamp_loader
+                       stability_bed_test.cpp stability_contacts_test.cpp stability_energy_test.cpp
+                       stability_nonfinite_test.cpp stability_primary_test.cpp COST 25)
 target_compile_definitions(stability_test PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
 
 # The loaders' fuzz target: its corpus is replayed in every build (CI); a clang build with
@@ -121,8 +123,11 @@ granudamp_library_test(unit_study unit granudamp_study unit_study.cpp COST 100)
 granudamp_library_test(unit_design unit granudamp_study unit_design.cpp)
 granudamp_library_test(unit_output_analysis unit granudamp_engine unit_output_analysis.cpp)
 
-granudamp_library_test(report_test unit granudamp_report report_test.cpp)
+granudamp_library_test(report_test unit granudamp_report
+                       claims_test.cpp design_report_test.cpp plot_test.cpp
+                       reproduction_page_test.cpp run_warnings_test.cpp)
 target_link_libraries(report_test PRIVATE granudamp_render)  # reads the plots back as PNG
+target_compile_definitions(report_test PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
 granudamp_library_test(render_test render granudamp_render render_test.cpp)
 target_compile_definitions(render_test PRIVATE GRANUDAMP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 
