@@ -8,6 +8,7 @@
 
 #include "file_io.hpp"
 #include "html.hpp"
+#include "distributions.hpp"
 #include "interval.hpp"
 #include "number_format.hpp"
 #include "output_analysis.hpp"
@@ -93,7 +94,7 @@ PlotSeries responseSeries(const std::string& label, const DesignEvaluation& e) {
 }
 
 // The objective against continuous axis a: every evaluation (whatever its other variables)
-// with its interval, and the surrogate through the best design with its 95% band.
+// with its interval, and the surrogate through the best design with its band at the same level.
 PlotSpec objectivePlot(const DesignPlan& plan, const DesignOutcome& outcome, const json& report,
                        std::size_t a) {
   const DesignAxis& axis = plan.axes[a];
@@ -113,9 +114,11 @@ PlotSpec objectivePlot(const DesignPlan& plan, const DesignOutcome& outcome, con
   const json& along = report["surrogate"][axis.key];
   PlotSeries mean, low, high;
   mean.label = "surrogate, the others at the best design";
-  // The surrogate is Gaussian: its band is the normal one at the intervals' confidence.
-  const double z = normalQuantile(0.5 + 0.5 * kConfidence);
-  low.label = "surrogate's " + formatValue(100.0 * kConfidence) + "% band";
+  // The surrogate is Gaussian: its band is the normal one (infinite dof) at the intervals'
+  // confidence.
+  const double confidence = designConfidence(plan);
+  const double z = twoSidedQuantile(confidence, INFINITY);
+  low.label = "surrogate's " + confidenceLabel(confidence) + " band";
   high.label = "";
   mean.lineOnly = low.lineOnly = high.lineOnly = true;
   low.dashed = high.dashed = true;
