@@ -1,7 +1,7 @@
-// granudamp._core: the verbs of the command line for Python (python/granudamp/__init__.py
-// wraps it). Documents cross as JSON text, so no converter is needed and every call but the
-// error translation runs without the GIL: a simulation, a study or a render never holds up
-// the interpreter's other threads.
+// granudamp._core: the application services (app/service/) for Python
+// (python/granudamp/__init__.py wraps it). Documents cross as JSON text, so no converter is
+// needed and every call but the error translation runs without the GIL: a simulation, a study
+// or a render never holds up the interpreter's other threads.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -12,12 +12,14 @@
 
 #include "case_loader.hpp"
 #include "case_schema.hpp"
+#include "output_directory.hpp"
 #include "png_io.hpp"
+#include "run_service.hpp"
 #include "simulation_error.hpp"
 #include "study_plan.hpp"
+#include "study_service.hpp"
 #include "trajectory_file.hpp"
 #include "trajectory_renderer.hpp"
-#include "verbs.hpp"
 
 namespace py = pybind11;
 namespace fs = std::filesystem;
@@ -51,7 +53,7 @@ std::string run(const std::string& text, const std::string& path,
   return runCaseInto(loaded, out).json.dump();
 }
 
-// report.json's content after the study ran into out (its cache: a rerun resumes).
+// report.json's content, as the study into out wrote it (its cache: a rerun resumes).
 std::string study(const std::string& text, const std::string& path,
                   const std::vector<std::string>& overrides, const std::string& source,
                   const std::string& out, int jobs) {
@@ -63,8 +65,7 @@ std::string study(const std::string& text, const std::string& path,
   StudyOptions options;
   options.outDir = out;
   options.jobs = std::max(1, jobs);
-  executeStudy(plan, fs::path(source).stem().string(), options);
-  return readJsonFile((fs::path(out) / "report.json").string()).dump();
+  return runStudyInto(plan, fs::path(source).stem().string(), options).report.dump();
 }
 
 RenderSettings renderSettings(const std::string& view, int width, int height) {

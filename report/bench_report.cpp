@@ -212,8 +212,7 @@ json benchReportJson(const BenchPlan& plan, const BenchLadders& ladders, bool pl
 
 }  // namespace
 
-int runBench(const BenchPlan& plan) {
-  const BenchLadders ladders = runLadders(plan);
+int reportBench(const BenchPlan& plan, const BenchLadders& ladders) {
   printLadder(ladders.scene);
   printLadder(ladders.response);
   const bool plotted = plotLadders(plan, ladders);

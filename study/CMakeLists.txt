@@ -18,7 +18,6 @@ add_library(granudamp_study STATIC
   progress.cpp
   stop_signals.cpp
   record_cache.cpp
-  study_start.cpp
   study_jobs.cpp
   study_outcome.cpp
   study_plan.cpp

@@ -6,14 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "exit_codes.hpp"
 #include "study_plan.hpp"
 #include "study_ranks.hpp"
 
 namespace granudamp {
-
-// The exit codes of shared/interface.md that every rank of a job ends with.
-inline constexpr int kExitFailure = 1;   // anything but bad input
-inline constexpr int kExitBadInput = 2;  // bad input: nothing written under --out
 
 struct StudyStart {
   std::string studyPath;
