@@ -3,7 +3,7 @@
 # search, progress, and the fidelity ladders' runs. Writes nothing a person reads: report/ does.
 set(study_ranks_source study_ranks_single.cpp)
 if(MPI_CXX_FOUND)
-  set(study_ranks_source study_ranks_mpi.cpp)
+  set(study_ranks_source study_ranks_mpi.cpp study_ranks_messages.cpp)
 endif()
 add_library(granudamp_study STATIC
   bench_ladders.cpp
@@ -17,6 +17,7 @@ add_library(granudamp_study STATIC
   checkpoint_file.cpp
   progress.cpp
   stop_signals.cpp
+  study_session.cpp
   record_cache.cpp
   study_jobs.cpp
   study_outcome.cpp

@@ -28,5 +28,6 @@ StopSignals::~StopSignals() {
 
 const std::atomic<bool>& StopSignals::requested() { return stopRequested; }
 int StopSignals::signal() { return caughtSignal; }
+void StopSignals::request(int signal) { noteStop(signal); }
 
 }  // namespace granudamp

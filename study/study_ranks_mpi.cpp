@@ -1,11 +1,12 @@
 // Studies over MPI ranks: CMake builds this file when MPI is found (study_ranks_single.cpp
-// otherwise).
+// otherwise). Rank 0 runs the study's session (study_session.hpp) as one process does: on a
+// stop signal its points in flight checkpoint and stop, the other ranks are told to stop
+// theirs, and the jobs come back with what is done, so the report holds it.
 #include "study_ranks.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
@@ -15,98 +16,16 @@
 #include <vector>
 
 #include "case_loader.hpp"
-#include "study_jobs.hpp"
 #include "launch_environment.hpp"
-
-#include <mpi.h>
+#include "stop_signals.hpp"
+#include "study_ranks_messages.hpp"
+#include "study_session.hpp"
 
 namespace granudamp {
 
 using nlohmann::json;
 
-// What a job's result is made of, for the messages (found by ADL in this namespace).
-NLOHMANN_JSON_SERIALIZE_ENUM(SweepDirection, {{SweepDirection::Up, "up"}, {SweepDirection::Down, "down"}})
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPointRecord, curve, direction, role, x, frequency, start,
-                                   outcome, reused)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPeak, curve, direction, x, found, frequency, rms,
-                                   frequencyLow, frequencyHigh, rmsCiLow, rmsCiHigh, bracketed,
-                                   converged, multistable, evaluations, candidates, widened)
-
 namespace {
-
-// MPI_THREAD_SERIALIZED: one thread of a rank in MPI at a time. While the study runs, waits
-// poll with a short sleep instead of blocking, because a blocked OpenMPI call spins a core the
-// simulations need (the collectives at the start are short and block).
-std::mutex mpiLock;
-constexpr auto kPollInterval = std::chrono::milliseconds(2);
-constexpr int kRequestTag = 1;  // to rank 0
-constexpr int kReplyTag = 100;  // + the asking thread's index, to a rank's thread
-
-void waitFor(MPI_Request& request) {
-  for (;;) {
-    int done = 0;
-    {
-      const std::lock_guard lock(mpiLock);
-      MPI_Test(&request, &done, MPI_STATUS_IGNORE);
-    }
-    if (done) return;
-    std::this_thread::sleep_for(kPollInterval);
-  }
-}
-
-void send(const json& message, int destination, int tag) {
-  const std::vector<std::uint8_t> bytes = json::to_cbor(message);
-  MPI_Request request;
-  {
-    const std::lock_guard lock(mpiLock);
-    MPI_Isend(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, destination, tag,
-              MPI_COMM_WORLD, &request);
-  }
-  waitFor(request);
-}
-
-struct Message {
-  int source = 0;
-  json body;
-};
-
-std::optional<Message> tryReceive(int source, int tag) {
-  const std::lock_guard lock(mpiLock);
-  int arrived = 0;
-  MPI_Message handle;
-  MPI_Status status;
-  MPI_Improbe(source, tag, MPI_COMM_WORLD, &arrived, &handle, &status);
-  if (!arrived) return std::nullopt;
-  int count = 0;
-  MPI_Get_count(&status, MPI_BYTE, &count);
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(count));
-  MPI_Mrecv(bytes.data(), count, MPI_BYTE, &handle, MPI_STATUS_IGNORE);
-  return Message{status.MPI_SOURCE, json::from_cbor(bytes)};
-}
-
-Message receive(int source, int tag) {
-  for (;;) {
-    if (std::optional<Message> m = tryReceive(source, tag)) return std::move(*m);
-    std::this_thread::sleep_for(kPollInterval);
-  }
-}
-
-// CBOR carries doubles as their 8 bytes: the points reach rank 0 bit for bit.
-json resultJson(const JobResult& result) {
-  return {{"points", result.points}, {"peaks", result.peaks}, {"busy_seconds", result.busySeconds}};
-}
-
-JobResult resultFrom(const json& j) {
-  JobResult result;
-  j.at("points").get_to(result.points);
-  j.at("peaks").get_to(result.peaks);
-  result.busySeconds = j.at("busy_seconds");
-  return result;
-}
-
-json bytesJson(const std::vector<unsigned char>& bytes) {
-  return json::binary(std::vector<std::uint8_t>(bytes.begin(), bytes.end()));
-}
 
 // The index of this thread among its rank's, which picks the tag its replies come with.
 thread_local int threadIndex = 0;
@@ -144,11 +63,6 @@ class PrimaryStore final : public PointStore {
     if (reply.contains("error")) throw std::runtime_error(reply["error"].get<std::string>());
   }
 };
-
-// Set by a signal handler, read by rank 0's watcher thread.
-std::atomic<int> stopSignal{0};
-static_assert(std::atomic<int>::is_always_lock_free, "a signal handler may only touch lock-free atomics");
-extern "C" void noteStopSignal(int signal) { stopSignal = signal; }
 
 // Rank 0's record of the jobs: which are handed out to whom, their results, the first failure.
 class Dispatcher {
@@ -248,7 +162,10 @@ void serve(const Message& m, Dispatcher& dispatcher, DirectoryStore& store, int&
     dispatcher.setRank(m.source, q.at("host").get<std::string>(), q.at("threads").get<int>());
     threadsLeft += q.at("threads").get<int>();
   } else if (op == "result") {
-    dispatcher.finished(m.source, q.at("job"), resultFrom(q.at("result")));
+    JobResult result = resultFrom(q.at("result"));
+    // A rank that heard a signal itself stops the whole job, as rank 0's own would.
+    if (result.stopped && !StopSignals::requested()) StopSignals::request(q.at("signal"));
+    dispatcher.finished(m.source, q.at("job"), std::move(result));
   } else if (op == "failed") {
     dispatcher.failed(m.source, q.at("job"), q.at("error"));
   } else if (op == "job") {
@@ -360,95 +277,122 @@ void Ranks::abortAll(int code) const {
   std::_Exit(code);  // MPI_Abort does not return; this says so to the compiler
 }
 
-StudyOutcome runStudyOverRanks(const StudyPlan& plan, const StudyOptions& options) {
-  const auto begin = std::chrono::steady_clock::now();
-  const std::vector<Job> jobs = planJobs(plan);
-  Progress progress(expectedRuns(plan), options.progressBar);
-  Dispatcher dispatcher(plan, jobs, options.ranks->size());
-  dispatcher.setRank(0, hostName(), options.jobs);
-  std::optional<DirectoryStore> store;
-  std::optional<StudyExecution> execution;
-  std::vector<std::thread> pool;
-  std::atomic<bool> over{false};
-  // Slurm's scancel and time limit, and mpirun or srun when another rank dies, send SIGTERM:
-  // say what was running before going. A thread of its own, so that it is heard whatever rank
-  // 0's other threads are doing.
-  const auto previousTerm = std::signal(SIGTERM, noteStopSignal);
-  const auto previousInt = std::signal(SIGINT, noteStopSignal);
-  std::thread watcher([&] {
-    while (!over) {
-      if (const int signal = stopSignal) {
-        std::fprintf(stderr,
-                     "\ngranudamp: stopped by signal %d; finished points are kept in %s/points "
-                     "(the same command resumes, on any number of ranks); jobs in flight:%s\n",
-                     signal, options.outDir.c_str(), dispatcher.inFlight().c_str());
-        std::fflush(stderr);
-        std::_Exit(128 + signal);
+namespace {
+
+// Rank 0's threads: jobs from the dispatcher until there are none.
+void startPrimaryThreads(std::vector<std::thread>& pool, StudySession& session,
+                         Dispatcher& dispatcher, int threads) {
+  for (int t = 0; t < threads; ++t) {
+    pool.emplace_back([&session, &dispatcher, t] {
+      for (int job; (job = dispatcher.next(0, t)) >= 0;) {
+        try {
+          dispatcher.finished(0, job, session.execution().runJob(session.jobs()[job]));
+        } catch (const std::exception& e) {
+          dispatcher.failed(0, job, e.what());
+        }
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    });
+  }
+}
+
+// Once, on a stop signal (rank 0's, or one another rank heard): what was in flight, and the
+// other ranks told, whose points then stop as rank 0's do.
+void announceStop(Dispatcher& dispatcher, const StudyOptions& options) {
+  const int signal = StopSignals::signal();
+  std::fprintf(stderr,
+               "\ngranudamp: stopped by signal %d; finished points are kept in %s/points, rank "
+               "0's points in flight checkpointed there (the same command resumes, on any number "
+               "of ranks); jobs in flight:%s\n",
+               signal, options.outDir.c_str(), dispatcher.inFlight().c_str());
+  for (int rank = 1; rank < options.ranks->size(); ++rank) send({{"signal", signal}}, rank, kStopTag);
+}
+
+// The other ranks' requests served until every rank has greeted rank 0, every thread of every
+// rank has been told there is no job left, and none is in flight.
+void serveRanks(Dispatcher& dispatcher, DirectoryStore& store, const StudyOptions& options) {
+  int threadsLeft = 0, ranksGreeted = 0;
+  bool stopAnnounced = false;
+  while (ranksGreeted < options.ranks->size() - 1 || threadsLeft > 0 || !dispatcher.over()) {
+    if (!stopAnnounced && StopSignals::requested()) {
+      announceStop(dispatcher, options);
+      stopAnnounced = true;
     }
-  });
+    std::optional<Message> m = tryReceive(MPI_ANY_SOURCE, kRequestTag);
+    if (!m) {
+      std::this_thread::sleep_for(kPollInterval);
+      continue;
+    }
+    ranksGreeted += m->body.at("op") == "hello";
+    serve(*m, dispatcher, store, threadsLeft);
+  }
+}
+
+// A worker rank's threads: jobs from rank 0 until there are none, each result sent back with
+// the signal this rank heard (0: none).
+void runWorkerJobs(StudyExecution& execution, const std::vector<Job>& jobs) {
+  for (int job; (job = callPrimary({{"op", "job"}}).at("job").get<int>()) >= 0;) {
+    try {
+      const JobResult result = execution.runJob(jobs[job]);
+      send({{"op", "result"}, {"job", job}, {"result", resultJson(result)}, {"signal", StopSignals::signal()}},
+           0, kRequestTag);
+    } catch (const std::exception& e) {
+      send({{"op", "failed"}, {"job", job}, {"error", e.what()}}, 0, kRequestTag);
+    }
+  }
+}
+
+// Rank 0's word that the job stops, heard while this rank's threads run.
+void listenForStop(const std::atomic<bool>& over) {
+  while (!over) {
+    if (const std::optional<Message> m = tryReceive(0, kStopTag)) {
+      StopSignals::request(m->body.at("signal").get<int>());
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+}  // namespace
+
+StudyOutcome runStudyOverRanks(const StudyPlan& plan, const StudyOptions& options) {
+  std::optional<StudySession> session;
+  std::optional<Dispatcher> dispatcher;
+  std::vector<std::thread> pool;
   // Whatever stops rank 0 before the other ranks are told there is no more work must end them
   // too: they would wait for it for ever.
   try {
-    store.emplace(options.outDir, progress);
-    execution.emplace(plan, *store, options.stopAfterRuns);
-    for (int t = 0; t < options.jobs; ++t) {
-      pool.emplace_back([&, t] {
-        for (int job; (job = dispatcher.next(0, t)) >= 0;) {
-          try {
-            dispatcher.finished(0, job, execution->runJob(jobs[job]));
-          } catch (const std::exception& e) {
-            dispatcher.failed(0, job, e.what());
-          }
-        }
-      });
-    }
-    int threadsLeft = 0, ranksGreeted = 0;
-    while (ranksGreeted < options.ranks->size() - 1 || threadsLeft > 0 || !dispatcher.over()) {
-      std::optional<Message> m = tryReceive(MPI_ANY_SOURCE, kRequestTag);
-      if (!m) {
-        std::this_thread::sleep_for(kPollInterval);
-        continue;
-      }
-      ranksGreeted += m->body.at("op") == "hello";
-      serve(*m, dispatcher, *store, threadsLeft);
-    }
+    session.emplace(plan, options);
+    dispatcher.emplace(plan, session->jobs(), options.ranks->size());
+    dispatcher->setRank(0, hostName(), options.jobs);
+    startPrimaryThreads(pool, *session, *dispatcher, options.jobs);
+    serveRanks(*dispatcher, session->store(), options);
   } catch (const std::exception& e) {
-    progress.finish();
     std::fprintf(stderr, "granudamp rank 0: %s\n", e.what());
     options.ranks->abortAll(1);
   }
   for (std::thread& t : pool) t.join();
-  over = true;
-  watcher.join();
-  std::signal(SIGTERM, previousTerm);
-  std::signal(SIGINT, previousInt);
-  progress.finish();
-  if (!dispatcher.failure().empty()) throw std::runtime_error(dispatcher.failure());
-  return assembleOutcome(plan, dispatcher.takeResults(), *store, dispatcher.ranks(), begin);
+  if (!dispatcher->failure().empty()) throw std::runtime_error(dispatcher->failure());
+  return session->finish(dispatcher->takeResults(), dispatcher->ranks());
 }
 
 void runStudyWorker(const StudyPlan& plan, const StudyOptions& options) {
   const std::vector<Job> jobs = planJobs(plan);
   PrimaryStore store;
   StudyExecution execution(plan, store, options.stopAfterRuns);
+  const StopSignals signals;
+  execution.stopOn(&StopSignals::requested());
   send({{"op", "hello"}, {"host", hostName()}, {"threads", options.jobs}}, 0, kRequestTag);
+  std::atomic<bool> over{false};
+  std::thread listener([&over] { listenForStop(over); });
   std::vector<std::thread> pool;
   for (int t = 0; t < options.jobs; ++t) {
-    pool.emplace_back([&, t] {
+    pool.emplace_back([&execution, &jobs, t] {
       threadIndex = t;
-      for (int job; (job = callPrimary({{"op", "job"}}).at("job").get<int>()) >= 0;) {
-        try {
-          const JobResult result = execution.runJob(jobs[job]);
-          send({{"op", "result"}, {"job", job}, {"result", resultJson(result)}}, 0, kRequestTag);
-        } catch (const std::exception& e) {
-          send({{"op", "failed"}, {"job", job}, {"error", e.what()}}, 0, kRequestTag);
-        }
-      }
+      runWorkerJobs(execution, jobs);
     });
   }
   for (std::thread& t : pool) t.join();
+  over = true;
+  listener.join();
 }
 
 }  // namespace granudamp

@@ -13,12 +13,11 @@
 #include "checkpoint_file.hpp"
 #include "parallel_for.hpp"
 #include "peak_search.hpp"
-#include "progress.hpp"
 #include "run_driver.hpp"
 #include "simulation_error.hpp"
-#include "stop_signals.hpp"
 #include "study_jobs.hpp"
 #include "study_ranks.hpp"
+#include "study_session.hpp"
 
 namespace granudamp {
 
@@ -72,6 +71,56 @@ JobResult StudyExecution::runSweep(const Job& job) {
   return result;
 }
 
+namespace {
+
+// One start of a peak search's point at frequency f.
+StudyPointRecord peakSearchRecord(const Job& job, double f, int start) {
+  StudyPointRecord r;
+  r.curve = job.curve;
+  r.direction = job.direction;
+  r.x = job.xs.front();
+  r.frequency = f;
+  r.start = start;
+  return r;
+}
+
+// The link of a start's chain (frequency -> its end state there) nearest f: where a point at
+// f continues from.
+template <class Link>
+Link nearestLink(const std::vector<std::pair<double, Link>>& chain, double f) {
+  return std::min_element(chain.begin(), chain.end(), [f](const auto& a, const auto& b) {
+           return std::abs(a.first - f) < std::abs(b.first - f);
+         })->second;
+}
+
+// The peak the search found; pooled: each frequency's starts pooled (failed: the search is void).
+StudyPeak foundPeak(const Job& job, const PeakSearchResult& found, bool failed,
+                    const std::vector<std::pair<double, PointOutcome>>& pooled) {
+  StudyPeak peak;
+  peak.curve = job.curve;
+  peak.direction = job.direction;
+  peak.x = job.xs.front();
+  peak.found = !failed;
+  peak.frequency = found.frequency;
+  peak.frequencyLow = found.bracketLow;
+  peak.frequencyHigh = found.bracketHigh;
+  peak.rms = found.value;
+  peak.rmsCiLow = found.valueLow;
+  peak.rmsCiHigh = found.valueHigh;
+  peak.bracketed = found.bracketed;
+  peak.candidates = found.candidates;
+  peak.widened = found.widened;
+  peak.evaluations = found.evaluations;
+  for (const auto& [f, o] : pooled) {
+    if (failed || f != found.frequency) continue;
+    peak.converged = o.converged;
+    peak.multistable = o.multistable;
+  }
+  return peak;
+}
+
+}  // namespace
+
 JobResult StudyExecution::runPeakSearch(const Job& job) {
   JobResult result;
   std::vector<StudyPointRecord>& records = result.points;
@@ -91,24 +140,15 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
     std::vector<StudyPointRecord> runs(static_cast<std::size_t>(plan_.steadyState.starts));
     std::vector<char> ran(runs.size(), 0);
     parallelFor(static_cast<int>(runs.size()), startThreads_, [&](int j) {
-      StudyPointRecord& r = runs[static_cast<std::size_t>(j)];
-      r.curve = job.curve;
-      r.direction = job.direction;
-      r.x = job.xs.front();
-      r.frequency = f;
-      r.start = j;
+      const std::size_t s = static_cast<std::size_t>(j);
+      runs[s] = peakSearchRecord(job, f, j);
       // Continue from the nearest frequency this start has done (the previous one).
-      std::vector<std::pair<double, ChainLink>>& chain = evaluated[static_cast<std::size_t>(j)];
-      ChainLink from;
-      if (plan_.continuation && !chain.empty()) {
-        from = std::min_element(chain.begin(), chain.end(), [f](const auto& a, const auto& b) {
-                 return std::abs(a.first - f) < std::abs(b.first - f);
-               })->second;
-      }
-      std::optional<ChainLink> end = evaluate(r, from);
+      std::vector<std::pair<double, ChainLink>>& chain = evaluated[s];
+      const ChainLink from = plan_.continuation && !chain.empty() ? nearestLink(chain, f) : ChainLink{};
+      std::optional<ChainLink> end = evaluate(runs[s], from);
       if (!end) return;  // a deterministic scene runs one start
       chain.emplace_back(f, std::move(*end));
-      ran[static_cast<std::size_t>(j)] = 1;
+      ran[s] = 1;
     });
     std::vector<PointOutcome> starts;
     for (std::size_t j = 0; j < runs.size() && ran[j]; ++j) {
@@ -132,40 +172,60 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
   for (std::size_t k = 0; k < records.size(); ++k) {
     records[k].role = evaluationOf[k] < found.coarseEvaluations ? "coarse" : "refine";
   }
-  StudyPeak& peak = result.peaks.emplace_back();
-  peak.curve = job.curve;
-  peak.direction = job.direction;
-  peak.x = job.xs.front();
-  peak.found = !failed;
-  peak.frequency = found.frequency;
-  peak.frequencyLow = found.bracketLow;
-  peak.frequencyHigh = found.bracketHigh;
-  peak.rms = found.value;
-  peak.rmsCiLow = found.valueLow;
-  peak.rmsCiHigh = found.valueHigh;
-  peak.bracketed = found.bracketed;
-  peak.candidates = found.candidates;
-  peak.widened = found.widened;
-  peak.evaluations = found.evaluations;
-  for (const auto& [f, o] : pooled) {
-    if (failed || f != found.frequency) continue;
-    peak.converged = o.converged;
-    peak.multistable = o.multistable;
-  }
+  result.peaks.push_back(foundPeak(job, found, failed, pooled));
   return result;
 }
 
-// Runs one start of a point (or reuses its file) and returns where the next point may start.
-std::optional<StudyExecution::ChainLink> StudyExecution::evaluate(StudyPointRecord& record,
-                                                                  ChainLink start) {
-  const StudyCurve& curve = plan_.curves[record.curve];
-  json document = pointCase(plan_, curve, record.x, record.frequency);
+namespace {
+
+// The case of one start of a point: start k > 0 on particles.seed + k.
+LoadedCase startCase(const StudyPlan& plan, const StudyPointRecord& record) {
+  const StudyCurve& curve = plan.curves[record.curve];
+  json document = pointCase(plan, curve, record.x, record.frequency);
   if (record.start > 0) {
     json& particles = document["particles"];
     particles["seed"] = particles.value("seed", 1) + record.start;
   }
-  const LoadedCase loaded =
-      resolveCase(document, plan_.source + " (curve '" + curve.label + "')");
+  return resolveCase(document, plan.source + " (curve '" + curve.label + "')");
+}
+
+// The checkpoint a point's earlier run left at path, when there is a sound one of this key.
+std::optional<CheckpointFile> resumableCheckpoint(const std::optional<std::string>& path,
+                                                  const std::string& key) {
+  if (!path || !fs::exists(*path)) return std::nullopt;
+  try {
+    return readCheckpointFor(*path, key);
+  } catch (const CheckpointError& e) {  // a damaged one: the point starts again
+    std::cerr << "granudamp: " << e.what() << "\n";
+  }
+  return std::nullopt;
+}
+
+// A point's run stops once `stop` is set; with a path, it checkpoints there at the case's
+// interval and on the stop (without: a rank of an MPI job other than 0, whose points in flight
+// start again).
+RunCheckpoints pointCheckpoints(const LoadedCase& loaded, const std::string& key,
+                                const std::optional<std::string>& path,
+                                const std::optional<CheckpointFile>& resumed,
+                                const std::atomic<bool>* stop) {
+  RunCheckpoints checkpoints;
+  checkpoints.stop = stop;
+  checkpoints.write = [](const std::vector<unsigned char>&) {};  // nowhere to keep it
+  if (!path) return checkpoints;
+  checkpoints.intervalSteps = checkpointIntervalSteps(loaded);
+  checkpoints.write = [&path, key](const std::vector<unsigned char>& state) {
+    writeCheckpoint(*path, CheckpointFile{checkpointCode(), key, json::object(), state});
+  };
+  if (resumed) checkpoints.resume = resumed->runState;
+  return checkpoints;
+}
+
+}  // namespace
+
+// Runs one start of a point (or reuses its file) and returns where the next point may start.
+std::optional<StudyExecution::ChainLink> StudyExecution::evaluate(StudyPointRecord& record,
+                                                                  ChainLink start) {
+  const LoadedCase loaded = startCase(plan_, record);
   const int starts = independentStarts(plan_, loaded);
   if (record.start >= starts) return std::nullopt;
   // Without particles the closed-form steady state is a better start than any neighbour.
@@ -186,25 +246,11 @@ std::optional<StudyExecution::ChainLink> StudyExecution::evaluate(StudyPointReco
   ChainLink next;
   std::vector<unsigned char> endBytes;
   const std::optional<std::string> checkpointPath = store_.checkpointPath(key);
-  std::optional<CheckpointFile> resumed;
-  if (checkpointPath && fs::exists(*checkpointPath)) {
-    try {
-      resumed = readCheckpointFor(*checkpointPath, key);
-    } catch (const CheckpointError& e) {  // a damaged one: the point starts again
-      std::cerr << "granudamp: " << e.what() << "\n";
-    }
-  }
-  RunCheckpoints checkpoints;
-  checkpoints.intervalSteps = checkpointIntervalSteps(loaded);
-  checkpoints.stop = stop_;
-  checkpoints.write = [&](const std::vector<unsigned char>& state) {
-    writeCheckpoint(*checkpointPath, CheckpointFile{checkpointCode(), key, json::object(), state});
-  };
-  if (resumed) checkpoints.resume = resumed->runState;
+  const std::optional<CheckpointFile> resumed = resumableCheckpoint(checkpointPath, key);
+  const RunCheckpoints checkpoints = pointCheckpoints(loaded, key, checkpointPath, resumed, stop_);
   try {
     const SteadyRun run = runSteadyState(loaded.scene, settings,
-                                         start.state ? &*start.state : nullptr,
-                                         checkpointPath ? &checkpoints : nullptr);
+                                         start.state ? &*start.state : nullptr, &checkpoints);
     outcome = measuredOutcome(run, loaded);
     endBytes = run.end.toBytes();
     next = ChainLink{key, run.end};
@@ -245,36 +291,16 @@ std::string StudyExecution::describe(const StudyPointRecord& r) const {
 
 StudyOutcome runStudy(const StudyPlan& plan, const StudyOptions& options) {
   if (options.ranks && options.ranks->size() > 1) return runStudyOverRanks(plan, options);
-  const auto begin = std::chrono::steady_clock::now();
-  const std::vector<Job> jobs = planJobs(plan);
-  Progress progress(expectedRuns(plan), options.progressBar);
-  DirectoryStore store(options.outDir, progress);
-  // Threads the jobs leave idle (a design's one peak search) go to each search's starts.
-  const int startThreads = plan.kind == StudyKind::PeakOverFrequency
-                               ? std::max(1, options.jobs / std::max(1, static_cast<int>(jobs.size())))
-                               : 1;
-  StudyExecution execution(plan, store, options.stopAfterRuns, startThreads);
-  const StopSignals signals;
-  execution.stopOn(&StopSignals::requested());
-  const std::vector<int> order = jobOrder(jobs);
-  std::vector<JobResult> results(jobs.size());
-  try {
-    parallelFor(static_cast<int>(order.size()), options.jobs, [&](int slot) {
-      results[order[slot]] = execution.runJob(jobs[order[slot]]);
-    });
-  } catch (...) {
-    progress.finish();
-    throw;
-  }
-  progress.finish();
+  StudySession session(plan, options);
+  const std::vector<int>& order = session.order();
+  std::vector<JobResult> results(session.jobs().size());
+  parallelFor(static_cast<int>(order.size()), options.jobs, [&](int slot) {
+    results[order[slot]] = session.execution().runJob(session.jobs()[order[slot]]);
+  });
   RankLoad self;
   self.host = hostName();
   self.threads = options.jobs;
-  const bool stopped = std::any_of(results.begin(), results.end(),
-                                   [](const JobResult& r) { return r.stopped; });
-  StudyOutcome outcome = assembleOutcome(plan, std::move(results), store, {self}, begin);
-  if (stopped) outcome.stoppedBy = StopSignals::signal();
-  return outcome;
+  return session.finish(std::move(results), {self});
 }
 
 }  // namespace granudamp

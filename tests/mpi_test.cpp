@@ -253,7 +253,10 @@ wait $!
             std::string::npos)
       << stopped.err;
   EXPECT_NE(stopped.err.find("jobs in flight:\n  rank "), std::string::npos) << stopped.err;
-  EXPECT_FALSE(fs::exists(fs::path(out) / "report.json"));
+  // Stopped in order, as a study of one process stops: the report of what is done.
+  const json partial = readJson(fs::path(out) / "report.json");
+  EXPECT_EQ(partial["summary"]["complete"], false);
+  EXPECT_EQ(partial["summary"]["stopped_by_signal"], 15);
 
   const Outcome resumed = granudamp(args, "", ranks(2));
   ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
