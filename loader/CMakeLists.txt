@@ -1,4 +1,4 @@
-# Case and study files into plain engine structs (the only place strings stop), and the file
+# Case and study files into plain structs (the only place strings stop), and the file
 # formats: trajectories, files written atomically.
 add_library(granudamp_loader STATIC
   case_loader.cpp
@@ -7,6 +7,8 @@ add_library(granudamp_loader STATIC
   file_io.cpp
   material_library.cpp
   schema.cpp
+  study_curves.cpp
+  study_loader.cpp
   study_schema.cpp
   timeseries_file.cpp
   trajectory_file.cpp

@@ -1,11 +1,10 @@
-#include "study_plan.hpp"
+#include "study_loader.hpp"
 
-#include <algorithm>
 #include <filesystem>
-#include <set>
 
 #include "case_loader.hpp"
 #include "case_schema.hpp"
+#include "study_curves.hpp"
 #include "study_schema.hpp"
 
 namespace granudamp {
@@ -14,63 +13,12 @@ using nlohmann::json;
 
 namespace {
 
-// The symbols the paper uses in its legends, for labels of grid curves.
-std::string gridLabel(const std::string& key, const json& value) {
-  struct Symbol {
-    const char* key;
-    const char* symbol;
-    double scale;
-    const char* unit;
-  };
-  static const Symbol symbols[] = {
-      {"particles.mass_ratio", "lambda", 1.0, ""}, {"particles.radius", "r", 1e3, " mm"},
-      {"cavity.length", "L", 1e3, " mm"},          {"cavity.height", "H", 1e3, " mm"},
-      {"cavity.width", "W", 1e3, " mm"},           {"excitation.amplitude", "a", 1e3, " mm"},
-      {"particles.count", "N", 1.0, ""},           {"particles.material", "material", 1.0, ""},
-  };
-  for (const Symbol& s : symbols) {
-    if (key != s.key) continue;
-    if (!value.is_number()) return std::string(s.symbol) + " = " + value.dump();
-    return std::string(s.symbol) + " = " + formatValue(value.get<double>() * s.scale) + s.unit;
-  }
-  return key + " = " + (value.is_string() ? value.get<std::string>() : value.dump());
-}
-
-const json* member(const json& object, const char* key) {
-  return object.is_object() && object.contains(key) ? &object.at(key) : nullptr;
-}
-
 // A rule said with the value when there is one (a missing key has none).
 void failWith(Validator& v, const std::string& dotted, const std::string& rule, const json* value) {
   if (value) {
     v.fail(dotted, rule, *value);
   } else {
     v.fail(dotted, rule);
-  }
-}
-
-// A {dotted case path: value} object, each path a case key; `at` is its JSON pointer.
-json caseSettings(const json& settings, const std::string& at, Validator& v) {
-  if (!settings.is_object()) {
-    v.failAt(at, "must be an object of case keys by dotted path", settings);
-    return json::object();
-  }
-  json probe = json::object();
-  for (const auto& [key, value] : settings.items()) {
-    try {
-      setCaseValue(probe, key, value, v.source() + ": " + at + ": ");
-    } catch (const CaseError& e) {
-      v.add(e.problems());
-    }
-  }
-  return settings;
-}
-
-void checkCaseKey(const json& key, const std::string& at, Validator& v) {
-  if (!key.is_string()) {
-    v.failAt(at, "must name a case key by its dotted path", key);
-  } else if (!findKey(key.get<std::string>())) {
-    v.failAt(at, "not a case key", key);
   }
 }
 
@@ -116,17 +64,17 @@ json routeOverrides(json& document, const std::vector<std::string>& overrides,
 }
 
 void readHeader(const json& document, StudyPlan& plan, Validator& v) {
-  if (const json* version = member(document, "schema_version")) {
+  if (const json* version = memberOf(document, "schema_version")) {
     v.checkMember("", "schema_version", *version);
   }
-  const json* kind = member(document, "kind");
+  const json* kind = memberOf(document, "kind");
   if (!kind) {
     v.fail("kind", studySchema().find("kind")->rule);
   } else if (v.checkMember("", "kind", *kind)) {
     plan.kind =
         *kind == "frequency_response" ? StudyKind::FrequencyResponse : StudyKind::PeakOverFrequency;
   }
-  if (const json* title = member(document, "title")) {
+  if (const json* title = memberOf(document, "title")) {
     if (v.checkMember("", "title", *title)) plan.title = *title;
   }
 }
@@ -134,7 +82,7 @@ void readHeader(const json& document, StudyPlan& plan, Validator& v) {
 // The base case document, and how the study names it ("(inline)" or the file).
 std::pair<json, std::string> readBase(const json& document, const std::string& directory,
                                       Validator& v) {
-  const json* entry = member(document, "base");
+  const json* entry = memberOf(document, "base");
   if (!entry) {
     v.fail("base", "required: a case file (relative to the study) or an inline case");
   } else if (entry->is_string()) {
@@ -166,7 +114,7 @@ std::string readBaseCase(const json& document, const std::string& directory,
   plan.steadyState = preset.steadyState;
   plan.frequency.tolerance = preset.frequencyTolerance;
   json studySettings = json::object();
-  if (const json* set = member(document, "set")) studySettings = caseSettings(*set, "/set", v);
+  if (const json* set = memberOf(document, "set")) studySettings = caseSettings(*set, "/set", v);
   if (base.is_object()) {
     for (const json& layer : {preset.caseSettings, studySettings, caseOverrides}) {
       for (const auto& [key, value] : layer.items()) {
@@ -184,12 +132,12 @@ std::string readBaseCase(const json& document, const std::string& directory,
 
 void readXAxis(const json& document, StudyPlan& plan, Validator& v) {
   const bool peak = plan.kind == StudyKind::PeakOverFrequency;
-  const json* x = member(document, "x");
+  const json* x = memberOf(document, "x");
   if (!x || !x->is_object()) {
     failWith(v, "x", "required: {key, values} or {key, from, to, step or count}", x);
     return;
   }
-  const json* key = member(*x, "key");
+  const json* key = memberOf(*x, "key");
   if (!key) {
     v.fail("x.key", "required: the dotted case path of the x axis");
   } else {
@@ -213,7 +161,7 @@ void readXAxis(const json& document, StudyPlan& plan, Validator& v) {
 }
 
 void readFrequencySearch(const json& document, StudyPlan& plan, Validator& v) {
-  const json* frequency = member(document, "frequency");
+  const json* frequency = memberOf(document, "frequency");
   if (plan.kind != StudyKind::PeakOverFrequency) {
     if (frequency) v.fail("frequency", "only a peak_over_frequency study has a frequency search");
     return;
@@ -242,92 +190,6 @@ void readFrequencySearch(const json& document, StudyPlan& plan, Validator& v) {
   }
 }
 
-// Named variants: [{label, set}].
-void readCurves(const json& document, StudyPlan& plan, Validator& v) {
-  const json* curves = member(document, "curves");
-  if (!curves) return;
-  if (!curves->is_array()) v.fail("curves", "must be a list of {label, set}", *curves);
-  for (std::size_t i = 0; curves->is_array() && i < curves->size(); ++i) {
-    const json& c = (*curves)[i];
-    const std::string at = "curves." + std::to_string(i);
-    if (!c.is_object() || !member(c, "label") || !c["label"].is_string()) {
-      v.fail(at, "must be {label: string, set: {case keys}}", c);
-      continue;
-    }
-    for (const auto& [key, value] : c.items()) {
-      if (!curveSchema().find(key)) {
-        v.fail(at + "." + key, "unknown key; " + curveSchema().unknownKeyHint(key, ""));
-      }
-    }
-    plan.curves.push_back(StudyCurve{
-        c["label"],
-        c.contains("set") ? caseSettings(c["set"], jsonPointer(at + ".set"), v) : json::object()});
-  }
-}
-
-// Every combination of the grid's values, after the named curves.
-void readGrid(const json& document, StudyPlan& plan, Validator& v) {
-  const json* grid = member(document, "grid");
-  if (!grid) return;
-  if (!grid->is_object() || grid->empty()) {
-    v.fail("grid", "must be an object of case keys by dotted path, each with its values", *grid);
-    return;
-  }
-  std::vector<StudyCurve> combos{StudyCurve{"", json::object()}};
-  for (const auto& [key, values] : grid->items()) {
-    const std::string at = "/grid/" + key;
-    checkCaseKey(json(key), at, v);
-    std::vector<StudyCurve> next;
-    for (const StudyCurve& prefix : combos) {
-      for (const json& value : readValueList(values, at, false, v)) {
-        StudyCurve c = prefix;
-        c.label += (c.label.empty() ? "" : ", ") + gridLabel(key, value);
-        c.settings[key] = value;
-        next.push_back(c);
-      }
-    }
-    combos = std::move(next);
-  }
-  plan.curves.insert(plan.curves.end(), combos.begin(), combos.end());
-}
-
-// One family for a key, its alternative (count and mass_ratio, alpha and restitution) and a
-// material's members.
-std::string keyFamily(const std::string& key) {
-  if (const char* other = alternativeKey(key)) return std::min(key, std::string(other));
-  for (const char* m : {"cavity.material", "particles.material"}) {
-    if (key.rfind(m, 0) == 0) return m;
-  }
-  return key;
-}
-
-// Labels differ. Swept keys belong to the sweep: a --set on one of them (or on its family)
-// would be silently lost, and curves must not set the keys the sweep sets itself.
-void checkCurvesAgainstSweep(const json& caseOverrides, const StudyPlan& plan, Validator& v) {
-  std::set<std::string> labels;
-  for (const StudyCurve& c : plan.curves) {
-    if (!labels.insert(c.label).second)
-      v.fail("curves", "two curves are labelled '" + c.label + "'");
-  }
-  const auto sameKey = [](const std::string& a, const std::string& b) {
-    return keyFamily(a) == keyFamily(b);
-  };
-  for (const auto& [path, value] : caseOverrides.items()) {
-    bool swept = sameKey(path, plan.xKey) || sameKey(path, "excitation.frequency");
-    for (const StudyCurve& c : plan.curves) {
-      for (const auto& [key, setting] : c.settings.items()) swept = swept || sameKey(path, key);
-    }
-    if (swept) v.failAt("/set/" + path, "--set " + path + ": the study varies this key");
-  }
-  for (const StudyCurve& c : plan.curves) {
-    for (const auto& [key, setting] : c.settings.items()) {
-      if (sameKey(key, plan.xKey) || key == "excitation.frequency") {
-        v.fail("curves", "curve '" + c.label + "' sets " + key + ", which the sweep sets");
-      }
-    }
-  }
-}
-
 std::vector<SweepDirection> directionsNamed(const json& name) {
   if (name == "both") return {SweepDirection::Up, SweepDirection::Down};
   return {name == "up" ? SweepDirection::Up : SweepDirection::Down};
@@ -337,7 +199,7 @@ std::vector<SweepDirection> directionsNamed(const json& name) {
 void readContinuation(const json& document, StudyPlan& plan, Validator& v) {
   plan.continuation = studySchema().find("continuation.enabled")->fallback.get<bool>();
   plan.directions = directionsNamed(studySchema().find("continuation.direction")->fallback);
-  const json* c = member(document, "continuation");
+  const json* c = memberOf(document, "continuation");
   if (c && v.checkIsObject("continuation", *c)) {
     for (const auto& [key, value] : c->items()) {
       if (!v.checkMember("continuation", key, value)) continue;
@@ -353,7 +215,7 @@ void readContinuation(const json& document, StudyPlan& plan, Validator& v) {
 }
 
 void readSteadyState(const json& document, StudyPlan& plan, Validator& v) {
-  const json* s = member(document, "steady_state");
+  const json* s = memberOf(document, "steady_state");
   if (!s || !v.checkIsObject("steady_state", *s)) return;
   SteadyStateSettings& ss = plan.steadyState;
   for (const auto& [key, value] : s->items()) {
@@ -366,35 +228,6 @@ void readSteadyState(const json& document, StudyPlan& plan, Validator& v) {
     if (!v.checkMember("steady_state", key, value)) continue;
     for (const SteadyStateKey& k : steadyStateKeys()) {
       if (key == k.name) setSteadyStateValue(ss, k, value);
-    }
-  }
-}
-
-// Every point's case must resolve before anything runs: each curve at each x and at the
-// ends of the frequency search; the first problem of a curve, and how many more points fail.
-void checkEveryPoint(const StudyPlan& plan, Validator& v) {
-  const bool peak = plan.kind == StudyKind::PeakOverFrequency;
-  const std::vector<double> frequencies =
-      peak ? std::vector<double>{plan.frequency.coarse.front(), plan.frequency.coarse.back()}
-           : std::vector<double>{};
-  for (const StudyCurve& curve : plan.curves) {
-    int failures = 0;
-    std::vector<std::string> first;
-    for (const double xv : plan.xValues) {
-      for (const double f : peak ? frequencies : std::vector<double>{xv}) {
-        try {
-          resolveCase(pointCase(plan, curve, xv, f),
-                      plan.source + " (curve '" + curve.label + "', " + plan.xKey + " = " +
-                          formatValue(xv) + (peak ? ", f = " + formatValue(f) + " Hz" : "") + ")");
-        } catch (const CaseError& e) {
-          if (failures++ == 0) first = e.problems();
-        }
-      }
-    }
-    v.add(first);
-    if (failures > 1) {
-      v.fail("curves", "curve '" + curve.label + "': " + std::to_string(failures - 1) +
-                           " more points fail the same way or another");
     }
   }
 }
@@ -436,12 +269,6 @@ bool isStudyKey(const std::string& path) {
 }
 
 const char* directionName(SweepDirection d) { return d == SweepDirection::Up ? "up" : "down"; }
-
-std::string curveLabel(const StudyPlan& plan, int curve, SweepDirection d) {
-  std::string label = plan.curves[curve].label;
-  if (plan.directions.size() > 1) label += std::string(" (") + directionName(d) + ")";
-  return label;
-}
 
 json pointCase(const StudyPlan& plan, const StudyCurve& curve, double x, double frequency) {
   json document = plan.baseCase;

@@ -1,7 +1,7 @@
 #pragma once
 // Study files (JSON) into a plan: the base case, the curves, the x values and, for a peak
-// study, the frequency search; every problem reported at once, like case files, and every
-// point's case resolved before anything runs.
+// study, the frequency search; every problem reported at once, like case files (the one
+// Validator on study_schema), and every point's case resolved before anything runs.
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -64,7 +64,5 @@ nlohmann::json pointCase(const StudyPlan& plan, const StudyCurve& curve, double 
                          double frequency);
 
 const char* directionName(SweepDirection d);
-// A curve's label, with " (up)" or " (down)" when the study sweeps both ways.
-std::string curveLabel(const StudyPlan& plan, int curve, SweepDirection d);
 
 }  // namespace granudamp
