@@ -1,6 +1,7 @@
 # Case and study files into plain structs (the only place strings stop), and the file
 # formats: trajectories, files written atomically.
 add_library(granudamp_loader STATIC
+  case_document.cpp
   case_loader.cpp
   case_schema.cpp
   child_process.cpp
