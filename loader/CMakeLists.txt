@@ -1,10 +1,12 @@
-# Case and study files into plain structs (the only place strings stop), and the file
+# Case, study and design files into plain structs (the only place strings stop), and the file
 # formats: trajectories, files written atomically.
 add_library(granudamp_loader STATIC
   case_document.cpp
   case_loader.cpp
   case_schema.cpp
   child_process.cpp
+  design_loader.cpp
+  design_schema.cpp
   file_io.cpp
   material_library.cpp
   schema.cpp

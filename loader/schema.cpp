@@ -39,6 +39,17 @@ KeySpec choiceKey(std::string path, nlohmann::json fallback, std::vector<std::st
   return k;
 }
 
+KeySpec literalInteger(std::string path, std::string doc, double min, double max,
+                       std::string rule) {
+  KeySpec k = integerKey(std::move(path), nullptr, std::move(doc), min, max);
+  k.integerLiteral = true;
+  return withRule(std::move(k), std::move(rule));
+}
+
+KeySpec structured(std::string path, std::string unit, std::string doc) {
+  return KeySpec{std::move(path), KeyType::Structured, nullptr, std::move(unit), std::move(doc)};
+}
+
 KeySpec withMax(KeySpec k, double max, bool exclusive) {
   k.max = max;
   k.maxExclusive = exclusive;
@@ -113,12 +124,16 @@ std::string Schema::unknownKeyHint(const std::string& key, const std::string& se
     }
   }
   if (best.empty() || bestDistance > std::max<std::size_t>(3, key.size() / 2)) {
-    if (const SchemaSection* s = this->section(section)) return s->knownKeys;
-    std::string all;
-    for (const std::string& k : keysBelow(section)) all += (all.empty() ? "" : ", ") + k;
-    return "known keys here: " + all;
+    return knownKeys(section);
   }
   return "did you mean '" + (section.empty() ? best : section + "." + best) + "'?";
+}
+
+std::string Schema::knownKeys(const std::string& section) const {
+  if (const SchemaSection* s = this->section(section)) return s->knownKeys;
+  std::string all;
+  for (const std::string& k : keysBelow(section)) all += (all.empty() ? "" : ", ") + k;
+  return "known keys here: " + all;
 }
 
 std::string Schema::objectRule(const std::string& path) const {

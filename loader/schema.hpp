@@ -1,7 +1,7 @@
 #pragma once
 // A file format's keys as data: each key's type, unit, default and allowed range. The case
-// file (case_schema) and the study file (study_schema) are each one table of these, checked
-// by the one Validator (validator.hpp).
+// file (case_schema), the study file (study_schema) and the design file (design_schema) are
+// each one table of these, checked by the one Validator (validator.hpp).
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -66,6 +66,11 @@ KeySpec integerKey(std::string path, nlohmann::json fallback, std::string doc, d
                    double max);
 KeySpec choiceKey(std::string path, nlohmann::json fallback, std::vector<std::string> choices,
                   std::string doc);
+// An integer written as one (2, not 2.0), with its rule; no default.
+KeySpec literalInteger(std::string path, std::string doc, double min, double max,
+                       std::string rule);
+// Any JSON, checked by the file's reader; no default.
+KeySpec structured(std::string path, std::string unit, std::string doc);
 KeySpec withMax(KeySpec k, double max, bool exclusive);
 KeySpec withRule(KeySpec k, std::string rule);
 
@@ -81,6 +86,8 @@ class Schema {
   // "did you mean 'cavity.length'?" for the nearest known key, or the known keys when none
   // is near.
   std::string unknownKeyHint(const std::string& key, const std::string& section) const;
+  // The known keys of `section`, as said when no key is near: its own wording, or the list.
+  std::string knownKeys(const std::string& section) const;
   // What a section's value must be when it is not an object.
   std::string objectRule(const std::string& section) const;
   // Said for a key name with a '.' in it; empty: such a key is merely unknown.

@@ -20,18 +20,6 @@ KeySpec withChoiceRule(KeySpec k) {
   return withRule(std::move(k), "must be " + list);
 }
 
-// An integer written as one (2, not 2.0).
-KeySpec literalInteger(std::string path, std::string doc, double min, double max,
-                       std::string rule) {
-  KeySpec k = integerKey(std::move(path), nullptr, std::move(doc), min, max);
-  k.integerLiteral = true;
-  return withRule(std::move(k), std::move(rule));
-}
-
-KeySpec structured(std::string path, std::string unit, std::string doc) {
-  return KeySpec{std::move(path), KeyType::Structured, nullptr, std::move(unit), std::move(doc)};
-}
-
 Schema buildStudySchema() {
   std::vector<std::string> fidelities;
   for (const FidelityPreset& p : fidelityPresets()) fidelities.emplace_back(p.name);

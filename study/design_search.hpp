@@ -11,18 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "design_loader.hpp"
+
 namespace granudamp {
-
-// One design variable: a continuous range [low, high], or a list of levels (discrete). A
-// categorical axis (a material) has levels that are only labels: designs differ or not.
-struct DesignAxis {
-  std::string key;  // dotted case key, e.g. "cavity.length"
-  double low = 0.0, high = 0.0;
-  std::vector<double> levels;  // non-empty: discrete
-  bool categorical = false;
-
-  bool discrete() const { return !levels.empty(); }
-};
 
 // One evaluated design: its variables (one value an axis, in the axis's units), the
 // objective (smaller is better) and the objective's standard error (> 0).
@@ -80,15 +71,6 @@ double expectedImprovement(const Prediction& p, double best);
 // Design `index` (from 0) of a sequence that fills the space: a Halton sequence over the
 // continuous axes, the discrete axes' levels taken in turn.
 std::vector<double> spaceFillingDesign(const std::vector<DesignAxis>& axes, int index);
-
-struct SearchSettings {
-  int initialDesigns = 5;  // space-filling evaluations before the surrogate leads
-  int budget = 30;         // evaluations in all
-  int candidates = 512;    // continuous candidates a proposal (Halton), times the levels
-  // Stop when the largest expected improvement is below this fraction of the best design's
-  // standard error: the gain would not be seen through the noise.
-  double stopFraction = 0.1;
-};
 
 struct SearchStep {
   std::vector<double> x;

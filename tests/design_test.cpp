@@ -186,6 +186,12 @@ TEST_F(Cli, BadDesignFilesAreRefusedWithNothingWritten) {
        "/constraints/max_mass_ratio: below the smallest particles.mass_ratio"},
       {"bad study key", R"(, "frequency": { "from": 11.0, "to": 12.0, "stepp": 0.5 })",
        "/frequency/stepp"},
+      {"misspelt key", R"(, "budjet": { "points": 15 })",
+       "/budjet: unknown key; did you mean 'budget'?"},
+      {"misspelt variable", R"(, "variables": { "cavity.lenght": { "from": 0.03, "to": 0.09 } })",
+       "/variables/cavity.lenght: not a design variable; did you mean 'cavity.length'?"},
+      {"wrong type", R"(, "search": { "initial_designs": 2.5 })",
+       "/search/initial_designs: must be an integer >= 2, got 2.5"},
   };
   for (const Bad& c : cases) {
     // A later key replaces the earlier one of the same name (the last one wins in JSON here).

@@ -1,11 +1,17 @@
 // The design search (study/design_search): the surrogate against known functions, and the
-// optimizer on synthetic noisy objectives with a known minimum, continuous and discrete.
+// optimizer on synthetic noisy objectives with a known minimum, continuous and discrete; and
+// the design file's own keys read on the one validator (loader/design_loader).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <random>
 
+#include "design_loader.hpp"
 #include "design_search.hpp"
+#include "validator.hpp"
 
 namespace granudamp {
 namespace {
@@ -146,6 +152,100 @@ TEST(DesignSearch, StopsWhenNothingIsExpectedToImproveAndIsDeterministic) {
                                         settings);
   EXPECT_EQ(again.x, once.x);
   EXPECT_EQ(again.x, r.evaluations[8].x);
+}
+
+// The problems of a design file whose variables and budget are valid, `extra` added to its
+// top-level keys (a later key replaces an earlier one of the same name); `name` names the file.
+std::vector<std::string> designProblems(const std::string& name, const std::string& extra) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(path) << R"({"kind": "design", "budget": {"points": 15},
+      "variables": {"cavity.length": {"from": 0.03, "to": 0.09}})"
+                      << extra << "}";
+  std::vector<std::string> problems;
+  try {
+    readDesignFile(path, {});
+  } catch (const CaseError& e) {
+    problems = e.problems();
+  }
+  std::filesystem::remove(path);
+  return problems;
+}
+
+bool holds(const std::vector<std::string>& problems, const std::string& line) {
+  return std::find(problems.begin(), problems.end(), line) != problems.end();
+}
+
+// A misspelt key gets the nearest known one, like case and study files: at the top level,
+// in a section of the design's own keys, among the design variables and in a variable.
+TEST(DesignFile, UnknownKeyGetsTheNearestKeyWithFileAndKey) {
+  const std::string file = "unit_design_unknown_key.json";
+  const std::string at = (std::filesystem::temp_directory_path() / file).string() + ": ";
+  const std::vector<std::string> problems = designProblems(
+      file, R"(, "budjet": {"points": 15}, "search": {"stop_fractoin": 0.1},
+                "variables": {"cavity.lenght": {"from": 0.03, "to": 0.09},
+                              "particles.radius": {"from": 2e-3, "to": 3e-3, "levls": [2e-3]}})");
+  EXPECT_TRUE(holds(problems, at + "/budjet: unknown key; did you mean 'budget'?"));
+  EXPECT_TRUE(holds(problems, at + "/search/stop_fractoin: unknown key; did you mean "
+                                   "'search.stop_fraction'?"));
+  EXPECT_TRUE(holds(problems, at + "/variables/cavity.lenght: not a design variable; did you "
+                                   "mean 'cavity.length'?"));
+  EXPECT_TRUE(holds(problems,
+                    at + "/variables/particles.radius/levls: unknown key; did you mean 'levels'?"));
+  // Far from every key: what the section has, as before.
+  EXPECT_TRUE(holds(designProblems(file, R"(, "constraints": {"zzzzzzzzzz": 1})"),
+                    at + "/constraints/zzzzzzzzzz: unknown key; the constraint is max_mass_ratio"));
+  EXPECT_TRUE(holds(designProblems(file, R"(, "variables": {"primary.mass": {"from": 1}})"),
+                    at + "/variables/primary.mass: not a design variable; one of cavity.length, "
+                         "cavity.height, cavity.width, particles.count, particles.mass_ratio, "
+                         "particles.radius, particles.material"));
+  EXPECT_EQ(problems.size(), 4u);
+}
+
+// A value of the wrong type is refused by its key's rule, with what was given.
+TEST(DesignFile, WrongTypeIsRefusedByTheKeysRule) {
+  const std::string file = "unit_design_wrong_type.json";
+  const std::string at = (std::filesystem::temp_directory_path() / file).string() + ": ";
+  const std::vector<std::string> problems = designProblems(
+      file, R"(, "title": 5, "search": {"initial_designs": 2.5}, "budget": {"points": "15"},
+                "constraints": {"max_mass_ratio": "high"})");
+  EXPECT_TRUE(holds(problems, at + "/title: must be a string, got 5"));
+  EXPECT_TRUE(holds(problems, at + "/search/initial_designs: must be an integer >= 2, got 2.5"));
+  EXPECT_TRUE(holds(problems, at + "/budget/points: must be an integer >= 1 (simulated points "
+                                   "over the whole search), got \"15\""));
+  EXPECT_TRUE(holds(problems,
+                    at + "/constraints/max_mass_ratio: must be a number > 0, got \"high\""));
+  EXPECT_EQ(problems.size(), 4u);
+  EXPECT_TRUE(holds(designProblems(file, R"(, "budget": 15)"),
+                    at + "/budget: must be {points, core_seconds}, got 15"));
+  EXPECT_TRUE(holds(designProblems(file, R"(, "objective": "mean")"),
+                    at + "/objective: must be \"peak\" (the peak r.m.s. over the band) or "
+                         "\"band_rms\" (the r.m.s. over the band), got \"mean\""));
+}
+
+// A valid file: its keys as read, and the search's settings where the file gives them.
+TEST(DesignFile, ValidFileIsRead) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "unit_design_valid.json").string();
+  std::ofstream(path) << R"({"kind": "design", "title": "t", "objective": "band_rms",
+      "variables": {"cavity.length": {"from": 0.03, "to": 0.09},
+                    "particles.radius": {"levels": [0.002, 0.003]},
+                    "particles.material": {"levels": ["steel", "lead"]}},
+      "budget": {"points": 15, "core_seconds": 60}, "search": {"initial_designs": 3}})";
+  const DesignPlan plan = readDesignFile(path, {"particles.radius=0.0025"});
+  std::filesystem::remove(path);
+  EXPECT_EQ(plan.title, "t");
+  EXPECT_EQ(plan.objective, DesignObjective::BandRms);
+  ASSERT_EQ(plan.axes.size(), 2u);
+  EXPECT_EQ(plan.axes[0].low, 0.03);
+  EXPECT_EQ(plan.axes[0].high, 0.09);
+  EXPECT_TRUE(plan.axes[1].categorical);
+  EXPECT_EQ(plan.axes[1].levels, (std::vector<double>{0.0, 1.0}));
+  EXPECT_EQ(plan.labels[1], (std::vector<std::string>{"steel", "lead"}));
+  EXPECT_EQ(plan.fixed, nlohmann::json({{"particles.radius", 0.0025}}));
+  EXPECT_EQ(plan.budgetPoints, 15);
+  EXPECT_EQ(plan.budgetCoreSeconds, 60.0);
+  EXPECT_EQ(plan.search.initialDesigns, 3);
+  EXPECT_EQ(plan.search.stopFraction, SearchSettings{}.stopFraction);
 }
 
 }  // namespace
