@@ -1,7 +1,7 @@
 #pragma once
-// The one checker of case and study files against their schema (schema.hpp). Every problem
-// is collected and reported at once as "SOURCE: /json/pointer: rule, got VALUE"; nothing
-// runs on a bad file.
+// The one checker of case, study and design files against their schema (schema.hpp). Every
+// problem is collected and reported at once as "SOURCE: /json/pointer: rule, got VALUE";
+// nothing runs on a bad file.
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -21,7 +21,7 @@ class CaseError : public std::runtime_error {
   std::vector<std::string> problems_;
 };
 
-// Pieces of error messages, shared by the case and study loaders.
+// Pieces of error messages, shared by the case, study and design loaders.
 std::string jsonPointer(const std::string& dotted);   // "a.b" -> "/a/b"
 std::string shownValue(const nlohmann::json& value);  // compact JSON, cut at 60 characters
 
