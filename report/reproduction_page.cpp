@@ -383,8 +383,9 @@ std::string writeReproductionReport(const std::string& dir, const ReproductionDa
   }
   json floor = json::object();
   for (const auto& [name, n] : data.floorContacts) {
-    const auto end = [&n](double v) { return n.count.exists() ? json(v) : json(nullptr); };
-    floor[name] = {{"mean", n.count.value}, {"ci_low", end(n.count.low)}, {"ci_high", end(n.count.high)},
+    const Interval& count = n.count;  // no interval: null ends
+    const auto end = [&count](double v) { return count.exists() ? json(v) : json(nullptr); };
+    floor[name] = {{"mean", count.value}, {"ci_low", end(count.low)}, {"ci_high", end(count.high)},
                    {"periods", n.periods}};
   }
   const json report = {{"points", points},      {"curves", curves},

@@ -98,22 +98,10 @@ json machineJson() {
           {"processor", model}};
 }
 
-json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
-                     const std::vector<CurveSeries>& series, const StudyPlots& plots) {
-  json points = json::array();
-  int converged = 0, multistable = 0;
-  std::vector<double> relative;  // of the measured points' intervals
-  for (const StudyPointRecord& r : outcome.points) {
-    points.push_back(pointJson(plan, r));
-    if (r.outcome.converged) ++converged;
-    if (r.outcome.multistable) ++multistable;
-    if (!r.outcome.failed()) relative.push_back(r.outcome.rms.relativeHalfWidth());
-  }
-  std::sort(relative.begin(), relative.end());
-  const json medianRelative =
-      relative.empty() ? json(nullptr) : json(relative[relative.size() / 2]);
-  const json worstRelative = relative.empty() ? json(nullptr) : json(relative.back());
-  // The load balance: each rank's time in jobs over its threads' time in the study.
+namespace {
+
+// The load balance: each rank's time in jobs over its threads' time in the study.
+json ranksJson(const StudyOutcome& outcome) {
   json ranks = json::array();
   for (const RankLoad& r : outcome.ranks) {
     ranks.push_back({{"rank", r.rank},
@@ -126,6 +114,50 @@ json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
                                            ? r.busySeconds / (r.threads * outcome.wallSeconds)
                                            : 0.0}});
   }
+  return ranks;
+}
+
+// What the study did: its points' precision and states, its peaks, its failures, its time.
+json summaryJson(const StudyPlan& plan, const StudyOutcome& outcome) {
+  int converged = 0, multistable = 0;
+  std::vector<double> relative;  // of the measured points' intervals
+  for (const StudyPointRecord& r : outcome.points) {
+    if (r.outcome.converged) ++converged;
+    if (r.outcome.multistable) ++multistable;
+    if (!r.outcome.failed()) relative.push_back(r.outcome.rms.relativeHalfWidth());
+  }
+  std::sort(relative.begin(), relative.end());
+  const auto orNull = [&relative](double v) { return relative.empty() ? json(nullptr) : json(v); };
+  return {{"complete", outcome.stoppedBy == 0},
+          {"stopped_by_signal", outcome.stoppedBy},
+          {"points", outcome.points.size()},
+          {"converged", converged},
+          {"multistable", multistable},
+          {"precision", plan.steadyState.precision},
+          {"confidence", plan.steadyState.confidence},
+          {"median_rms_ci_rel", orNull(relative.empty() ? 0.0 : relative[relative.size() / 2])},
+          {"worst_rms_ci_rel", orNull(relative.empty() ? 0.0 : relative.back())},
+          {"peaks", outcome.peaks.size()},
+          {"peaks_widened", widenedPeaks(outcome)},
+          {"failed", outcome.failures.size()},
+          {"ran", outcome.ran},
+          {"reused", outcome.reused},
+          {"wall_seconds", outcome.wallSeconds},
+          {"time",
+           {{"settle_seconds", outcome.time.settle},
+            {"warmup_seconds", outcome.time.warmup},
+            {"measured_seconds", outcome.time.measured},
+            {"other_seconds", outcome.time.other()},
+            {"core_seconds", outcome.time.cores}}},
+          {"ranks", ranksJson(outcome)}};
+}
+
+}  // namespace
+
+json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
+                     const std::vector<CurveSeries>& series, const StudyPlots& plots) {
+  json points = json::array();
+  for (const StudyPointRecord& r : outcome.points) points.push_back(pointJson(plan, r));
   return {
       {"granudamp_version", GRANUDAMP_CODE_VERSION},
       {"study_file", plan.source},
@@ -135,29 +167,7 @@ json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
       {"fidelity", plan.fidelity},
       {"study", plan.resolved},
       {"machine", machineJson()},
-      {"summary",
-       {{"complete", outcome.stoppedBy == 0},
-        {"stopped_by_signal", outcome.stoppedBy},
-        {"points", outcome.points.size()},
-        {"converged", converged},
-        {"multistable", multistable},
-        {"precision", plan.steadyState.precision},
-        {"confidence", plan.steadyState.confidence},
-        {"median_rms_ci_rel", medianRelative},
-        {"worst_rms_ci_rel", worstRelative},
-        {"peaks", outcome.peaks.size()},
-        {"peaks_widened", widenedPeaks(outcome)},
-        {"failed", outcome.failures.size()},
-        {"ran", outcome.ran},
-        {"reused", outcome.reused},
-        {"wall_seconds", outcome.wallSeconds},
-        {"time",
-         {{"settle_seconds", outcome.time.settle},
-          {"warmup_seconds", outcome.time.warmup},
-          {"measured_seconds", outcome.time.measured},
-          {"other_seconds", outcome.time.other()},
-          {"core_seconds", outcome.time.cores}}},
-        {"ranks", ranks}}},
+      {"summary", summaryJson(plan, outcome)},
       {"points", points},
       {"curves", curvesJson(plan, series, plots)},
   };
