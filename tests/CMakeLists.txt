@@ -119,7 +119,10 @@ endif()
 
 granudamp_library_test(unit_schema unit granudamp_loader unit_schema.cpp)
 target_compile_definitions(unit_schema PRIVATE GRANUDAMP_DOCS="${PROJECT_SOURCE_DIR}/docs")
-granudamp_library_test(unit_study unit granudamp_study unit_study.cpp COST 100)
+granudamp_library_test(unit_study unit granudamp_study
+                       steady_state_test.cpp steady_state_run_test.cpp continuation_state_test.cpp
+                       interval_test.cpp point_outcome_test.cpp peak_search_test.cpp
+                       bench_ladders_test.cpp study_loader_test.cpp COST 100)
 granudamp_library_test(unit_design unit granudamp_study unit_design.cpp)
 granudamp_library_test(unit_output_analysis unit granudamp_engine unit_output_analysis.cpp)
 
