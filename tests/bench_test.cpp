@@ -42,7 +42,7 @@ void expectPlotOfRungs(const fs::path& png, const json& rungs) {
   }
 }
 
-TEST_F(Cli, QuickBenchWritesBothLaddersAndPlots) {
+TEST_F(BenchVerb, QuickBenchWritesBothLaddersAndPlots) {
   const Outcome r = granudamp("bench --quick --jobs 2 --out " + (dir_ / "b").string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const json bench = json::parse(slurp(dir_ / "b" / "bench.json"));
@@ -102,7 +102,7 @@ TEST_F(Cli, QuickBenchWritesBothLaddersAndPlots) {
   }
 }
 
-TEST_F(Cli, BenchRefusesBadInputAndWritesNothing) {
+TEST_F(BenchVerb, BenchRefusesBadInputAndWritesNothing) {
   const std::string out = (dir_ / "b").string();
   Outcome r = granudamp("bench --quick --out " + out + " --set contact.frictoin=0.3");
   EXPECT_EQ(r.exitCode, 2);

@@ -32,7 +32,7 @@ bool haveChromium() { return std::system("command -v chromium >/dev/null 2>&1") 
     }                                                                                      \
   } while (false)
 
-TEST_F(Cli, ReproductionReportHasTheFiguresPointsAndFindings) {
+TEST_F(ReproduceVerb, ReproductionReportHasTheFiguresPointsAndFindings) {
   std::ifstream in(fs::path(GRANUDAMP_REPRODUCTION) / "report.json");
   ASSERT_TRUE(in) << "run the reproduce_fig5a test first";
   const nlohmann::json report = nlohmann::json::parse(in);
@@ -44,7 +44,7 @@ TEST_F(Cli, ReproductionReportHasTheFiguresPointsAndFindings) {
   EXPECT_EQ(report["findings"][0]["verdict"], "PASS") << report["findings"][0]["evidence"];
 }
 
-TEST_F(Cli, ReproductionPageLoadsEveryImageAndFits) {
+TEST_F(ReproduceVerb, ReproductionPageLoadsEveryImageAndFits) {
   REQUIRE_CHROMIUM();
   const fs::path page = fs::path(GRANUDAMP_REPRODUCTION) / "index.html";
   ASSERT_TRUE(fs::exists(page)) << "run the reproduce_fig5a test first";
@@ -78,7 +78,7 @@ TEST_F(Cli, ReproductionPageLoadsEveryImageAndFits) {
 
 // Figure 6(b) as a looping video on the page (the reproduce_fig6b_short test's folder): in a
 // real browser the video loads and its time advances.
-TEST_F(Cli, Figure6VideoLoadsAndPlays) {
+TEST_F(ReproduceVerb, Figure6VideoLoadsAndPlays) {
   REQUIRE_CHROMIUM();
   const fs::path page = fs::path(GRANUDAMP_REPRODUCTION_FIG6) / "index.html";
   ASSERT_TRUE(fs::exists(page)) << "run the reproduce_fig6b_short test first";

@@ -35,7 +35,7 @@ nlohmann::json physics(const fs::path& dir) {
   return r;
 }
 
-class Checkpoints : public Cli {
+class Checkpoints : public CliTest {
  protected:
   static void TearDownTestSuite() { fs::remove_all(referenceDir()); }
 

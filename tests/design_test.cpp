@@ -35,7 +35,7 @@ json comparableDesign(json d) {
   return d;
 }
 
-TEST_F(Cli, DesignWritesItsEvaluationsAndTheBestWithItsInterval) {
+TEST_F(DesignVerb, DesignWritesItsEvaluationsAndTheBestWithItsInterval) {
   const std::string design = write("design.json", smallDesign());
   const Outcome o = granudamp("design " + design + " --out " + (dir_ / "out").string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
@@ -90,7 +90,7 @@ TEST_F(Cli, DesignWritesItsEvaluationsAndTheBestWithItsInterval) {
   EXPECT_GE(range[1].get<double>(), best["cavity.length"].get<double>() - 0.0015);
 }
 
-TEST_F(Cli, SetOnADesignVariableFixesIt) {
+TEST_F(DesignVerb, SetOnADesignVariableFixesIt) {
   const std::string design = write("design.json", smallDesign());
   const Outcome o = granudamp("design " + design + " --set particles.radius=0.0035 --set budget.points=6 --out " +
                               (dir_ / "fixed").string());
@@ -103,7 +103,7 @@ TEST_F(Cli, SetOnADesignVariableFixesIt) {
 
 // A time budget: the first design always runs; the next only when one of the mean cost so
 // far fits, which none does in a millisecond. The time is the runs' own, summed.
-TEST_F(Cli, CoreSecondsBudgetStopsTheSearchWhenTheNextDesignWouldNotFit) {
+TEST_F(DesignVerb, CoreSecondsBudgetStopsTheSearchWhenTheNextDesignWouldNotFit) {
   const std::string design = write("design.json", smallDesign(R"(, "budget": { "core_seconds": 0.001 })"));
   const Outcome o = granudamp("design " + design + " --out " + (dir_ / "timed").string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
@@ -122,7 +122,7 @@ TEST_F(Cli, CoreSecondsBudgetStopsTheSearchWhenTheNextDesignWouldNotFit) {
 
 // The r.m.s. over the band: each design is the band's three points (no peak search), its
 // frequency the largest point's, and no equivalent damping (a peak's measure).
-TEST_F(Cli, BandRmsObjectiveRunsTheBandsPointsOnly) {
+TEST_F(DesignVerb, BandRmsObjectiveRunsTheBandsPointsOnly) {
   const std::string design = write("design.json", smallDesign(R"(, "objective": "band_rms")"));
   const Outcome o = granudamp("design " + design + " --set budget.points=9 --out " + (dir_ / "band").string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
@@ -139,7 +139,7 @@ TEST_F(Cli, BandRmsObjectiveRunsTheBandsPointsOnly) {
   EXPECT_NE(slurp(dir_ / "band" / "index.html").find("r.m.s. over the band"), std::string::npos);
 }
 
-TEST_F(Cli, KilledDesignResumesAndEndsAsAnUninterruptedOne) {
+TEST_F(DesignVerb, KilledDesignResumesAndEndsAsAnUninterruptedOne) {
   const std::string design = write("design.json", smallDesign());
   const std::string out = (dir_ / "resumed").string();
   const Outcome killed =
@@ -165,7 +165,7 @@ TEST_F(Cli, KilledDesignResumesAndEndsAsAnUninterruptedOne) {
   EXPECT_EQ(comparableDesign(a), comparableDesign(b));
 }
 
-TEST_F(Cli, BadDesignFilesAreRefusedWithNothingWritten) {
+TEST_F(DesignVerb, BadDesignFilesAreRefusedWithNothingWritten) {
   struct Bad {
     const char* name;
     std::string extra;

@@ -54,7 +54,7 @@ std::string withoutWallSeconds(const std::string& csv) {
   return result;
 }
 
-TEST_F(Cli, StudyOnThreeRanksWritesWhatOneProcessWrites) {
+TEST_F(StudyVerb, StudyOnThreeRanksWritesWhatOneProcessWrites) {
   const std::string study = write("two.json", twoCurveStudy(false));
   const Outcome one = granudamp("study " + study + " --jobs 2 --out " + (dir_ / "one").string());
   ASSERT_EQ(one.exitCode, 0) << one.err;
@@ -103,7 +103,7 @@ TEST_F(Cli, StudyOnThreeRanksWritesWhatOneProcessWrites) {
 
 // Threads inside ranks: two ranks of two jobs each write what one process writes, and the
 // report says each rank ran on two threads.
-TEST_F(Cli, StudyOnTwoRanksOfTwoJobsWritesWhatOneProcessWrites) {
+TEST_F(StudyVerb, StudyOnTwoRanksOfTwoJobsWritesWhatOneProcessWrites) {
   const std::string study = write("two.json", twoCurveStudy(false));
   const Outcome one = granudamp("study " + study + " --jobs 1 --out " + (dir_ / "one").string());
   ASSERT_EQ(one.exitCode, 0) << one.err;
@@ -124,7 +124,7 @@ TEST_F(Cli, StudyOnTwoRanksOfTwoJobsWritesWhatOneProcessWrites) {
   EXPECT_EQ(points, 12);
 }
 
-TEST_F(Cli, PeakStudyOnThreeRanksWritesWhatOneProcessWrites) {
+TEST_F(StudyVerb, PeakStudyOnThreeRanksWritesWhatOneProcessWrites) {
   // Six peak searches, each a chain of coarse and refining points continued from each other.
   const std::string study = write("peak.json", std::string(R"({
   "kind": "peak_over_frequency",
@@ -152,7 +152,7 @@ TEST_F(Cli, PeakStudyOnThreeRanksWritesWhatOneProcessWrites) {
   }
 }
 
-TEST_F(Cli, FailingPointOnAnyRankIsReportedAndTheJobEnds) {
+TEST_F(StudyVerb, FailingPointOnAnyRankIsReportedAndTheJobEnds) {
   // A step ten times the contact time of the real impacts: the run stops with a diagnosis.
   const std::string study = write("failing.json", smallStudy(R"(,
   "curves": [ { "label": "fits", "set": {} },
@@ -176,7 +176,7 @@ TEST_F(Cli, FailingPointOnAnyRankIsReportedAndTheJobEnds) {
   }
 }
 
-TEST_F(Cli, JobThatCannotGoOnEndsEveryRankWithItsReason) {
+TEST_F(StudyVerb, JobThatCannotGoOnEndsEveryRankWithItsReason) {
   // A chain whose next point must start from an end state that is no longer readable.
   const std::string study = write("chain.json", twoCurveStudy(true));
   const std::string out = (dir_ / "out").string();
@@ -193,7 +193,7 @@ TEST_F(Cli, JobThatCannotGoOnEndsEveryRankWithItsReason) {
   EXPECT_NE(o.err.find("delete it and its .json to run that point again"), std::string::npos);
 }
 
-TEST_F(Cli, KilledJobResumesOnAnotherNumberOfRanks) {
+TEST_F(StudyVerb, KilledJobResumesOnAnotherNumberOfRanks) {
   const std::string study = write("chain.json", twoCurveStudy(true));
   const std::string out = (dir_ / "resumed").string();
   // The hook ends a rank abruptly after two points, like a kill; mpirun ends the others.
@@ -223,7 +223,7 @@ TEST_F(Cli, KilledJobResumesOnAnotherNumberOfRanks) {
   EXPECT_EQ(a["curves"], b["curves"]);
 }
 
-TEST_F(Cli, TerminatedJobSaysWhatWasInFlightAndResumes) {
+TEST_F(StudyVerb, TerminatedJobSaysWhatWasInFlightAndResumes) {
   // Nine points of about a second each on three ranks. Once the first is written, rank 0 gets
   // SIGTERM, as every task does from Slurm's time limit or scancel (sent to the rank itself:
   // through mpirun, its last words may not be forwarded before mpirun goes).
@@ -274,7 +274,7 @@ wait $!
   EXPECT_EQ(resumedReport["curves"], wholeReport["curves"]);
 }
 
-TEST_F(Cli, RankThatReadsAnotherStudyIsRefusedAndNothingIsWritten) {
+TEST_F(StudyVerb, RankThatReadsAnotherStudyIsRefusedAndNothingIsWritten) {
   // Rank 0 and ranks 1-2 started with different settings, as nodes that see different files.
   const std::string study = write("small.json", smallStudy());
   const std::string out = (dir_ / "out").string();
@@ -288,7 +288,7 @@ TEST_F(Cli, RankThatReadsAnotherStudyIsRefusedAndNothingIsWritten) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-TEST_F(Cli, UnusableOutputDirectoryEndsEveryRank) {
+TEST_F(StudyVerb, UnusableOutputDirectoryEndsEveryRank) {
   const std::string study = write("small.json", smallStudy());
   write("file", "not a directory");
   const Outcome o =
@@ -297,7 +297,7 @@ TEST_F(Cli, UnusableOutputDirectoryEndsEveryRank) {
   EXPECT_NE(o.err.find("cannot create the directory"), std::string::npos) << o.err;
 }
 
-TEST_F(Cli, BadStudyIsRefusedOnceAndNothingIsWritten) {
+TEST_F(StudyVerb, BadStudyIsRefusedOnceAndNothingIsWritten) {
   const std::string study = write("bad.json", smallStudy(R"(, "fidelity": "sloppy")"));
   const std::string out = (dir_ / "out").string();
   const Outcome o = granudamp("study " + study + " --out " + out, "", ranks(3));
@@ -309,7 +309,7 @@ TEST_F(Cli, BadStudyIsRefusedOnceAndNothingIsWritten) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-TEST_F(Cli, OnlyStudyRunsOverRanks) {
+TEST_F(StudyVerb, OnlyStudyRunsOverRanks) {
   const std::string out = (dir_ / "run").string();
   const Outcome o = granudamp("run " + std::string(GRANUDAMP_CASES) + "/table1.json --out " + out,
                               "", ranks(2));

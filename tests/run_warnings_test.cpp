@@ -11,7 +11,7 @@ namespace granudamp {
 namespace {
 
 // The warnings that come from a run's numbers, at and past their limits: each code once, its
-// value and limit, nothing below the limits. (The case's own warnings are cli_test's.)
+// value and limit, nothing below the limits. (The case's own warnings are run_verb_test.cpp's.)
 TEST(RunWarnings, MeasuredNumbersPastTheirLimitsAreNamedWithValueAndLimit) {
   const LoadedCase loaded = resolveCase(nlohmann::json{{"schema_version", 1}}, "warnings test");
   RunFacts quiet;

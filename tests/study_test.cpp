@@ -13,7 +13,7 @@ namespace {
 using namespace granudamp_test;
 using nlohmann::json;
 
-TEST_F(Cli, StudyWritesReportWithContractKeys) {
+TEST_F(StudyVerb, StudyWritesReportWithContractKeys) {
   const std::string study = write("study.json", smallStudy());
   const Outcome o = granudamp("study " + study + " --out " + (dir_ / "out").string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
@@ -44,7 +44,7 @@ TEST_F(Cli, StudyWritesReportWithContractKeys) {
 
 // Where the time went: each point's wall time split into settling, warm-up and measured
 // blocks; the study's core-seconds into those and the rest; the progress log ends with it.
-TEST_F(Cli, StudyReportsWhereItsTimeWent) {
+TEST_F(StudyVerb, StudyReportsWhereItsTimeWent) {
   const std::string study = write("study.json", smallStudy());
   const Outcome o = granudamp("study " + study + " --out " + (dir_ / "out").string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
@@ -78,7 +78,7 @@ TEST_F(Cli, StudyReportsWhereItsTimeWent) {
   EXPECT_NE(log.find("core-seconds"), std::string::npos) << log;
 }
 
-TEST_F(Cli, ScenesWithoutParticlesRunOneStart) {
+TEST_F(StudyVerb, ScenesWithoutParticlesRunOneStart) {
   // Deterministic in either mode: a second start would repeat the first and halve the
   // interval's variance for nothing. A peak study runs its starts inside one job.
   const std::string study = write("bare.json", std::string(R"({
@@ -101,7 +101,7 @@ TEST_F(Cli, ScenesWithoutParticlesRunOneStart) {
   EXPECT_EQ(report["summary"]["ran"], report["points"].size());
 }
 
-TEST_F(Cli, StudyPointsDoNotDependOnTheJobCount) {
+TEST_F(StudyVerb, StudyPointsDoNotDependOnTheJobCount) {
   // Without continuation every point is its own job, so two jobs really run side by side.
   const std::string study =
       write("study.json", smallStudy(R"(, "continuation": { "enabled": false })"));
@@ -113,7 +113,7 @@ TEST_F(Cli, StudyPointsDoNotDependOnTheJobCount) {
   EXPECT_EQ(one["curves"], two["curves"]);
 }
 
-TEST_F(Cli, KilledStudyResumesRunningOnlyTheMissingPoints) {
+TEST_F(StudyVerb, KilledStudyResumesRunningOnlyTheMissingPoints) {
   const std::string study = write("study.json", smallStudy());
   const std::string out = (dir_ / "resumed").string();
   // The hook ends the process abruptly after two points, like a kill.
@@ -153,7 +153,7 @@ TEST_F(Cli, KilledStudyResumesRunningOnlyTheMissingPoints) {
 // A sweep in both directions: two curves, (up) and (down), each a chain in its own order: the
 // first point of each starts afresh, every other one from its predecessor in that direction
 // (continued_from is the predecessor's key), and the two directions share no point.
-TEST_F(Cli, BothDirectionsRunTwoChainsEachFromItsOwnNeighbour) {
+TEST_F(StudyVerb, BothDirectionsRunTwoChainsEachFromItsOwnNeighbour) {
   std::string text = smallStudy(R"(, "continuation": { "enabled": true, "direction": "both" })");
   const std::string maxTime = "\"max_time\": 1.5";
   text.replace(text.find(maxTime), maxTime.size(), "\"max_time\": 0.6, \"starts\": 1");
@@ -187,7 +187,7 @@ TEST_F(Cli, BothDirectionsRunTwoChainsEachFromItsOwnNeighbour) {
 
 // A grid of two keys runs a curve for every combination, labelled with the paper's symbols,
 // each point carrying its curve's values and simulating that many particles.
-TEST_F(Cli, GridCurvesRunEveryCombination) {
+TEST_F(StudyVerb, GridCurvesRunEveryCombination) {
   std::string text = smallStudy(
       R"(, "grid": { "particles.count": [10, 20], "excitation.amplitude": [0.0005, 0.001] })");
   const std::string maxTime = "\"max_time\": 1.5";
@@ -215,7 +215,7 @@ TEST_F(Cli, GridCurvesRunEveryCombination) {
 }
 
 // A damaged point file (a disk error, a hand edit) is run again, not trusted and not fatal.
-TEST_F(Cli, ADamagedPointFileIsRunAgain) {
+TEST_F(StudyVerb, ADamagedPointFileIsRunAgain) {
   const std::string study = write("study.json", smallStudy());
   const fs::path out = dir_ / "damaged";
   ASSERT_EQ(granudamp("study " + study + " --out " + out.string()).exitCode, 0);
@@ -236,7 +236,7 @@ TEST_F(Cli, ADamagedPointFileIsRunAgain) {
 // SIGTERM (Slurm's time limit, scancel) on a study of one process: the points in flight are
 // checkpointed, the report of what is done is written (summary.complete false), exit 143; the
 // same command resumes the checkpointed points and ends with an uninterrupted study's points.
-TEST_F(Cli, SigtermedStudyReportsWhatIsDoneAndResumesItsPointsInFlight) {
+TEST_F(StudyVerb, SigtermedStudyReportsWhatIsDoneAndResumesItsPointsInFlight) {
   std::string text = smallStudy();
   const std::string small = "\"particles.count\": 30";
   text.replace(text.find(small), small.size(),
@@ -286,7 +286,7 @@ std::string barePeakStudy(const std::string& values, double from, double to) {
 )";
 }
 
-TEST_F(Cli, PeakStudyRefinesAroundTheCoarseMaximum) {
+TEST_F(StudyVerb, PeakStudyRefinesAroundTheCoarseMaximum) {
   const std::string study = write("peak.json", barePeakStudy("[0.5, 1.0]", 11.0, 12.5));
   const Outcome o = granudamp("study " + study + " --out " + (dir_ / "peak").string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
@@ -308,7 +308,7 @@ TEST_F(Cli, PeakStudyRefinesAroundTheCoarseMaximum) {
 // A range that ends below the resonance (the bare oscillator's, 11.77 Hz): the maximum is the
 // range's top, reported as not bracketed (the true peak may lie beyond), and nothing is
 // refined.
-TEST_F(Cli, PeakStudyWithTheMaximumAtTheRangesEndSaysItIsNotBracketed) {
+TEST_F(StudyVerb, PeakStudyWithTheMaximumAtTheRangesEndSaysItIsNotBracketed) {
   const std::string study = write("edge.json", barePeakStudy("[1.0]", 9.0, 10.0));
   const Outcome o = granudamp("study " + study + " --out " + (dir_ / "edge").string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
@@ -320,7 +320,7 @@ TEST_F(Cli, PeakStudyWithTheMaximumAtTheRangesEndSaysItIsNotBracketed) {
   EXPECT_EQ(report["points"].size(), 3u);
 }
 
-TEST_F(Cli, BadStudyIsRefusedBeforeAnythingRuns) {
+TEST_F(StudyVerb, BadStudyIsRefusedBeforeAnythingRuns) {
   const std::string out = (dir_ / "never").string();
   const auto refused = [&](const std::string& extra, const std::string& options,
                            const std::string& message) {

@@ -48,7 +48,7 @@ Series readSeries(const fs::path& path) {
 const std::string kShortRun = std::string(GRANUDAMP_CASES) +
                               "/table1.json --set time.settle=0.05 --set time.duration=1.0";
 
-TEST_F(Cli, TimeSeriesAgreesWithResultJson) {
+TEST_F(RunVerb, TimeSeriesAgreesWithResultJson) {
   const Outcome o = granudamp("run " + kShortRun + " --out " + (dir_ / "run").string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
   const json r = readJson(dir_ / "run" / "result.json");
@@ -106,7 +106,7 @@ TEST_F(Cli, TimeSeriesAgreesWithResultJson) {
   EXPECT_NEAR(s.at(s.rows.size() - 1, "wall_work") / r["energy"]["wall_work"].get<double>(), 1.0, 1e-8);
 }
 
-TEST_F(Cli, TimeSeriesTurnsOffAndRefusesABadInterval) {
+TEST_F(RunVerb, TimeSeriesTurnsOffAndRefusesABadInterval) {
   Outcome o = granudamp("run " + kShortRun + " --set output.timeseries.interval=false --out " +
                         (dir_ / "off").string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
@@ -121,7 +121,7 @@ TEST_F(Cli, TimeSeriesTurnsOffAndRefusesABadInterval) {
   }
 }
 
-TEST_F(Cli, KilledRunLeavesWholeRows) {
+TEST_F(RunVerb, KilledRunLeavesWholeRows) {
   const Outcome o = granudamp("run " + std::string(GRANUDAMP_CASES) +
                                   "/table1.json --set time.settle=0.02 --set time.duration=30 --out " +
                                   (dir_ / "killed").string(),

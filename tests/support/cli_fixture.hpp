@@ -44,7 +44,7 @@ inline PngSize pngSize(const fs::path& path) {
   return {bigEndian(16), bigEndian(20)};
 }
 
-class Cli : public ::testing::Test {
+class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
@@ -77,5 +77,14 @@ class Cli : public ::testing::Test {
 
   fs::path dir_;
 };
+
+// The end-to-end tests are named for the verb each is about; they share the one fixture.
+using RunVerb = CliTest;
+using ValidateVerb = CliTest;
+using StudyVerb = CliTest;
+using DesignVerb = CliTest;
+using ReproduceVerb = CliTest;
+using BenchVerb = CliTest;
+using RenderVerb = CliTest;
 
 }  // namespace granudamp_test

@@ -1,25 +1,18 @@
-// The command line as a user meets it: exit codes, the exact error texts, and nothing
-// written under --out on bad input. Runs the built executable.
+// `granudamp run` end to end: result.json's keys, bad case files (exit 2, the exact message,
+// nothing written), an unwritable --out, runs stopped with a diagnosis, the warnings of a run out
+// of its depth (--strict), and a recorded trajectory rendered.
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <map>
 
 #include "cli_fixture.hpp"
+#include "quick_case.hpp"
 
 namespace {
 
 using namespace granudamp_test;
 
-// A short valid case: a few particles, a few periods.
-std::string quickCase() {
-  std::string arguments = GRANUDAMP_CASES;  // appended, not chained: GCC 12 warns on the chain
-  arguments += "/table1.json --set particles.count=20";
-  arguments += " --set time.settle=0.02 --set time.duration=0.2 --set time.window=0.1";
-  return arguments;
-}
-
-TEST_F(Cli, RunWritesResultWithContractKeys) {
+TEST_F(RunVerb, RunWritesResultWithContractKeys) {
   const Outcome o = granudamp("run " + quickCase() + " --out " + (dir_ / "run").string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
   std::ifstream in(dir_ / "run" / "result.json");
@@ -40,41 +33,6 @@ TEST_F(Cli, RunWritesResultWithContractKeys) {
               1.0 / 11.2, 1e-6);  // one whole period fits in 0.1 s, to the nearest 2 us step
 }
 
-TEST_F(Cli, ValidatePrintsResolvedCaseThatValidatesAgain) {
-  const std::string minimal = write("minimal.json", R"({"particles": {"mass_ratio": 0.092}})");
-  const Outcome o = granudamp("validate " + minimal);
-  ASSERT_EQ(o.exitCode, 0) << o.err;
-  const nlohmann::json resolved = nlohmann::json::parse(o.out);
-  EXPECT_EQ(resolved["cavity"]["length"], 0.058);
-  EXPECT_EQ(resolved["contact"]["alpha"], 0.077);
-  EXPECT_EQ(resolved["time"]["window"], 2.0);
-  EXPECT_FALSE(resolved["particles"].contains("count"));
-  const std::string again = write("resolved.json", o.out);
-  EXPECT_EQ(granudamp("validate " + again).exitCode, 0);
-  EXPECT_NE(o.err.find("\"particle_count\":200"), std::string::npos) << o.err;
-}
-
-TEST_F(Cli, SetMaterialMemberStartsFromTheDefaultMaterial) {
-  const Outcome o = granudamp("validate " + write("empty.json", "{}") +
-                              " --set particles.material.density=2000");
-  ASSERT_EQ(o.exitCode, 0) << o.err;
-  const nlohmann::json m = nlohmann::json::parse(o.out)["particles"]["material"];
-  EXPECT_EQ(m["density"], 2000);
-  EXPECT_EQ(m["youngs_modulus"], 3.2e9);  // acrylic's
-  EXPECT_EQ(m["poisson_ratio"], 0.35);
-}
-
-TEST_F(Cli, SetOverridesAndReplacesTheAlternative) {
-  const std::string base = write("base.json", R"({"particles": {"count": 10}})");
-  const Outcome o = granudamp("validate " + base +
-                              " --set particles.mass_ratio=0.092 --set excitation.mode=prescribed");
-  ASSERT_EQ(o.exitCode, 0) << o.err;
-  const nlohmann::json resolved = nlohmann::json::parse(o.out);
-  EXPECT_FALSE(resolved["particles"].contains("count"));
-  EXPECT_EQ(resolved["particles"]["mass_ratio"], 0.092);
-  EXPECT_EQ(resolved["excitation"]["mode"], "prescribed");
-}
-
 struct BadCase {
   const char* name;
   const char* caseText;  // written to case.json
@@ -82,7 +40,7 @@ struct BadCase {
   const char* expectedError;  // "FILE" stands for the case file's path
 };
 
-class BadInput : public Cli, public ::testing::WithParamInterface<BadCase> {};
+class BadInput : public CliTest, public ::testing::WithParamInterface<BadCase> {};
 
 TEST_P(BadInput, ExitsTwoWithTheExactMessageAndWritesNothing) {
   const BadCase& c = GetParam();
@@ -149,18 +107,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "got 0.05"}),
     [](const ::testing::TestParamInfo<BadCase>& param) { return std::string(param.param.name); });
 
-TEST_F(Cli, ReportsEveryProblemAtOnce) {
-  const std::string file =
-      write("case.json", R"({"primary": {"mass": 0, "stifness": 3}, "gravity": "down"})");
-  const Outcome o = granudamp("validate " + file);
-  EXPECT_EQ(o.exitCode, 2);
-  EXPECT_NE(o.err.find("/primary/mass: must be > 0, got 0"), std::string::npos) << o.err;
-  EXPECT_NE(o.err.find("/primary/stifness: unknown key"), std::string::npos) << o.err;
-  EXPECT_NE(o.err.find("/gravity: must be a number (m/s^2), got \"down\""), std::string::npos)
-      << o.err;
-}
-
-TEST_F(Cli, UnwritableOutIsBadInput) {
+TEST_F(RunVerb, UnwritableOutIsBadInput) {
   const fs::path locked = dir_ / "locked";
   fs::create_directories(locked);
   fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
@@ -178,7 +125,7 @@ TEST_F(Cli, UnwritableOutIsBadInput) {
 // overlap above a radius, past any overlap limit the loader accepts (at most 1), so the run
 // stops with the diagnosis, naming the floor and the remedy, before particles_outside
 // could count an escape in a finished run (the warning's own test is report_test's).
-TEST_F(Cli, ParticlesSinkingThroughTheFloorStopTheRunWithTheFloorNamed) {
+TEST_F(RunVerb, ParticlesSinkingThroughTheFloorStopTheRunWithTheFloorNamed) {
   const fs::path out = dir_ / "escaped";
   const Outcome o = granudamp("run " + quickCase() +
                               " --set contact.stiffness_wall=10 --set limits.max_overlap_ratio=1"
@@ -192,7 +139,7 @@ TEST_F(Cli, ParticlesSinkingThroughTheFloorStopTheRunWithTheFloorNamed) {
 // A run goes on where the model is out of its depth and says so; --strict makes that exit 1
 // (after writing everything). Lead spheres with Table 1's stiffness: not lead's contact.
 // Contacts 50 times softer than Table 1's: overlaps past Hertz's small strains.
-TEST_F(Cli, RunOutOfItsDepthSaysSoAndStrictFails) {
+TEST_F(RunVerb, RunOutOfItsDepthSaysSoAndStrictFails) {
   const std::string lead = quickCase() + " --set particles.material=lead";
   const Outcome o = granudamp("run " + lead + " --out " + (dir_ / "lead").string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
@@ -236,7 +183,7 @@ TEST_F(Cli, RunOutOfItsDepthSaysSoAndStrictFails) {
 
 // The step is chosen at time.impact_speed before the run; impacts much faster than that
 // guess have fewer steps than the rule's 10, and the warning gives the speed they had.
-TEST_F(Cli, ImpactsFasterThanTheGuessAreNamed) {
+TEST_F(RunVerb, ImpactsFasterThanTheGuessAreNamed) {
   const Outcome o = granudamp("run " + quickCase() +
                               " --set time.impact_speed=1e-5 --set time.step=auto --out " +
                               (dir_ / "run").string());
@@ -260,72 +207,8 @@ TEST_F(Cli, ImpactsFasterThanTheGuessAreNamed) {
   }
 }
 
-// A full disk, made by a file-size limit (`ulimit -f`, 512-byte blocks; granudamp ignores
-// SIGXFSZ so the write fails instead of the process dying): a clear error naming the file,
-// exit 1, nothing half-written under a name a reader would take for whole, and a rerun with
-// the space back completes from what was kept.
-TEST_F(Cli, FullDiskNamesTheFileLeavesNothingHalfWrittenAndARerunCompletes) {
-  const std::string study = write("study.json", std::string(R"({ "kind": "frequency_response",
-    "base": ")") + GRANUDAMP_CASES + R"(/table1.json",
-    "set": { "particles.count": 20, "time.settle": 0.05, "output.checkpoint.interval": false },
-    "x": { "key": "excitation.frequency", "values": [10.5, 11.5, 12.5] },
-    "steady_state": { "max_time": 0.5, "starts": 1 } })");
-  // (Checkpoints off: a full disk while checkpointing is tests/checkpoint_test.cpp's.)
-  const auto limited = [this](int blocks, const std::string& args) {
-    return granudamp(args, "", "ulimit -f " + std::to_string(blocks) + ";");
-  };
-  const auto names = [](const fs::path& dir, const std::string& extension) {
-    int n = 0;
-    for (const auto& e : fs::directory_iterator(dir)) n += e.path().extension() == extension;
-    return n;
-  };
-  // A point: its end state does not fit; no point file is left to promise it.
-  const fs::path points = dir_ / "points-full";
-  Outcome o = limited(1, "study " + study + " --jobs 1 --out " + points.string());
-  EXPECT_EQ(o.exitCode, 1);
-  EXPECT_NE(o.err.find(".state: cannot write the file: File too large"), std::string::npos) << o.err;
-  EXPECT_EQ(names(points / "points", ".json"), 0);
-  o = granudamp("study " + study + " --jobs 1 --out " + points.string());
-  ASSERT_EQ(o.exitCode, 0) << o.err;
-  EXPECT_NE(o.out.find("3 points (3 run, 0 cached)"), std::string::npos) << o.out;
-  // The report: the points are kept, no report.json, and gnuplot's cut PNG is removed.
-  const fs::path report = dir_ / "report-full";
-  o = limited(8, "study " + study + " --jobs 1 --out " + report.string());
-  EXPECT_EQ(o.exitCode, 1);
-  EXPECT_NE(o.err.find("report.json: cannot write the file: File too large"), std::string::npos) << o.err;
-  EXPECT_FALSE(fs::exists(report / "report.json"));
-  EXPECT_FALSE(fs::exists(report / "study.png"));
-  EXPECT_EQ(names(report / "points", ".json"), 3);
-  o = granudamp("study " + study + " --jobs 1 --out " + report.string());
-  ASSERT_EQ(o.exitCode, 0) << o.err;
-  EXPECT_NE(o.out.find("3 points (0 run, 3 cached)"), std::string::npos) << o.out;
-  // A run's time series: cut at its last whole row, and no result.json.
-  const fs::path run = dir_ / "run-full";
-  o = limited(4, "run " + quickCase() + " --out " + run.string());
-  EXPECT_EQ(o.exitCode, 1);
-  EXPECT_NE(o.err.find("timeseries.csv: write failed: "), std::string::npos) << o.err;
-  const std::string rows = slurp(run / "timeseries.csv");
-  ASSERT_FALSE(rows.empty());
-  EXPECT_EQ(rows.back(), '\n');
-  EXPECT_LE(rows.size(), 4u * 512u);
-  EXPECT_FALSE(fs::exists(run / "result.json"));
-  // Frames: the one that does not fit is not left, whole or as its .part.
-  const fs::path recorded = dir_ / "recorded";
-  ASSERT_EQ(granudamp("run " + quickCase() + " --set output.trajectory.enabled=true --out " +
-                      recorded.string()).exitCode, 0);
-  const fs::path frames = dir_ / "frames-full";
-  o = limited(8, "render " + recorded.string() + " --out " + frames.string() + " --width 320 --height 180");
-  EXPECT_EQ(o.exitCode, 1);
-  EXPECT_NE(o.err.find("frame_0000.png: "), std::string::npos) << o.err;
-  EXPECT_EQ(names(frames, ".png") + names(frames, ".part"), 0);
-  EXPECT_FALSE(fs::exists(frames / "frames.json"));
-  o = granudamp("render " + recorded.string() + " --out " + frames.string() + " --width 320 --height 180");
-  ASSERT_EQ(o.exitCode, 0) << o.err;
-  EXPECT_TRUE(fs::exists(frames / "frames.json"));
-}
-
 // A run that crosses a limit stops with exit 1 and a diagnosis, and writes no result.
-TEST_F(Cli, UnstableRunStopsWithDiagnosis) {
+TEST_F(RunVerb, UnstableRunStopsWithDiagnosis) {
   const Outcome o = granudamp("run " + quickCase() + " --set limits.max_overlap_ratio=0.001" +
                               " --out " + (dir_ / "run").string());
   EXPECT_EQ(o.exitCode, 1);
@@ -336,7 +219,7 @@ TEST_F(Cli, UnstableRunStopsWithDiagnosis) {
   EXPECT_FALSE(fs::exists(dir_ / "run" / "result.json"));
 }
 
-TEST_F(Cli, RunRecordsATrajectoryAndRendersIt) {
+TEST_F(RunVerb, RunRecordsATrajectoryAndRendersIt) {
   const fs::path out = dir_ / "run";
   const Outcome o = granudamp("run " + quickCase() + " --set output.render.enabled=true" +
                               " --set output.render.width=160 --set output.render.height=90" +
@@ -374,121 +257,6 @@ TEST_F(Cli, RunRecordsATrajectoryAndRendersIt) {
   EXPECT_EQ(dataSets, 2 * 16);
   EXPECT_NE(slurp(top / "vtk" / "particles_0015.vtp").find("NumberOfPoints=\"20\""),
             std::string::npos);
-}
-
-// --video: flow.mp4 is H.264 in yuv420p with one video frame a frame at 24 a second (what
-// ffprobe reads back), flow.webp an animated WebP; without ffmpeg on PATH the frames are
-// still written and the error names the package (exit 1).
-TEST_F(Cli, RenderVideoIsH264WithEveryFrameAndAMissingFfmpegNamesThePackage) {
-  const fs::path out = dir_ / "run";
-  ASSERT_EQ(granudamp("run " + quickCase() + " --set output.trajectory.enabled=true" +
-                      " --set output.trajectory.frames_per_period=8 --out " + out.string()).exitCode, 0);
-  const fs::path frames = dir_ / "frames";
-  const Outcome o = granudamp("render " + out.string() + " --out " + frames.string() +
-                              " --width 161 --height 91 --video");  // odd sides: padded
-  ASSERT_EQ(o.exitCode, 0) << o.err;
-  EXPECT_NE(o.out.find("MB a second of video"), std::string::npos) << o.out;
-  const std::string probe = (dir_ / "probe.txt").string();
-  ASSERT_EQ(std::system(("ffprobe -v error -count_frames -show_entries "
-                         "stream=codec_name,pix_fmt,width,height,nb_read_frames,r_frame_rate "
-                         "-of default=noprint_wrappers=1 " + (frames / "flow.mp4").string() +
-                         " >" + probe).c_str()), 0);
-  const std::string streams = slurp(probe);
-  for (const char* line : {"codec_name=h264", "pix_fmt=yuv420p", "width=162", "height=92",
-                           "r_frame_rate=24/1", "nb_read_frames=16"}) {
-    EXPECT_NE(streams.find(line), std::string::npos) << line << " in " << streams;
-  }
-  const std::string webp = slurp(frames / "flow.webp");
-  ASSERT_GT(webp.size(), 30u);
-  EXPECT_EQ(webp.substr(0, 4), "RIFF");
-  EXPECT_EQ(webp.substr(8, 4), "WEBP");
-  EXPECT_NE(webp.find("ANIM"), std::string::npos);  // animated, not a still
-  const nlohmann::json index = nlohmann::json::parse(slurp(frames / "frames.json"));
-  EXPECT_EQ(index["video"]["file"], "flow.mp4");
-  EXPECT_EQ(index["video"]["bytes"].get<long>(), static_cast<long>(fs::file_size(frames / "flow.mp4")));
-
-  const fs::path bare = dir_ / "no-ffmpeg";
-  const Outcome missing = granudamp("render " + out.string() + " --out " + bare.string() +
-                                    " --width 64 --height 36 --video", "PATH=/nonexistent");
-  EXPECT_EQ(missing.exitCode, 1);
-  EXPECT_NE(missing.err.find("no video: ffmpeg not found: install ffmpeg"), std::string::npos)
-      << missing.err;
-  EXPECT_TRUE(fs::exists(bare / "frame_0015.png"));
-  EXPECT_TRUE(fs::exists(bare / "contact_sheet.png"));
-  EXPECT_TRUE(fs::exists(bare / "frames.json"));
-  for (const char* name : {"flow.mp4", "flow.webp", "flow.mp4.part", "flow.ffmpeg.log"}) {
-    EXPECT_FALSE(fs::exists(bare / name)) << name;
-  }
-}
-
-// When no OpenGL context can be had, rendering stops with the reason (exit 1). The failure
-// is provoked by naming a backend this build lacks; OSMesa itself is not made to fail.
-TEST_F(Cli, ContextFailureIsAClearError) {
-  const fs::path out = dir_ / "run";
-  ASSERT_EQ(granudamp("run " + quickCase() + " --set output.trajectory.enabled=true --out " +
-                      out.string()).exitCode, 0);
-  const Outcome o = granudamp("render " + out.string() + " --out " + (dir_ / "f").string() +
-                              " --width 64 --height 36");
-  ASSERT_EQ(o.exitCode, 0) << o.err;
-  ::setenv("GRANUDAMP_GL_BACKEND", "none", 1);
-  const Outcome failed = granudamp("render " + out.string() + " --out " + (dir_ / "g").string());
-  ::unsetenv("GRANUDAMP_GL_BACKEND");
-  EXPECT_EQ(failed.exitCode, 1);
-  EXPECT_NE(failed.err.find("rendering failed: GRANUDAMP_GL_BACKEND=none: no such OpenGL "
-                            "backend in this build (available: osmesa)"),
-            std::string::npos) << failed.err;
-}
-
-TEST_F(Cli, TrajectoryOptionsThatRecordNothingAreRefused) {
-  const Outcome o = granudamp("validate " + quickCase() + " --set output.trajectory.enabled=true" +
-                              " --set output.trajectory.interval=1");
-  EXPECT_EQ(o.exitCode, 2);
-  EXPECT_NE(o.err.find("/output/trajectory/interval: frames are 1 s apart, longer than the "
-                       "recorded span"), std::string::npos) << o.err;
-}
-
-TEST_F(Cli, RenderRefusesAMissingTrajectoryAndWritesNothing) {
-  const Outcome o = granudamp("render " + dir_.string() + " --out " + (dir_ / "frames").string());
-  EXPECT_EQ(o.exitCode, 2);
-  EXPECT_NE(o.err.find("trajectory.json: no trajectory here"), std::string::npos) << o.err;
-  EXPECT_FALSE(fs::exists(dir_ / "frames"));
-  const Outcome badView = granudamp("render " + dir_.string() + " --out x --view sideways");
-  EXPECT_EQ(badView.exitCode, 2);
-  // Refused for the view (before the trajectory is looked for), naming the choices.
-  EXPECT_NE(badView.err.find("--view: sideways not in {perspective,side,top}"), std::string::npos)
-      << badView.err;
-  EXPECT_EQ(badView.err.find("no trajectory"), std::string::npos) << badView.err;
-  // With a trajectory present, an unwritable --out is bad input too.
-  const fs::path run = dir_ / "run";
-  ASSERT_EQ(granudamp("run " + quickCase() + " --set output.trajectory.enabled=true --out " +
-                      run.string()).exitCode, 0);
-  // A truncated binary is refused before anything is written.
-  fs::copy(run, dir_ / "cut", fs::copy_options::recursive);
-  fs::resize_file(dir_ / "cut" / "trajectory.bin", 100);
-  const Outcome cut = granudamp("render " + (dir_ / "cut").string() + " --out " +
-                                (dir_ / "cut-frames").string());
-  EXPECT_EQ(cut.exitCode, 2);
-  EXPECT_NE(cut.err.find("trajectory.bin: 100 bytes, but the index describes"), std::string::npos)
-      << cut.err;
-  EXPECT_FALSE(fs::exists(dir_ / "cut-frames"));
-  const Outcome unwritable = granudamp("render " + run.string() + " --out /proc/granudamp-frames");
-  EXPECT_EQ(unwritable.exitCode, 2);
-  EXPECT_NE(unwritable.err.find("--out /proc/granudamp-frames: cannot create the directory"),
-            std::string::npos) << unwritable.err;
-}
-
-TEST_F(Cli, MissingFileAndBadCommandLine) {
-  Outcome o = granudamp("validate " + (dir_ / "absent.json").string());
-  EXPECT_EQ(o.exitCode, 2);
-  EXPECT_NE(o.err.find("absent.json: cannot open the file for reading"), std::string::npos);
-  o = granudamp("validate " + dir_.string());
-  EXPECT_EQ(o.exitCode, 2);
-  EXPECT_NE(o.err.find(dir_.string() + ": not a regular file"), std::string::npos) << o.err;
-  o = granudamp("run " + quickCase());  // no --out
-  EXPECT_EQ(o.exitCode, 2);
-  EXPECT_NE(o.err.find("--out is required"), std::string::npos) << o.err;
-  o = granudamp("frobnicate");
-  EXPECT_EQ(o.exitCode, 2);
 }
 
 }  // namespace
