@@ -62,9 +62,10 @@ granudamp_test(verify_primary verification verify_primary.cpp COST 50)
 granudamp_test(verify_bed verification verify_bed.cpp COST 200
                TWO_CORES Determinism.AnyThreadCountGivesTheOneThreadBits)
 
-granudamp_cli_test(cli_test cli cli_test.cpp COST 10)
+granudamp_cli_test(cli_test cli run_verb_test.cpp validate_verb_test.cpp render_verb_test.cpp
+                   full_disk_test.cpp COST 10)
 granudamp_cli_test(study_test study study_test.cpp COST 20)
-granudamp_cli_test(bench_test study bench_test.cpp COST 60 TWO_CORES Cli.QuickBench*)
+granudamp_cli_test(bench_test study bench_test.cpp COST 60 TWO_CORES BenchVerb.QuickBench*)
 granudamp_cli_test(design_test study design_test.cpp COST 10)
 granudamp_cli_test(timeseries_test cli timeseries_test.cpp)
 granudamp_cli_test(checkpoint_test cli checkpoint_test.cpp COST 15)
@@ -119,7 +120,10 @@ endif()
 
 granudamp_library_test(unit_schema unit granudamp_loader unit_schema.cpp)
 target_compile_definitions(unit_schema PRIVATE GRANUDAMP_DOCS="${PROJECT_SOURCE_DIR}/docs")
-granudamp_library_test(unit_study unit granudamp_study unit_study.cpp COST 100)
+granudamp_library_test(unit_study unit granudamp_study
+                       steady_state_test.cpp steady_state_run_test.cpp continuation_state_test.cpp
+                       interval_test.cpp point_outcome_test.cpp peak_search_test.cpp
+                       bench_ladders_test.cpp study_loader_test.cpp COST 100)
 granudamp_library_test(unit_design unit granudamp_study unit_design.cpp)
 granudamp_library_test(unit_output_analysis unit granudamp_engine unit_output_analysis.cpp)
 
