@@ -20,16 +20,17 @@ VOLATILE = {
     "wall_seconds", "excited_wall_seconds", "busy_seconds", "busy_fraction", "host",
     "particle_steps_per_second", "stage_seconds", "granudamp_version", "machine", "key",
     "continued_from", "seconds",
-}  # and every key ending in _seconds
+}  # and every key ending in _seconds or _seconds_used
 SKIPPED_DIRS = {"points"}
 # What an HTML page says of timings and the code version.
-HTML_VOLATILE = re.compile(r"wall time [0-9.]+ s|[0-9.]+\+[0-9a-f]{12}")
+HTML_VOLATILE = re.compile(r"wall time (of the last invocation )?[0-9.]+ s|"
+                           r"simulation time of the points [0-9.]+ s|[0-9.]+\+[0-9a-f]{12}")
 
 
 def strip(value):
     if isinstance(value, dict):
         return {k: strip(v) for k, v in value.items()
-                if k not in VOLATILE and not k.endswith("_seconds")}
+                if k not in VOLATILE and not k.endswith(("_seconds", "_seconds_used"))}
     if isinstance(value, list):
         return [strip(v) for v in value]
     if isinstance(value, str) and value.startswith("/"):
