@@ -72,7 +72,14 @@ double dimensionlessRebound(double alpha) {
 
 double restitutionFromAlpha(double alpha) {
   if (alpha == 0.0) return 1.0;
-  return dimensionlessRebound(alpha);
+  // A collision integrated (some 30,000 steps): a study resolves every point's case with the
+  // same few alphas, so each thread keeps its last answer (a pure function: the same bits).
+  thread_local double lastAlpha = 0.0, lastRestitution = 1.0;
+  if (alpha != lastAlpha) {
+    lastRestitution = dimensionlessRebound(alpha);
+    lastAlpha = alpha;
+  }
+  return lastRestitution;
 }
 
 double restitutionFromAlphaUnclipped(double alpha) {
@@ -84,6 +91,9 @@ double alphaFromRestitution(double restitution) {
     throw std::invalid_argument("restitution must be in (0, 1]");
   }
   if (restitution == 1.0) return 0.0;
+  // Some 40 collisions integrated a call: kept as restitutionFromAlpha keeps its own.
+  thread_local double lastRestitution = 0.0, lastAlpha = 0.0;
+  if (restitution == lastRestitution) return lastAlpha;
   // e(alpha) decreases monotonically; bracket, then bisect on log(e), which is near linear.
   double lo = 0.0, hi = 1.0;
   while (restitutionFromAlpha(hi) > restitution) hi *= 2.0;
@@ -91,7 +101,9 @@ double alphaFromRestitution(double restitution) {
     const double mid = 0.5 * (lo + hi);
     (restitutionFromAlpha(mid) > restitution ? lo : hi) = mid;
   }
-  return 0.5 * (lo + hi);
+  lastRestitution = restitution;
+  lastAlpha = 0.5 * (lo + hi);
+  return lastAlpha;
 }
 
 double hertzPeakOverlap(double kn, double effMass, double speed) {
