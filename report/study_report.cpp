@@ -127,7 +127,8 @@ json summaryJson(const StudyPlan& plan, const StudyOutcome& outcome) {
     if (!r.outcome.failed()) relative.push_back(r.outcome.rms.relativeHalfWidth());
   }
   std::sort(relative.begin(), relative.end());
-  const auto orNull = [&relative](double v) { return relative.empty() ? json(nullptr) : json(v); };
+  const json median = relative.empty() ? json(nullptr) : json(relative[relative.size() / 2]);
+  const json worst = relative.empty() ? json(nullptr) : json(relative.back());
   return {{"complete", outcome.stoppedBy == 0},
           {"stopped_by_signal", outcome.stoppedBy},
           {"points", outcome.points.size()},
@@ -135,8 +136,8 @@ json summaryJson(const StudyPlan& plan, const StudyOutcome& outcome) {
           {"multistable", multistable},
           {"precision", plan.steadyState.precision},
           {"confidence", plan.steadyState.confidence},
-          {"median_rms_ci_rel", orNull(relative.empty() ? 0.0 : relative[relative.size() / 2])},
-          {"worst_rms_ci_rel", orNull(relative.empty() ? 0.0 : relative.back())},
+          {"median_rms_ci_rel", median},
+          {"worst_rms_ci_rel", worst},
           {"peaks", outcome.peaks.size()},
           {"peaks_widened", widenedPeaks(outcome)},
           {"failed", outcome.failures.size()},
