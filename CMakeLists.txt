@@ -34,6 +34,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 find_package(Threads REQUIRED)
+# FFTW: the random drives' synthesis and the spectra of their responses (docs/excitations.md).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(OpenMP COMPONENTS CXX)
 # The C API from C++: the C++ bindings were removed in MPI 3.
 set(MPI_CXX_SKIP_MPICXX ON)

@@ -1,4 +1,4 @@
-# The DEM engine: Eigen only; knows nothing of JSON, rendering or reports.
+# The DEM engine: Eigen and FFTW only; knows nothing of JSON, rendering or reports.
 add_library(granudamp_engine STATIC
   contact_forces.cpp
   contact_lanes.cpp
@@ -23,7 +23,7 @@ add_library(granudamp_engine STATIC
 )
 target_include_directories(granudamp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                   ${CMAKE_CURRENT_SOURCE_DIR}/statistics)
-target_link_libraries(granudamp_engine PUBLIC Eigen3::Eigen)
+target_link_libraries(granudamp_engine PUBLIC Eigen3::Eigen PRIVATE PkgConfig::FFTW3)
 # Threads over one large bed (World's team); without OpenMP a world runs on one thread.
 if(OpenMP_CXX_FOUND)
   target_link_libraries(granudamp_engine PUBLIC OpenMP::OpenMP_CXX)

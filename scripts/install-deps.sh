@@ -8,6 +8,7 @@ packages=(
   build-essential cmake
   libeigen3-dev         # engine: small fixed-size vectors, structure-of-arrays storage
   nlohmann-json3-dev    # loader/report: case files and result.json
+  libfftw3-dev          # engine: random drives (synthesis) and their responses' spectra (Welch)
   libcli11-dev          # app: command-line parsing (subcommands, --set, help texts)
   libosmesa6-dev        # render: headless OpenGL (llvmpipe), no X server or GPU
   libfreetype-dev       # render: text in frames
