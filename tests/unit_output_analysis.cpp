@@ -28,6 +28,19 @@ TEST(Quantiles, MatchTheTables) {
   EXPECT_NEAR(studentTQuantile(0.025, 7), -2.3646, 1e-4);
 }
 
+TEST(ChiSquare, QuantilesMatchTheTables) {
+  EXPECT_NEAR(chiSquareQuantile(0.975, 10), 20.4832, 1e-4);
+  EXPECT_NEAR(chiSquareQuantile(0.025, 10), 3.24697, 1e-5);
+  EXPECT_NEAR(chiSquareQuantile(0.975, 100), 129.561, 1e-3);
+  EXPECT_NEAR(chiSquareQuantile(0.025, 100), 74.2219, 1e-4);
+  EXPECT_NEAR(chiSquareQuantile(0.95, 1), 3.841459, 1e-6);
+  // Two dof: an exponential of mean 2, whose quantile is -2 log(1 - p); a fractional dof too.
+  for (const double p : {0.001, 0.3, 0.5, 0.9, 0.999}) {
+    EXPECT_NEAR(chiSquareQuantile(p, 2.0), -2.0 * std::log1p(-p), 1e-10);
+    EXPECT_NEAR(chiSquareCdf(chiSquareQuantile(p, 37.8), 37.8), p, 1e-12);
+  }
+}
+
 // Fraction of `series` AR(1) series x_i = mean + phi x_{i-1} + e_i (stationary start) whose
 // 95% interval holds the mean.
 double coverage(double phi, int length, int series, unsigned seed) {

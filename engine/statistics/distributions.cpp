@@ -42,6 +42,34 @@ double studentTCdf(double t, int dof) {
   return t >= 0.0 ? 1.0 - tail : tail;
 }
 
+// The regularized lower incomplete gamma P(a, x): its series below x = a + 1, above it one
+// minus the upper's continued fraction (modified Lentz), each where it converges fast.
+double lowerIncompleteGamma(double a, double x) {
+  if (x <= 0.0) return 0.0;
+  const double front = std::exp(a * std::log(x) - x - std::lgamma(a));
+  if (x < a + 1.0) {
+    double term = 1.0 / a, sum = term;
+    for (int n = 1; n < 1000 && std::abs(term) > 1e-17 * std::abs(sum); ++n) {
+      term *= x / (a + n);
+      sum += term;
+    }
+    return front * sum;
+  }
+  constexpr double kTiny = 1e-300;
+  double b = x + 1.0 - a, c = 1.0 / kTiny, d = 1.0 / b, f = d;
+  for (int n = 1; n < 1000; ++n) {
+    const double an = -n * (n - a);
+    b += 2.0;
+    d = an * d + b;
+    d = 1.0 / (std::abs(d) < kTiny ? kTiny : d);
+    c = b + an / c;
+    if (std::abs(c) < kTiny) c = kTiny;
+    f *= c * d;
+    if (std::abs(c * d - 1.0) < 1e-16) break;
+  }
+  return 1.0 - front * f;
+}
+
 // The x in [lo, hi] where the increasing cdf reaches p, by bisection (robust in both tails).
 template <class Cdf>
 double invert(const Cdf& cdf, double p, double lo, double hi) {
@@ -62,6 +90,14 @@ double normalQuantile(double p) { return invert(normalCdf, p, -40.0, 40.0); }
 
 double studentTQuantile(double p, int dof) {
   return invert([dof](double t) { return studentTCdf(t, dof); }, p, -1e7, 1e7);
+}
+
+double chiSquareCdf(double x, double dof) { return lowerIncompleteGamma(0.5 * dof, 0.5 * x); }
+
+double chiSquareQuantile(double p, double dof) {
+  // The quantile lies below mean + 40 standard deviations + 100 for any p that is not 1.
+  const double high = dof + 40.0 * std::sqrt(2.0 * dof) + 100.0;
+  return invert([dof](double x) { return chiSquareCdf(x, dof); }, p, 0.0, high);
 }
 
 double twoSidedQuantile(double confidence, double dof) {
