@@ -9,6 +9,7 @@ add_library(granudamp_engine STATIC
   neighbor_list.cpp
   placement.cpp
   primary_state.cpp
+  real_fft.cpp
   run_driver.cpp
   simulation.cpp
   steady_state.cpp
@@ -16,10 +17,11 @@ add_library(granudamp_engine STATIC
   world_sort.cpp
   world_state.cpp
   # The statistics module: the interval type, the distributions, the estimators of a series
-  # and every combination of intervals, in a folder of its own.
+  # and every combination of intervals, the spectra, in a folder of its own.
   statistics/distributions.cpp
   statistics/interval.cpp
   statistics/output_analysis.cpp
+  statistics/spectral.cpp
 )
 target_include_directories(granudamp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                   ${CMAKE_CURRENT_SOURCE_DIR}/statistics)
