@@ -9,6 +9,7 @@ add_library(granudamp_engine STATIC
   neighbor_list.cpp
   placement.cpp
   primary_state.cpp
+  random_signal.cpp
   real_fft.cpp
   run_driver.cpp
   simulation.cpp

@@ -126,7 +126,7 @@ granudamp_library_test(unit_study unit granudamp_study
                        bench_ladders_test.cpp study_loader_test.cpp COST 100)
 granudamp_library_test(unit_design unit granudamp_study unit_design.cpp)
 granudamp_library_test(unit_output_analysis unit granudamp_engine unit_output_analysis.cpp)
-granudamp_test(unit_spectral unit unit_spectral.cpp)
+granudamp_test(unit_spectral unit unit_spectral.cpp unit_random_signal.cpp)
 
 granudamp_library_test(report_test unit granudamp_report
                        claims_test.cpp design_report_test.cpp plot_test.cpp
