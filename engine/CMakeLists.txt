@@ -16,7 +16,8 @@ add_library(granudamp_engine STATIC
   world_sort.cpp
   world_state.cpp
   # The statistics module: the interval type, the distributions, the estimators of a series
-  # and every combination of intervals, in a folder of its own.
+  # and every combination of intervals, the free decay's peaks, in a folder of its own.
+  statistics/decay_analysis.cpp
   statistics/distributions.cpp
   statistics/interval.cpp
   statistics/output_analysis.cpp
