@@ -62,7 +62,7 @@ void BM_ScaledBedStep(benchmark::State& state) {
   const auto stepsOf = [&](long ms) { return std::lround(1e-3 * static_cast<double>(ms) / world.timeStep()); };
   world.setDrive(CavityDrive::Held);
   for (long s = 0; s < stepsOf(state.range(2)); ++s) world.step();
-  world.setDrive(CavityDrive::Harmonic);
+  world.setDrive(CavityDrive::Prescribed);
   for (long s = 0; s < stepsOf(state.range(3)); ++s) world.step();
   const long rebuildsBefore = world.neighborRebuilds();
   const StageTimes before = world.stageTimes();
@@ -107,7 +107,7 @@ void BM_LargeBedThreads(benchmark::State& state) {
     World world(scene, placeParticles(scene));
     world.setDrive(CavityDrive::Held);
     for (int s = 0; s < 50'000; ++s) world.step();
-    world.setDrive(CavityDrive::Harmonic);
+    world.setDrive(CavityDrive::Prescribed);
     for (int s = 0; s < 10'000; ++s) world.step();
     return world;
   }();

@@ -6,6 +6,8 @@ add_library(granudamp_engine STATIC
   contact_law.cpp
   continuation_state.cpp
   diagnostics.cpp
+  drive_frame.cpp
+  drive_signal.cpp
   neighbor_list.cpp
   placement.cpp
   primary_state.cpp

@@ -9,6 +9,7 @@ namespace granudamp {
 // Accumulated over the run (J).
 struct EnergyLedger {
   double supportWork = 0.0;     // work put in by the moving support (base) through k and c
+  double forceWork = 0.0;       // work put in by a force on the mass (force mode)
   double wallWork = 0.0;        // work done by the moving cavity walls on the particles
   double normalDamping = 0.0;   // dissipated by eq. (8) damping
   double friction = 0.0;        // dissipated tangentially (slip, tangential dashpot)
@@ -23,7 +24,7 @@ struct EnergyState {
   double normalElastic = 0.0;   // 2/5 kn delta^2.5 over contacts
   double tangentialElastic = 0.0;  // 1/2 k_t |xi|^2 over contacts
   double primaryKinetic = 0.0;  // shadow form, base mode
-  double primarySpring = 0.0;   // 1/2 k (x - u)^2
+  double primarySpring = 0.0;   // 1/2 k (x - u)^2 - P x (P: the bed's weight, vertical)
 
   double total() const {
     return translational + rotational + gravity + normalElastic + tangentialElastic +

@@ -3,6 +3,7 @@
 // the primary's stages of a step. Its parameters are PrimarySystem (scene.hpp).
 #include <cmath>
 
+#include "drive_signal.hpp"
 #include "energy.hpp"
 #include "scene.hpp"
 
@@ -10,21 +11,29 @@ namespace granudamp {
 
 // How the cavity moves during the current phase.
 enum class CavityDrive {
-  Held,       // at rest at x = 0 (settling)
-  Harmonic,   // X = a sin(w t): the "prescribed" mode
-  Coupled,    // the primary mass of eq. (1), driven through its support u = a sin(w t)
+  Held,        // at rest at x = 0 (settling)
+  Prescribed,  // X = s(t): the "prescribed" mode
+  Coupled,     // the primary mass of eq. (1), its support or itself driven by s(t)
 };
 
-// a sin(w t): the support u (Coupled) or the cavity X (Harmonic).
-struct HarmonicMotion {
-  double amplitude = 0.0;  // m, a
-  double omega = 0.0;      // rad/s, w = 2 pi f
+// What the signal drives in the Coupled drive.
+enum class SignalTarget {
+  Support,  // u = s(t) (base; a free decay is a support at rest)
+  Mass,     // F = s(t) on M, the support fixed at u = 0
+};
 
-  double at(double t) const { return amplitude * std::sin(omega * t); }
+// The coupled primary's load besides the support: what it is driven by, and the constant
+// force along the drive that holds the bed's weight (N; nonzero only in vertical shaking,
+// where x is measured from the static equilibrium of M and the bed at rest).
+struct PrimaryLoad {
+  SignalTarget target = SignalTarget::Support;
+  double preload = 0.0;
 };
 
 struct PrimaryState {
   CavityDrive drive = CavityDrive::Held;
+  SignalTarget target = SignalTarget::Support;
+  double preload = 0.0;           // N, PrimaryLoad::preload
   double position = 0.0;          // m, X (the primary's displacement in base mode)
   double velocity = 0.0;          // m/s, V; full step between steps, half step inside one
   double force = 0.0;             // N, F on M of eq. (1), last evaluation
@@ -34,26 +43,29 @@ struct PrimaryState {
   double wallForceX = 0.0;        // N, x force of the walls on the particles, last evaluation
   double supportForce = 0.0;      // N, k (u - x) + c (u' - x'), last evaluation
   double damperForce = 0.0;       // N, c (u' - x'), last evaluation
+  double drivingForce = 0.0;      // N, F = s(t) on M (SignalTarget::Mass), last evaluation
 };
 
 // The state at the start of a phase (t = 0 there). Only Coupled may start displaced and
 // moving; wallForceX is the particles' push at that instant.
-PrimaryState startDrive(CavityDrive drive, const PrimarySystem& primary,
-                        const HarmonicMotion& excitation, double startPosition,
-                        double startVelocity, double wallForceX);
+PrimaryState startDrive(CavityDrive drive, const PrimaryLoad& load, const PrimarySystem& primary,
+                        const DriveSignal& signal, double startPosition, double startVelocity,
+                        double wallForceX);
 
 // Half kick of the primary mass (the particles' kick beside it).
 void kickPrimary(PrimaryState& s, const PrimarySystem& primary, double halfStep);
 
 // Moves the cavity to the drive's time t (the end of the step); dt: the step.
-void moveCavity(PrimaryState& s, const HarmonicMotion& excitation, double t, double dt);
+void moveCavity(PrimaryState& s, const DriveSignal& signal, double t, double dt);
 
 // Takes the walls' x force of a new evaluation: books the walls' work on the particles and
 // the primary's forces (dt = 0: a refresh, nothing advanced or booked).
-void applyWallForce(PrimaryState& s, const PrimarySystem& primary, double wallForceX, double dt,
-                    EnergyLedger& ledger);
+// t: the drive's time of the evaluation (the driving force's).
+void applyWallForce(PrimaryState& s, const PrimarySystem& primary, const DriveSignal& signal,
+                    double t, double wallForceX, double dt, EnergyLedger& ledger);
 
-// Kinetic (shadow form, as the particles') and spring energy of the primary.
+// Kinetic (shadow form, as the particles') and spring energy of the primary (the spring's
+// about the static equilibrium: 1/2 k (x - u)^2 - P x, P the preload).
 void addPrimaryEnergy(const PrimaryState& s, const PrimarySystem& primary, double dt,
                       EnergyState& e);
 

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "drive_frame.hpp"
 #include "placement.hpp"
 
 namespace granudamp {
@@ -44,8 +45,8 @@ void addChange(EnergyState& initial, const EnergyState& before, const EnergyStat
 }
 
 CavityDrive excitedDrive(const Scene& scene) {
-  return scene.excitation.mode == ExcitationMode::Base ? CavityDrive::Coupled
-                                                        : CavityDrive::Harmonic;
+  return scene.excitation.mode == ExcitationMode::Prescribed ? CavityDrive::Prescribed
+                                                              : CavityDrive::Coupled;
 }
 
 // Where the run is: what a checkpoint holds besides the world and the excited run.
@@ -57,7 +58,7 @@ struct DriverProgress {
 };
 
 constexpr std::uint32_t kRunStateMagic = 0x53524447;  // "GDRS"
-constexpr std::uint32_t kRunStateVersion = 2;
+constexpr std::uint32_t kRunStateVersion = 3;
 
 using Clock = std::chrono::steady_clock;
 
@@ -137,6 +138,19 @@ void ExcitedRun::stepOnce() {
     current_->sumSquares += x * x;
     current_->maxAbs = std::max(current_->maxAbs, std::abs(x));
   }
+  if (decay_) {
+    const bool bed = world_.particles().size() > 0;
+    decay_->add(world_.driveTime(), world_.cavityPosition(),
+                bed ? std::abs(world_.bedVelocity() - world_.cavityVelocity()) : 0.0);
+  }
+  if (spectra_ && step_ > spectra_->after && (step_ - spectra_->after) % spectra_->interval == 0) {
+    const PrimaryState& p = world_.primary();
+    const bool prescribed = p.drive == CavityDrive::Prescribed;
+    spectra_->input.push_back(prescribed ? p.position
+                              : p.target == SignalTarget::Mass ? p.drivingForce
+                                                               : p.support);
+    spectra_->response.push_back(prescribed ? -p.wallForceX : p.position);
+  }
   if (recorder_ && nextFrame_ < recorder_->steps.size() && recorder_->steps[nextFrame_] == step_) {
     recorder_->capture(world_);
     ++nextFrame_;
@@ -172,6 +186,11 @@ void ExcitedRun::save(ByteWriter& out) const {
   out.values(measured_);
   out.value(current_.has_value());
   out.value(current_.value_or(DisplacementBlock{}));
+  if (decay_) decay_->save(out);
+  if (spectra_) {
+    out.values(spectra_->input);
+    out.values(spectra_->response);
+  }
 }
 
 void ExcitedRun::load(ByteReader& in) {
@@ -183,10 +202,16 @@ void ExcitedRun::load(ByteReader& in) {
   const auto block = in.value<DisplacementBlock>();
   current_.reset();
   if (measuring) current_ = block;
+  if (decay_) decay_->load(in);
+  if (spectra_) {
+    in.values(spectra_->input);
+    in.values(spectra_->response);
+  }
 }
 
-RunResult driveRun(const Scene& scene, const RunStart& start, const Excite& excite) {
+RunResult driveRun(const Scene& userScene, const RunStart& start, const Excite& excite) {
   const Clock::time_point begin = Clock::now();
+  const Scene scene = engineScene(userScene);
   ParticleStore particles = placeParticles(scene);
   if (start.state) applyContinuation(*start.state, particles);
   World world(scene, std::move(particles));

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "continuation_state.hpp"
+#include "decay_analysis.hpp"
 #include "simulation.hpp"
 #include "state_bytes.hpp"
 #include "world.hpp"
@@ -26,6 +27,13 @@ struct DisplacementBlock {
 };
 
 class RunCheckpointer;
+
+// A random drive's input s(t) (u, F or X) and response (x, or for a prescribed cavity the
+// bed's force on it) sampled every `interval` excited steps after step `after`: the spectra.
+struct SpectrumSamples {
+  long after = 0, interval = 1;
+  std::vector<double> input, response;
+};
 
 // Steps the excited phase, capturing the recorder's frames on the way. It keeps the blocks it
 // measured: a run resumed from a checkpoint replays its caller's requests up to there from
@@ -44,6 +52,9 @@ class ExcitedRun {
   DisplacementBlock measureTo(long last);
 
   void checkpointWith(RunCheckpointer* checkpointer) { checkpointer_ = checkpointer; }
+  // A free decay: the tracker sees every step's x and the bed's speed relative to the cavity.
+  void trackDecay(DecayTracker* tracker) { decay_ = tracker; }
+  void sampleSpectra(SpectrumSamples* samples) { spectra_ = samples; }
   void save(ByteWriter& out) const;
   void load(ByteReader& in);
 
@@ -54,6 +65,8 @@ class ExcitedRun {
   const FrameRecorder* recorder_;
   const SeriesRecorder* series_;
   RunCheckpointer* checkpointer_ = nullptr;
+  DecayTracker* decay_ = nullptr;
+  SpectrumSamples* spectra_ = nullptr;
   std::size_t nextFrame_ = 0;
   long step_ = 0;
   std::vector<DisplacementBlock> measured_;  // every finished block, in order

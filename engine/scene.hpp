@@ -16,21 +16,49 @@ struct PrimarySystem {
   double mass = 0.293;         // kg, M in eq. (1)
   double stiffness = 1602.7;   // N/m, k
   double damping = 0.116;      // N s/m, c
+  // Where a free decay releases the primary (x about its static equilibrium).
+  double initialDisplacement = 0.0;  // m
+  double initialVelocity = 0.0;      // m/s
 };
 
 enum class ExcitationMode {
-  Base,        // eq. (1): support u = a sin(wt) drives M through k and c; particles act back
-  Prescribed,  // the cavity itself follows X = a sin(wt); no primary system
+  Base,        // eq. (1): support u = s(t) drives M through k and c; particles act back
+  Prescribed,  // the cavity itself follows X = s(t); no primary system
+  Force,       // F = s(t) on M, the support fixed
+  Free,        // no drive: M released from its initial displacement and velocity
+};
+
+// The axis the support, the primary and the cavity move along.
+enum class DriveDirection {
+  Horizontal,  // along x and L (the paper's)
+  Vertical,    // along y, H and gravity; x is then measured from the static equilibrium
+};
+
+enum class SignalKind { Harmonic, Random };
+
+// A Gaussian signal with a flat one-sided PSD over a band (random_signal.hpp): of the base's
+// or the cavity's acceleration (m^2 s^-4 / Hz), or of the force (N^2 / Hz).
+struct RandomDrive {
+  double level = 0.0;                 // the one-sided PSD
+  double fLow = 0.0, fHigh = 0.0;     // Hz
+  std::uint64_t seed = 1;
+  double period = 0.0;                // s, the signal repeats after this (>= the excited time)
+  double segment = 0.0;               // s, a Welch segment: the spectra's resolution 1 / segment
+  double sampleInterval = 0.0;        // s, the spectra's sampling (the time series' interval)
 };
 
 struct Excitation {
   ExcitationMode mode = ExcitationMode::Base;
-  double amplitude = 1.0e-3;  // m, a
-  double frequency = 11.2;    // Hz, f = w / 2 pi
+  DriveDirection direction = DriveDirection::Horizontal;
+  SignalKind signal = SignalKind::Harmonic;
+  double amplitude = 1.0e-3;  // m, a (base, prescribed)
+  double forceAmplitude = 0.0;  // N, F0 (force)
+  double frequency = 11.2;    // Hz, f = w / 2 pi (harmonic)
+  RandomDrive random;
 };
 
 struct CavityGeometry {
-  double length = 0.058;  // m, L along x (excitation)
+  double length = 0.058;  // m, L along x (the horizontal drive)
   double height = 0.038;  // m, H along y (gravity along -y)
   double width = 0.038;   // m, W along z
   Material material;      // wall material (eq. (7))

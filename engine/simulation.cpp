@@ -4,13 +4,14 @@
 #include <cmath>
 #include <vector>
 
+#include "drive_frame.hpp"
 #include "run_driver.hpp"
 
 namespace granudamp {
 
 MeasurementWindow measurementWindow(const Scene& scene) {
   MeasurementWindow w;
-  const double period = 1.0 / scene.excitation.frequency;
+  const double period = 1.0 / referenceFrequency(scene);
   const double dt = scene.time.step;
   w.periods = static_cast<int>(std::floor(scene.time.window / period + 1e-9));
   w.lastStep = std::lround(scene.time.duration / dt);
@@ -23,7 +24,8 @@ MeasurementWindow measurementWindow(const Scene& scene) {
 EnergyBalance energyBalance(ExcitationMode mode, const EnergyLedger& ledger,
                             const EnergyState& initial, const EnergyState& final) {
   EnergyBalance b;
-  b.workIn = mode == ExcitationMode::Base ? ledger.supportWork : ledger.wallWork;
+  b.workIn = mode == ExcitationMode::Prescribed ? ledger.wallWork
+                                                : ledger.supportWork + ledger.forceWork;
   b.storedChange = final.total() - initial.total();
   b.dissipated = ledger.normalDamping + ledger.friction + ledger.primaryDamping;
   b.residual = b.workIn - (b.storedChange + b.dissipated);
@@ -67,28 +69,60 @@ std::vector<long> frameSteps(const Scene& scene, double interval, double span) {
   return steps;
 }
 
+namespace {
+
+// Welch over the window's samples, in segments of excitation.random.segment.
+void addSpectra(const Scene& scene, const SpectrumSamples& samples, RunResult& r) {
+  r.spectraInterval = static_cast<double>(samples.interval) * scene.time.step;
+  const int segment = static_cast<int>(std::lround(scene.excitation.random.segment / r.spectraInterval));
+  double sum = 0.0;
+  for (const double u : samples.input) sum += u * u;
+  if (!samples.input.empty()) r.inputRms = std::sqrt(sum / static_cast<double>(samples.input.size()));
+  if (segment < 2 || static_cast<std::size_t>(segment) > samples.input.size()) return;
+  r.spectra = welchTransfer(samples.input, samples.response, 1.0 / r.spectraInterval,
+                            WelchSettings{segment, 0.5});
+}
+
+}  // namespace
+
 RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder,
                         const SeriesRecorder* series, const RunCheckpoints* checkpoints) {
   RunStart start;
+  if (scene.excitation.mode == ExcitationMode::Free) {
+    start.cavityPosition = scene.primary.initialDisplacement;
+    start.cavityVelocity = start.bedVelocityShift = scene.primary.initialVelocity;
+  }
   start.recorder = recorder;
   start.series = series;
   start.checkpoints = checkpoints;
-  return driveRun(scene, start, [&scene](ExcitedRun& run, RunResult& r) {
-    r.window = measurementWindow(scene);
+  const bool freeDecay = scene.excitation.mode == ExcitationMode::Free;
+  const bool random = scene.excitation.signal == SignalKind::Random && !freeDecay;
+  DecayTracker decay;
+  SpectrumSamples spectra;
+  const MeasurementWindow window = measurementWindow(scene);
+  if (random) {
+    spectra.after = window.firstStep;
+    spectra.interval =
+        std::max(1L, std::lround(scene.excitation.random.sampleInterval / scene.time.step));
+  }
+  RunResult result = driveRun(scene, start, [&](ExcitedRun& run, RunResult& r) {
+    if (freeDecay) run.trackDecay(&decay);
+    if (random) run.sampleSpectra(&spectra);
+    r.window = window;
     r.excitedSteps = r.window.lastStep;
     run.advanceTo(r.window.firstStep);
     // Period by period, for the interval; the window's r.m.s. is over all its steps.
     const int blocks = std::max(1, r.window.periods);
     const double blockSteps =
         static_cast<double>(r.window.lastStep - r.window.firstStep) / blocks;
-    DisplacementBlock window{r.window.firstStep, r.window.lastStep, 0.0, 0.0, 0.0};
+    DisplacementBlock measured{r.window.firstStep, r.window.lastStep, 0.0, 0.0, 0.0};
     std::vector<double> meanSquares;
     for (int b = 1; b <= blocks; ++b) {
       const DisplacementBlock block =
           run.measureTo(r.window.firstStep + std::lround(b * blockSteps));
-      if (b == 1) window.wallWorkBefore = block.wallWorkBefore;
-      window.sumSquares += block.sumSquares;
-      window.maxAbs = std::max(window.maxAbs, block.maxAbs);
+      if (b == 1) measured.wallWorkBefore = block.wallWorkBefore;
+      measured.sumSquares += block.sumSquares;
+      measured.maxAbs = std::max(measured.maxAbs, block.maxAbs);
       if (block.lastStep > block.firstStep) {
         meanSquares.push_back(block.sumSquares /
                               static_cast<double>(block.lastStep - block.firstStep));
@@ -96,7 +130,7 @@ RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder,
     }
     const long samples = r.window.lastStep - r.window.firstStep;
     r.rmsDisplacement =
-        samples > 0 ? std::sqrt(window.sumSquares / static_cast<double>(samples)) : 0.0;
+        samples > 0 ? std::sqrt(measured.sumSquares / static_cast<double>(samples)) : 0.0;
     // The user chose the window: nothing is deleted. Blocks differ by a step at most, so the
     // window's r.m.s. and the blocks' may differ in the last digits; the interval holds both.
     r.rmsInterval = estimateRms(meanSquares, kConfidence, false);
@@ -104,12 +138,15 @@ RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder,
     rms.low = std::min(rms.low, r.rmsDisplacement);
     rms.high = std::max(rms.high, r.rmsDisplacement);
     rms.value = r.rmsDisplacement;
-    r.maxDisplacement = window.maxAbs;
+    r.maxDisplacement = measured.maxAbs;
     const double windowLength = r.window.end - r.window.start;
     r.powerInput = windowLength > 0.0
-                       ? (run.world().ledger().wallWork - window.wallWorkBefore) / windowLength
+                       ? (run.world().ledger().wallWork - measured.wallWorkBefore) / windowLength
                        : 0.0;
   });
+  if (freeDecay) result.decay = analyzeDecay(decay);
+  if (random) addSpectra(scene, spectra, result);
+  return result;
 }
 
 }  // namespace granudamp

@@ -3,10 +3,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
+#include "decay_analysis.hpp"
 #include "energy.hpp"
 #include "output_analysis.hpp"
+#include "spectral.hpp"
 #include "scene.hpp"
 #include "world.hpp"
 
@@ -24,7 +27,7 @@ struct MeasurementWindow {
 MeasurementWindow measurementWindow(const Scene& scene);
 
 struct EnergyBalance {
-  double workIn = 0.0;      // J, support work (base) or wall work (prescribed)
+  double workIn = 0.0;      // J, support work (base), force work (force) or wall work (prescribed)
   double storedChange = 0.0;
   double dissipated = 0.0;
   double residual = 0.0;    // workIn - (storedChange + dissipated)
@@ -39,6 +42,12 @@ struct RunResult {
   double maxDisplacement = 0.0;  // m, max |x| over the window
   MeasurementWindow window;
   double powerInput = 0.0;       // W, mean power of the walls into the particles over the window
+  std::optional<DecayAnalysis> decay;  // a free decay's, over the whole excited time
+  // A random drive's, over the window: the input s(t) (u, F or X) to the response (x, or a
+  // prescribed cavity's bed force), sampled every spectraInterval s.
+  std::optional<TransferEstimate> spectra;
+  double spectraInterval = 0.0;   // s
+  double inputRms = 0.0;          // the input's r.m.s. over the window (its unit)
   EnergyBalance balance;
   EnergyLedger ledger;
   EnergyState initialEnergy, finalEnergy;

@@ -7,6 +7,7 @@
 #include <tuple>
 #include <utility>
 
+#include "drive_frame.hpp"
 #include "run_driver.hpp"
 
 namespace granudamp {
@@ -55,10 +56,37 @@ std::complex<double> bareResponse(const PrimarySystem& p, double frequency) {
          std::complex<double>(p.stiffness - p.mass * w * w, p.damping * w);
 }
 
+std::complex<double> receptance(const PrimarySystem& p, double frequency) {
+  const double w = 2.0 * M_PI * frequency;
+  return 1.0 / std::complex<double>(p.stiffness - p.mass * w * w, p.damping * w);
+}
+
+namespace {
+
+// A harmonic drive on the primary (base or force): the ones with a linear steady state.
+bool harmonicOnPrimary(const Excitation& e) {
+  return e.signal == SignalKind::Harmonic &&
+         (e.mode == ExcitationMode::Base || e.mode == ExcitationMode::Force);
+}
+
+// The complex amplitude of x (x = Im(X e^{iwt})) of a linear primary system under a harmonic
+// drive on it, and its amplification over the static response (a, or F0 / k).
+std::complex<double> harmonicResponse(const PrimarySystem& primary, const Excitation& e) {
+  return e.mode == ExcitationMode::Force ? e.forceAmplitude * receptance(primary, e.frequency)
+                                         : e.amplitude * bareResponse(primary, e.frequency);
+}
+double amplification(const PrimarySystem& primary, const Excitation& e) {
+  return e.mode == ExcitationMode::Force
+             ? std::abs(receptance(primary, e.frequency)) * primary.stiffness
+             : std::abs(bareResponse(primary, e.frequency));
+}
+
+}  // namespace
+
 bool startsOnClosedForm(const Scene& scene) {
   int particles = 0;
   for (const Species& s : scene.species) particles += s.count;
-  return particles == 0 && scene.excitation.mode == ExcitationMode::Base;
+  return particles == 0 && harmonicOnPrimary(scene.excitation);
 }
 
 namespace {
@@ -73,9 +101,8 @@ PrimarySystem rigidSystem(const Scene& scene) {
 }  // namespace
 
 bool startsOnRigidSteadyState(const Scene& scene) {
-  return scene.excitation.mode == ExcitationMode::Base && !startsOnClosedForm(scene) &&
-         std::abs(bareResponse(rigidSystem(scene), scene.excitation.frequency)) <=
-             kRigidStartAmplification;
+  return harmonicOnPrimary(scene.excitation) && !startsOnClosedForm(scene) &&
+         amplification(rigidSystem(scene), scene.excitation) <= kRigidStartAmplification;
 }
 
 namespace {
@@ -83,8 +110,7 @@ namespace {
 // x and v at t = 0 of a linear primary system's steady state under the scene's excitation.
 std::pair<double, double> linearSteadyStateStart(const PrimarySystem& primary,
                                                  const Excitation& excitation) {
-  const std::complex<double> amplitude =
-      excitation.amplitude * bareResponse(primary, excitation.frequency);
+  const std::complex<double> amplitude = harmonicResponse(primary, excitation);
   return {amplitude.imag(), 2.0 * M_PI * excitation.frequency * amplitude.real()};
 }
 
@@ -130,7 +156,7 @@ RunStart steadyStart(const Scene& scene, const ContinuationState* state, bool ri
     std::tie(start.cavityPosition, start.cavityVelocity) = rigidSteadyStateStart(scene);
     // The particles keep their velocity relative to the cavity: at rest after settling.
     start.bedVelocityShift = start.cavityVelocity - (state ? state->cavityVelocity : 0.0);
-  } else if (state && scene.excitation.mode == ExcitationMode::Base) {
+  } else if (state && scene.excitation.mode != ExcitationMode::Prescribed) {
     start.cavityPosition = state->cavityPosition;
     start.cavityVelocity = state->cavityVelocity;
   }
@@ -149,13 +175,13 @@ SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings
   out.rigidStart = settings.rigidStart && startsOnRigidSteadyState(scene);
   out.run = driveRun(scene, from, [&](ExcitedRun& run, RunResult& r) {
     const double dt = scene.time.step;
-    const double blockTime = settings.blockPeriods / scene.excitation.frequency;
+    const double blockTime = settings.blockPeriods / referenceFrequency(scene);
     const int maxBlocks = std::max(
         settings.blocks, static_cast<int>(std::floor(settings.maxTime / blockTime + 1e-9)));
     // A base drive that could not start on a closed-form steady state is near resonance: the
     // rule is first asked once the start has run its resonance time, and the band not at all.
-    const bool resonant = scene.excitation.mode == ExcitationMode::Base &&
-                          !startsOnClosedForm(scene) && !out.rigidStart;
+    const bool resonant = harmonicOnPrimary(scene.excitation) && !startsOnClosedForm(scene) &&
+                          !out.rigidStart;
     const int firstLook = std::max(
         settings.blocks,
         resonant ? static_cast<int>(std::ceil(settings.resonanceTime / blockTime - 1e-9)) : 0);

@@ -76,7 +76,10 @@ struct SteadyRun {
 // X / a of the bare primary system (eq. (1) without particles) driven at f: x = Im(X e^{iwt})
 // for u = a sin(wt).
 std::complex<double> bareResponse(const PrimarySystem& primary, double frequency);
-// A base-mode scene without particles is linear: it starts on its closed-form steady state.
+// x / F0 of the bare primary under a force F0 sin(wt) on M (the receptance).
+std::complex<double> receptance(const PrimarySystem& primary, double frequency);
+// A harmonic base or force drive without particles is linear: it starts on its closed-form
+// steady state.
 bool startsOnClosedForm(const Scene& scene);
 // The displacement and velocity at t = 0 of that steady state.
 std::pair<double, double> bareSteadyStateStart(const Scene& scene);

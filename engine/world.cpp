@@ -49,7 +49,7 @@ World::World(const Scene& scene, ParticleStore particles)
       stages_(stageKernels(model_, scene.contact.precision)),
       rotation_(rotates(model_)),
       dt_(scene.time.step),
-      excitation_{scene.excitation.amplitude, 2.0 * M_PI * scene.excitation.frequency},
+      signal_(driveSignal(scene.excitation)),
       team_(static_cast<std::size_t>(std::max(1, scene.threads))) {
   double maxRadius = 0.0;
   for (const Species& s : scene_.species) maxRadius = std::max(maxRadius, s.radius);
@@ -60,6 +60,12 @@ World::World(const Scene& scene, ParticleStore particles)
   walls_.outside.assign(static_cast<std::size_t>(n), 0);
   blockSums_.assign(static_cast<std::size_t>(ledgerBlocks(n)), DissipationSums{});
   if (n > 0) neighbors_.configure(scene_.cavity, maxRadius, scene_.skinRatio * maxRadius);
+  load_.target = scene.excitation.mode == ExcitationMode::Force ? SignalTarget::Mass
+                                                                 : SignalTarget::Support;
+  // Gravity along the moving axis (a vertical drive): the spring holds the bed's weight.
+  if (scene_.gravity.x() != 0.0) {
+    for (int i = 0; i < n; ++i) load_.preload -= particles_.mass[i] * scene_.gravity.x();
+  }
   refreshForces();
 }
 
@@ -126,7 +132,7 @@ ActiveTerms World::activeTerms() const {
   t.friction = n > 0 && scene_.contact.friction > 0.0;
   t.rotation = n > 0 && rotation_;
   t.gravity = n > 0 && scene_.gravity.squaredNorm() > 0.0;
-  t.primary = scene_.excitation.mode == ExcitationMode::Base;
+  t.primary = scene_.excitation.mode != ExcitationMode::Prescribed;
   t.wallsTouched = walls_.touched;
   return t;
 }
@@ -137,7 +143,7 @@ void World::setDrive(CavityDrive drive, double startPosition, double startVeloci
   }
   particles_.position.row(0).array() += startPosition - primary_.position;
   driveStart_ = step_;
-  primary_ = startDrive(drive, scene_.primary, excitation_, startPosition, startVelocity,
+  primary_ = startDrive(drive, load_, scene_.primary, signal_, startPosition, startVelocity,
                         primary_.wallForceX);
 }
 
@@ -150,7 +156,7 @@ void World::step() {
   const double half = 0.5 * dt_;
   kickPrimary(primary_, scene_.primary, half);
   ++step_;
-  moveCavity(primary_, excitation_, driveTime(), dt_);
+  moveCavity(primary_, signal_, driveTime(), dt_);
   timer_.lap(&StageTimes::cavity);
   const bool moved = advance(half);
   timer_.lap(&StageTimes::advance);
@@ -262,7 +268,8 @@ void World::contactForces(StepContext& context) {
   timer_.lap(&StageTimes::pairContacts);
   addWallContacts(model_, stages_, context);
   timer_.lap(&StageTimes::wallContacts);
-  applyWallForce(primary_, scene_.primary, context.wallForceX, context.dt, ledger_);
+  applyWallForce(primary_, scene_.primary, signal_, driveTime(), context.wallForceX, context.dt,
+                 ledger_);
   timer_.lap(&StageTimes::primary);
 }
 
@@ -270,6 +277,15 @@ long World::contactCount() const {
   long count = std::count(neighbors_.touching.begin(), neighbors_.touching.end(), 1);
   for (const unsigned char bits : walls_.touching) count += __builtin_popcount(bits);
   return count;
+}
+
+double World::bedVelocity() const {
+  double momentum = 0.0, mass = 0.0;
+  for (int i = 0; i < particles_.size(); ++i) {
+    momentum += particles_.mass[i] * particles_.velocity(0, i);
+    mass += particles_.mass[i];
+  }
+  return mass > 0.0 ? momentum / mass : 0.0;
 }
 
 int World::particlesOutside() const {

@@ -1,5 +1,6 @@
 #pragma once
-// The DEM world: particles in a box cavity that moves along x, and the primary system.
+// The DEM world: particles in a box cavity that moves along x, and the primary system. Its
+// scene is in the engine's frame (drive_frame.hpp: a vertical drive's cavity turned).
 // World::step() only sequences the stages; the force stages share a StepContext, and each
 // stage is timed (sampled) into StageTimes.
 #include <vector>
@@ -76,6 +77,7 @@ class World {
   const PrimaryState& primary() const { return primary_; }
   double cavityPosition() const { return primary_.position; }  // m, X
   double cavityVelocity() const { return primary_.velocity; }  // m/s, full step
+  double bedVelocity() const;  // m/s, the bed's mean velocity along the drive (0: no bed)
   double maxOverlapRatio() const { return maxOverlapRatio_; }
   int particlesOutside() const;
   long neighborRebuilds() const { return neighbors_.rebuildCount; }
@@ -127,7 +129,8 @@ class World {
   double dt_;                // s
   long step_ = 0;            // steps since the world was made
   long driveStart_ = 0;      // step_ at the start of the current phase
-  HarmonicMotion excitation_;
+  DriveSignal signal_;     // the excitation's s(t)
+  PrimaryLoad load_;       // what s(t) drives in the coupled phase, and the bed's weight
   PrimaryState primary_;
 
   double maxOverlapRatio_ = 0.0;  // over the run

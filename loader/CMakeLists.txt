@@ -3,6 +3,7 @@
 add_library(granudamp_loader STATIC
   case_document.cpp
   case_loader.cpp
+  excitation_loader.cpp
   case_schema.cpp
   child_process.cpp
   design_loader.cpp

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "case_reader.hpp"
 #include "case_schema.hpp"
+#include "excitation_loader.hpp"
 #include "contact_law.hpp"
+#include "drive_frame.hpp"
 #include "material_library.hpp"
 #include "placement.hpp"
 
@@ -14,27 +17,11 @@ using nlohmann::json;
 
 namespace {
 
-const json* find(const json& document, const std::string& dotted) {
-  return locateKey(const_cast<json&>(document), dotted, false);
-}
-
 Material materialFrom(const json& v) {
   if (v.is_string()) return *findMaterial(v.get<std::string>());
   return Material{v.at("density").get<double>(), v.at("youngs_modulus").get<double>(),
                   v.at("poisson_ratio").get<double>()};
 }
-
-// Reads a case whose defaults are all filled in, by dotted path.
-class CaseReader {
- public:
-  explicit CaseReader(const json& resolved) : resolved_(resolved) {}
-  const json& get(const std::string& path) const { return *find(resolved_, path); }
-  double number(const std::string& path) const { return get(path).get<double>(); }
-  bool has(const std::string& path) const { return find(resolved_, path) != nullptr; }
-
- private:
-  const json& resolved_;
-};
 
 // Every key against the schema; the keys of a pair of alternatives exclude each other.
 void checkKeys(const json& document, Validator& v) {
@@ -45,7 +32,7 @@ void checkKeys(const json& document, Validator& v) {
   v.checkObject(document, "");
   for (const KeySpec& k : caseSchema()) {
     if (k.fallbackWithoutAlternative.is_null()) continue;  // only the first key of a pair
-    if (find(document, k.path) && find(document, k.alternative)) {
+    if (findPath(document, k.path) && findPath(document, k.alternative)) {
       const std::size_t dot = k.path.rfind('.');
       v.fail(k.path.substr(0, dot), "give either " + k.path.substr(dot + 1) + " or " +
                                         k.alternative.substr(k.alternative.rfind('.') + 1) +
@@ -58,7 +45,7 @@ void checkKeys(const json& document, Validator& v) {
 // The case with every default of the schema filled in (material sub-keys come with objects).
 json withDefaults(const json& document) {
   json resolved = document;
-  const auto missing = [&](const std::string& path) { return find(resolved, path) == nullptr; };
+  const auto missing = [&](const std::string& path) { return findPath(resolved, path) == nullptr; };
   for (const KeySpec& k : caseSchema()) {
     if (k.path.find(".material.") != std::string::npos) continue;
     if (!k.fallback.is_null() && missing(k.path)) {
@@ -71,17 +58,15 @@ json withDefaults(const json& document) {
   // Not a number of its own: the window follows the duration.
   if (missing("time.window")) {
     *locateKey(resolved, "time.window", true) =
-        find(resolved, "time.duration")->get<double>() / 2.0;
+        findPath(resolved, "time.duration")->get<double>() / 2.0;
   }
   return resolved;
 }
 
-void readSystem(const CaseReader& r, Scene& s) {
+void readSystem(const json& document, const CaseReader& r, Scene& s, Validator& v) {
   s.primary = PrimarySystem{r.number("primary.mass"), r.number("primary.stiffness"),
                             r.number("primary.damping")};
-  s.excitation =
-      Excitation{valueNamed(kExcitationModes, r.get("excitation.mode").get<std::string>()),
-                 r.number("excitation.amplitude"), r.number("excitation.frequency")};
+  readExcitation(document, r, s, v);
   s.cavity = CavityGeometry{r.number("cavity.length"), r.number("cavity.height"),
                             r.number("cavity.width"), materialFrom(r.get("cavity.material"))};
   s.seed = r.get("particles.seed").get<std::uint64_t>();
@@ -170,12 +155,12 @@ void checkFit(const json& document, const CaseReader& r, LoadedCase& out, Valida
                  std::to_string(out.derived.placementCapacity));
     }
   }
-  const double period = 1.0 / s.excitation.frequency;
+  const double period = 1.0 / referenceFrequency(s);
   if (s.time.window > s.time.duration) {
     v.fail("time.window", "must not exceed time.duration (" + formatValue(s.time.duration) +
                               " s), got " + formatValue(s.time.window));
-  } else if (s.time.window * s.excitation.frequency < 1.0 - 1e-9) {
-    if (find(document, "time.window")) {
+  } else if (s.time.window / period < 1.0 - 1e-9) {
+    if (findPath(document, "time.window")) {
       v.fail("time.window", "must hold at least one excitation period (" + formatValue(period) +
                                 " s), got " + formatValue(s.time.window));
     } else {
@@ -192,7 +177,7 @@ void resolveTimeStep(const CaseReader& r, LoadedCase& out, Validator& v) {
   Scene& s = out.scene;
   DerivedValues& d = out.derived;
   const Species& species = s.species.front();
-  const double period = 1.0 / s.excitation.frequency;
+  const double period = 1.0 / fastestFrequency(s);
   const double impactSpeed = r.number("time.impact_speed");
   const PairCoefficients pair = makePairCoefficients(
       species.radius, d.particleMass, species.material, species.radius, d.particleMass,
@@ -219,7 +204,7 @@ void resolveTimeStep(const CaseReader& r, LoadedCase& out, Validator& v) {
     }
   }
   if (d.timeStep > period / 20.0) {
-    v.fail("time.step", "must be at most 1/20 of the excitation period (" +
+    v.fail("time.step", "must be at most 1/20 of the drive's shortest period (" +
                             formatValue(period / 20.0) + " s), got " + formatValue(d.timeStep));
   }
   const double steps = (s.time.settle + s.time.duration) / d.timeStep;
@@ -233,7 +218,7 @@ void resolveTimeStep(const CaseReader& r, LoadedCase& out, Validator& v) {
 }
 
 void readOutput(const CaseReader& r, LoadedCase& out, Validator& v) {
-  const double period = 1.0 / out.scene.excitation.frequency;
+  const double period = 1.0 / referenceFrequency(out.scene);
   const double timeStep = out.derived.timeStep;
   OutputSettings& o = out.output;
   o.render = r.get("output.render.enabled").get<bool>();
@@ -256,6 +241,7 @@ void readOutput(const CaseReader& r, LoadedCase& out, Validator& v) {
   const json series = r.has("output.timeseries.interval") ? r.get("output.timeseries.interval")
                                                           : json(period / 48.0);
   o.seriesInterval = series.is_number() ? series.get<double>() : 0.0;
+  out.scene.excitation.random.sampleInterval = o.seriesInterval;
   if (o.seriesInterval > 0.0 && o.seriesInterval < timeStep) {
     v.fail("output.timeseries.interval",
            "rows would be closer than one time step (" + formatValue(timeStep) + " s)");
@@ -289,12 +275,13 @@ LoadedCase resolveCase(const json& document, const std::string& source) {
   const CaseReader r(resolved);
   LoadedCase out;
   out.source = source;
-  readSystem(r, out.scene);
+  readSystem(document, r, out.scene, v);
   readParticles(r, out, v);
   readContact(r, out.scene, out.derived, v);
   checkFit(document, r, out, v);
   resolveTimeStep(r, out, v);
   readOutput(r, out, v);
+  checkExcitation(out, v);
   v.throwIfFailed();
   out.resolved = std::move(resolved);
   return out;

@@ -44,6 +44,51 @@ void pairAlternatives(std::vector<KeySpec>& table, const std::string& first,
   row(table, second).alternative = first;
 }
 
+// The drive: its axis, mode and signal (docs/excitations.md).
+std::vector<KeySpec> excitationKeys(const Scene& scene) {
+  return {
+      optionalNumberKey("primary.initial_displacement", "m",
+                        "free decay: where M is released, from its static equilibrium", -1e300,
+                        false),
+      optionalNumberKey("primary.initial_velocity", "m/s",
+                        "free decay: M's velocity at release (default 0)", -1e300, false),
+      choiceKey("excitation.mode", nameOf(kExcitationModes, scene.excitation.mode),
+                choiceNames(kExcitationModes),
+                "base: support u = s(t) drives M (eq. 1); prescribed: the cavity follows "
+                "X = s(t); force: F = s(t) on M, the support fixed; free: M released from "
+                "primary.initial_displacement, no drive"),
+      choiceKey("excitation.direction", nameOf(kDriveDirections, scene.excitation.direction),
+                choiceNames(kDriveDirections),
+                "horizontal: along x and L (the paper's); vertical: along y, H and gravity, x "
+                "from the static equilibrium"),
+      choiceKey("excitation.signal", nameOf(kSignalKinds, scene.excitation.signal),
+                choiceNames(kSignalKinds),
+                "harmonic: s = a sin(wt) (or F0 sin(wt)); random: Gaussian, flat PSD over a "
+                "band (excitation.random)"),
+      numberKey("excitation.amplitude", scene.excitation.amplitude, "m",
+                "amplitude a of a harmonic base or prescribed motion", 0.0, false),
+      optionalNumberKey("excitation.force_amplitude", "N",
+                        "amplitude F0 of a harmonic force on M (force mode)", 0.0, false),
+      numberKey("excitation.frequency", scene.excitation.frequency, "Hz",
+                "frequency f = w / 2 pi of a harmonic drive", 0.0, true),
+      optionalNumberKey("excitation.random.acceleration_psd", "m^2 s^-4 / Hz",
+                        "random base or prescribed drive: one-sided PSD of the acceleration "
+                        "over the band",
+                        0.0, false),
+      optionalNumberKey("excitation.random.force_psd", "N^2 / Hz",
+                        "random force drive: one-sided PSD of the force over the band", 0.0,
+                        false),
+      optionalNumberKey("excitation.random.f_low", "Hz", "the band's lower edge", 0.0, true),
+      optionalNumberKey("excitation.random.f_high", "Hz", "the band's upper edge", 0.0, true),
+      integerKey("excitation.random.seed", nullptr,
+                 "the signal's realization (default 1); same seed, same signal", 0, 1.8e19),
+      optionalNumberKey("excitation.random.segment", "s",
+                        "Welch segment of the spectra (resolution 1 / segment; default: "
+                        "time.window / 8)",
+                        0.0, true),
+  };
+}
+
 Schema buildSchema() {
   const Scene scene;
   const OutputSettings output;
@@ -54,14 +99,6 @@ Schema buildSchema() {
       numberKey("primary.mass", scene.primary.mass, "kg", "primary mass M (eq. 1)", 0.0, true),
       numberKey("primary.stiffness", scene.primary.stiffness, "N/m", "primary spring k", 0.0, true),
       numberKey("primary.damping", scene.primary.damping, "N s/m", "primary damper c", 0.0, false),
-
-      choiceKey("excitation.mode", nameOf(kExcitationModes, scene.excitation.mode),
-                choiceNames(kExcitationModes),
-                "base: support u = a sin(wt) drives M (eq. 1); prescribed: the cavity follows "
-                "X = a sin(wt)"),
-      numberKey("excitation.amplitude", scene.excitation.amplitude, "m", "amplitude a", 0.0, false),
-      numberKey("excitation.frequency", scene.excitation.frequency, "Hz", "frequency f = w / 2 pi",
-                0.0, true),
 
       numberKey("cavity.length", scene.cavity.length, "m", "L, along x (excitation)", 0.0, true),
       numberKey("cavity.height", scene.cavity.height, "m", "H, along y (gravity along -y)", 0.0,
@@ -183,6 +220,7 @@ Schema buildSchema() {
                     "stop the run when an overlap exceeds this fraction of a radius", 0.0, true),
           1.0, false),
   };
+  for (KeySpec& k : excitationKeys(scene)) s.push_back(std::move(k));
   for (const std::string base : {"cavity.material", "particles.material"}) {
     for (KeySpec& k : materialKeys(base)) s.push_back(std::move(k));
   }

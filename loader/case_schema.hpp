@@ -24,7 +24,14 @@ struct NamedChoice {
 };
 
 inline constexpr NamedChoice<ExcitationMode> kExcitationModes[] = {
-    {"base", ExcitationMode::Base}, {"prescribed", ExcitationMode::Prescribed}};
+    {"base", ExcitationMode::Base},
+    {"prescribed", ExcitationMode::Prescribed},
+    {"force", ExcitationMode::Force},
+    {"free", ExcitationMode::Free}};
+inline constexpr NamedChoice<DriveDirection> kDriveDirections[] = {
+    {"horizontal", DriveDirection::Horizontal}, {"vertical", DriveDirection::Vertical}};
+inline constexpr NamedChoice<SignalKind> kSignalKinds[] = {{"harmonic", SignalKind::Harmonic},
+                                                           {"random", SignalKind::Random}};
 inline constexpr NamedChoice<TangentialModel> kTangentialModels[] = {
     {"mindlin", TangentialModel::Mindlin}, {"sliding", TangentialModel::Sliding}};
 // ContactSettings::slipSpringLessDashpot.

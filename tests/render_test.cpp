@@ -185,7 +185,7 @@ TEST_F(Render, TrajectoryRoundTripsAndRendersFramesAndSheet) {
   scene.excitation = Excitation{ExcitationMode::Prescribed, 2e-3, 11.2};
   World world(scene, placeParticles(scene));
   world.trackOrientation(true);
-  world.setDrive(CavityDrive::Harmonic);
+  world.setDrive(CavityDrive::Prescribed);
   TrajectoryWriter writer(dir_.string(), scene);
   for (int f = 0; f < 12; ++f) {
     for (int s = 0; s < 3000; ++s) world.step();

@@ -107,7 +107,7 @@ TEST(MixedSizes, NeighbourSearchMissesNoContactWhileShaken) {
   World world(scene, placeParticles(scene));
   world.setDrive(CavityDrive::Held);
   for (int s = 0; s < 250'000; ++s) world.step();  // settles (0.5 s) into a bed
-  world.setDrive(CavityDrive::Harmonic);
+  world.setDrive(CavityDrive::Prescribed);
   const double extent[3] = {scene.cavity.length, scene.cavity.height, scene.cavity.width};
   long checked = 0;
   for (int s = 1; s <= 100'000; ++s) {

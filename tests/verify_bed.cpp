@@ -108,7 +108,7 @@ TEST(Determinism, AnyThreadCountGivesTheOneThreadBits) {
       world.setThreads(threads);
       world.setDrive(CavityDrive::Held);
       for (int s = 0; s < 12'000; ++s) world.step();  // falling and landing
-      world.setDrive(CavityDrive::Harmonic);
+      world.setDrive(CavityDrive::Prescribed);
       for (int s = 0; s < 2'000; ++s) world.step();
       worlds.push_back(std::move(world));
     }

@@ -205,7 +205,7 @@ TEST_P(RigidCavityPower, WallWorkIsTheTwoImpactMotionsDissipation) {
                    side * (0.5 * clearance + s.particleSpeed * impact / omega);
   World world = testing::worldWith(scene, {Vec3(x, 0.019, 0.019)},
                                    {Vec3(-side * s.particleSpeed, 0.0, 0.0)});
-  world.setDrive(CavityDrive::Harmonic);
+  world.setDrive(CavityDrive::Prescribed);
   const long perPeriod = std::lround(1.0 / (frequency * scene.time.step));
   for (long k = 0; k < 30 * perPeriod; ++k) world.step();
   const EnergyLedger before = world.ledger();

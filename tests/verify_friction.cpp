@@ -150,7 +150,7 @@ TEST(Friction, OnAShakenFloorSticksBelowMuGAndSlipsWithTheRightVelocityAbove) {
     scene.excitation.amplitude = peakAcceleration / (w * w);
     const double a = scene.excitation.amplitude, dt = scene.time.step;
     World world = restingSphere(scene, 0.6);
-    world.setDrive(CavityDrive::Harmonic);
+    world.setDrive(CavityDrive::Prescribed);
     world.shiftParticleVelocities(a * w);
     // The rigid reference: the sphere's velocity relative to the floor, u.
     double u = 0.0, worst = 0.0;
