@@ -72,10 +72,11 @@ void TimeSeriesWriter::append(const World& world) {
   int onFloor = 0;  // overlapping the floor (y = 0)
   for (int i = 0; i < particles.size(); ++i) onFloor += particles.position(1, i) < particles.radius(i);
   char row[320];
-  const int length = std::snprintf(row, sizeof row, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%.9g\n",
+  const int length = std::snprintf(row, sizeof row, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%.9g,%.9g\n",
                                    t, primary.position, primary.velocity, primary.support,
                                    -primary.wallForceX, power,
-                                   energy.translational + energy.rotational, onFloor, wallWork);
+                                   energy.translational + energy.rotational, onFloor, wallWork,
+                                   primary.drivingForce);
   writeLine(std::string(row, static_cast<std::size_t>(length)));
   lastTime_ = t;
   lastWallWork_ = wallWork;

@@ -12,7 +12,7 @@
 namespace granudamp {
 
 inline constexpr const char* kTimeSeriesHeader =
-    "t,x,v,u,force,power,bed_kinetic,floor_contacts,wall_work";
+    "t,x,v,u,force,power,bed_kinetic,floor_contacts,wall_work,drive_force";
 
 class TimeSeriesWriter {
  public:

@@ -7,6 +7,7 @@ add_library(granudamp_report STATIC
   curve_series.cpp
   design_page.cpp
   design_report.cpp
+  drive_report.cpp
   findings/acrylic_peaks_lowest.cpp
   findings/damping_lowers_peak.cpp
   findings/floor_contacts_grow_with_length.cpp

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "cavity_walls.hpp"
+#include "drive_report.hpp"
 #include "run_warnings.hpp"
 
 namespace granudamp {
@@ -62,6 +63,7 @@ json energyJson(const RunResult& r) {
               {"dissipated", r.balance.dissipated},
               {"residual", r.balance.residual},
               {"support_work", r.ledger.supportWork},
+              {"force_work", r.ledger.forceWork},
               {"wall_work", r.ledger.wallWork},
               {"normal_damping", r.ledger.normalDamping},
               {"friction", r.ledger.friction},
@@ -86,7 +88,7 @@ json stageSecondsJson(const StageTimes& t) {
 json runResultToJson(const RunResult& r, const LoadedCase& loaded) {
   std::ostringstream hash;
   hash << std::hex << r.stateHash;
-  return json{
+  json out{
       {"granudamp_version", GRANUDAMP_VERSION},
       {"case_file", loaded.source},
       {"case", loaded.resolved},
@@ -127,6 +129,9 @@ json runResultToJson(const RunResult& r, const LoadedCase& loaded) {
       {"energy", energyJson(r)},
       {"stage_seconds", stageSecondsJson(r.stageTimes)},
   };
+  if (r.decay) out["decay"] = decayJson(r, loaded);
+  if (const json random = randomJson(r, loaded); !random.is_null()) out["random"] = random;
+  return out;
 }
 
 }  // namespace granudamp

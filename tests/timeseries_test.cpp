@@ -54,7 +54,7 @@ TEST_F(RunVerb, TimeSeriesAgreesWithResultJson) {
   const json r = readJson(dir_ / "run" / "result.json");
   const Series s = readSeries(dir_ / "run" / "timeseries.csv");
   EXPECT_EQ(s.columns, (std::vector<std::string>{"t", "x", "v", "u", "force", "power",
-                                                 "bed_kinetic", "floor_contacts", "wall_work"}));
+                                                 "bed_kinetic", "floor_contacts", "wall_work", "drive_force"}));
   // Every 1/48 of a period in whole steps, from the excitation's start to its end.
   const double dt = r["time_step"].get<double>();
   const long every = std::lround(1.0 / (48.0 * 11.2) / dt);

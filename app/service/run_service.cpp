@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "checkpoint_file.hpp"
+#include "drive_report.hpp"
 #include "file_io.hpp"
 #include "point_keys.hpp"
 #include "result_json.hpp"
@@ -122,6 +123,7 @@ RunRecord runCaseInto(const LoadedCase& loaded, const std::string& outDir, bool 
   if (!writing) return run;
   run.resultPath = (fs::path(outDir) / "result.json").string();
   writeFileAtomically(run.resultPath, run.json.dump(2) + "\n");
+  writeDriveFiles(run.result, loaded, outDir);
   fs::remove(checkpointPath);  // the run is whole: result.json is what it was for
   if (loaded.output.render) {
     run.render = renderTrajectory(outDir, (fs::path(outDir) / "frames").string(),

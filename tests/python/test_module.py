@@ -67,7 +67,7 @@ def test_run_gives_the_time_series_as_arrays_that_agree_with_result_json(tmp_pat
     result = granudamp.run(granudamp.load_case(TABLE1, set=SHORT), out=tmp_path)
     series = result.timeseries
     assert series.dtype.names == ("t", "x", "v", "u", "force", "power", "bed_kinetic",
-                                  "floor_contacts", "wall_work")
+                                  "floor_contacts", "wall_work", "drive_force")
     assert series["t"][0] == 0 and series["t"][-1] == pytest.approx(0.2)
     start, end = result.measurement_window
     window = series[(series["t"] > start + 1e-12) & (series["t"] <= end + 1e-12)]
