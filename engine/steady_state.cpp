@@ -170,6 +170,14 @@ RunStart steadyStart(const Scene& scene, const ContinuationState* state, bool ri
 SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings,
                          const ContinuationState* start, const RunCheckpoints* checkpoints) {
   SteadyRun out;
+  if (scene.excitation.mode == ExcitationMode::Free) {
+    // A decay has no steady state: the point is the whole decay of time.duration.
+    out.run = runSimulation(scene, nullptr, nullptr, checkpoints);
+    out.converged = true;
+    out.excitedTime = static_cast<double>(out.run.excitedSteps) * scene.time.step;
+    out.warmupTime = out.run.window.start;
+    return out;
+  }
   RunStart from = steadyStart(scene, start, settings.rigidStart);
   from.checkpoints = checkpoints;
   out.rigidStart = settings.rigidStart && startsOnRigidSteadyState(scene);

@@ -101,6 +101,8 @@ std::pair<double, double> rigidSteadyStateStart(const Scene& scene);
 // springs start unloaded, which costs one contact time of friction history. Either way a
 // scene that startsOnRigidSteadyState has its primary put there, the particles keeping their
 // motion relative to the cavity.
+// A free decay is run as a fixed run (runSimulation) of its duration, from the settled bed:
+// no continuation, "converged" by definition; its analysis is the run's decay.
 // Throws SimulationError when the run becomes unstable.
 // With checkpoints (run_driver.hpp): written as it goes, resumed from, stopped.
 SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings,

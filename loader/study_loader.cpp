@@ -71,8 +71,9 @@ void readHeader(const json& document, StudyPlan& plan, Validator& v) {
   if (!kind) {
     v.fail("kind", studySchema().find("kind")->rule);
   } else if (v.checkMember("", "kind", *kind)) {
-    plan.kind =
-        *kind == "frequency_response" ? StudyKind::FrequencyResponse : StudyKind::PeakOverFrequency;
+    plan.kind = *kind == "frequency_response" ? StudyKind::FrequencyResponse
+                : *kind == "sweep"              ? StudyKind::Sweep
+                                                : StudyKind::PeakOverFrequency;
   }
   if (const json* title = memberOf(document, "title")) {
     if (v.checkMember("", "title", *title)) plan.title = *title;
@@ -152,11 +153,13 @@ void readXAxis(const json& document, StudyPlan& plan, Validator& v) {
       readValueList(listed ? range["values"] : range, listed ? "/x/values" : "/x", true, v), "/x",
       v);
   if (plan.xKey.empty()) return;
-  if (!peak && plan.xKey != "excitation.frequency") {
-    v.fail("x.key", "a frequency_response sweeps excitation.frequency", x->at("key"));
+  if (plan.kind == StudyKind::FrequencyResponse && plan.xKey != "excitation.frequency") {
+    v.fail("x.key", "a frequency_response sweeps excitation.frequency; a sweep sweeps another key",
+           x->at("key"));
   }
-  if (peak && plan.xKey == "excitation.frequency") {
-    v.fail("x.key", "a peak_over_frequency searches the frequency itself; sweep another key");
+  if (plan.kind != StudyKind::FrequencyResponse && plan.xKey == "excitation.frequency") {
+    v.fail("x.key", std::string("a ") + studyKindName(plan.kind) +
+                        " does not sweep the frequency; a frequency_response does");
   }
 }
 
@@ -241,7 +244,7 @@ void fillResolved(StudyPlan& plan, const std::string& baseName) {
   }
   json& r = plan.resolved;
   r["schema_version"] = 1;
-  r["kind"] = peak ? "peak_over_frequency" : "frequency_response";
+  r["kind"] = studyKindName(plan.kind);
   r["title"] = plan.title;
   r["base"] = baseName;
   r["base_case"] = plan.baseCase;
@@ -270,6 +273,15 @@ bool isStudyKey(const std::string& path) {
 
 const char* directionName(SweepDirection d) { return d == SweepDirection::Up ? "up" : "down"; }
 
+const char* studyKindName(StudyKind kind) {
+  switch (kind) {
+    case StudyKind::PeakOverFrequency: return "peak_over_frequency";
+    case StudyKind::Sweep: return "sweep";
+    case StudyKind::FrequencyResponse: break;
+  }
+  return "frequency_response";
+}
+
 json pointCase(const StudyPlan& plan, const StudyCurve& curve, double x, double frequency) {
   json document = plan.baseCase;
   const std::string where = plan.source + ": ";
@@ -296,6 +308,13 @@ StudyPlan resolveStudy(const json& input, const std::string& source, const std::
   readHeader(document, plan, v);
   const std::string baseName = readBaseCase(document, directory, caseOverrides, plan, v);
   readXAxis(document, plan, v);
+  if (const json* f = plan.baseCase.is_object() ? locateKey(plan.baseCase, "excitation.frequency", false)
+                                                 : nullptr;
+      f && f->is_number()) {
+    plan.sweepFrequency = f->get<double>();
+  } else {
+    plan.sweepFrequency = Excitation{}.frequency;
+  }
   readFrequencySearch(document, plan, v);
   readCurves(document, plan, v);
   readGrid(document, plan, v);

@@ -14,7 +14,14 @@ namespace granudamp {
 enum class StudyKind {
   FrequencyResponse,  // r.m.s. of x against f, one curve per variant (Figures 3, 5)
   PeakOverFrequency,  // the maximum r.m.s. over f against a swept key (Figures 7, 8, 9)
+  Sweep,              // r.m.s. of x against any case key at the base's frequency (a random
+                      // drive's PSD level, a free decay's initial displacement, an amplitude)
 };
+
+// The study's name of a kind (its file's "kind").
+const char* studyKindName(StudyKind kind);
+// A frequency response or a sweep: one point per x value, chained along x.
+inline bool sweepsPoints(StudyKind kind) { return kind != StudyKind::PeakOverFrequency; }
 
 enum class SweepDirection { Up, Down };
 
@@ -41,6 +48,7 @@ struct StudyPlan {
   std::string xKey;            // dotted case path of the x axis
   std::vector<double> xValues; // increasing
   FrequencySearch frequency;   // peak studies only
+  double sweepFrequency = 0.0; // Hz, a sweep's points' excitation.frequency (the base case's)
   bool continuation = true;
   std::vector<SweepDirection> directions;
   SteadyStateSettings steadyState;

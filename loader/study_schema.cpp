@@ -28,9 +28,9 @@ Schema buildStudySchema() {
       withRule(integerKey("schema_version", 1, "study file format version", 1, 1), "must be 1");
   std::vector<KeySpec> keys = {
       version,
-      withChoiceRule(choiceKey("kind", nullptr, {"frequency_response", "peak_over_frequency"},
-                               "r.m.s. of x against f per curve, or the peak over f against "
-                               "a swept key (required)")),
+      withChoiceRule(choiceKey("kind", nullptr, {"frequency_response", "peak_over_frequency", "sweep"},
+                               "r.m.s. of x against f per curve, the peak over f against "
+                               "a swept key, or r.m.s. of x against any case key (required)")),
       withRule(KeySpec{"title", KeyType::String, "", "", "shown on the report and plots"},
                "must be a string"),
       structured("base", "", "the base case: a case file (relative to the study) or inline"),

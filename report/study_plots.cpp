@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <optional>
 #include <utility>
@@ -36,6 +37,10 @@ Axis axisFor(const std::string& key) {
       {"particles.radius", "particle radius r [mm]"},
       {"excitation.amplitude", "amplitude a [mm]"},
       {"particles.mass_ratio", "mass ratio lambda"},
+      {"primary.initial_displacement", "released from x0 [mm]"},
+      {"excitation.random.acceleration_psd", "acceleration PSD [m^2 s^-4 / Hz]"},
+      {"excitation.random.force_psd", "force PSD [N^2 / Hz]"},
+      {"excitation.force_amplitude", "force amplitude F0 [N]"},
   };
   const KeySpec* spec = findKey(key);
   const bool metres = spec && spec->unit == "m";
@@ -46,25 +51,49 @@ Axis axisFor(const std::string& key) {
   return {key + (unit.empty() || unit == "-" ? "" : " [" + unit + "]"), metres ? 1e3 : 1.0};
 }
 
-// The bare curve of a study's curve; none for a prescribed cavity, whose motion is given.
+// A curve's response as plotted: x in mm, or under a force drive the receptance x / F0 in
+// mm/N (a length over a force is what a force's frequency response is).
+struct ResponseScale {
+  double scale = 1e3;  // times the r.m.s. of x (m)
+  bool receptance = false;
+};
+ResponseScale responseScale(const StudyPlan& plan, const StudyCurve& curve) {
+  const double x = plan.xValues.front();
+  const LoadedCase loaded = resolveCase(
+      pointCase(plan, curve, x, plan.kind == StudyKind::Sweep ? plan.sweepFrequency : x),
+      plan.source);
+  const Excitation& e = loaded.scene.excitation;
+  if (e.mode != ExcitationMode::Force || e.signal != SignalKind::Harmonic) return {};
+  return {1e3 / e.forceAmplitude, true};
+}
+
+// The bare curve of a study's curve (a harmonic base or force drive); none for a prescribed
+// cavity, whose motion is given, a random drive or a free decay.
 std::optional<PlotSeries> bareCurve(const StudyPlan& plan, const StudyCurve& curve,
                                        double fMin, double fMax) {
   const LoadedCase loaded = resolveCase(pointCase(plan, curve, fMin, fMin), plan.source);
-  if (loaded.scene.excitation.mode != ExcitationMode::Base) return std::nullopt;
-  return bareSeries(loaded.scene.primary, loaded.scene.excitation.amplitude, fMin, fMax,
-                    curve.label + ", closed form");
+  const Excitation& e = loaded.scene.excitation;
+  if (e.signal != SignalKind::Harmonic) return std::nullopt;
+  if (e.mode == ExcitationMode::Force) {
+    // Receptance per newton: the force's amplitude divides out.
+    return bareSeries(loaded.scene.primary, 1.0, fMin, fMax, curve.label + ", closed form",
+                      true);
+  }
+  if (e.mode != ExcitationMode::Base) return std::nullopt;
+  return bareSeries(loaded.scene.primary, e.amplitude, fMin, fMax, curve.label + ", closed form");
 }
 
 // A curve's r.m.s. (mm) against x, and for a peak study its peak frequency (Hz; the bars
 // the search's last bracket, where the maximum lies).
-std::pair<PlotSeries, PlotSeries> seriesOf(const CurveSeries& curve, double xScale) {
+std::pair<PlotSeries, PlotSeries> seriesOf(const CurveSeries& curve, double xScale,
+                                           double yScale) {
   PlotSeries s, f;
   s.label = f.label = curve.label;
   for (const CurvePoint& p : curve.points) {
     s.x.push_back(p.x * xScale);
-    s.y.push_back(p.measured ? 1e3 * p.rms.value : kNaN);
-    s.yLow.push_back(p.measured ? 1e3 * p.rms.low : kNaN);
-    s.yHigh.push_back(p.measured ? 1e3 * p.rms.high : kNaN);
+    s.y.push_back(p.measured ? yScale * p.rms.value : kNaN);
+    s.yLow.push_back(p.measured ? yScale * p.rms.low : kNaN);
+    s.yHigh.push_back(p.measured ? yScale * p.rms.high : kNaN);
     s.converged.push_back(p.converged);
     if (!curve.peaks) continue;
     f.x.push_back(p.x * xScale);
@@ -90,13 +119,16 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const std::vector<Cu
   frequency.yLabel = "peak frequency [Hz]";
   std::vector<PlotSeries> bare;
   for (const CurveSeries& curve : curves) {
-    auto [s, f] = seriesOf(curve, xAxis.scale);
+    const auto c = std::find_if(plan.curves.begin(), plan.curves.end(),
+                                [&](const StudyCurve& k) { return k.label == curve.curve; });
+    const ResponseScale y = c != plan.curves.end() ? responseScale(plan, *c) : ResponseScale{};
+    if (y.receptance) response.yLabel = "receptance r.m.s. x / F0 [mm/N]";
+    auto [s, f] = seriesOf(curve, xAxis.scale, y.scale);
     // The closed form once a bare curve, drawn after every simulated one.
-    if (s.bare && curve.direction == plan.directions.front()) {
-      const auto c = std::find_if(plan.curves.begin(), plan.curves.end(),
-                                  [&](const StudyCurve& k) { return k.label == curve.curve; });
-      std::optional<PlotSeries> line;
-      if (c != plan.curves.end()) line = bareCurve(plan, *c, plan.xValues.front(), plan.xValues.back());
+    if (s.bare && curve.direction == plan.directions.front() &&
+        plan.kind == StudyKind::FrequencyResponse && c != plan.curves.end()) {
+      std::optional<PlotSeries> line =
+          bareCurve(plan, *c, plan.xValues.front(), plan.xValues.back());
       if (line) bare.push_back(std::move(*line));
     }
     response.series.push_back(std::move(s));
@@ -127,7 +159,7 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const std::vector<Cu
 }  // namespace
 
 PlotSeries bareSeries(const PrimarySystem& primary, double amplitude, double fMin, double fMax,
-                      const std::string& label) {
+                      const std::string& label, bool force) {
   PlotSeries s;
   s.label = label;
   s.lineOnly = true;
@@ -136,13 +168,45 @@ PlotSeries bareSeries(const PrimarySystem& primary, double amplitude, double fMi
   for (int i = 0; i < kSamples; ++i) {
     const double f = fMin + (fMax - fMin) * i / (kSamples - 1);
     s.x.push_back(f);
-    s.y.push_back(1e3 * amplitude * std::abs(bareResponse(primary, f)) / std::sqrt(2.0));
+    const std::complex<double> h = force ? receptance(primary, f) : bareResponse(primary, f);
+    s.y.push_back(1e3 * amplitude * std::abs(h) / std::sqrt(2.0));
   }
   return s;
 }
 
-StudyPlots renderStudyPlots(const StudyPlan& plan, const std::vector<CurveSeries>& curves,
-                            const std::string& dir, const std::string& stem) {
+namespace {
+
+// Each decay's damping against amplitude, a curve per point (x value): whether the damping
+// at an amplitude depends on where the decay began.
+std::optional<PlotSpec> decaySweepSpec(const StudyPlan& plan, const StudyOutcome& outcome) {
+  PlotSpec spec;
+  spec.title = plan.title.empty() ? plan.source + ": damping against amplitude" : plan.title;
+  spec.xLabel = "amplitude (mm)";
+  spec.yLabel = "equivalent damping ratio zeta";
+  const Axis xAxis = axisFor(plan.xKey);
+  for (const StudyPointRecord& r : outcome.points) {
+    if (r.outcome.failed() || !r.outcome.decay) continue;
+    const DecayAnalysis& d = *r.outcome.decay;
+    PlotSeries s;
+    s.label = plan.curves[r.curve].label + ", " + xAxis.label + " = " +
+              formatValue(r.x * xAxis.scale, 4);
+    s.pointsOnly = true;
+    for (std::size_t i = 0; i < d.ratioAmplitude.size(); ++i) {
+      s.x.push_back(1e3 * d.ratioAmplitude[i]);
+      s.y.push_back(d.equivalentDampingRatio[i]);
+    }
+    if (!s.x.empty()) spec.series.push_back(std::move(s));
+  }
+  if (spec.series.empty()) return std::nullopt;
+  fitRanges(spec);
+  return spec;
+}
+
+}  // namespace
+
+StudyPlots renderStudyPlots(const StudyPlan& plan, const StudyOutcome& outcome,
+                            const std::vector<CurveSeries>& curves, const std::string& dir,
+                            const std::string& stem) {
   const std::vector<PlotSpec> specs = studyPlotSpecs(plan, curves);
   StudyPlots plots;
   renderPlot(specs[0], dir, stem);
@@ -150,6 +214,10 @@ StudyPlots renderStudyPlots(const StudyPlan& plan, const std::vector<CurveSeries
   if (specs.size() > 1) {
     renderPlot(specs[1], dir, stem + "_peak_frequency");
     plots.peakFrequency = stem + "_peak_frequency.png";
+  }
+  if (const std::optional<PlotSpec> decay = decaySweepSpec(plan, outcome)) {
+    renderPlot(*decay, dir, stem + "_decay");
+    plots.decay = stem + "_decay.png";
   }
   return plots;
 }

@@ -16,15 +16,19 @@ namespace granudamp {
 struct StudyPlots {
   std::string curves;         // STEM.png: every curve
   std::string peakFrequency;  // STEM_peak_frequency.png (peak studies), else empty
+  std::string decay;          // STEM_decay.png (sweeps of free decays), else empty
 };
 
 // The closed-form r.m.s. (mm) of the bare primary system (eq. (1) without particles) under
 // base excitation of `amplitude` (m), over [fMin, fMax] Hz: a line that may run off the top.
+// force: the receptance x / F0 per unit `amplitude` (N), not x / a.
 PlotSeries bareSeries(const PrimarySystem& primary, double amplitude, double fMin, double fMax,
-                      const std::string& label);
+                      const std::string& label, bool force = false);
 
-// Draws them into DIR as STEM.png (and STEM_peak_frequency.png) with their scripts.
-StudyPlots renderStudyPlots(const StudyPlan& plan, const std::vector<CurveSeries>& curves,
-                            const std::string& dir, const std::string& stem);
+// Draws them into DIR as STEM.png (and STEM_peak_frequency.png) with their scripts; a sweep of
+// free decays also STEM_decay.png, each point's equivalent damping ratio against amplitude.
+StudyPlots renderStudyPlots(const StudyPlan& plan, const StudyOutcome& outcome,
+                            const std::vector<CurveSeries>& curves, const std::string& dir,
+                            const std::string& stem);
 
 }  // namespace granudamp

@@ -65,6 +65,7 @@ json curvesJson(const StudyPlan& plan, const std::vector<CurveSeries>& series,
     curve["x_key"] = plan.xKey;
     curve["png"] = plots.curves;
     if (s.peaks) curve["peak_frequency_png"] = plots.peakFrequency;
+    if (!plots.decay.empty()) curve["decay_png"] = plots.decay;
     curves.push_back(std::move(curve));
   }
   return curves;
@@ -163,8 +164,7 @@ json studyReportJson(const StudyPlan& plan, const StudyOutcome& outcome,
       {"granudamp_version", GRANUDAMP_CODE_VERSION},
       {"study_file", plan.source},
       {"title", plan.title},
-      {"kind", plan.kind == StudyKind::FrequencyResponse ? "frequency_response"
-                                                          : "peak_over_frequency"},
+      {"kind", studyKindName(plan.kind)},
       {"fidelity", plan.fidelity},
       {"study", plan.resolved},
       {"machine", machineJson()},

@@ -21,7 +21,10 @@ std::string contentKey(const json& identity) {
 }
 
 int independentStarts(const StudyPlan& plan, const LoadedCase& point) {
-  return point.derived.particleCount > 0 ? plan.steadyState.starts : 1;
+  // A free decay is one run (no steady state to pool), as is a system without a bed.
+  const bool pooled = point.derived.particleCount > 0 &&
+                      point.scene.excitation.mode != ExcitationMode::Free;
+  return pooled ? plan.steadyState.starts : 1;
 }
 
 SteadyStateSettings perStartSettings(const SteadyStateSettings& study, int starts) {

@@ -1,5 +1,7 @@
 #include "point_outcome.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 
 namespace granudamp {
@@ -17,6 +19,7 @@ PointOutcome measuredOutcome(const SteadyRun& s, const LoadedCase& loaded) {
   o.settleTime = static_cast<double>(r.settleSteps) * r.timeStep;
   o.measurementWindow = {r.window.start, r.window.end};
   o.blockRms = s.blockRms;
+  o.decay = r.decay;
   o.warmupTime = s.warmupTime;
   o.blocksUsed = r.rmsInterval.blocksUsed;
   o.batches = r.rmsInterval.batches;
@@ -113,6 +116,33 @@ void from_json(const json& j, StartSummary& s) {
   j.at("key").get_to(s.key);
 }
 
+namespace {
+
+// A free decay's analysis as the point file keeps it (the trackers' cycle speeds are left out).
+json decayJson(const DecayAnalysis& d) {
+  return {{"t", d.peakTime},
+          {"amplitude", d.peakAmplitude},
+          {"ratio_amplitude", d.ratioAmplitude},
+          {"equivalent_damping_ratio", d.equivalentDampingRatio},
+          {"damped_frequency", d.dampedFrequency},
+          {"stick_amplitude",
+           std::isfinite(d.stickAmplitude) ? json(d.stickAmplitude) : json(nullptr)}};
+}
+
+DecayAnalysis decayOf(const json& j) {
+  DecayAnalysis d;
+  j.at("t").get_to(d.peakTime);
+  j.at("amplitude").get_to(d.peakAmplitude);
+  j.at("ratio_amplitude").get_to(d.ratioAmplitude);
+  j.at("equivalent_damping_ratio").get_to(d.equivalentDampingRatio);
+  j.at("damped_frequency").get_to(d.dampedFrequency);
+  const json& stick = j.at("stick_amplitude");
+  d.stickAmplitude = stick.is_null() ? NAN : stick.get<double>();
+  return d;
+}
+
+}  // namespace
+
 void to_json(json& j, const PointOutcome& o) {
   const json continuedFrom = o.continuedFrom.empty() ? json(nullptr) : json(o.continuedFrom);
   if (o.failed()) {
@@ -159,6 +189,7 @@ void to_json(json& j, const PointOutcome& o) {
       {"continued_from", continuedFrom},
   };
   if (!o.startResults.empty()) j["start_results"] = o.startResults;
+  if (o.decay) j["decay"] = decayJson(*o.decay);
 }
 
 void from_json(const json& j, PointOutcome& o) {
@@ -205,6 +236,7 @@ void from_json(const json& j, PointOutcome& o) {
   j.at("warmup_wall_seconds").get_to(o.warmupWallSeconds);
   j.at("measured_wall_seconds").get_to(o.measuredWallSeconds);
   j.at("particle_steps_per_second").get_to(o.particleStepsPerSecond);
+  if (j.contains("decay")) o.decay = decayOf(j.at("decay"));
 }
 
 }  // namespace granudamp

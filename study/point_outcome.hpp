@@ -60,6 +60,7 @@ struct PointOutcome {
   double particleStepsPerSecond = 0.0;
   std::string key;                   // this point's cache key
   std::string continuedFrom;         // the key of the point it started from; empty: fresh
+  std::optional<DecayAnalysis> decay;  // a free decay's peaks and damping against amplitude
 
   bool failed() const { return error.has_value(); }
 };

@@ -17,7 +17,8 @@ LoadedCase firstPoint(const StudyPlan& plan, int curve) {
   return resolveCase(
       pointCase(plan, plan.curves[curve], plan.xValues.front(),
                 plan.kind == StudyKind::PeakOverFrequency ? plan.frequency.coarse.front()
-                                                          : plan.xValues.front()),
+                : plan.kind == StudyKind::Sweep            ? plan.sweepFrequency
+                                                           : plan.xValues.front()),
       plan.source);
 }
 }  // namespace
@@ -52,7 +53,7 @@ std::vector<Job> planJobs(const StudyPlan& plan) {
 
 int expectedRuns(const StudyPlan& plan) {
   const int perCurve =
-      plan.kind == StudyKind::FrequencyResponse
+      sweepsPoints(plan.kind)
           ? static_cast<int>(plan.xValues.size())
           : static_cast<int>(plan.xValues.size()) *
                 (static_cast<int>(plan.frequency.coarse.size()) +

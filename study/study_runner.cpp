@@ -11,6 +11,7 @@
 
 #include "case_loader.hpp"
 #include "checkpoint_file.hpp"
+#include "drive_signal.hpp"
 #include "parallel_for.hpp"
 #include "peak_search.hpp"
 #include "run_driver.hpp"
@@ -38,7 +39,7 @@ StudyExecution::StudyExecution(const StudyPlan& plan, PointStore& store, long st
 JobResult StudyExecution::runJob(const Job& job) {
   const auto begin = std::chrono::steady_clock::now();
   JobResult result =
-      plan_.kind == StudyKind::FrequencyResponse ? runSweep(job) : runPeakSearch(job);
+      sweepsPoints(plan_.kind) ? runSweep(job) : runPeakSearch(job);
   result.busySeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return result;
@@ -47,12 +48,13 @@ JobResult StudyExecution::runJob(const Job& job) {
 JobResult StudyExecution::runSweep(const Job& job) {
   JobResult result;
   ChainLink link;
-  for (const double f : job.xs) {
+  for (const double x : job.xs) {
     StudyPointRecord& r = result.points.emplace_back();
     r.curve = job.curve;
     r.direction = job.direction;
     r.role = "sweep";
-    r.x = r.frequency = f;
+    r.x = x;
+    r.frequency = plan_.kind == StudyKind::Sweep ? plan_.sweepFrequency : x;
     r.start = job.start;
     std::optional<ChainLink> next;
     try {
@@ -175,15 +177,29 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
 
 namespace {
 
-// The case of one start of a point: start k > 0 on particles.seed + k.
+// The case of one start of a point: start k > 0 on particles.seed + k, and a random drive's
+// signal on excitation.random.seed + k (a start is another realization of the drive too).
+// A random signal lasts the longest the steady-state rule may run without repeating.
 LoadedCase startCase(const StudyPlan& plan, const StudyPointRecord& record) {
   const StudyCurve& curve = plan.curves[record.curve];
   json document = pointCase(plan, curve, record.x, record.frequency);
+  const bool random = document.contains("excitation") &&
+                      document["excitation"].value("signal", "harmonic") == "random";
   if (record.start > 0) {
     json& particles = document["particles"];
     particles["seed"] = particles.value("seed", 1) + record.start;
+    if (random) {
+      json& signal = document["excitation"]["random"];
+      signal["seed"] = signal.value("seed", 1) + record.start;
+    }
   }
-  return resolveCase(document, plan.source + " (curve '" + curve.label + "')");
+  LoadedCase loaded = resolveCase(document, plan.source + " (curve '" + curve.label + "')");
+  RandomDrive& drive = loaded.scene.excitation.random;
+  if (random) {
+    drive.period =
+        randomSignalPeriod(std::max(loaded.scene.time.duration, plan.steadyState.maxTime));
+  }
+  return loaded;
 }
 
 // The checkpoint a point's earlier run left at path, when there is a sound one of this key.
@@ -225,8 +241,11 @@ std::optional<StudyExecution::ChainLink> StudyExecution::evaluate(StudyPointReco
   const LoadedCase loaded = startCase(plan_, record);
   const int starts = independentStarts(plan_, loaded);
   if (record.start >= starts) return std::nullopt;
-  // Without particles the closed-form steady state is a better start than any neighbour.
-  if (startsOnClosedForm(loaded.scene)) start = ChainLink{};
+  // Without particles the closed-form steady state is a better start than any neighbour; a
+  // free decay starts from its own settled bed.
+  if (startsOnClosedForm(loaded.scene) || loaded.scene.excitation.mode == ExcitationMode::Free) {
+    start = ChainLink{};
+  }
   const SteadyStateSettings settings = perStartSettings(plan_.steadyState, starts);
   const std::string key = pointKey(loaded.resolved, settings, start.key);
   if (std::optional<PointOutcome> cached = store_.finished(key)) {
@@ -273,12 +292,26 @@ std::string StudyExecution::describe(const StudyPointRecord& r) const {
   std::string text = "'" + plan_.curves[r.curve].label + "'";
   if (plan_.directions.size() > 1) text += std::string(" ") + directionName(r.direction);
   if (plan_.steadyState.starts > 1) text += " start " + std::to_string(r.start + 1);
-  if (plan_.kind == StudyKind::PeakOverFrequency) {
+  if (plan_.kind != StudyKind::FrequencyResponse) {
     text += ", " + plan_.xKey + " = " + formatValue(r.x, 4);
   }
-  text += ", f = " + formatValue(r.frequency, 5) + " Hz: ";
+  text += plan_.kind == StudyKind::Sweep ? std::string(": ")
+                                         : ", f = " + formatValue(r.frequency, 5) + " Hz: ";
   const PointOutcome& o = r.outcome;
   if (o.failed()) return text + "FAILED: " + *o.error;
+  if (o.decay) {
+    const DecayAnalysis& d = *o.decay;
+    text += "decay of " + std::to_string(d.peakTime.size()) + " peaks";
+    if (!d.equivalentDampingRatio.empty()) {
+      const auto [lo, hi] =
+          std::minmax_element(d.equivalentDampingRatio.begin(), d.equivalentDampingRatio.end());
+      text += ", zeta " + formatValue(*lo, 3) + " to " + formatValue(*hi, 3);
+    }
+    if (std::isfinite(d.stickAmplitude)) {
+      text += ", the bed sticks below " + formatValue(1e3 * d.stickAmplitude, 3) + " mm";
+    }
+    return text + " (" + formatValue(o.wallSeconds, 3) + " s wall)";
+  }
   text += "rms " + formatValue(1e3 * o.rms.value, 4) + " mm +- " +
           formatFixed(100.0 * o.rms.relativeHalfWidth(), 1) + "%, " +
           (o.converged ? "precise after " : "NOT precise after ") +

@@ -34,7 +34,7 @@ StudyRecord runStudyInto(const StudyPlan& plan, const std::string& stem,
   study.curves = curveSeries(plan, study.outcome);
   const fs::path dir(options.outDir);
   try {
-    study.plots = renderStudyPlots(plan, study.curves, options.outDir, stem);
+    study.plots = renderStudyPlots(plan, study.outcome, study.curves, options.outDir, stem);
   } catch (const PlotError& e) {
     study.plotProblem = e.what();
   }
