@@ -141,6 +141,8 @@ void World::setDrive(CavityDrive drive, double startPosition, double startVeloci
   if (drive != CavityDrive::Coupled && (startPosition != 0.0 || startVelocity != 0.0)) {
     throw std::invalid_argument("only the coupled drive starts from a moving cavity");
   }
+  // A prescribed cavity starts where its signal is (a random one's s(0) is not 0).
+  if (drive == CavityDrive::Prescribed) startPosition = signal_.at(0.0);
   particles_.position.row(0).array() += startPosition - primary_.position;
   driveStart_ = step_;
   primary_ = startDrive(drive, load_, scene_.primary, signal_, startPosition, startVelocity,

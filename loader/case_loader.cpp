@@ -237,9 +237,12 @@ void readOutput(const CaseReader& r, LoadedCase& out, Validator& v) {
   if (o.trajectory && o.frameInterval < timeStep) {
     v.fail(frameKey, "frames would be closer than one time step (" + formatValue(timeStep) + " s)");
   }
-  // The time series: every 1/48 of a period unless given, rounded to whole steps there.
+  // The time series: every 1/48 of a period unless given, rounded to whole steps there; a
+  // random drive's at least 10 a period of its band's top (its spectra's sampling).
+  const Excitation& e = out.scene.excitation;
+  const double fastest = e.signal == SignalKind::Random ? 1.0 / (10.0 * e.random.fHigh) : period;
   const json series = r.has("output.timeseries.interval") ? r.get("output.timeseries.interval")
-                                                          : json(period / 48.0);
+                                                          : json(std::min(period / 48.0, fastest));
   o.seriesInterval = series.is_number() ? series.get<double>() : 0.0;
   out.scene.excitation.random.sampleInterval = o.seriesInterval;
   if (o.seriesInterval > 0.0 && o.seriesInterval < timeStep) {

@@ -133,17 +133,21 @@ void checkRandomBand(const LoadedCase& out, Validator& v) {
   }
 }
 
-// A vertical drive shakes the bed against the floor and the ceiling: the bed, loosely packed
-// (a random loose packing's fraction, 0.55), must leave room under the ceiling.
+// A vertical drive throws the bed up from the floor: the bed, loosely packed (a random loose
+// packing's fraction, 0.55), must settle with at least a particle's diameter of room under
+// the ceiling, or the drive only shakes a packed box (the placement lattice fills 0.53 at
+// most, so a cavity the lattice can fill still fails this).
 void checkVerticalBed(const LoadedCase& out, Validator& v) {
   const Scene& s = out.scene;
   constexpr double kLoosePacking = 0.55;
   double volume = 0.0;
   for (const Species& sp : s.species) volume += sp.count * 4.0 / 3.0 * M_PI * std::pow(sp.radius, 3);
   const double bedHeight = volume / kLoosePacking / (s.cavity.length * s.cavity.width);
-  if (bedHeight >= s.cavity.height) {
+  const double room = 2.0 * s.species.front().radius;
+  if (bedHeight + room > s.cavity.height) {
     v.fail("cavity.height",
-           "a vertical drive needs the bed to settle below the ceiling: " +
+           "a vertical drive needs the bed to settle with a particle's diameter of room under "
+           "the ceiling: " +
                std::to_string(s.species.front().count) + " particles pack to about " +
                formatValue(bedHeight) + " m, the cavity is " + formatValue(s.cavity.height) +
                " m high");

@@ -96,13 +96,10 @@ void plotDecay(const DecayAnalysis& d, const LoadedCase& loaded, const std::stri
   renderPlot(spec, dir, "decay");
 }
 
-void writeSpectraCsv(const TransferEstimate& s, const SpectraQuantities& q,
-                     const std::string& dir) {
+void writeSpectraCsv(const TransferEstimate& s, const std::string& dir) {
   std::ostringstream out;
   out.precision(9);
-  out << "# input: " << q.input << " (" << q.inputUnit << "), response: " << q.response << " ("
-      << q.responseUnit << "); one-sided PSDs (unit^2/Hz, Welch, " << s.segments
-      << " Hann segments overlapping by half); H1 = S_ux / S_uu\n";
+  // What input and response are, and their units, is result.json's "random" (a plain CSV).
   out << "f,input_psd,response_psd,response_psd_ci_low,response_psd_ci_high,h1_magnitude,"
          "h1_phase_deg,h1_magnitude_error,coherence\n";
   for (std::size_t k = 0; k < s.frequency.size(); ++k) {
@@ -213,7 +210,9 @@ json randomJson(const RunResult& r, const LoadedCase& loaded) {
            {"signal_period", e.random.period},
            {"sample_interval", r.spectraInterval},
            {"segment", e.random.segment},
-           {"resolution", 1.0 / e.random.segment}};
+           {"resolution", 1.0 / e.random.segment},
+           {"spectra", "one-sided PSDs (unit^2/Hz) by Welch: Hann segments of `segment` s "
+                       "overlapping by half; H1 = S_ux / S_uu (response over input)"}};
   if (r.spectra) {
     out["segments"] = r.spectra->segments;
     out["spectra_file"] = "spectra.csv";
@@ -224,7 +223,7 @@ json randomJson(const RunResult& r, const LoadedCase& loaded) {
 void writeDriveFiles(const RunResult& r, const LoadedCase& loaded, const std::string& dir) {
   if (r.decay) writeDecayCsv(*r.decay, dir);
   const Excitation& e = loaded.scene.excitation;
-  if (r.spectra) writeSpectraCsv(*r.spectra, spectraQuantities(e), dir);
+  if (r.spectra) writeSpectraCsv(*r.spectra, dir);
   if (r.decay) plotDecay(*r.decay, loaded, dir);
   if (r.spectra) plotSpectra(*r.spectra, spectraQuantities(e), loaded, dir);
 }

@@ -86,18 +86,37 @@ class Result:
     """A run's result.json: every key as an attribute (result.rms_displacement, ...), lists
     of numbers as numpy arrays, and the whole as result.json. result.timeseries is
     timeseries.csv as a numpy structured array (result.timeseries["x"] a column;
-    numpy.save(path, result.timeseries) writes the .npy), None when the case turns it off."""
+    numpy.save(path, result.timeseries) writes the .npy), None when the case turns it off.
+    A free decay's result.decay holds its peaks' "t" and "amplitude" and the
+    "equivalent_damping_ratio" against "ratio_amplitude" as arrays; a random drive's
+    result.spectra is spectra.csv (f, the PSDs, H1's magnitude and phase, the coherence) as a
+    structured array, None for other drives."""
 
-    def __init__(self, document, timeseries=None):
+    def __init__(self, document, timeseries=None, spectra=None):
         self.json = document
         for key, value in document.items():
-            if isinstance(value, list) and all(isinstance(v, (int, float)) for v in value):
-                value = numpy.asarray(value, dtype=float)
-            setattr(self, key, value)
+            if key == "decay":  # the decay's peaks and ratios as arrays too
+                value = {k: _array_or_value(v) for k, v in value.items()}
+            setattr(self, key, _array_or_value(value))
         self.timeseries = timeseries
+        self.spectra = spectra
 
     def __repr__(self):
         return "Result(rms_displacement=%r)" % self.json.get("rms_displacement")
+
+
+def _array_or_value(value):
+    if isinstance(value, list) and all(isinstance(v, (int, float)) for v in value):
+        return numpy.asarray(value, dtype=float)
+    return value
+
+
+def read_spectra(run_dir):
+    """DIR/spectra.csv of a random drive's run as a numpy structured array (None otherwise)."""
+    path = os.path.join(os.fspath(run_dir), "spectra.csv")
+    if not os.path.exists(path):
+        return None
+    return numpy.genfromtxt(path, delimiter=",", names=True)
 
 
 def read_timeseries(run_dir):
@@ -119,7 +138,7 @@ def run(case, out=None, threads=1):
         with tempfile.TemporaryDirectory(prefix="granudamp-run-") as folder:
             return run(case, out=folder, threads=threads)
     document = json.loads(_core.run(text, path, overrides, source, os.fspath(out), threads))
-    return Result(document, read_timeseries(out))
+    return Result(document, read_timeseries(out), read_spectra(out))
 
 
 def study(path_or_dict, out, jobs=1, set=None):  # noqa: A002

@@ -159,3 +159,33 @@ def test_render_yields_frames_as_arrays_and_writes_files(tmp_path):
         granudamp.render(tmp_path / "run", view="front")
     with pytest.raises(granudamp.CaseError):
         granudamp.render(tmp_path / "no-run")
+
+
+def test_a_free_decay_gives_its_peaks_and_damping_as_arrays():
+    case = {"primary": {"initial_displacement": 0.01}, "excitation": {"mode": "free"},
+            "particles": {"count": 0}, "time": {"settle": 0.0, "duration": 3.0}}
+    result = granudamp.run(case)
+    zeta = 0.116 / (2.0 * (1602.7 * 0.293) ** 0.5)
+    ratios = result.decay["equivalent_damping_ratio"]
+    assert isinstance(ratios, numpy.ndarray) and len(ratios) >= 30
+    assert numpy.all(numpy.abs(ratios / zeta - 1.0) < 0.005)
+    assert len(result.decay["t"]) == len(result.decay["amplitude"]) == len(ratios) + 1
+    assert result.spectra is None
+
+
+def test_a_random_drive_gives_its_spectra_as_arrays(tmp_path):
+    case = {"excitation": {"signal": "random",
+                           "random": {"acceleration_psd": 0.5, "f_low": 5.0, "f_high": 30.0,
+                                      "segment": 1.0}},
+            "particles": {"count": 0}, "time": {"settle": 0.0, "duration": 8.0}}
+    result = granudamp.run(case, out=tmp_path)
+    assert (tmp_path / "spectra.csv").exists() and (tmp_path / "transfer.png").exists()
+    band = (result.spectra["f"] >= 6.0) & (result.spectra["f"] <= 29.0)
+    assert band.sum() >= 20
+    # Far from resonance the base drive's x / u is the bare oscillator's |H| to a few percent.
+    f = result.spectra["f"][band]
+    w = 2.0 * numpy.pi * f
+    h = numpy.abs((1602.7 + 0.116j * w) / (1602.7 - 0.293 * w ** 2 + 0.116j * w))
+    far = numpy.abs(f - 11.77) > 3.0
+    assert numpy.all(numpy.abs(result.spectra["h1_magnitude"][band][far] / h[far] - 1.0) < 0.05)
+    assert result.random["band"] == [5.0, 30.0]
