@@ -1,0 +1,67 @@
+// `granudamp run` refusing the drives' bad keys: exit 2, the loader's exact message naming the
+// file, the key and the reason, nothing written under --out.
+#include "cli_fixture.hpp"
+
+namespace {
+
+using namespace granudamp_test;
+
+struct BadDrive {
+  const char* name;
+  const char* settings;  // --set arguments on the Table-1 case
+  const char* expectedError;  // after "FILE: "
+};
+
+class DriveInput : public CliTest, public ::testing::WithParamInterface<BadDrive> {};
+
+TEST_P(DriveInput, ExitsTwoWithTheExactMessageAndWritesNothing) {
+  const BadDrive& c = GetParam();
+  const std::string file = std::string(GRANUDAMP_CASES) + "/table1.json";
+  const fs::path out = dir_ / "out";
+  const Outcome o = granudamp("run " + file + " --out " + out.string() + " " + c.settings);
+  EXPECT_EQ(o.exitCode, 2);
+  const std::string expected = file + ": " + c.expectedError;
+  EXPECT_NE(o.err.find(expected), std::string::npos) << "stderr was:\n" << o.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Messages, DriveInput,
+    ::testing::Values(
+        BadDrive{"BandAboveTheSeriesNyquist",
+                 "--set excitation.signal=random --set excitation.random.acceleration_psd=1"
+                 " --set excitation.random.f_low=5 --set excitation.random.f_high=600"
+                 " --set output.timeseries.interval=0.001",
+                 "/excitation/random/f_high: must be at most the time series' Nyquist frequency "
+                 "500 Hz (output.timeseries.interval 0.001 s), got 600"},
+        BadDrive{"BandBelowTheResolution",
+                 "--set excitation.signal=random --set excitation.random.acceleration_psd=1"
+                 " --set excitation.random.f_low=5 --set excitation.random.f_high=30"
+                 " --set excitation.random.segment=0.1",
+                 "/excitation/random/f_low: must be at least the spectra's resolution 1 / "
+                 "excitation.random.segment = 10 Hz, got 5"},
+        BadDrive{"NegativePsd",
+                 "--set excitation.signal=random --set excitation.random.acceleration_psd=-1"
+                 " --set excitation.random.f_low=5 --set excitation.random.f_high=30",
+                 "/excitation/random/acceleration_psd: must be >= 0, got -1"},
+        BadDrive{"FreeDecayWithoutADisplacement", "--set excitation.mode=free",
+                 "/primary/initial_displacement: required by a free decay (excitation.mode "
+                 "free): released from rest at its equilibrium, the primary would not move"},
+        BadDrive{"ForceAmplitudeOnABaseDrive", "--set excitation.force_amplitude=1",
+                 "/excitation/force_amplitude: is the amplitude of a force drive (N); this is a "
+                 "base drive (excitation.mode)"},
+        BadDrive{"BaseAmplitudeOnAForceDrive",
+                 "--set excitation.mode=force --set excitation.force_amplitude=1"
+                 " --set excitation.amplitude=0.001",
+                 "/excitation/amplitude: is a length (m), the amplitude of a base or prescribed "
+                 "motion; a force drive's amplitude is excitation.force_amplitude (N)"},
+        // A vertical cavity whose bed cannot settle is not among them: the loader's check
+        // (the bed at a 0.55 packing reaching cavity.height) cannot fire for a bed the
+        // placement lattice holds, which packs at most 393 spheres in Table 1's cavity, a
+        // fraction of 0.53: 393 pass it and 394 are refused as not placeable.
+        BadDrive{"RandomKeyOnAHarmonicDrive", "--set excitation.random.f_low=5",
+                 "/excitation/random/f_low: belongs to a random drive; excitation.signal is "
+                 "harmonic"}),
+    [](const ::testing::TestParamInfo<BadDrive>& param) { return std::string(param.param.name); });
+
+}  // namespace
