@@ -55,10 +55,12 @@ INSTANTIATE_TEST_SUITE_P(
                  " --set excitation.amplitude=0.001",
                  "/excitation/amplitude: is a length (m), the amplitude of a base or prescribed "
                  "motion; a force drive's amplitude is excitation.force_amplitude (N)"},
-        // A vertical cavity whose bed cannot settle is not among them: the loader's check
-        // (the bed at a 0.55 packing reaching cavity.height) cannot fire for a bed the
-        // placement lattice holds, which packs at most 393 spheres in Table 1's cavity, a
-        // fraction of 0.53: 393 pass it and 394 are refused as not placeable.
+        // 380 spheres the placement lattice holds (393 at most), packed loosely to 0.0355 m
+        // under the 38 mm ceiling: less than a diameter of room.
+        BadDrive{"VerticalBedWithoutRoom",
+                 "--set excitation.direction=vertical --set particles.count=380",
+                 "/cavity/height: a vertical drive needs the bed to settle with a particle's "
+                 "diameter of room under the ceiling: 380 particles pack to about 0.0354537 m, the cavity is 0.038 m high"},
         BadDrive{"RandomKeyOnAHarmonicDrive", "--set excitation.random.f_low=5",
                  "/excitation/random/f_low: belongs to a random drive; excitation.signal is "
                  "harmonic"}),

@@ -98,13 +98,11 @@ std::vector<DriveCase> everyDrive() {
 
 INSTANTIATE_TEST_SUITE_P(EveryDrive, DriveLedger, ::testing::ValuesIn(everyDrive()), caseName);
 
-// A random prescribed cavity starts at X = 0 while s(0) is not 0 (startDrive starts the
-// prescribed drive at 0; a base support starts at s(0)): the first step moves the walls by
-// s(dt), here 0.21 mm in 2 us (107 m/s), into the settled bed, and the balance opens by 13%
-// (horizontal) and 10% (vertical). An engine bug, reported; enabled once the drive starts on
-// its signal.
+// A random prescribed cavity's s(0) is not 0: started at X = 0 (as it once was), the first
+// step moved the walls by s(dt), 0.21 mm in 2 us (107 m/s), into the settled bed, and the
+// balance opened by 13% (horizontal) and 10% (vertical). It now starts at s(0).
 INSTANTIATE_TEST_SUITE_P(
-    DISABLED_PrescribedRandom, DriveLedger,
+    PrescribedRandom, DriveLedger,
     ::testing::Values(
         DriveCase{ExcitationMode::Prescribed, SignalKind::Random, DriveDirection::Horizontal},
         DriveCase{ExcitationMode::Prescribed, SignalKind::Random, DriveDirection::Vertical}),
