@@ -182,10 +182,11 @@ def test_a_random_drive_gives_its_spectra_as_arrays(tmp_path):
     assert (tmp_path / "spectra.csv").exists() and (tmp_path / "transfer.png").exists()
     band = (result.spectra["f"] >= 6.0) & (result.spectra["f"] <= 29.0)
     assert band.sum() >= 20
-    # Far from resonance the base drive's x / u is the bare oscillator's |H| to a few percent.
+    # Far above resonance the base drive's x / u is the bare oscillator's |H|, to 10% with 1 s
+    # segments (the resonance's 5 s memory leaks into them; verify_drives checks H1 closely).
     f = result.spectra["f"][band]
     w = 2.0 * numpy.pi * f
     h = numpy.abs((1602.7 + 0.116j * w) / (1602.7 - 0.293 * w ** 2 + 0.116j * w))
-    far = numpy.abs(f - 11.77) > 3.0
-    assert numpy.all(numpy.abs(result.spectra["h1_magnitude"][band][far] / h[far] - 1.0) < 0.05)
+    far = f > 18.0
+    assert numpy.all(numpy.abs(result.spectra["h1_magnitude"][band][far] / h[far] - 1.0) < 0.1)
     assert result.random["band"] == [5.0, 30.0]
