@@ -156,8 +156,7 @@ void checkEveryPoint(const StudyPlan& plan, Validator& v) {
     int failures = 0;
     std::vector<std::string> first;
     for (const double xv : plan.xValues) {
-      const double sweepF = plan.kind == StudyKind::Sweep ? plan.sweepFrequency : xv;
-      for (const double f : peak ? frequencies : std::vector<double>{sweepF}) {
+      for (const double f : peak ? frequencies : std::vector<double>{pointFrequency(plan, xv)}) {
         try {
           resolveCase(pointCase(plan, curve, xv, f),
                       plan.source + " (curve '" + curve.label + "', " + plan.xKey + " = " +

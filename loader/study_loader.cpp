@@ -282,6 +282,15 @@ const char* studyKindName(StudyKind kind) {
   return "frequency_response";
 }
 
+double pointFrequency(const StudyPlan& plan, double x) {
+  switch (plan.kind) {
+    case StudyKind::Sweep: return plan.sweepFrequency;
+    case StudyKind::PeakOverFrequency: return plan.frequency.coarse.front();
+    case StudyKind::FrequencyResponse: break;
+  }
+  return x;
+}
+
 json pointCase(const StudyPlan& plan, const StudyCurve& curve, double x, double frequency) {
   json document = plan.baseCase;
   const std::string where = plan.source + ": ";

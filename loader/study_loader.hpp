@@ -67,6 +67,10 @@ StudyPlan loadStudy(const std::string& path, const std::vector<std::string>& ove
 StudyPlan resolveStudy(const nlohmann::json& document, const std::string& source,
                        const std::string& directory, const std::vector<std::string>& overrides);
 
+// The frequency of the point at x: x itself (a frequency response), the base's (a sweep), the
+// search's first (a peak study).
+double pointFrequency(const StudyPlan& plan, double x);
+
 // The case document of one point: base, curve settings, x value and frequency.
 nlohmann::json pointCase(const StudyPlan& plan, const StudyCurve& curve, double x,
                          double frequency);

@@ -59,9 +59,8 @@ struct ResponseScale {
 };
 ResponseScale responseScale(const StudyPlan& plan, const StudyCurve& curve) {
   const double x = plan.xValues.front();
-  const LoadedCase loaded = resolveCase(
-      pointCase(plan, curve, x, plan.kind == StudyKind::Sweep ? plan.sweepFrequency : x),
-      plan.source);
+  const LoadedCase loaded = resolveCase(pointCase(plan, curve, x, pointFrequency(plan, x)),
+                                        plan.source);
   const Excitation& e = loaded.scene.excitation;
   if (e.mode != ExcitationMode::Force || e.signal != SignalKind::Harmonic) return {};
   return {1e3 / e.forceAmplitude, true};

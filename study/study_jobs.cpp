@@ -16,9 +16,7 @@ namespace {
 LoadedCase firstPoint(const StudyPlan& plan, int curve) {
   return resolveCase(
       pointCase(plan, plan.curves[curve], plan.xValues.front(),
-                plan.kind == StudyKind::PeakOverFrequency ? plan.frequency.coarse.front()
-                : plan.kind == StudyKind::Sweep            ? plan.sweepFrequency
-                                                           : plan.xValues.front()),
+                pointFrequency(plan, plan.xValues.front())),
       plan.source);
 }
 }  // namespace

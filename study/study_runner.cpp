@@ -54,7 +54,7 @@ JobResult StudyExecution::runSweep(const Job& job) {
     r.direction = job.direction;
     r.role = "sweep";
     r.x = x;
-    r.frequency = plan_.kind == StudyKind::Sweep ? plan_.sweepFrequency : x;
+    r.frequency = pointFrequency(plan_, x);
     r.start = job.start;
     std::optional<ChainLink> next;
     try {

@@ -132,7 +132,7 @@ TEST_F(RunVerb, KilledRunLeavesWholeRows) {
   EXPECT_EQ(text.back(), '\n');
   std::stringstream in(text);
   int rows = 0;
-  for (std::string line; std::getline(in, line); ++rows) EXPECT_EQ(fields(line).size(), 9u) << line;
+  for (std::string line; std::getline(in, line); ++rows) EXPECT_EQ(fields(line).size(), 10u) << line;
   EXPECT_GE(rows, 20);  // the run was well under way: what it wrote is kept
   EXPECT_FALSE(fs::exists(dir_ / "killed" / "result.json"));
 }

@@ -90,7 +90,7 @@ TEST(Schema, StiffnessScaleLengthensTheContactAndTheAutoStep) {
 TEST(Schema, MisspelledCaseKeyGetsTheNearestKey) {
   EXPECT_EQ(caseSchema().unknownKeyHint("lenght", "cavity"), "did you mean 'cavity.length'?");
   EXPECT_EQ(caseSchema().unknownKeyHint("zzzzzzzz", "primary"),
-            "known keys here: mass, stiffness, damping");
+            "known keys here: mass, stiffness, damping, initial_displacement, initial_velocity");
 }
 
 }  // namespace
