@@ -6,6 +6,7 @@
 
 #include "cavity_walls.hpp"
 #include "contact_law.hpp"
+#include "drive_frame.hpp"
 #include "number_format.hpp"
 
 namespace granudamp {
@@ -35,8 +36,10 @@ struct WorstContact {
   double radius = 0.0;  // m, the overlap's reference radius
 };
 
+// Walls are named in the user's frame (a vertical drive's engine -x wall is the floor).
 WorstContact describeWorst(const WorstOverlap& worst, const ParticleStore& p,
-                           const ContactCoefficients& coefficients, double cavityVelocity) {
+                           const ContactCoefficients& coefficients, double cavityVelocity,
+                           const DriveFrame& frame) {
   const int i = worst.i;
   const Vec3 vi = p.velocity.col(i);
   WorstContact c;
@@ -50,7 +53,7 @@ WorstContact describeWorst(const WorstOverlap& worst, const ParticleStore& p,
     c.radius = std::min(p.radius[i], p.radius[j]);
   } else {
     const int wall = -worst.j - 1;
-    c.where += kCavityWalls[wall].name;
+    c.where += kCavityWalls[frame.wall(wall)].name;
     const int axis = wall / 2;
     c.approach = std::abs(vi[axis] - (axis == 0 ? cavityVelocity : 0.0));
     c.coefficients = &coefficients.wall[p.species[i]];
@@ -133,8 +136,10 @@ void checkParticlesFinite(const CheckPoint& at, const ParticleStore& particles, 
 void checkOverlap(const CheckPoint& at, const StepContext& context, const Scene& scene) {
   if (!overlapTooLarge(context, scene)) return;
   const WorstOverlap& worst = context.worst;
+  // The engine's height is the user's L.
+  const DriveFrame frame(scene.excitation.direction, scene.cavity.height);
   const WorstContact c = describeWorst(worst, context.particles, context.coefficients,
-                                       context.primary.velocity);
+                                       context.primary.velocity, frame);
   // The impact speed that makes this overlap in an elastic Hertz collision,
   // delta_max = (5 m v^2 / (4 kN))^(2/5), bounds the speed that caused it.
   const double delta = worst.ratio * c.radius;

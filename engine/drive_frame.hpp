@@ -27,6 +27,11 @@ class DriveFrame {
   Vec3 vector(const Vec3& engine) const {  // velocities, spins, forces
     return vertical_ ? Vec3(-engine.y(), engine.x(), engine.z()) : engine;
   }
+  // m, how far a centre at engine position `engine` is above the user's floor, the cavity
+  // at X = cavityPosition (a vertical drive carries the floor; a horizontal one slides on it).
+  double heightAboveFloor(const Vec3& engine, double cavityPosition) const {
+    return vertical_ ? engine.x() - cavityPosition : engine.y();
+  }
   // Body to user lab: the quarter turn after the engine's body-to-lab rotation.
   Eigen::Quaterniond orientation(const Eigen::Quaterniond& engine) const;
   // The user's wall of an engine wall (the order of kCavityWalls: -x, +x, -y, +y, -z, +z).

@@ -259,6 +259,9 @@ RunResult driveRun(const Scene& userScene, const RunStart& start, const Excite& 
   r.initialEnergy = progress.initial;
   const DriverProgress done = checkpointer.elapsed();
   summarizeRun(scene, world, done.wallSeconds, done.excitedWallSeconds, r);
+  // result.json names the user's walls: the engine's floor of a vertical drive is its -x.
+  r.active.wallsTouched = DriveFrame(userScene.excitation.direction, userScene.cavity.length)
+                              .wallMask(r.active.wallsTouched);
   return r;
 }
 

@@ -59,6 +59,7 @@ class World {
   void saveState(ByteWriter& out) const;
   void loadState(ByteReader& in);
 
+  const Scene& scene() const { return scene_; }  // the engine's (drive_frame.hpp)
   EnergyState energyState() const;
   const EnergyLedger& ledger() const { return ledger_; }
   const ParticleStore& particles() const { return particles_; }

@@ -93,6 +93,7 @@ granudamp_test(unit_neighbor unit unit_neighbor.cpp)
 granudamp_test(unit_allocation unit unit_allocation.cpp)
 granudamp_test(unit_checkpoint unit unit_checkpoint.cpp COST 30)
 granudamp_test(unit_decay unit unit_decay.cpp)
+granudamp_test(unit_drive_frame unit unit_drive_frame.cpp)
 
 granudamp_library_test(stability_test stability granudamp_loader
                        stability_bed_test.cpp stability_contacts_test.cpp stability_energy_test.cpp
