@@ -58,6 +58,7 @@ endfunction()
 granudamp_test(verify_impact verification verify_impact.cpp)
 granudamp_test(verify_energy verification verify_energy.cpp)
 granudamp_test(verify_friction verification verify_friction.cpp)
+granudamp_test(verify_vertical verification verify_vertical.cpp COST 20)
 granudamp_test(verify_primary verification verify_primary.cpp COST 50)
 granudamp_test(verify_bed verification verify_bed.cpp COST 200
                TWO_CORES Determinism.AnyThreadCountGivesTheOneThreadBits)
