@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "drive_frame.hpp"
+
 namespace granudamp {
 
 TimeSeriesWriter::TimeSeriesWriter(const std::string& dir)
@@ -69,8 +71,12 @@ void TimeSeriesWriter::append(const World& world) {
   // rows' powers average to result.json's power_input over any span of rows.
   const double power = first_ || t <= lastTime_ ? 0.0 : (wallWork - lastWallWork_) / (t - lastTime_);
   const EnergyState energy = world.energyState();
-  int onFloor = 0;  // overlapping the floor (y = 0)
-  for (int i = 0; i < particles.size(); ++i) onFloor += particles.position(1, i) < particles.radius(i);
+  const DriveFrame frame(world.scene().excitation.direction, world.scene().cavity.height);
+  int onFloor = 0;  // overlapping the floor (the user's y = 0 wall)
+  for (int i = 0; i < particles.size(); ++i) {
+    onFloor += frame.heightAboveFloor(particles.position.col(i), world.cavityPosition()) <
+               particles.radius(i);
+  }
   char row[320];
   const int length = std::snprintf(row, sizeof row, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%.9g\n",
                                    t, primary.position, primary.velocity, primary.support,

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "case_schema.hpp"
+#include "drive_frame.hpp"
 #include "file_io.hpp"
 
 namespace granudamp {
@@ -16,8 +18,8 @@ namespace {
 json frameJson(const TrajectoryFrame& f) {
   return {{"time", f.time},
           {"phase_degrees", f.phase},
-          {"cavity_x", f.cavityX},
-          {"cavity_v", f.cavityV},
+          {"cavity_displacement", f.cavityDisplacement},
+          {"cavity_velocity", f.cavityVelocity},
           {"floor_contacts", f.floorContacts},
           {"floor_overlaps", f.floorOverlaps}};
 }
@@ -28,10 +30,25 @@ json framesJson(const std::vector<TrajectoryFrame>& frames) {
   return out;
 }
 
-TrajectoryFrame frameOf(const json& f) {
-  return TrajectoryFrame{f.at("time").get<double>(),        f.at("phase_degrees").get<double>(),
-                         f.at("cavity_x").get<double>(),    f.at("cavity_v").get<double>(),
-                         f.at("floor_contacts").get<int>(), f.at("floor_overlaps").get<int>()};
+// version 1 named the displacement by the one axis it knew.
+TrajectoryFrame frameOf(const json& f, int version) {
+  const bool first = version == 1;
+  return TrajectoryFrame{f.at("time").get<double>(),
+                         f.at("phase_degrees").get<double>(),
+                         f.at(first ? "cavity_x" : "cavity_displacement").get<double>(),
+                         f.at(first ? "cavity_v" : "cavity_velocity").get<double>(),
+                         f.at("floor_contacts").get<int>(),
+                         f.at("floor_overlaps").get<int>()};
+}
+
+// The value of a name the table holds; a TrajectoryError for any other.
+template <class T, std::size_t N>
+T namedIn(const NamedChoice<T> (&table)[N], const std::string& name, const std::string& what,
+          const fs::path& indexPath) {
+  for (const NamedChoice<T>& c : table) {
+    if (name == c.name) return c.value;
+  }
+  throw TrajectoryError(indexPath.string() + ": unknown " + what + " '" + name + "'");
 }
 
 // The index's description of the sequence, checked, without the records.
@@ -53,7 +70,8 @@ Trajectory readIndex(const fs::path& indexPath) {
       throw TrajectoryError(indexPath.string() + ": not a granudamp trajectory index");
     }
     const json& version = index.at("version");
-    if (!version.is_number_integer() || version.get<int>() != kTrajectoryVersion) {
+    const int number = version.is_number_integer() ? version.get<int>() : 0;
+    if (number != 1 && number != kTrajectoryVersion) {
       throw TrajectoryError(indexPath.string() + ": trajectory format version " + version.dump() +
                             " is not supported (this granudamp reads version " +
                             std::to_string(kTrajectoryVersion) + "); rerun the case to record it again");
@@ -63,14 +81,14 @@ Trajectory readIndex(const fs::path& indexPath) {
     t.length = index.at("cavity").at("length").get<double>();
     t.height = index.at("cavity").at("height").get<double>();
     t.width = index.at("cavity").at("width").get<double>();
-    const std::string mode = index.at("excitation").at("mode").get<std::string>();
-    if (mode != "base" && mode != "prescribed") {
-      throw TrajectoryError(indexPath.string() + ": unknown excitation mode '" + mode + "'");
-    }
-    t.mode = mode == "base" ? ExcitationMode::Base : ExcitationMode::Prescribed;
-    t.amplitude = index.at("excitation").at("amplitude").get<double>();
-    t.frequency = index.at("excitation").at("frequency").get<double>();
-    for (const json& f : index.at("frames")) t.frames.push_back(frameOf(f));
+    const json& excitation = index.at("excitation");
+    t.mode = namedIn(kExcitationModes, excitation.at("mode").get<std::string>(),
+                     "excitation mode", indexPath);
+    t.direction = namedIn(kDriveDirections, excitation.value("direction", "horizontal"),
+                          "excitation direction", indexPath);
+    t.amplitude = excitation.at("amplitude").get<double>();
+    t.frequency = excitation.at("frequency").get<double>();
+    for (const json& f : index.at("frames")) t.frames.push_back(frameOf(f, number));
   } catch (const json::exception& e) {
     throw TrajectoryError(indexPath.string() + ": malformed index: " + e.what());
   }
@@ -83,10 +101,11 @@ Trajectory readIndex(const fs::path& indexPath) {
 
 }  // namespace
 
-int countNearFloor(const float* records, const std::vector<float>& radii, float reach) {
+int countNearFloor(const float* records, const std::vector<float>& radii, float reach,
+                   double floorY) {
   int near = 0;
   for (std::size_t i = 0; i < radii.size(); ++i) {
-    near += records[i * kFloatsPerParticle + 1] < reach * radii[i];  // y of the centre
+    near += records[i * kFloatsPerParticle + 1] - floorY < reach * radii[i];  // y of the centre
   }
   return near;
 }
@@ -113,7 +132,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& dir, const Scene& scene,
   fs::resize_file(path, bytes);
   binary_.open(path, std::ios::binary | std::ios::app);
   if (!binary_) throw std::runtime_error(path.string() + ": cannot open for writing");
-  for (const json& f : position.at("frames")) frames_.push_back(frameOf(f));
+  for (const json& f : position.at("frames")) frames_.push_back(frameOf(f, kTrajectoryVersion));
   radii_ = position.at("radii").get<std::vector<float>>();
 }
 
@@ -129,12 +148,19 @@ void TrajectoryWriter::append(const World& world) {
   const ParticleStore& p = world.particles();
   const int n = p.size();
   buffer_.resize(static_cast<std::size_t>(n) * kFloatsPerParticle);
+  const DriveFrame frame(scene_.excitation.direction, scene_.cavity.length);
   // In placement order: the engine may renumber particles (cell order), the file does not.
   for (int i = 0; i < n; ++i) {
     float* r = &buffer_[static_cast<std::size_t>(p.id[i]) * kFloatsPerParticle];
-    for (int a = 0; a < 3; ++a) r[a] = static_cast<float>(p.position(a, i));
-    for (int a = 0; a < 4; ++a) r[3 + a] = static_cast<float>(p.orientation(a, i));
-    for (int a = 0; a < 3; ++a) r[7 + a] = static_cast<float>(p.velocity(a, i));
+    const Vec3 position = frame.position(p.position.col(i));
+    const Eigen::Quaterniond q = frame.orientation(Eigen::Quaterniond(
+        p.orientation(0, i), p.orientation(1, i), p.orientation(2, i), p.orientation(3, i)));
+    const Vec3 velocity = frame.vector(p.velocity.col(i));
+    const double values[kFloatsPerParticle] = {position.x(), position.y(), position.z(),
+                                               q.w(),        q.x(),        q.y(),
+                                               q.z(),        velocity.x(), velocity.y(),
+                                               velocity.z()};
+    for (int a = 0; a < kFloatsPerParticle; ++a) r[a] = static_cast<float>(values[a]);
   }
   binary_.write(reinterpret_cast<const char*>(buffer_.data()),
                 static_cast<std::streamsize>(buffer_.size() * sizeof(float)));
@@ -147,10 +173,11 @@ void TrajectoryWriter::append(const World& world) {
   f.time = world.driveTime();
   const double turns = scene_.excitation.frequency * f.time;
   f.phase = 360.0 * (turns - std::floor(turns));
-  f.cavityX = world.cavityPosition();
-  f.cavityV = world.cavityVelocity();
-  f.floorContacts = countNearFloor(buffer_.data(), radii_, kOnFloorReach);
-  f.floorOverlaps = countNearFloor(buffer_.data(), radii_, 1.0f);
+  f.cavityDisplacement = world.cavityPosition();
+  f.cavityVelocity = world.cavityVelocity();
+  const double floorY = frame.vertical() ? f.cavityDisplacement : 0.0;
+  f.floorContacts = countNearFloor(buffer_.data(), radii_, kOnFloorReach, floorY);
+  f.floorOverlaps = countNearFloor(buffer_.data(), radii_, 1.0f, floorY);
   frames_.push_back(f);
 }
 
@@ -164,13 +191,14 @@ void TrajectoryWriter::finish() {
       {"format", "granudamp-trajectory"},
       {"version", kTrajectoryVersion},
       {"binary", "trajectory.bin"},
-      {"layout", "per frame, per particle: float32 little-endian x y z (m, lab), qw qx qy qz "
-                 "(body to lab), vx vy vz (m/s)"},
+      {"layout", "per frame, per particle: float32 little-endian x y z (m, lab: x along L, y "
+                 "up), qw qx qy qz (body to lab), vx vy vz (m/s)"},
       {"particle_count", radii.size()},
       {"radii", radii},
       {"cavity", {{"length", scene_.cavity.length}, {"height", scene_.cavity.height},
                   {"width", scene_.cavity.width}}},
-      {"excitation", {{"mode", scene_.excitation.mode == ExcitationMode::Base ? "base" : "prescribed"},
+      {"excitation", {{"mode", nameOf(kExcitationModes, scene_.excitation.mode)},
+                      {"direction", nameOf(kDriveDirections, scene_.excitation.direction)},
                       {"amplitude", scene_.excitation.amplitude},
                       {"frequency", scene_.excitation.frequency}}},
       {"frames", frames}};

@@ -1,7 +1,8 @@
 #pragma once
 // Trajectory files: DIR/trajectory.bin (frames of float32 particle records) and
-// DIR/trajectory.json (the index: format, version, particles, cavity, excitation, per-frame
-// time, phase, cavity displacement, floor contacts). Layout in docs/rendering.md.
+// DIR/trajectory.json (the index: format, version, particles, cavity, excitation and its
+// direction, per-frame time, phase, cavity displacement, floor contacts), in the case's frame
+// (x along L, y up) whichever way the engine ran the cavity. Layout in docs/rendering.md.
 #include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -14,7 +15,9 @@
 
 namespace granudamp {
 
-inline constexpr int kTrajectoryVersion = 1;
+// Version 2 names the drive's direction and the cavity's displacement along it; version 1
+// (horizontal only, "cavity_x") is still read.
+inline constexpr int kTrajectoryVersion = 2;
 inline constexpr int kFloatsPerParticle = 10;  // position xyz, orientation wxyz, velocity xyz
 
 // A trajectory that cannot be read (bad input). Failures to write one are std::runtime_error.
@@ -26,8 +29,8 @@ class TrajectoryError : public std::runtime_error {
 struct TrajectoryFrame {
   double time = 0.0;       // s, from the start of the excitation
   double phase = 0.0;      // degrees, w t mod 360
-  double cavityX = 0.0;    // m
-  double cavityV = 0.0;    // m/s
+  double cavityDisplacement = 0.0;  // m, along the drive's axis (x, or y for a vertical drive)
+  double cavityVelocity = 0.0;      // m/s, along the same axis
   int floorContacts = 0;   // particles on the floor: centre within 1.05 r of it
   int floorOverlaps = 0;   // of those, overlapping it at this instant (a rattling bed has few)
 };
@@ -37,12 +40,18 @@ struct Trajectory {
   std::vector<float> radii;  // m
   double length = 0.0, height = 0.0, width = 0.0;  // m
   ExcitationMode mode = ExcitationMode::Base;
+  DriveDirection direction = DriveDirection::Horizontal;
   double amplitude = 0.0, frequency = 0.0;
   std::vector<TrajectoryFrame> frames;
   std::vector<float> records;  // frames x particles x kFloatsPerParticle
 
   const float* frameRecords(std::size_t frame) const {
     return &records[frame * static_cast<std::size_t>(particleCount) * kFloatsPerParticle];
+  }
+  int driveAxis() const { return direction == DriveDirection::Vertical ? 1 : 0; }
+  // m, the floor's y at frame k: a vertical drive carries it along.
+  double floorHeight(std::size_t frame) const {
+    return direction == DriveDirection::Vertical ? frames[frame].cavityDisplacement : 0.0;
   }
 };
 
@@ -70,8 +79,10 @@ class TrajectoryWriter {
 // withRecords = false checks the index and the binary's size without reading the records.
 Trajectory readTrajectory(const std::string& dir, bool withRecords = true);
 
-// Particles whose centre is within `reach` radii of the floor (1.05: on the floor; 1: overlapping).
+// Particles whose centre is within `reach` radii of the floor at height floorY (m) (1.05: on
+// the floor; 1: overlapping).
 inline constexpr float kOnFloorReach = 1.05f;
-int countNearFloor(const float* records, const std::vector<float>& radii, float reach);
+int countNearFloor(const float* records, const std::vector<float>& radii, float reach,
+                   double floorY);
 
 }  // namespace granudamp

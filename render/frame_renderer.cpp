@@ -35,7 +35,11 @@ Camera frameCamera(const FrameScene& s, ViewChoice view, int width, int height) 
   // The cavity fills the left 84% of the image; the right keeps the colour bar clear.
   constexpr float kUsed = 0.84f;
   const double pad = std::max(s.length, s.height) * 0.02;
-  Camera c = frameCavity(view, s.motionMin - pad, s.motionMax + s.length + pad, s.height, s.width,
+  // The box over its motion range: padded along the drive's axis.
+  Eigen::Vector3d low = Eigen::Vector3d::Zero(), high(s.length, s.height, s.width);
+  low[s.driveAxis] += s.motionMin - pad;
+  high[s.driveAxis] += s.motionMax + pad;
+  Camera c = frameCavity(view, low, high,
                          kUsed * static_cast<double>(width) / static_cast<double>(height));
   Eigen::Matrix4f squeeze = Eigen::Matrix4f::Identity();
   squeeze(0, 0) = kUsed;
@@ -186,7 +190,9 @@ struct FrameRenderer::Impl {
     glUseProgram(flatProgram);
     glUniformMatrix4fv(glGetUniformLocation(flatProgram, "viewProjection"), 1, GL_FALSE,
                        viewProjection.data());
-    glUniform3f(glGetUniformLocation(flatProgram, "offset"), static_cast<float>(s.cavityX), 0, 0);
+    Eigen::Vector3f offset = Eigen::Vector3f::Zero();
+    offset[s.driveAxis] = static_cast<float>(s.cavityDisplacement);
+    glUniform3f(glGetUniformLocation(flatProgram, "offset"), offset.x(), offset.y(), offset.z());
     glBindVertexArray(boxVao);
   }
 

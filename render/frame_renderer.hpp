@@ -26,9 +26,10 @@ struct FrameScene {
   const float* radii = nullptr;
   const float* colours = nullptr;
   const float* orientations = nullptr;  // null: no orientation marks
-  double cavityX = 0.0;                 // m, the cavity's displacement
+  double cavityDisplacement = 0.0;      // m, along driveAxis
+  int driveAxis = 0;                    // 0: x (horizontal drive), 1: y (vertical)
   double length = 0.0, height = 0.0, width = 0.0;  // m
-  double motionMin = 0.0, motionMax = 0.0;         // m, range of X over the sequence (framing)
+  double motionMin = 0.0, motionMax = 0.0;  // m, range of the displacement over the sequence
   std::vector<std::string> lines;                  // text, top left
   ColourBar colourBar;
 };

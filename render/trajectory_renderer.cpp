@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "case_schema.hpp"
 #include "frame_renderer.hpp"
 #include "offscreen_context.hpp"
 #include "file_io.hpp"
@@ -23,9 +25,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-float relativeSpeed(const float* record, double cavityV) {
-  const double vx = record[7] - cavityV;
-  return static_cast<float>(std::sqrt(vx * vx + record[8] * record[8] + record[9] * record[9]));
+// The particle's speed relative to the cavity, which moves at cavityV along driveAxis.
+float relativeSpeed(const float* record, double cavityV, int driveAxis) {
+  Eigen::Vector3d v(record[7], record[8], record[9]);
+  v[driveAxis] -= cavityV;
+  return static_cast<float>(v.norm());
 }
 
 std::string numbered(const char* stem, std::size_t k, const char* extension) {
@@ -49,9 +53,9 @@ void colourFrame(const Trajectory& t, std::size_t k, const RenderSettings& setti
     const float* r = records + static_cast<std::size_t>(i) * kFloatsPerParticle;
     std::array<float, 3> c{0.35f, 0.55f, 0.85f};
     if (settings.colour == ColourChoice::Speed) {
-      c = colourMap(relativeSpeed(r, t.frames[k].cavityV) / speedScale);
+      c = colourMap(relativeSpeed(r, t.frames[k].cavityVelocity, t.driveAxis()) / speedScale);
     } else if (settings.colour == ColourChoice::Contact) {
-      c = r[1] < kOnFloorReach * t.radii[static_cast<std::size_t>(i)]
+      c = r[1] - t.floorHeight(k) < kOnFloorReach * t.radii[static_cast<std::size_t>(i)]
               ? std::array<float, 3>{0.95f, 0.55f, 0.15f}
                                                       : std::array<float, 3>{0.25f, 0.45f, 0.80f};
     }
@@ -102,16 +106,20 @@ void writeVtkFrame(const std::string& path, const Trajectory& t, std::size_t k) 
   if (!out) throw RenderError(path + ": write failed");
 }
 
-// The cavity at frame k as a closed box of six quads, displaced by the cavity's x.
+// The cavity at frame k as a closed box of six quads, displaced along the drive's axis.
 void writeVtkCavity(const std::string& path, const Trajectory& t, std::size_t k) {
   std::ofstream out(path);
-  const double x0 = t.frames[k].cavityX, L = t.length, H = t.height, W = t.width;
+  const double L = t.length, H = t.height, W = t.width;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  offset[t.driveAxis()] = t.frames[k].cavityDisplacement;
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\">\n<PolyData>\n"
       << "<Piece NumberOfPoints=\"8\" NumberOfPolys=\"6\">\n<Points>\n"
       << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   const double corners[8][3] = {{0, 0, 0}, {L, 0, 0}, {L, H, 0}, {0, H, 0},
                                 {0, 0, W}, {L, 0, W}, {L, H, W}, {0, H, W}};
-  for (const auto& c : corners) out << x0 + c[0] << ' ' << c[1] << ' ' << c[2] << '\n';
+  for (const auto& c : corners) {
+    out << offset.x() + c[0] << ' ' << offset.y() + c[1] << ' ' << offset.z() + c[2] << '\n';
+  }
   out << "</DataArray>\n</Points>\n<Polys>\n"
       << "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n"
       << "0 1 5 4\n3 7 6 2\n0 3 2 1\n4 5 6 7\n0 4 7 3\n1 2 6 5\n</DataArray>\n"
@@ -127,8 +135,8 @@ class FramePainter {
   FramePainter(const Trajectory& t, const RenderSettings& settings, float speedScale)
       : t_(t), settings_(settings), speedScale_(speedScale) {
     for (const TrajectoryFrame& f : t.frames) {
-      motionMin_ = std::min(motionMin_, f.cavityX);
-      motionMax_ = std::max(motionMax_, f.cavityX);
+      motionMin_ = std::min(motionMin_, f.cavityDisplacement);
+      motionMax_ = std::max(motionMax_, f.cavityDisplacement);
     }
   }
 
@@ -146,7 +154,8 @@ class FramePainter {
     s.orientations = settings_.marks ? orientations_.data() : nullptr;
     s.radii = t_.radii.data();
     s.colours = colours_.data();
-    s.cavityX = t_.frames[k].cavityX;
+    s.cavityDisplacement = t_.frames[k].cavityDisplacement;
+    s.driveAxis = t_.driveAxis();
     s.length = t_.length;
     s.height = t_.height;
     s.width = t_.width;
@@ -154,7 +163,8 @@ class FramePainter {
     s.motionMax = motionMax_;
     const TrajectoryFrame& f = t_.frames[k];
     s.lines = {format("t = %.4f s", f.time) + format("   phase %.0f deg", f.phase),
-               format("x = %+.2f mm", 1e3 * f.cavityX) +
+               format(t_.driveAxis() == 1 ? "y = %+.2f mm" : "x = %+.2f mm",
+                      1e3 * f.cavityDisplacement) +
                    format("   %.0f on the floor", static_cast<double>(f.floorContacts))};
     if (settings_.colour == ColourChoice::Speed) {
       s.colourBar = ColourBar{true, 0.0f, speedScale_, "speed rel. to cavity (m/s)"};
@@ -167,7 +177,7 @@ class FramePainter {
   const Trajectory& t_;
   const RenderSettings& settings_;
   float speedScale_;
-  double motionMin_ = 0.0, motionMax_ = 0.0;  // m, range of the cavity's x over the sequence
+  double motionMin_ = 0.0, motionMax_ = 0.0;  // m, range of the displacement over the sequence
   std::vector<float> positions_, orientations_, colours_;
 };
 
@@ -193,7 +203,8 @@ float speedScaleOf(const Trajectory& t, const RenderSettings& settings) {
   for (std::size_t k = 0; k < t.frames.size(); ++k) {
     for (int i = 0; i < t.particleCount; ++i) {
       speeds.push_back(relativeSpeed(
-          t.frameRecords(k) + static_cast<std::size_t>(i) * kFloatsPerParticle, t.frames[k].cavityV));
+          t.frameRecords(k) + static_cast<std::size_t>(i) * kFloatsPerParticle,
+          t.frames[k].cavityVelocity, t.driveAxis()));
     }
   }
   if (!speeds.empty()) {
@@ -227,7 +238,8 @@ json writeFrames(const Trajectory& t, const RenderSettings& settings, FramePaint
     });
     const TrajectoryFrame& f = t.frames[k];
     frames.push_back({{"file", name}, {"time", f.time}, {"phase_degrees", f.phase},
-                      {"cavity_x", f.cavityX}, {"floor_contacts", f.floorContacts},
+                      {"cavity_displacement", f.cavityDisplacement},
+                      {"floor_contacts", f.floorContacts},
                       {"floor_overlaps", f.floorOverlaps}});
   }
   if (encoding.valid()) summary.encodeSeconds += encoding.get();
@@ -321,6 +333,7 @@ RenderSummary renderTrajectory(const std::string& runDir, const std::string& out
   if (settings.contactSheet) summary.contactSheet = writeContactSheet(t, settings, painter, outDir);
   if (settings.vtk) writeVtkSeries(t, outDir);
   json index = {{"frames", frames},
+                      {"direction", nameOf(kDriveDirections, t.direction)},
                       {"speed_scale", speedScale},
                       {"width", settings.width},
                       {"height", settings.height},

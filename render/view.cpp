@@ -45,31 +45,31 @@ Eigen::Matrix4f perspective(float fovY, float aspect, float nearPlane, float far
 
 }  // namespace
 
-Camera frameCavity(ViewChoice kind, double xMin, double xMax, double height, double width,
+Camera frameCavity(ViewChoice kind, const Eigen::Vector3d& low, const Eigen::Vector3d& high,
                    double aspect) {
-  const Eigen::Vector3f centre(static_cast<float>(0.5 * (xMin + xMax)),
-                               static_cast<float>(0.5 * height), static_cast<float>(0.5 * width));
-  const float lengthX = static_cast<float>(xMax - xMin);
+  const Eigen::Vector3f centre = (0.5 * (low + high)).cast<float>();
+  const Eigen::Vector3f size = (high - low).cast<float>();
+  const float lengthX = size.x(), height = size.y(), width = size.z();
   const float a = static_cast<float>(aspect);
   const float margin = 1.3f;  // room above for the text lines
   Camera c;
-  const float depth = 4.0f * (lengthX + static_cast<float>(height + width));
+  const float depth = 4.0f * size.sum();
   switch (kind) {
     case ViewChoice::Side: {  // looking along -z: x to the right, y up
       c.view = lookAt(centre + Eigen::Vector3f(0, 0, depth / 2), centre, Eigen::Vector3f::UnitY());
-      const float halfH = 0.5f * margin * std::max(static_cast<float>(height), lengthX / a);
+      const float halfH = 0.5f * margin * std::max(height, lengthX / a);
       c.projection = ortho(halfH * a, halfH, 0.01f * depth, depth);
       break;
     }
     case ViewChoice::Top: {  // looking down -y: x to the right, z towards the bottom
       c.view = lookAt(centre + Eigen::Vector3f(0, depth / 2, 0), centre, -Eigen::Vector3f::UnitZ());
-      const float halfH = 0.5f * margin * std::max(static_cast<float>(width), lengthX / a);
+      const float halfH = 0.5f * margin * std::max(width, lengthX / a);
       c.projection = ortho(halfH * a, halfH, 0.01f * depth, depth);
       break;
     }
     case ViewChoice::Perspective: {
       c.orthographic = false;
-      const float radius = 0.5f * std::sqrt(lengthX * lengthX + static_cast<float>(height * height + width * width));
+      const float radius = 0.5f * size.norm();
       const float fov = 0.6f;  // rad, vertical
       const float fit = radius / std::sin(0.5f * std::min(fov, fov * a)) * 1.05f;
       const Eigen::Vector3f direction = Eigen::Vector3f(0.55f, 0.6f, 1.0f).normalized();

@@ -13,8 +13,8 @@ struct Camera {
   bool orthographic = true;
 };
 
-// Box [xMin, xMax] x [0, H] x [0, W] in the lab frame must fit in an image of the aspect.
-Camera frameCavity(ViewChoice kind, double xMin, double xMax, double height, double width,
+// The lab-frame box [low, high] must fit in an image of the aspect.
+Camera frameCavity(ViewChoice kind, const Eigen::Vector3d& low, const Eigen::Vector3d& high,
                    double aspect);
 
 // Pixel (x right, y down, pixel centres at +0.5) where a lab-frame point lands.

@@ -138,6 +138,7 @@ target_link_libraries(report_test PRIVATE granudamp_render)  # reads the plots b
 target_compile_definitions(report_test PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
 granudamp_library_test(render_test render granudamp_render render_test.cpp)
 target_compile_definitions(render_test PRIVATE GRANUDAMP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+granudamp_library_test(render_vertical_test render granudamp_render render_vertical_test.cpp)
 
 # CI keeps fig6b's contact sheet (small) as an artefact: build/artefacts/fig6b/frames/.
 add_test(NAME fig6b_contact_sheet

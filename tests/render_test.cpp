@@ -182,7 +182,9 @@ TEST_F(Render, TrajectoryRoundTripsAndRendersFramesAndSheet) {
   scene.cavity = CavityGeometry{0.058, 0.038, 0.038, testing::acrylic()};
   scene.gravity = Vec3(0, -9.81, 0);
   scene.time.step = 2e-6;
-  scene.excitation = Excitation{ExcitationMode::Prescribed, 2e-3, 11.2};
+  scene.excitation.mode = ExcitationMode::Prescribed;
+  scene.excitation.amplitude = 2e-3;
+  scene.excitation.frequency = 11.2;
   World world(scene, placeParticles(scene));
   world.trackOrientation(true);
   world.setDrive(CavityDrive::Prescribed);
