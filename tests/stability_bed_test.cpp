@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "case_loader.hpp"
+#include "drive_frame.hpp"
 #include "hard_cases.hpp"
 #include "scene_builders.hpp"
 #include "simulation.hpp"
@@ -77,23 +78,27 @@ TEST(BedAtRest, StaysStillForTenSeconds) {
   EXPECT_EQ(world.particlesOutside(), 0);
 }
 
-// 5. No particles, one, and as many as the placement lattice holds: each runs, none leaves
-// the cavity, the energy balance closes; one more than the lattice holds is refused.
-TEST(ParticleCounts, NoneOneAndThePackingLimit) {
+class ParticleCounts : public ::testing::TestWithParam<const char*> {};
+
+// 5. No particles, one, and as many as the placement lattice holds, driven along x and along
+// y (the spring then carries the bed's weight): each runs, none leaves the cavity, the energy
+// balance closes; one more than the lattice holds is refused.
+TEST_P(ParticleCounts, NoneOneAndThePackingLimit) {
   FloatingPointTraps traps;
-  const int capacity = latticeCapacity(table1());
-  EXPECT_NE(refusal(with(table1(), {{"particles.count", capacity + 1}})), "");
+  const json base = with(table1(), {{"excitation.direction", GetParam()}});
+  const int capacity = latticeCapacity(base);
+  EXPECT_NE(refusal(with(base, {{"particles.count", capacity + 1}})), "");
 
   for (const int count : {0, 1, capacity}) {
     SCOPED_TRACE(count);
-    const Scene scene = resolveCase(with(table1(), {{"particles.count", count},
+    const Scene scene = resolveCase(with(base, {{"particles.count", count},
                                                     {"time.settle", 0.3},
                                                     {"time.duration", count == capacity ? 0.2 : 1.0},
                                                     {"time.window", 0.1}}),
                                     "hard.json")
                             .scene;
     if (count == capacity) {  // placed without overlap
-      const ParticleStore placed = placeParticles(scene);
+      const ParticleStore placed = placeParticles(engineScene(scene));
       double closest = std::numeric_limits<double>::infinity();
       for (int i = 0; i < placed.size(); ++i) {
         for (int j = i + 1; j < placed.size(); ++j) {
@@ -112,6 +117,8 @@ TEST(ParticleCounts, NoneOneAndThePackingLimit) {
     EXPECT_LT(r.maxOverlapRatio, 0.05);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Directions, ParticleCounts, ::testing::Values("horizontal", "vertical"));
 
 // 10. Extreme but legal parameters: each runs with the energy balance closed and every
 // particle inside (the issue allows a refusal with a reason; none of these needs one).

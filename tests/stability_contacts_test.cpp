@@ -23,12 +23,16 @@ using testing::record;
 using testing::table1;
 using testing::with;
 
-// 2. a = 10 mm at 20 Hz (the box at 16 g) with the Table-1 bed: nothing tunnels through a
-// moving wall, overlaps stay below 5% of the radius; with a tighter overlap limit the run
-// stops and says where.
-TEST(ViolentShaking, KeepsEveryParticleInsideAndOverlapsSmall) {
+class ViolentShaking : public ::testing::TestWithParam<const char*> {};
+
+// 2. a = 10 mm at 20 Hz (the box at 16 g) with the Table-1 bed, along x and along y (the bed
+// thrown at the ceiling and slammed onto the floor): nothing tunnels through a moving wall,
+// overlaps stay below 5% of the radius; with a tighter overlap limit the run stops and says
+// where. (Measured: overlap 0.044 / 0.037 of r, balance 2.5e-4 both ways.)
+TEST_P(ViolentShaking, KeepsEveryParticleInsideAndOverlapsSmall) {
   FloatingPointTraps traps;
-  const json violent = with(table1(), {{"excitation.mode", "prescribed"},
+  const json violent = with(table1(), {{"excitation.direction", GetParam()},
+                                       {"excitation.mode", "prescribed"},
                                        {"excitation.amplitude", 0.01},
                                        {"excitation.frequency", 20.0},
                                        {"time.settle", 0.2},
@@ -57,6 +61,8 @@ TEST(ViolentShaking, KeepsEveryParticleInsideAndOverlapsSmall) {
     EXPECT_NE(d.stage.find("contact forces"), std::string::npos) << d.stage;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Directions, ViolentShaking, ::testing::Values("horizontal", "vertical"));
 
 // 2b. An overlap past the limit because the step is far too long for the impact (one sphere at
 // 2 m/s into a wall, 1e-4 s steps, about one a contact): the run stops advising a step, and

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "case_loader.hpp"
+#include "drive_frame.hpp"
 #include "hard_cases.hpp"
 #include "scene_builders.hpp"
 
@@ -97,6 +98,27 @@ TEST(ConservativeLimit, DriftIsBoundedAndFallsAtSecondOrder) {
   const double order = std::log2(coarse / fine);
   record("drift_1us", coarse);
   record("drift_0.5us", fine);
+  EXPECT_GT(order, 1.7) << coarse << " " << fine;
+  EXPECT_LT(order, 2.5) << coarse << " " << fine;
+}
+
+// 4b. The same box driven vertically: gravity along the moving axis and the spring preloaded
+// by the bed's weight (their energies, the bed's height and -P x, enter the balance). The
+// drift stays bounded and falls as dt^2: an energy term left out would not fall (measured:
+// 9.53e-5 at 1 us, 2.16e-5 at 0.5 us, order 2.14; four times case 4's, the floor and the
+// primary carrying the bed's weight).
+TEST(ConservativeLimit, VerticalDriftIsBoundedAndFallsAtSecondOrder) {
+  FloatingPointTraps traps;
+  Scene user = testing::table1Scene(30);
+  user.excitation.direction = DriveDirection::Vertical;
+  user.time.step = 1.0e-6;
+  const double coarse = conservativeDrift(engineScene(user), 1'000'000).whole();
+  user.time.step = 0.5e-6;
+  const double fine = conservativeDrift(engineScene(user), 2'000'000).whole();
+  record("vertical_drift_1us", coarse);
+  record("vertical_drift_0.5us", fine);
+  EXPECT_LT(coarse, 2e-4);
+  const double order = std::log2(coarse / fine);
   EXPECT_GT(order, 1.7) << coarse << " " << fine;
   EXPECT_LT(order, 2.5) << coarse << " " << fine;
 }
