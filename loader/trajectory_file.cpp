@@ -73,7 +73,7 @@ Trajectory readIndex(const fs::path& indexPath) {
     const int number = version.is_number_integer() ? version.get<int>() : 0;
     if (number != 1 && number != kTrajectoryVersion) {
       throw TrajectoryError(indexPath.string() + ": trajectory format version " + version.dump() +
-                            " is not supported (this granudamp reads version " +
+                            " is not supported (this granudamp reads versions 1 and " +
                             std::to_string(kTrajectoryVersion) + "); rerun the case to record it again");
     }
     t.particleCount = index.at("particle_count").get<int>();
