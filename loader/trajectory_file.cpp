@@ -30,7 +30,7 @@ json framesJson(const std::vector<TrajectoryFrame>& frames) {
   return out;
 }
 
-// version 1 named the displacement by the one axis it knew.
+// Version 1 named the displacement by the one axis it knew.
 TrajectoryFrame frameOf(const json& f, int version) {
   const bool first = version == 1;
   return TrajectoryFrame{f.at("time").get<double>(),
