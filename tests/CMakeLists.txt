@@ -58,6 +58,7 @@ endfunction()
 granudamp_test(verify_impact verification verify_impact.cpp)
 granudamp_test(verify_energy verification verify_energy.cpp)
 granudamp_test(verify_friction verification verify_friction.cpp)
+granudamp_test(verify_vertical verification verify_vertical.cpp COST 20)
 granudamp_test(verify_primary verification verify_primary.cpp COST 50)
 granudamp_test(verify_drives verification verify_drives.cpp verify_drive_energy.cpp COST 50)
 granudamp_test(verify_bed verification verify_bed.cpp COST 200
@@ -94,6 +95,7 @@ granudamp_test(unit_neighbor unit unit_neighbor.cpp)
 granudamp_test(unit_allocation unit unit_allocation.cpp)
 granudamp_test(unit_checkpoint unit unit_checkpoint.cpp COST 30)
 granudamp_test(unit_decay unit unit_decay.cpp)
+granudamp_test(unit_drive_frame unit unit_drive_frame.cpp)
 
 granudamp_library_test(stability_test stability granudamp_loader
                        stability_bed_test.cpp stability_contacts_test.cpp stability_energy_test.cpp
@@ -137,6 +139,7 @@ target_link_libraries(report_test PRIVATE granudamp_render)  # reads the plots b
 target_compile_definitions(report_test PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
 granudamp_library_test(render_test render granudamp_render render_test.cpp)
 target_compile_definitions(render_test PRIVATE GRANUDAMP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+granudamp_library_test(render_vertical_test render granudamp_render render_vertical_test.cpp)
 
 # CI keeps fig6b's contact sheet (small) as an artefact: build/artefacts/fig6b/frames/.
 add_test(NAME fig6b_contact_sheet
