@@ -80,14 +80,17 @@ TEST(BedAtRest, StaysStillForTenSeconds) {
 
 class ParticleCounts : public ::testing::TestWithParam<const char*> {};
 
-// 5. No particles, one, and as many as the placement lattice holds, driven along x and along
-// y (the spring then carries the bed's weight): each runs, none leaves the cavity, the energy
-// balance closes; one more than the lattice holds is refused.
+// 5. No particles, one, and as many as the case accepts, driven along x and along y (the
+// spring then carries the bed's weight): each runs, none leaves the cavity, the energy balance
+// closes; one more is refused. Along x the limit is the placement lattice's; along y a bed
+// needs a diameter of room under the ceiling, which holds fewer (343 against 393).
 TEST_P(ParticleCounts, NoneOneAndThePackingLimit) {
   FloatingPointTraps traps;
   const json base = with(table1(), {{"excitation.direction", GetParam()}});
-  const int capacity = latticeCapacity(base);
+  int capacity = latticeCapacity(base);
   EXPECT_NE(refusal(with(base, {{"particles.count", capacity + 1}})), "");
+  while (capacity > 0 && !refusal(with(base, {{"particles.count", capacity}})).empty()) --capacity;
+  EXPECT_EQ(capacity < latticeCapacity(base), std::string(GetParam()) == "vertical");
 
   for (const int count : {0, 1, capacity}) {
     SCOPED_TRACE(count);
