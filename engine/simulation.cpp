@@ -83,6 +83,46 @@ void addSpectra(const Scene& scene, const SpectrumSamples& samples, RunResult& r
                             WelchSettings{segment, 0.5});
 }
 
+// The window's measurement of a fixed run: its r.m.s. over every step, the interval over its
+// periods, the largest |x|, the walls' mean power.
+void measureWindow(ExcitedRun& run, const MeasurementWindow& window, RunResult& r) {
+  r.window = window;
+  r.excitedSteps = r.window.lastStep;
+  run.advanceTo(r.window.firstStep);
+  // Period by period, for the interval; the window's r.m.s. is over all its steps.
+  const int blocks = std::max(1, r.window.periods);
+  const double blockSteps =
+      static_cast<double>(r.window.lastStep - r.window.firstStep) / blocks;
+  DisplacementBlock measured{r.window.firstStep, r.window.lastStep, 0.0, 0.0, 0.0};
+  std::vector<double> meanSquares;
+  for (int b = 1; b <= blocks; ++b) {
+    const DisplacementBlock block =
+        run.measureTo(r.window.firstStep + std::lround(b * blockSteps));
+    if (b == 1) measured.wallWorkBefore = block.wallWorkBefore;
+    measured.sumSquares += block.sumSquares;
+    measured.maxAbs = std::max(measured.maxAbs, block.maxAbs);
+    if (block.lastStep > block.firstStep) {
+      meanSquares.push_back(block.sumSquares /
+                            static_cast<double>(block.lastStep - block.firstStep));
+    }
+  }
+  const long samples = r.window.lastStep - r.window.firstStep;
+  r.rmsDisplacement =
+      samples > 0 ? std::sqrt(measured.sumSquares / static_cast<double>(samples)) : 0.0;
+  // The user chose the window: nothing is deleted. Blocks differ by a step at most, so the
+  // window's r.m.s. and the blocks' may differ in the last digits; the interval holds both.
+  r.rmsInterval = estimateRms(meanSquares, kConfidence, false);
+  Interval& rms = r.rmsInterval.rms;
+  rms.low = std::min(rms.low, r.rmsDisplacement);
+  rms.high = std::max(rms.high, r.rmsDisplacement);
+  rms.value = r.rmsDisplacement;
+  r.maxDisplacement = measured.maxAbs;
+  const double windowLength = r.window.end - r.window.start;
+  r.powerInput = windowLength > 0.0
+                     ? (run.world().ledger().wallWork - measured.wallWorkBefore) / windowLength
+                     : 0.0;
+}
+
 }  // namespace
 
 RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder,
@@ -108,41 +148,7 @@ RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder,
   RunResult result = driveRun(scene, start, [&](ExcitedRun& run, RunResult& r) {
     if (freeDecay) run.trackDecay(&decay);
     if (random) run.sampleSpectra(&spectra);
-    r.window = window;
-    r.excitedSteps = r.window.lastStep;
-    run.advanceTo(r.window.firstStep);
-    // Period by period, for the interval; the window's r.m.s. is over all its steps.
-    const int blocks = std::max(1, r.window.periods);
-    const double blockSteps =
-        static_cast<double>(r.window.lastStep - r.window.firstStep) / blocks;
-    DisplacementBlock measured{r.window.firstStep, r.window.lastStep, 0.0, 0.0, 0.0};
-    std::vector<double> meanSquares;
-    for (int b = 1; b <= blocks; ++b) {
-      const DisplacementBlock block =
-          run.measureTo(r.window.firstStep + std::lround(b * blockSteps));
-      if (b == 1) measured.wallWorkBefore = block.wallWorkBefore;
-      measured.sumSquares += block.sumSquares;
-      measured.maxAbs = std::max(measured.maxAbs, block.maxAbs);
-      if (block.lastStep > block.firstStep) {
-        meanSquares.push_back(block.sumSquares /
-                              static_cast<double>(block.lastStep - block.firstStep));
-      }
-    }
-    const long samples = r.window.lastStep - r.window.firstStep;
-    r.rmsDisplacement =
-        samples > 0 ? std::sqrt(measured.sumSquares / static_cast<double>(samples)) : 0.0;
-    // The user chose the window: nothing is deleted. Blocks differ by a step at most, so the
-    // window's r.m.s. and the blocks' may differ in the last digits; the interval holds both.
-    r.rmsInterval = estimateRms(meanSquares, kConfidence, false);
-    Interval& rms = r.rmsInterval.rms;
-    rms.low = std::min(rms.low, r.rmsDisplacement);
-    rms.high = std::max(rms.high, r.rmsDisplacement);
-    rms.value = r.rmsDisplacement;
-    r.maxDisplacement = measured.maxAbs;
-    const double windowLength = r.window.end - r.window.start;
-    r.powerInput = windowLength > 0.0
-                       ? (run.world().ledger().wallWork - measured.wallWorkBefore) / windowLength
-                       : 0.0;
+    measureWindow(run, window, r);
   });
   if (freeDecay) result.decay = analyzeDecay(decay);
   if (random) addSpectra(scene, spectra, result);
