@@ -223,6 +223,8 @@ RunResult driveRun(const Scene& userScene, const RunStart& start, const Excite& 
   r.timeStep = scene.time.step;
   r.settleSteps = start.settle ? std::lround(scene.time.settle / scene.time.step) : 0;
   ExcitedRun run(world, start.recorder, start.series);
+  run.trackDecay(start.decay);
+  run.sampleSpectra(start.spectra);
   const RunCheckpoints* checkpoints = start.checkpoints;
   const bool resumed = checkpoints && !checkpoints->resume.empty();
   DriverProgress progress;

@@ -102,6 +102,10 @@ struct RunStart {
   const FrameRecorder* recorder = nullptr;            // frames also track orientations
   const SeriesRecorder* series = nullptr;
   const RunCheckpoints* checkpoints = nullptr;
+  // The excited run's own measurements (a free decay's, a random drive's spectra): set before
+  // a checkpoint is resumed, which holds them.
+  DecayTracker* decay = nullptr;
+  SpectrumSamples* spectra = nullptr;
 };
 
 // `excite` steps the excitation and fills the result's measurement (window, displacement,

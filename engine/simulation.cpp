@@ -145,9 +145,9 @@ RunResult runSimulation(const Scene& scene, const FrameRecorder* recorder,
     spectra.interval =
         std::max(1L, std::lround(scene.excitation.random.sampleInterval / scene.time.step));
   }
+  if (freeDecay) start.decay = &decay;
+  if (random) start.spectra = &spectra;
   RunResult result = driveRun(scene, start, [&](ExcitedRun& run, RunResult& r) {
-    if (freeDecay) run.trackDecay(&decay);
-    if (random) run.sampleSpectra(&spectra);
     measureWindow(run, window, r);
   });
   if (freeDecay) result.decay = analyzeDecay(decay);

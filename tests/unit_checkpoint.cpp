@@ -77,6 +77,38 @@ TEST(Checkpoint, ResumedFixedRunEndsWithTheSameBits) {
   }
 }
 
+// A free decay's peaks and a random drive's spectra are in the checkpoint too.
+TEST(Checkpoint, ResumedFreeDecayAndRandomDriveEndWithTheSameBits) {
+  Scene decay = shortTable1();
+  decay.excitation.mode = ExcitationMode::Free;
+  decay.primary.initialDisplacement = 0.005;
+  decay.time.duration = 0.3;  // three peaks
+  Scene random = shortTable1();
+  random.excitation.signal = SignalKind::Random;
+  // 20-60 Hz: the window holds a period of the band's bottom, in 20-sample segments.
+  random.excitation.random = RandomDrive{2.0, 20.0, 60.0, 3, 1.0, 0.02, 1e-3};
+  for (const Scene& scene : {decay, random}) {
+    const Recorded whole = runRecording(scene, 15001);
+    const RunResult uninterrupted = runSimulation(scene);
+    ASSERT_GE(whole.states.size(), 3u);
+    for (const State& state : {whole.states[1], whole.states.back()}) {
+      const RunResult resumed = resumeFrom(scene, state);
+      expectSameBits(resumed, uninterrupted);
+      ASSERT_EQ(resumed.decay.has_value(), scene.excitation.mode == ExcitationMode::Free);
+      if (resumed.decay) {
+        EXPECT_EQ(resumed.decay->peakTime.size(), 3u);
+        EXPECT_EQ(resumed.decay->peakTime, uninterrupted.decay->peakTime);
+        EXPECT_EQ(resumed.decay->peakAmplitude, uninterrupted.decay->peakAmplitude);
+      }
+      ASSERT_EQ(resumed.spectra.has_value(), scene.excitation.signal == SignalKind::Random);
+      if (resumed.spectra) {
+        EXPECT_EQ(resumed.spectra->outputPsd, uninterrupted.spectra->outputPsd);
+        EXPECT_EQ(resumed.inputRms, uninterrupted.inputRms);
+      }
+    }
+  }
+}
+
 TEST(Checkpoint, ResumedRenumberedBedOnTwoThreadsEndsWithTheSameBits) {
   // Above kSortMinimum particles the bed is renumbered in cell order (here at every rebuild):
   // the state holds the current order, the ids and the histories that follow them.
