@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "exit_codes.hpp"
+#include "number_format.hpp"
 #include "output_directory.hpp"
 #include "run_driver.hpp"
 #include "run_service.hpp"
@@ -31,6 +32,25 @@ void printRun(const RunRecord& run, const std::string& outDir) {
               result.rmsDisplacement, result.maxDisplacement, result.powerInput);
   std::printf("energy_balance_error %.2e, max_overlap_ratio %.4f, particles_outside %d\n",
               result.balance.relativeError, result.maxOverlapRatio, result.particlesOutside);
+  if (const nlohmann::json* decay = run.json.contains("decay") ? &run.json["decay"] : nullptr) {
+    const auto& zeta = (*decay)["equivalent_damping_ratio"];
+    std::printf("decay: %zu peaks, equivalent damping %s, the bed took %.3g J (%.0f%% of the "
+                "released energy); decay.csv, decay.png\n",
+                (*decay)["t"].size(),
+                zeta.empty() ? "unknown (fewer than two peaks)"
+                             : ("from " + formatValue(zeta.front().get<double>(), 3) + " to " +
+                                formatValue(zeta.back().get<double>(), 3))
+                                   .c_str(),
+                (*decay)["bed_dissipated"].get<double>(),
+                100.0 * (*decay)["bed_dissipated_fraction"].get<double>());
+  }
+  if (run.json.contains("random") && result.spectra) {
+    const nlohmann::json& random = run.json["random"];
+    std::printf("random: input r.m.s. %.4g %s (the band's nominal %.4g), spectra over %d "
+                "segments; spectra.csv, spectra.png, transfer.png\n",
+                random["input_rms"].get<double>(), random["input_unit"].get<std::string>().c_str(),
+                random["nominal_input_rms"].get<double>(), result.spectra->segments);
+  }
   std::printf("%ld steps in %.2f s, %.3g particle-steps/s; wrote %s\n",
               result.settleSteps + result.excitedSteps, result.wallSeconds,
               result.particleStepsPerSecond, run.resultPath.c_str());
