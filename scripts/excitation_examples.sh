@@ -2,7 +2,7 @@
 # The examples of docs/excitations.md: one run or study of each drive beyond the paper's
 # shaker, its plots copied to docs/img/excitations_*.png. Builds the executable first.
 #   scripts/excitation_examples.sh [OUT]     (OUT: default out/excitations)
-# About 25 minutes on 2 cores (the random level sweep is most of it).
+# About 5 minutes on 2 cores (261 s measured; the random runs are half of it).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 out="${1:-$root/out/excitations}"
