@@ -10,13 +10,14 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 if [ "${1:-}" = "--long" ]; then
   "$root/scripts/install-deps.sh" --long
-  "$root/scripts/build.sh"
+  GRANUDAMP_CMAKE_ARGS=-DGRANUDAMP_BUILD_BENCHMARKS=ON "$root/scripts/build.sh"
   (cd "$root/build" && ctest --output-on-failure -j "$(nproc)" -L reproduce)
   "$root/scripts/sanitize.sh" --all
   "$root/scripts/fuzz.sh" 100000
 else
   "$root/scripts/install-deps.sh" --tests
-  "$root/scripts/build.sh"
+  # No test runs the Google Benchmark programs: --long builds them (they must still compile).
+  GRANUDAMP_CMAKE_ARGS=-DGRANUDAMP_BUILD_BENCHMARKS=OFF "$root/scripts/build.sh"
   (cd "$root/build" && ctest --output-on-failure -j "$(nproc)" -LE reproduce)
   "$root/scripts/sanitize.sh"
 fi

@@ -80,6 +80,7 @@ TEST(Checkpoint, ResumedFixedRunEndsWithTheSameBits) {
 // A free decay's peaks and a random drive's spectra are in the checkpoint too.
 TEST(Checkpoint, ResumedFreeDecayAndRandomDriveEndWithTheSameBits) {
   Scene decay = shortTable1();
+  decay.species.front().count = 20;  // the sanitizer pass runs it: a small bed, a long decay
   decay.excitation.mode = ExcitationMode::Free;
   decay.primary.initialDisplacement = 0.005;
   decay.time.duration = 0.3;  // three peaks
