@@ -25,9 +25,8 @@ if $all; then
   # NaN cases run (float-cast-overflow: GCC's undefined leaves out the NaN-to-int conversion
   # they reach). unit_allocation is left out: it counts allocations by replacing malloc, which
   # ASan owns.
-  targets+=(verify_primary verify_bed verify_drives verify_vertical unit_output_analysis
-            unit_schema unit_study unit_decay unit_spectral unit_drive_frame report_test
-            fuzz_replay stability_test granudamp)
+  targets+=(verify_primary verify_bed verify_drives unit_output_analysis unit_schema
+            unit_study unit_drives report_test fuzz_replay stability_test granudamp)
 fi
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
 # libOSMesa keeps what it allocates when it creates a context (report_test draws nothing, but

@@ -58,9 +58,11 @@ endfunction()
 granudamp_test(verify_impact verification verify_impact.cpp)
 granudamp_test(verify_energy verification verify_energy.cpp)
 granudamp_test(verify_friction verification verify_friction.cpp)
-granudamp_test(verify_vertical verification verify_vertical.cpp COST 20)
 granudamp_test(verify_primary verification verify_primary.cpp COST 50)
-granudamp_test(verify_drives verification verify_drives.cpp verify_drive_energy.cpp COST 50)
+# The drives beyond the paper's shaker (one program: each test program costs a precompiled
+# header and a link in the quick suite's build).
+granudamp_test(verify_drives verification verify_drives.cpp verify_drive_energy.cpp
+               verify_vertical.cpp COST 50)
 granudamp_test(verify_bed verification verify_bed.cpp COST 200
                TWO_CORES Determinism.AnyThreadCountGivesTheOneThreadBits)
 
@@ -94,8 +96,8 @@ endif()
 granudamp_test(unit_neighbor unit unit_neighbor.cpp)
 granudamp_test(unit_allocation unit unit_allocation.cpp)
 granudamp_test(unit_checkpoint unit unit_checkpoint.cpp COST 30)
-granudamp_test(unit_decay unit unit_decay.cpp)
-granudamp_test(unit_drive_frame unit unit_drive_frame.cpp)
+granudamp_test(unit_drives unit unit_decay.cpp unit_drive_frame.cpp unit_spectral.cpp
+               unit_random_signal.cpp)
 
 granudamp_library_test(stability_test stability granudamp_loader
                        stability_bed_test.cpp stability_contacts_test.cpp stability_energy_test.cpp
@@ -130,16 +132,15 @@ granudamp_library_test(unit_study unit granudamp_study
                        bench_ladders_test.cpp study_loader_test.cpp COST 100)
 granudamp_library_test(unit_design unit granudamp_study unit_design.cpp)
 granudamp_library_test(unit_output_analysis unit granudamp_engine unit_output_analysis.cpp)
-granudamp_test(unit_spectral unit unit_spectral.cpp unit_random_signal.cpp)
 
 granudamp_library_test(report_test unit granudamp_report
                        claims_test.cpp design_report_test.cpp plot_test.cpp
                        reproduction_page_test.cpp run_warnings_test.cpp)
 target_link_libraries(report_test PRIVATE granudamp_render)  # reads the plots back as PNG
 target_compile_definitions(report_test PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
-granudamp_library_test(render_test render granudamp_render render_test.cpp)
+granudamp_library_test(render_test render granudamp_render render_test.cpp
+                       render_vertical_test.cpp)
 target_compile_definitions(render_test PRIVATE GRANUDAMP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-granudamp_library_test(render_vertical_test render granudamp_render render_vertical_test.cpp)
 
 # CI keeps fig6b's contact sheet (small) as an artefact: build/artefacts/fig6b/frames/.
 add_test(NAME fig6b_contact_sheet
