@@ -98,6 +98,8 @@ granudamp_test(unit_allocation unit unit_allocation.cpp)
 granudamp_test(unit_checkpoint unit unit_checkpoint.cpp COST 30)
 granudamp_test(unit_drives unit unit_decay.cpp unit_drive_frame.cpp unit_spectral.cpp
                unit_random_signal.cpp)
+# One translation unit each (their files share no file-local names): 10 s of CPU less.
+set_target_properties(unit_drives verify_drives PROPERTIES UNITY_BUILD ON)
 
 granudamp_library_test(stability_test stability granudamp_loader
                        stability_bed_test.cpp stability_contacts_test.cpp stability_energy_test.cpp
