@@ -4,8 +4,6 @@
 
 namespace granudamp {
 
-namespace {
-
 // The synthesis grid: 32 samples a period of the band's top or more (cubic Hermite between
 // them is then exact to about 4e-6 of the amplitude there), a power of two over the period.
 double synthesisInterval(double period, double fHigh) {
@@ -13,8 +11,6 @@ double synthesisInterval(double period, double fHigh) {
   while (samples < 32.0 * fHigh * period) samples *= 2.0;
   return period / samples;
 }
-
-}  // namespace
 
 double randomSignalPeriod(double excitedTime) {
   double period = 1.0;

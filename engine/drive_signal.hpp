@@ -34,6 +34,8 @@ class DriveSignal {
 // two seconds that holds it, so that the signal never repeats within a run and its grid
 // (a power of two samples) divides it exactly.
 double randomSignalPeriod(double excitedTime);
+// s: the synthesis grid's step for a signal of `period` up to `fHigh` (drive_signal.cpp).
+double synthesisInterval(double period, double fHigh);
 
 // The scene's signal: the harmonic one of its amplitude (a length, or the force's F0), the
 // random one of its band (of the acceleration for a motion, of the force itself), or none.

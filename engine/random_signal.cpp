@@ -45,6 +45,10 @@ int gridCount(double period, double sampleInterval) {
     throw std::invalid_argument("random signal: the period " + std::to_string(period) +
                                 " s is not a whole number of sample intervals " +
                                 std::to_string(sampleInterval) + " s");
+  if (n > kMaxRandomSamples)
+    throw std::invalid_argument("random signal: " + std::to_string(n) + " samples over " +
+                                std::to_string(period) + " s, above the limit of " +
+                                std::to_string(kMaxRandomSamples));
   return static_cast<int>(n);
 }
 

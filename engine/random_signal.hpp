@@ -31,6 +31,9 @@
 
 namespace granudamp {
 
+// The most samples a signal's table holds (two doubles each: 1 GiB).
+inline constexpr double kMaxRandomSamples = 67108864.0;  // 2^26
+
 struct RandomBand {
   double level = 0.0;              // one-sided PSD over the band (the spectrum's quantity^2 / Hz)
   double fLow = 0.0, fHigh = 0.0;  // Hz

@@ -6,6 +6,7 @@
 #include "case_schema.hpp"
 #include "drive_signal.hpp"
 #include "number_format.hpp"
+#include "random_signal.hpp"
 
 namespace granudamp {
 
@@ -125,6 +126,13 @@ void checkRandomBand(const LoadedCase& out, Validator& v) {
     v.fail("excitation.random.f_low",
            "must be at least the spectra's resolution 1 / excitation.random.segment = " +
                formatValue(1.0 / d.segment) + " Hz, got " + formatValue(d.fLow));
+  }
+  if (d.period / synthesisInterval(d.period, d.fHigh) > kMaxRandomSamples) {
+    v.fail("excitation.random.f_high",
+           "with time.duration " + formatValue(out.scene.time.duration) +
+               " s the signal's table would exceed " + formatValue(kMaxRandomSamples) +
+               " samples (32 a period of f_high over " + formatValue(d.period) +
+               " s); lower f_high or the duration, got " + formatValue(d.fHigh));
   }
   if (d.segment > out.scene.time.window / 2.0) {
     v.fail("excitation.random.segment",
