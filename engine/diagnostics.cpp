@@ -136,8 +136,7 @@ void checkParticlesFinite(const CheckPoint& at, const ParticleStore& particles, 
 void checkOverlap(const CheckPoint& at, const StepContext& context, const Scene& scene) {
   if (!overlapTooLarge(context, scene)) return;
   const WorstOverlap& worst = context.worst;
-  // The engine's height is the user's L.
-  const DriveFrame frame(scene.excitation.direction, scene.cavity.height);
+  const DriveFrame frame = DriveFrame::ofEngineScene(scene);
   const WorstContact c = describeWorst(worst, context.particles, context.coefficients,
                                        context.primary.velocity, frame);
   // The impact speed that makes this overlap in an elastic Hertz collision,

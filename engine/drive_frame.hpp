@@ -20,6 +20,12 @@ class DriveFrame {
  public:
   DriveFrame(DriveDirection direction, double cavityLength)
       : vertical_(direction == DriveDirection::Vertical), length_(cavityLength) {}
+  // The frame of a scene already turned by engineScene (its height is the user's L).
+  static DriveFrame ofEngineScene(const Scene& engine) {
+    return {engine.excitation.direction,
+            engine.excitation.direction == DriveDirection::Vertical ? engine.cavity.height
+                                                                    : engine.cavity.length};
+  }
   bool vertical() const { return vertical_; }
   Vec3 position(const Vec3& engine) const {
     return vertical_ ? Vec3(length_ - engine.y(), engine.x(), engine.z()) : engine;

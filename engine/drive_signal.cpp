@@ -31,10 +31,8 @@ DriveSignal driveSignal(const Excitation& excitation) {
             2.0 * M_PI * excitation.frequency};
   }
   const RandomDrive& r = excitation.random;
-  // A motion's band is of its acceleration: the signal is its displacement, twice integrated.
-  const int integrations = force ? 0 : 2;
   return DriveSignal(std::make_shared<const RandomSignal>(
-      RandomBand{r.level, r.fLow, r.fHigh, r.seed}, integrations, r.period,
+      RandomBand{r.level, r.fLow, r.fHigh, r.seed}, randomIntegrations(excitation.mode), r.period,
       synthesisInterval(r.period, r.fHigh)));
 }
 

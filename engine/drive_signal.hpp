@@ -37,6 +37,10 @@ double randomSignalPeriod(double excitedTime);
 // s: the synthesis grid's step for a signal of `period` up to `fHigh` (drive_signal.cpp).
 double synthesisInterval(double period, double fHigh);
 
+// How many times a random drive's spectrum quantity is integrated into its signal: a force is
+// its own signal (0), a motion's band is of its acceleration (2).
+inline int randomIntegrations(ExcitationMode mode) { return mode == ExcitationMode::Force ? 0 : 2; }
+
 // The scene's signal: the harmonic one of its amplitude (a length, or the force's F0), the
 // random one of its band (of the acceleration for a motion, of the force itself), or none.
 DriveSignal driveSignal(const Excitation& excitation);

@@ -3,6 +3,7 @@
 // validation, defaults and the reference in docs/case_reference.md (a test keeps them in step).
 // The defaults of numbers the engine also has are read from a default-made Scene (and
 // RenderSettings), so that each default is written once, where the engine declares it.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,13 +62,19 @@ std::string nameOf(const NamedChoice<T> (&table)[N], T value) {
   return table[0].name;
 }
 
-// The value named `name`; the first entry's for a name the schema would have refused.
+// The value named `name`, if the table has it.
 template <class T, std::size_t N>
-T valueNamed(const NamedChoice<T> (&table)[N], const std::string& name) {
+std::optional<T> findNamed(const NamedChoice<T> (&table)[N], const std::string& name) {
   for (const NamedChoice<T>& c : table) {
     if (name == c.name) return c.value;
   }
-  return table[0].value;
+  return std::nullopt;
+}
+
+// The value named `name`; the first entry's for a name the schema would have refused.
+template <class T, std::size_t N>
+T valueNamed(const NamedChoice<T> (&table)[N], const std::string& name) {
+  return findNamed(table, name).value_or(table[0].value);
 }
 
 }  // namespace granudamp

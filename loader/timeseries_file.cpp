@@ -71,7 +71,7 @@ void TimeSeriesWriter::append(const World& world) {
   // rows' powers average to result.json's power_input over any span of rows.
   const double power = first_ || t <= lastTime_ ? 0.0 : (wallWork - lastWallWork_) / (t - lastTime_);
   const EnergyState energy = world.energyState();
-  const DriveFrame frame(world.scene().excitation.direction, world.scene().cavity.height);
+  const DriveFrame frame = DriveFrame::ofEngineScene(world.scene());
   int onFloor = 0;  // overlapping the floor (the user's y = 0 wall)
   for (int i = 0; i < particles.size(); ++i) {
     onFloor += frame.heightAboveFloor(particles.position.col(i), world.cavityPosition()) <

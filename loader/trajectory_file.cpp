@@ -45,9 +45,7 @@ TrajectoryFrame frameOf(const json& f, int version) {
 template <class T, std::size_t N>
 T namedIn(const NamedChoice<T> (&table)[N], const std::string& name, const std::string& what,
           const fs::path& indexPath) {
-  for (const NamedChoice<T>& c : table) {
-    if (name == c.name) return c.value;
-  }
+  if (const std::optional<T> value = findNamed(table, name)) return *value;
   throw TrajectoryError(indexPath.string() + ": unknown " + what + " '" + name + "'");
 }
 

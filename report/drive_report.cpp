@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "case_schema.hpp"
+#include "drive_signal.hpp"
 #include "file_io.hpp"
 #include "plot.hpp"
 #include "random_signal.hpp"
@@ -197,7 +198,6 @@ json randomJson(const RunResult& r, const LoadedCase& loaded) {
   const Excitation& e = loaded.scene.excitation;
   if (e.signal != SignalKind::Random || e.mode == ExcitationMode::Free) return nullptr;
   const SpectraQuantities q = spectraQuantities(e);
-  const int integrations = e.mode == ExcitationMode::Force ? 0 : 2;
   const RandomBand band{e.random.level, e.random.fLow, e.random.fHigh, e.random.seed};
   json out{{"input", q.input},
            {"input_unit", q.inputUnit},
@@ -206,7 +206,7 @@ json randomJson(const RunResult& r, const LoadedCase& loaded) {
            {"band", {e.random.fLow, e.random.fHigh}},
            {"level", e.random.level},
            {"input_rms", r.inputRms},
-           {"nominal_input_rms", std::sqrt(bandVariance(band, integrations))},
+           {"nominal_input_rms", std::sqrt(bandVariance(band, randomIntegrations(e.mode)))},
            {"signal_period", e.random.period},
            {"sample_interval", r.spectraInterval},
            {"segment", e.random.segment},
