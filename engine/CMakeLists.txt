@@ -16,6 +16,7 @@ add_library(granudamp_engine STATIC
   run_driver.cpp
   simulation.cpp
   steady_state.cpp
+  structure_response.cpp
   world.cpp
   world_sort.cpp
   world_state.cpp

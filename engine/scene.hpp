@@ -12,14 +12,37 @@
 
 namespace granudamp {
 
-struct PrimarySystem {
-  double mass = 0.293;         // kg, M in eq. (1)
-  double stiffness = 1602.7;   // N/m, k
-  double damping = 0.116;      // N s/m, c
+// One mode of the structure the cavity is fixed to, in modal coordinate q:
+//   m q'' = k (p u - q) + c (p u' - q') + p F + phi F_bed,
+// u the support's displacement, F a force drive, F_bed the bed's force on the cavity; the
+// cavity moves as X = (1 - sum phi p) u + sum phi q (a truncated set of modes keeps the rigid
+// motion u that the whole set would carry). One mode with phi = p = 1 is eq. (1).
+struct StructureMode {
+  double mass = 0.293;          // kg, modal mass (M in eq. (1))
+  double stiffness = 1602.7;    // N/m, k
+  double damping = 0.116;       // N s/m, c
+  double shape = 1.0;           // phi, the mode shape's value at the cavity
+  double participation = 1.0;   // p: the base drive's participation (p u is the mode's
+                                // support) or the force drive's mode shape at its point
+};
+
+// The structure: its first mode is the primary of eq. (1) (primary.mass, stiffness,
+// damping), further modes (primary.modes[1...]) in moreModes.
+struct PrimarySystem : StructureMode {
+  std::vector<StructureMode> moreModes;
   // Where a free decay releases the primary (x about its static equilibrium).
   double initialDisplacement = 0.0;  // m
   double initialVelocity = 0.0;      // m/s
 };
+
+// Modes the engine integrates at most (PrimaryState holds them in place).
+inline constexpr int kMaxModes = 6;
+inline int modeCount(const PrimarySystem& p) { return 1 + static_cast<int>(p.moreModes.size()); }
+inline const StructureMode& mode(const PrimarySystem& p, int i) {
+  return i == 0 ? p : p.moreModes[static_cast<std::size_t>(i - 1)];
+}
+// 1 - sum phi p: the share of the support's motion the modes leave to the cavity as rigid.
+double rigidShare(const PrimarySystem& p);
 
 enum class ExcitationMode {
   Base,        // eq. (1): support u = s(t) drives M through k and c; particles act back

@@ -64,8 +64,9 @@ json withDefaults(const json& document) {
 }
 
 void readSystem(const json& document, const CaseReader& r, Scene& s, Validator& v) {
-  s.primary = PrimarySystem{r.number("primary.mass"), r.number("primary.stiffness"),
-                            r.number("primary.damping")};
+  s.primary.mass = r.number("primary.mass");
+  s.primary.stiffness = r.number("primary.stiffness");
+  s.primary.damping = r.number("primary.damping");
   readExcitation(document, r, s, v);
   s.cavity = CavityGeometry{r.number("cavity.length"), r.number("cavity.height"),
                             r.number("cavity.width"), materialFrom(r.get("cavity.material"))};
