@@ -23,6 +23,7 @@ add_library(granudamp_engine STATIC
   # The statistics module: the interval type, the distributions, the estimators of a series
   # and every combination of intervals, the spectra, the free decay's peaks, in a folder of
   # its own.
+  statistics/bed_force.cpp
   statistics/decay_analysis.cpp
   statistics/distributions.cpp
   statistics/interval.cpp

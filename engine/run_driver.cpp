@@ -58,7 +58,11 @@ struct DriverProgress {
 };
 
 constexpr std::uint32_t kRunStateMagic = 0x53524447;  // "GDRS"
-constexpr std::uint32_t kRunStateVersion = 3;
+constexpr std::uint32_t kRunStateVersion = 4;  // 4: blocks hold the bed force's sums
+
+double dissipatedSoFar(const EnergyLedger& ledger) {
+  return ledger.normalDamping + ledger.friction;
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -137,6 +141,15 @@ void ExcitedRun::stepOnce() {
     const double x = world_.cavityPosition();
     current_->sumSquares += x * x;
     current_->maxAbs = std::max(current_->maxAbs, std::abs(x));
+    if (bedForceOmega_ > 0.0) {
+      const double force = -world_.primary().wallForceX;  // the bed's on the cavity
+      const double phase = bedForceOmega_ * world_.driveTime();
+      BedForceSums& f = current_->bedForce;
+      f.sinSum += force * std::sin(phase);
+      f.cosSum += force * std::cos(phase);
+      f.sum += force;
+      f.squares += force * force;
+    }
   }
   if (decay_) {
     const bool bed = world_.particles().size() > 0;
@@ -170,11 +183,16 @@ DisplacementBlock ExcitedRun::measureTo(long last) {
     }
     return measured_[replayed_++];
   }
-  if (!current_) current_ = DisplacementBlock{step_, last, 0.0, 0.0, world_.ledger().wallWork};
+  if (!current_) {
+    current_ = DisplacementBlock{step_, last, 0.0, 0.0, world_.ledger().wallWork, {}};
+    current_->bedForce.dissipatedBefore = dissipatedSoFar(world_.ledger());
+  }
   if (current_->lastStep != last) {
     throw std::invalid_argument("the checkpoint's block in progress is not this run's");
   }
   while (step_ < last) stepOnce();
+  current_->bedForce.wallWorkAfter = world_.ledger().wallWork;
+  current_->bedForce.dissipatedAfter = dissipatedSoFar(world_.ledger());
   measured_.push_back(*current_);
   current_.reset();
   return measured_[replayed_++];

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "bed_force.hpp"
 #include "continuation_state.hpp"
 #include "decay_analysis.hpp"
 #include "simulation.hpp"
@@ -24,6 +25,7 @@ struct DisplacementBlock {
   double sumSquares = 0.0;      // m^2, of x
   double maxAbs = 0.0;          // m, of |x|
   double wallWorkBefore = 0.0;  // J, the ledger's wall work after step firstStep
+  BedForceSums bedForce;        // a characterization's (ExcitedRun::resolveBedForce)
 };
 
 class RunCheckpointer;
@@ -55,6 +57,9 @@ class ExcitedRun {
   // A free decay: the tracker sees every step's x and the bed's speed relative to the cavity.
   void trackDecay(DecayTracker* tracker) { decay_ = tracker; }
   void sampleSpectra(SpectrumSamples* samples) { spectra_ = samples; }
+  // A prescribed harmonic cavity of this frequency (Hz): every block also sums the bed's
+  // force against the drive's sin and cos (a characterization's fundamental).
+  void resolveBedForce(double frequency) { bedForceOmega_ = 2.0 * M_PI * frequency; }
   void save(ByteWriter& out) const;
   void load(ByteReader& in);
 
@@ -67,6 +72,7 @@ class ExcitedRun {
   RunCheckpointer* checkpointer_ = nullptr;
   DecayTracker* decay_ = nullptr;
   SpectrumSamples* spectra_ = nullptr;
+  double bedForceOmega_ = 0.0;  // rad/s; 0: blocks do not resolve the bed's force
   std::size_t nextFrame_ = 0;
   long step_ = 0;
   std::vector<DisplacementBlock> measured_;  // every finished block, in order

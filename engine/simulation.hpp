@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "bed_force.hpp"
 #include "decay_analysis.hpp"
 #include "energy.hpp"
 #include "output_analysis.hpp"
@@ -48,6 +49,8 @@ struct RunResult {
   std::optional<TransferEstimate> spectra;
   double spectraInterval = 0.0;   // s
   double inputRms = 0.0;          // the input's r.m.s. over the window (its unit)
+  // A characterization's (SteadyStateSettings::resolveBedForce), over the window.
+  std::optional<BedForceEstimate> bedForce;
   EnergyBalance balance;
   EnergyLedger ledger;
   EnergyState initialEnergy, finalEnergy;

@@ -127,10 +127,10 @@ std::pair<double, double> bareSteadyStateStart(const Scene& scene) {
 namespace {
 
 // The result's measurement: the blocks after the warm-up, converged or not.
-void measureKeptBlocks(std::span<const DisplacementBlock> blocks, const RmsEstimate& estimate,
-                       const SteadyStateSettings& settings, double dt, double wallWork,
-                       RunResult& r) {
-  const auto measured = blocks.subspan(static_cast<std::size_t>(estimate.blocksDeleted));
+void measureKeptBlocks(std::span<const DisplacementBlock> blocks, int deleted,
+                       const RmsEstimate& estimate, const SteadyStateSettings& settings,
+                       double dt, double wallWork, RunResult& r) {
+  const auto measured = blocks.subspan(static_cast<std::size_t>(deleted));
   for (const DisplacementBlock& b : measured) {
     r.maxDisplacement = std::max(r.maxDisplacement, b.maxAbs);
   }
@@ -193,23 +193,39 @@ SteadyRun runSteadyState(const Scene& scene, const SteadyStateSettings& settings
     const int firstLook = std::max(
         settings.blocks,
         resonant ? static_cast<int>(std::ceil(settings.resonanceTime / blockTime - 1e-9)) : 0);
+    const Excitation& e = scene.excitation;
+    if (settings.resolveBedForce) run.resolveBedForce(e.frequency);
     std::vector<DisplacementBlock> blocks;
     std::vector<double> meanSquares;
+    std::vector<BedForceBlock> forceBlocks;
     RmsEstimate estimate;
+    BedForceEstimate bedForce;
     int nextLook = std::min(firstLook, maxBlocks);
     for (int b = 1; b <= maxBlocks && !out.converged; ++b) {
       const DisplacementBlock& block =
           blocks.emplace_back(run.measureTo(std::lround(b * blockTime / dt)));
-      meanSquares.push_back(block.sumSquares /
-                            static_cast<double>(block.lastStep - block.firstStep));
+      const long steps = block.lastStep - block.firstStep;
+      meanSquares.push_back(block.sumSquares / static_cast<double>(steps));
       out.blockRms.push_back(std::sqrt(meanSquares.back()));
+      if (settings.resolveBedForce) {
+        forceBlocks.push_back(resolveBlock(block.bedForce, block.wallWorkBefore, steps, dt,
+                                           e.amplitude, e.frequency));
+      }
       if (b < nextLook && b < maxBlocks) continue;
       nextLook = nextLookAt(b);
       const BlocksJudged judged = judgeBlocks(meanSquares, settings, !resonant);
       estimate = judged.estimate;
       out.converged = judged.stop;
+      if (settings.resolveBedForce) {
+        bedForce = estimateBedForce(forceBlocks, e.amplitude, e.frequency, settings.confidence);
+        out.converged = bedForcePrecise(bedForce, forceBlocks, e.amplitude, e.frequency,
+                                        settings.precision, settings.blocks);
+      }
     }
-    measureKeptBlocks(blocks, estimate, settings, dt, run.world().ledger().wallWork, r);
+    if (settings.resolveBedForce) r.bedForce = bedForce;
+    measureKeptBlocks(blocks, settings.resolveBedForce ? bedForce.blocksDeleted
+                                                       : estimate.blocksDeleted,
+                      estimate, settings, dt, run.world().ledger().wallWork, r);
     r.excitedSteps = run.stepsDone();
     out.excitedTime = static_cast<double>(run.stepsDone()) * dt;
     out.warmupTime = r.window.start;

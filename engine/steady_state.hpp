@@ -27,6 +27,10 @@ struct SteadyStateSettings {
   // it leaves it, which neither rule below can tell from a steady state (docs/studies.md).
   double resonanceTime = 0.0;
   bool rigidStart = true;    // start where startsOnRigidSteadyState (false: from rest)
+  // A characterization point (a prescribed harmonic cavity): the run resolves the bed's force
+  // on the fundamental (bed_force.hpp) and stops when that is precise (bedForcePrecise), not
+  // on the r.m.s. of X, which the drive prescribes.
+  bool resolveBedForce = false;
 };
 
 // True when the estimate of the blocks so far may stop the run: the warm-up is over (MSER's

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "case_loader.hpp"
+#include "case_reader.hpp"
 #include "case_schema.hpp"
 #include "study_schema.hpp"
 
@@ -120,6 +121,51 @@ void readGrid(const json& document, StudyPlan& plan, Validator& v) {
     combos = std::move(next);
   }
   plan.curves.insert(plan.curves.end(), combos.begin(), combos.end());
+}
+
+double gravityOf(const json& document) {
+  const json* g = findPath(document, "gravity");
+  return g && g->is_number() ? g->get<double>() : findKey("gravity")->fallback.get<double>();
+}
+
+void readCharacterization(const json& document, StudyPlan& plan, Validator& v) {
+  const json* accelerations = memberOf(document, "accelerations");
+  if (plan.kind != StudyKind::Characterization) {
+    if (accelerations) v.fail("accelerations", "only a characterization has acceleration levels");
+    return;
+  }
+  plan.steadyState.resolveBedForce = true;
+  if (plan.baseCase.is_object()) {
+    setCaseValue(plan.baseCase, "excitation.mode", "prescribed", plan.source + ": ");
+    const json* signal = findPath(plan.baseCase, "excitation.signal");
+    if (signal && *signal != "harmonic") {
+      v.fail("base", "a characterization shakes the cavity harmonically: its base case's "
+                     "excitation.signal must be harmonic", *signal);
+    }
+  }
+  for (const StudyCurve& c : plan.curves) {
+    for (const auto& [key, value] : c.settings.items()) {
+      if (key != "excitation.amplitude") {
+        v.fail("curves", "curve '" + c.label + "' sets " + key +
+                             ": a characterization's curves set only excitation.amplitude (its "
+                             "damper is the base case's)");
+      }
+    }
+  }
+  if (!accelerations) return;
+  if (!plan.curves.empty()) v.fail("accelerations", "give accelerations or curves, not both");
+  if (!(gravityOf(plan.baseCase) > 0.0)) {
+    v.fail("accelerations", "Gamma = a w^2 / g needs gravity > 0: give amplitudes instead");
+  }
+  for (const double gamma :
+       increasingValues(readValueList(*accelerations, "/accelerations", true, v),
+                        "/accelerations", v)) {
+    if (!(gamma > 0.0)) {
+      v.fail("accelerations", "each Gamma = a w^2 / g must be positive", gamma);
+      continue;
+    }
+    plan.curves.push_back(StudyCurve{"Gamma = " + formatValue(gamma), json::object(), gamma});
+  }
 }
 
 void checkCurvesAgainstSweep(const json& caseOverrides, const StudyPlan& plan, Validator& v) {

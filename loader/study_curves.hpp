@@ -20,6 +20,12 @@ void checkCaseKey(const nlohmann::json& key, const std::string& at, Validator& v
 void readCurves(const nlohmann::json& document, StudyPlan& plan, Validator& v);
 // Every combination of the grid's values, after the named curves.
 void readGrid(const nlohmann::json& document, StudyPlan& plan, Validator& v);
+// A characterization: the base case's cavity prescribed (its structure plays no part), and
+// its levels: `accelerations` (Gamma = a w^2 / g, one curve each) or curves that set
+// excitation.amplitude; `accelerations` in any other study is refused.
+void readCharacterization(const nlohmann::json& document, StudyPlan& plan, Validator& v);
+// m/s^2, a case document's gravity (the schema's default when it has none).
+double gravityOf(const nlohmann::json& document);
 // Labels differ. Swept keys belong to the sweep: a --set on one of them (or on its family)
 // would be silently lost, and curves must not set the keys the sweep sets itself.
 void checkCurvesAgainstSweep(const nlohmann::json& caseOverrides, const StudyPlan& plan,

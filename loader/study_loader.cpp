@@ -73,6 +73,7 @@ void readHeader(const json& document, StudyPlan& plan, Validator& v) {
   } else if (v.checkMember("", "kind", *kind)) {
     plan.kind = *kind == "frequency_response" ? StudyKind::FrequencyResponse
                 : *kind == "sweep"              ? StudyKind::Sweep
+                : *kind == "characterization"   ? StudyKind::Characterization
                                                 : StudyKind::PeakOverFrequency;
   }
   if (const json* title = memberOf(document, "title")) {
@@ -153,11 +154,12 @@ void readXAxis(const json& document, StudyPlan& plan, Validator& v) {
       readValueList(listed ? range["values"] : range, listed ? "/x/values" : "/x", true, v), "/x",
       v);
   if (plan.xKey.empty()) return;
-  if (plan.kind == StudyKind::FrequencyResponse && plan.xKey != "excitation.frequency") {
-    v.fail("x.key", "a frequency_response sweeps excitation.frequency; a sweep sweeps another key",
+  if (sweepsFrequency(plan.kind) && plan.xKey != "excitation.frequency") {
+    v.fail("x.key", std::string("a ") + studyKindName(plan.kind) +
+                        " sweeps excitation.frequency; a sweep sweeps another key",
            x->at("key"));
   }
-  if (plan.kind != StudyKind::FrequencyResponse && plan.xKey == "excitation.frequency") {
+  if (!sweepsFrequency(plan.kind) && plan.xKey == "excitation.frequency") {
     v.fail("x.key", std::string("a ") + studyKindName(plan.kind) +
                         " does not sweep the frequency; a frequency_response does");
   }
@@ -277,6 +279,7 @@ const char* studyKindName(StudyKind kind) {
   switch (kind) {
     case StudyKind::PeakOverFrequency: return "peak_over_frequency";
     case StudyKind::Sweep: return "sweep";
+    case StudyKind::Characterization: return "characterization";
     case StudyKind::FrequencyResponse: break;
   }
   return "frequency_response";
@@ -286,7 +289,8 @@ double pointFrequency(const StudyPlan& plan, double x) {
   switch (plan.kind) {
     case StudyKind::Sweep: return plan.sweepFrequency;
     case StudyKind::PeakOverFrequency: return plan.frequency.coarse.front();
-    case StudyKind::FrequencyResponse: break;
+    case StudyKind::FrequencyResponse:
+    case StudyKind::Characterization: break;
   }
   return x;
 }
@@ -299,6 +303,11 @@ json pointCase(const StudyPlan& plan, const StudyCurve& curve, double x, double 
   }
   setCaseValue(document, plan.xKey, x, where);
   setCaseValue(document, "excitation.frequency", frequency, where);
+  if (curve.acceleration > 0.0) {
+    const double w = 2.0 * M_PI * frequency;
+    setCaseValue(document, "excitation.amplitude", curve.acceleration * gravityOf(document) / (w * w),
+                 where);
+  }
   return document;
 }
 
@@ -327,6 +336,7 @@ StudyPlan resolveStudy(const json& input, const std::string& source, const std::
   readFrequencySearch(document, plan, v);
   readCurves(document, plan, v);
   readGrid(document, plan, v);
+  readCharacterization(document, plan, v);
   if (plan.curves.empty()) plan.curves.push_back(StudyCurve{"base case", json::object()});
   checkCurvesAgainstSweep(caseOverrides, plan, v);
   readContinuation(document, plan, v);

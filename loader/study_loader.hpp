@@ -16,18 +16,27 @@ enum class StudyKind {
   PeakOverFrequency,  // the maximum r.m.s. over f against a swept key (Figures 7, 8, 9)
   Sweep,              // r.m.s. of x against any case key at the base's frequency (a random
                       // drive's PSD level, a free decay's initial displacement, an amplitude)
+  Characterization,   // the damper alone on a prescribed cavity: its effective mass and
+                      // damping against f, one curve per amplitude or acceleration level
 };
 
 // The study's name of a kind (its file's "kind").
 const char* studyKindName(StudyKind kind);
-// A frequency response or a sweep: one point per x value, chained along x.
+// A frequency response, a sweep or a characterization: one point per x value, chained along x.
 inline bool sweepsPoints(StudyKind kind) { return kind != StudyKind::PeakOverFrequency; }
+// Its x axis is the excitation's frequency.
+inline bool sweepsFrequency(StudyKind kind) {
+  return kind == StudyKind::FrequencyResponse || kind == StudyKind::Characterization;
+}
 
 enum class SweepDirection { Up, Down };
 
 struct StudyCurve {
   std::string label;
   nlohmann::json settings;  // dotted case path -> value (variant and grid values)
+  // A characterization's level Gamma = a w^2 / g (0: none): each point's amplitude follows
+  // from it and the point's frequency.
+  double acceleration = 0.0;
 };
 
 struct FrequencySearch {

@@ -28,9 +28,11 @@ Schema buildStudySchema() {
       withRule(integerKey("schema_version", 1, "study file format version", 1, 1), "must be 1");
   std::vector<KeySpec> keys = {
       version,
-      withChoiceRule(choiceKey("kind", nullptr, {"frequency_response", "peak_over_frequency", "sweep"},
+      withChoiceRule(choiceKey("kind", nullptr, {"frequency_response", "peak_over_frequency", "sweep",
+                                                "characterization"},
                                "r.m.s. of x against f per curve, the peak over f against "
-                               "a swept key, or r.m.s. of x against any case key (required)")),
+                               "a swept key, r.m.s. of x against any case key, or a damper's "
+                               "effective mass and damping against f (required)")),
       withRule(KeySpec{"title", KeyType::String, "", "", "shown on the report and plots"},
                "must be a string"),
       structured("base", "", "the base case: a case file (relative to the study) or inline"),
@@ -42,6 +44,8 @@ Schema buildStudySchema() {
                  "peak studies: {from, to, step or count, tolerance} of the peak search"),
       structured("curves", "", "[{label, set}]: named variants of the base case"),
       structured("grid", "", "{case key: values}: a curve for every combination"),
+      structured("accelerations", "",
+                 "characterization: levels Gamma = a w^2 / g, one curve each"),
       KeySpec{"continuation.enabled", KeyType::Boolean, true, "",
               "each point starts from the state of the point before it"},
       withChoiceRule(choiceKey("continuation.direction", "up", {"up", "down", "both"},
@@ -55,7 +59,7 @@ Schema buildStudySchema() {
   std::vector<SchemaSection> sections = {
       {"",
        "a study has schema_version, kind, title, base, set, fidelity, x, frequency, curves, "
-       "grid, continuation, steady_state",
+       "grid, accelerations, continuation, steady_state",
        "must be an object"},
       {"continuation", "continuation has enabled and direction", "must be {enabled, direction}"},
       {"steady_state", "steady_state has " + steadyStateNames, "must be an object"},

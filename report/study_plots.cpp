@@ -201,13 +201,60 @@ std::optional<PlotSpec> decaySweepSpec(const StudyPlan& plan, const StudyOutcome
   return spec;
 }
 
+// A characterization's map of one quantity against Gamma (log), a curve per frequency, each
+// point with its interval.
+PlotSpec damperMapSpec(const StudyPlan& plan, const StudyOutcome& outcome, bool mass) {
+  PlotSpec spec;
+  spec.title = plan.title.empty() ? plan.source : plan.title;
+  spec.xLabel = "cavity acceleration amplitude Gamma = a w^2 / g";
+  spec.yLabel = mass ? "effective mass / bed mass" : "effective damping c_eff [N s/m]";
+  spec.xLog = true;
+  std::vector<double> frequencies;
+  for (const StudyPointRecord& r : outcome.points) {
+    if (!r.outcome.damper) continue;
+    if (std::find(frequencies.begin(), frequencies.end(), r.frequency) == frequencies.end()) {
+      frequencies.push_back(r.frequency);
+    }
+  }
+  std::sort(frequencies.begin(), frequencies.end());
+  for (const double f : frequencies) {
+    std::vector<const DamperResponse*> row;
+    for (const StudyPointRecord& r : outcome.points) {
+      if (r.frequency == f && r.outcome.damper) row.push_back(&*r.outcome.damper);
+    }
+    std::sort(row.begin(), row.end(), [](const DamperResponse* a, const DamperResponse* b) {
+      return a->acceleration < b->acceleration;
+    });
+    PlotSeries s;
+    s.label = "f = " + formatValue(f, 4) + " Hz";
+    for (const DamperResponse* d : row) {
+      const Interval& y = mass ? d->effectiveMass : d->effectiveDamping;
+      const double scale = mass ? 1.0 / d->bedMass : 1.0;
+      s.x.push_back(d->acceleration);
+      s.y.push_back(scale * y.value);
+      s.yLow.push_back(scale * y.low);
+      s.yHigh.push_back(scale * y.high);
+    }
+    if (!s.x.empty()) spec.series.push_back(std::move(s));
+  }
+  fitRanges(spec);
+  return spec;
+}
+
 }  // namespace
 
 StudyPlots renderStudyPlots(const StudyPlan& plan, const StudyOutcome& outcome,
                             const std::vector<CurveSeries>& curves, const std::string& dir,
                             const std::string& stem) {
-  const std::vector<PlotSpec> specs = studyPlotSpecs(plan, curves);
   StudyPlots plots;
+  if (plan.kind == StudyKind::Characterization) {
+    renderPlot(damperMapSpec(plan, outcome, true), dir, stem);
+    plots.curves = stem + ".png";
+    renderPlot(damperMapSpec(plan, outcome, false), dir, stem + "_effective_damping");
+    plots.effectiveDamping = stem + "_effective_damping.png";
+    return plots;
+  }
+  const std::vector<PlotSpec> specs = studyPlotSpecs(plan, curves);
   renderPlot(specs[0], dir, stem);
   plots.curves = stem + ".png";
   if (specs.size() > 1) {

@@ -17,6 +17,9 @@ struct StudyPlots {
   std::string curves;         // STEM.png: every curve
   std::string peakFrequency;  // STEM_peak_frequency.png (peak studies), else empty
   std::string decay;          // STEM_decay.png (sweeps of free decays), else empty
+  // A characterization's maps against Gamma, one curve a frequency: STEM.png m_eff / m_bed,
+  // STEM_effective_damping.png c_eff.
+  std::string effectiveDamping;
 };
 
 // The closed-form r.m.s. (mm) of the bare primary system (eq. (1) without particles) under

@@ -66,6 +66,7 @@ json curvesJson(const StudyPlan& plan, const std::vector<CurveSeries>& series,
     curve["png"] = plots.curves;
     if (s.peaks) curve["peak_frequency_png"] = plots.peakFrequency;
     if (!plots.decay.empty()) curve["decay_png"] = plots.decay;
+    if (!plots.effectiveDamping.empty()) curve["effective_damping_png"] = plots.effectiveDamping;
     curves.push_back(std::move(curve));
   }
   return curves;
@@ -182,17 +183,29 @@ std::string studyPointsCsv(const StudyPlan& plan, const StudyOutcome& outcome) {
       "max_displacement",  "converged",      "excited_time", "wall_seconds",
       "particle_count",    "power_input",    "energy_balance_error",
       "max_overlap_ratio", "key",            "continued_from", "error"};
+  // A characterization's map: each point's damper.
+  static const char* const damper[] = {
+      "amplitude",         "acceleration",         "effective_mass",
+      "effective_mass_ci_low", "effective_mass_ci_high", "effective_mass_ratio",
+      "effective_damping", "effective_damping_ci_low", "effective_damping_ci_high",
+      "loss_factor",       "power_input_ci_low",   "power_input_ci_high",
+      "dissipated_power",  "harmonic_share",       "harmonic_share_ci_low",
+      "harmonic_share_ci_high", "force_amplitude"};
+  std::vector<const char*> columns(std::begin(measured), std::end(measured));
+  if (plan.kind == StudyKind::Characterization) {
+    columns.insert(columns.end(), std::begin(damper), std::end(damper));
+  }
   std::ostringstream out;
   out << "curve,direction,role";
   for (const std::string& k : swept) out << "," << k;
-  for (const char* k : measured) out << "," << k;
+  for (const char* k : columns) out << "," << k;
   out << "\n";
   for (const StudyPointRecord& r : outcome.points) {
     const json p = pointJson(plan, r);
     out << csvField(p["curve"]) << "," << p["direction"].get<std::string>() << ","
         << p["role"].get<std::string>();
     for (const std::string& k : swept) out << "," << csvField(p.value(k, json(nullptr)));
-    for (const char* k : measured) out << "," << csvField(p.value(k, json(nullptr)));
+    for (const char* k : columns) out << "," << csvField(p.value(k, json(nullptr)));
     out << "\n";
   }
   return out.str();

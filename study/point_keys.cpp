@@ -36,9 +36,10 @@ SteadyStateSettings perStartSettings(const SteadyStateSettings& study, int start
 
 std::string pointKey(const json& resolvedCase, const SteadyStateSettings& s,
                      const std::string& startKey) {
-  return contentKey({{"case", resolvedCase},
-                     {"steady_state", steadyStateJson(s)},
-                     {"start", startKey}});
+  json identity = {{"case", resolvedCase}, {"steady_state", steadyStateJson(s)}, {"start", startKey}};
+  // A characterization's point measures more than the same prescribed run of another study.
+  if (s.resolveBedForce) identity["resolve_bed_force"] = true;
+  return contentKey(identity);
 }
 
 std::string studyFingerprint(const StudyPlan& plan) {

@@ -41,8 +41,52 @@ PointOutcome measuredOutcome(const SteadyRun& s, const LoadedCase& loaded) {
       s.excitedTime > 0.0 ? r.excitedWallSeconds * s.warmupTime / s.excitedTime : 0.0;
   o.measuredWallSeconds = std::max(0.0, r.excitedWallSeconds - o.warmupWallSeconds);
   o.particleStepsPerSecond = r.particleStepsPerSecond;
+  if (r.bedForce) {
+    const Excitation& e = loaded.scene.excitation;
+    const double w = 2.0 * M_PI * e.frequency, g = loaded.scene.gravity.norm();
+    const BedForceEstimate& f = *r.bedForce;
+    o.damper = DamperResponse{e.amplitude,
+                              e.frequency,
+                              g > 0.0 ? e.amplitude * w * w / g : 0.0,
+                              loaded.derived.particleMass * loaded.derived.particleCount,
+                              f.effectiveMass,
+                              f.effectiveDamping,
+                              f.power,
+                              f.harmonicShare,
+                              f.dissipatedPower,
+                              f.forceAmplitude,
+                              f.lossFactor};
+    o.powerInput = f.power.value;
+  }
   return o;
 }
+
+namespace {
+
+DamperResponse pooledDamper(const std::vector<PointOutcome>& starts) {
+  DamperResponse pooled = *starts.front().damper;
+  const auto pool = [&](Interval DamperResponse::*field) {
+    std::vector<Interval> each;
+    for (const PointOutcome& o : starts) each.push_back((*o.damper).*field);
+    return poolStarts(each).interval;
+  };
+  pooled.effectiveMass = pool(&DamperResponse::effectiveMass);
+  pooled.effectiveDamping = pool(&DamperResponse::effectiveDamping);
+  pooled.power = pool(&DamperResponse::power);
+  pooled.harmonicShare = pool(&DamperResponse::harmonicShare);
+  pooled.dissipatedPower = pooled.forceAmplitude = 0.0;
+  for (const PointOutcome& o : starts) {
+    pooled.dissipatedPower += o.damper->dissipatedPower / static_cast<double>(starts.size());
+    pooled.forceAmplitude += o.damper->forceAmplitude / static_cast<double>(starts.size());
+  }
+  const double w = 2.0 * M_PI * pooled.frequency;
+  pooled.lossFactor = pooled.effectiveMass.value != 0.0
+                          ? pooled.effectiveDamping.value / (pooled.effectiveMass.value * w)
+                          : NAN;
+  return pooled;
+}
+
+}  // namespace
 
 PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts) {
   if (starts.size() == 1) return starts.front();
@@ -89,6 +133,10 @@ PointOutcome pooledOutcome(const std::vector<PointOutcome>& starts) {
   // interval, but only precise starts that disagree show two states.
   pooled.multistable = p.disagree && pooled.converged;
   pooled.starts = static_cast<int>(starts.size());
+  if (pooled.damper) {
+    pooled.damper = pooledDamper(starts);
+    pooled.powerInput = pooled.damper->power.value;
+  }
   return pooled;
 }
 
@@ -141,6 +189,56 @@ DecayAnalysis decayOf(const json& j) {
   return d;
 }
 
+// An interval as the point file keeps it: NAME, NAME_ci_low, NAME_ci_high, NAME_ci_dof (the
+// dof pools starts read back; the report leaves it out).
+void putInterval(json& j, const std::string& name, const Interval& x) {
+  j[name] = x.value;
+  j[name + "_ci_low"] = x.exists() ? json(x.low) : json(nullptr);
+  j[name + "_ci_high"] = x.exists() ? json(x.high) : json(nullptr);
+  j[name + "_ci_dof"] = x.dof;
+}
+Interval getInterval(const json& j, const std::string& name, double confidence) {
+  Interval x;
+  j.at(name).get_to(x.value);
+  j.at(name + "_ci_dof").get_to(x.dof);
+  x.confidence = confidence;
+  x.low = x.exists() ? j.at(name + "_ci_low").get<double>() : x.value;
+  x.high = x.exists() ? j.at(name + "_ci_high").get<double>() : x.value;
+  return x;
+}
+
+void putDamper(json& j, const DamperResponse& d) {
+  j["amplitude"] = d.amplitude;
+  j["frequency"] = d.frequency;
+  j["acceleration"] = d.acceleration;
+  j["bed_mass"] = d.bedMass;
+  putInterval(j, "effective_mass", d.effectiveMass);
+  putInterval(j, "effective_damping", d.effectiveDamping);
+  putInterval(j, "power_input", d.power);
+  putInterval(j, "harmonic_share", d.harmonicShare);
+  j["effective_mass_ratio"] = d.bedMass > 0.0 ? json(d.effectiveMass.value / d.bedMass) : json(nullptr);
+  j["dissipated_power"] = d.dissipatedPower;
+  j["force_amplitude"] = d.forceAmplitude;
+  j["loss_factor"] = std::isfinite(d.lossFactor) ? json(d.lossFactor) : json(nullptr);
+}
+
+DamperResponse damperOf(const json& j, double confidence) {
+  DamperResponse d;
+  j.at("amplitude").get_to(d.amplitude);
+  j.at("frequency").get_to(d.frequency);
+  j.at("acceleration").get_to(d.acceleration);
+  j.at("bed_mass").get_to(d.bedMass);
+  d.effectiveMass = getInterval(j, "effective_mass", confidence);
+  d.effectiveDamping = getInterval(j, "effective_damping", confidence);
+  d.power = getInterval(j, "power_input", confidence);
+  d.harmonicShare = getInterval(j, "harmonic_share", confidence);
+  j.at("dissipated_power").get_to(d.dissipatedPower);
+  j.at("force_amplitude").get_to(d.forceAmplitude);
+  const json& loss = j.at("loss_factor");
+  d.lossFactor = loss.is_null() ? NAN : loss.get<double>();
+  return d;
+}
+
 }  // namespace
 
 void to_json(json& j, const PointOutcome& o) {
@@ -190,6 +288,7 @@ void to_json(json& j, const PointOutcome& o) {
   };
   if (!o.startResults.empty()) j["start_results"] = o.startResults;
   if (o.decay) j["decay"] = decayJson(*o.decay);
+  if (o.damper) putDamper(j, *o.damper);
 }
 
 void from_json(const json& j, PointOutcome& o) {
@@ -237,6 +336,7 @@ void from_json(const json& j, PointOutcome& o) {
   j.at("measured_wall_seconds").get_to(o.measuredWallSeconds);
   j.at("particle_steps_per_second").get_to(o.particleStepsPerSecond);
   if (j.contains("decay")) o.decay = decayOf(j.at("decay"));
+  if (j.contains("effective_mass")) o.damper = damperOf(j, o.rms.confidence);
 }
 
 }  // namespace granudamp

@@ -24,6 +24,20 @@ struct StartSummary {
   std::string key;
 };
 
+// A characterization point's damper on its prescribed cavity X = a sin(wt) (bed_force.hpp),
+// pooled over starts (poolStarts, each interval on its own).
+struct DamperResponse {
+  double amplitude = 0.0, frequency = 0.0;  // m, Hz
+  double acceleration = 0.0;                // Gamma = a w^2 / g (0 without gravity)
+  double bedMass = 0.0;                     // kg
+  Interval effectiveMass, effectiveDamping;  // kg, N s/m
+  Interval power;                           // W, into the bed (power_input)
+  Interval harmonicShare;
+  double dissipatedPower = 0.0;             // W, the ledger's over the same window
+  double forceAmplitude = 0.0;              // N, of the fundamental
+  double lossFactor = 0.0;                  // c_eff / (m_eff w)
+};
+
 struct PointOutcome {
   std::optional<std::string> error;  // set: the point failed, nothing below is measured
   bool converged = false;            // the precision asked for reached before max_time
@@ -61,6 +75,7 @@ struct PointOutcome {
   std::string key;                   // this point's cache key
   std::string continuedFrom;         // the key of the point it started from; empty: fresh
   std::optional<DecayAnalysis> decay;  // a free decay's peaks and damping against amplitude
+  std::optional<DamperResponse> damper;  // a characterization's
 
   bool failed() const { return error.has_value(); }
 };

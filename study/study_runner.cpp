@@ -292,7 +292,7 @@ std::string StudyExecution::describe(const StudyPointRecord& r) const {
   std::string text = "'" + plan_.curves[r.curve].label + "'";
   if (plan_.directions.size() > 1) text += std::string(" ") + directionName(r.direction);
   if (plan_.steadyState.starts > 1) text += " start " + std::to_string(r.start + 1);
-  if (plan_.kind != StudyKind::FrequencyResponse) {
+  if (!sweepsFrequency(plan_.kind)) {
     text += ", " + plan_.xKey + " = " + formatValue(r.x, 4);
   }
   text += plan_.kind == StudyKind::Sweep ? std::string(": ")
@@ -311,6 +311,15 @@ std::string StudyExecution::describe(const StudyPointRecord& r) const {
       text += ", the bed sticks below " + formatValue(1e3 * d.stickAmplitude, 3) + " mm";
     }
     return text + " (" + formatValue(o.wallSeconds, 3) + " s wall)";
+  }
+  if (o.damper) {
+    const DamperResponse& d = *o.damper;
+    return text + "m_eff / m_bed " + formatValue(d.effectiveMass.value / d.bedMass, 3) + " +- " +
+           formatValue(d.effectiveMass.halfWidth() / d.bedMass, 2) + ", c_eff " +
+           formatValue(d.effectiveDamping.value, 3) + " +- " +
+           formatValue(d.effectiveDamping.halfWidth(), 2) + " N s/m, " +
+           (o.converged ? "precise after " : "NOT precise after ") +
+           formatValue(o.excitedTime, 3) + " s (" + formatValue(o.wallSeconds, 3) + " s wall)";
   }
   text += "rms " + formatValue(1e3 * o.rms.value, 4) + " mm +- " +
           formatFixed(100.0 * o.rms.relativeHalfWidth(), 1) + "%, " +
