@@ -5,6 +5,7 @@ add_subdirectory(service)
 add_executable(granudamp
   main.cpp
   bench_verb.cpp
+  predict_verb.cpp
   design_verb.cpp
   render_verb.cpp
   reproduce_verb.cpp

@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
   const std::vector<Verb> verbs{addRunVerb(app),           addValidateVerb(app),
                                 addStudyVerb(app, *ranks), addDesignVerb(app, *ranks),
                                 addReproduceVerb(app, *ranks), addBenchVerb(app, *ranks),
-                                addRenderVerb(app)};
+                                addRenderVerb(app), addPredictVerb(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -29,6 +29,7 @@ Verb addDesignVerb(CLI::App& app, const Ranks& ranks);
 Verb addReproduceVerb(CLI::App& app, const Ranks& ranks);
 Verb addBenchVerb(CLI::App& app, const Ranks& ranks);
 Verb addRenderVerb(CLI::App& app);
+Verb addPredictVerb(CLI::App& app);
 
 // A run and a study into a prepared directory, printed as `run` and `study` print them
 // (reproduce runs its figures so). strict: a run with warnings exits 1.

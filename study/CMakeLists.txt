@@ -16,6 +16,7 @@ add_library(granudamp_study STATIC
   point_keys.cpp
   point_outcome.cpp
   point_store.cpp
+  prediction.cpp
   checkpoint_file.cpp
   progress.cpp
   stop_signals.cpp

@@ -62,7 +62,7 @@ granudamp_test(verify_primary verification verify_primary.cpp COST 50)
 # The drives beyond the paper's shaker (one program: each test program costs a precompiled
 # header and a link in the quick suite's build).
 granudamp_test(verify_drives verification verify_drives.cpp verify_drive_energy.cpp
-               verify_vertical.cpp COST 50)
+               verify_vertical.cpp verify_characterization.cpp COST 50)
 granudamp_test(verify_bed verification verify_bed.cpp COST 200
                TWO_CORES Determinism.AnyThreadCountGivesTheOneThreadBits)
 
@@ -131,7 +131,7 @@ target_compile_definitions(unit_schema PRIVATE GRANUDAMP_DOCS="${PROJECT_SOURCE_
 granudamp_library_test(unit_study unit granudamp_study
                        steady_state_test.cpp steady_state_run_test.cpp continuation_state_test.cpp
                        interval_test.cpp point_outcome_test.cpp peak_search_test.cpp
-                       bench_ladders_test.cpp study_loader_test.cpp COST 100)
+                       bench_ladders_test.cpp study_loader_test.cpp prediction_test.cpp COST 100)
 granudamp_library_test(unit_design unit granudamp_study unit_design.cpp)
 granudamp_library_test(unit_output_analysis unit granudamp_engine unit_output_analysis.cpp)
 

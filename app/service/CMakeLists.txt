@@ -4,6 +4,7 @@ add_library(granudamp_service STATIC
   bench_service.cpp
   design_service.cpp
   output_directory.cpp
+  prediction_service.cpp
   reproduction_service.cpp
   run_service.cpp
   study_service.cpp
