@@ -18,6 +18,7 @@
 #include "simulation_error.hpp"
 #include "study_plan.hpp"
 #include "study_service.hpp"
+#include "prediction_service.hpp"
 #include "trajectory_file.hpp"
 #include "trajectory_renderer.hpp"
 
@@ -66,6 +67,13 @@ std::string study(const std::string& text, const std::string& path,
   options.outDir = out;
   options.jobs = std::max(1, jobs);
   return runStudyInto(plan, fs::path(source).stem().string(), options).report.dump();
+}
+
+// report.json's content of `granudamp predict`.
+std::string predict(const std::string& characterization, const std::string& structure,
+                    const std::vector<std::string>& overrides, const std::string& out,
+                    const std::string& compare) {
+  return predictInto(characterization, structure, overrides, out, compare).report.dump();
 }
 
 RenderSettings renderSettings(const std::string& view, int width, int height) {
@@ -134,6 +142,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("resolve", &resolve, released);
   m.def("run", &run, released);
   m.def("study", &study, released);
+  m.def("predict", &predict, released);
   m.def("render_files", &renderFiles, released);
   m.def("read_rgb", &readRgb);
   m.attr("cases_directory") = GRANUDAMP_CASES_DIR;

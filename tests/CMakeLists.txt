@@ -67,7 +67,7 @@ granudamp_test(verify_bed verification verify_bed.cpp COST 200
                TWO_CORES Determinism.AnyThreadCountGivesTheOneThreadBits)
 
 granudamp_cli_test(cli_test cli run_verb_test.cpp validate_verb_test.cpp render_verb_test.cpp
-                   full_disk_test.cpp drive_inputs_test.cpp COST 10)
+                   full_disk_test.cpp drive_inputs_test.cpp predict_verb_test.cpp COST 10)
 granudamp_cli_test(study_test study study_test.cpp COST 20)
 granudamp_cli_test(bench_test study bench_test.cpp COST 60 TWO_CORES BenchVerb.QuickBench*)
 granudamp_cli_test(design_test study design_test.cpp COST 10)

@@ -27,7 +27,7 @@ SimulationError = _core.SimulationError
 CASES = _core.cases_directory
 
 __all__ = ["CASES", "Case", "CaseError", "Result", "SimulationError", "load_case",
-           "read_timeseries", "render", "run", "study"]
+           "predict", "read_timeseries", "render", "run", "study"]
 
 
 def _assignments(settings):
@@ -155,6 +155,24 @@ def study(path_or_dict, out, jobs=1, set=None):  # noqa: A002
                 curve[key] = numpy.asarray(curve[key], dtype=float)
         curves.append(curve)
     return report["points"], curves
+
+
+def predict(characterization, structure, out, compare=None, set=None):  # noqa: A002
+    """A structure's frequency response predicted from a damper's characterization, as
+    `granudamp predict`: `characterization` the --out folder of a characterization study,
+    `structure` a frequency_response study file, `compare` the --out folder of its coupled
+    study. Returns (points, curves, comparison): as study's, and the comparison (None without
+    `compare`)."""
+    report = json.loads(_core.predict(os.fspath(characterization), os.fspath(structure),
+                                      _assignments(set), os.fspath(out),
+                                      os.fspath(compare) if compare else ""))
+    curves = []
+    for curve in report["curves"]:
+        curve = dict(curve)
+        for key in ("x", "y", "y_ci_low", "y_ci_high"):
+            curve[key] = numpy.asarray(curve[key], dtype=float)
+        curves.append(curve)
+    return report["points"], curves, report.get("comparison")
 
 
 def render(run_dir, out=None, view="perspective", width=640, height=360):

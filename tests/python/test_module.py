@@ -190,3 +190,25 @@ def test_a_random_drive_gives_its_spectra_as_arrays(tmp_path):
     far = f > 18.0
     assert numpy.all(numpy.abs(result.spectra["h1_magnitude"][band][far] / h[far] - 1.0) < 0.1)
     assert result.random["band"] == [5.0, 30.0]
+
+
+def test_predict_gives_a_structures_response_from_a_characterization(tmp_path):
+    characterization = {
+        "kind": "characterization", "base": TABLE1,
+        "set": {"particles.count": 20, "time.settle": 0.1},
+        "x": {"key": "excitation.frequency", "values": [8.0, 9.0]},
+        "accelerations": [0.5, 2.0],
+        "steady_state": {"max_time": 1.0, "starts": 1}}
+    points, _ = granudamp.study(characterization, out=tmp_path / "map", jobs=2)
+    assert all(p["effective_mass_ci_low"] <= p["effective_mass"] <= p["effective_mass_ci_high"]
+               for p in points)
+    structure = tmp_path / "structure.json"
+    structure.write_text(json.dumps({
+        "kind": "frequency_response", "base": TABLE1,
+        "set": {"particles.count": 20, "excitation.amplitude": 0.002},
+        "x": {"key": "excitation.frequency", "values": [8.0, 9.0]}}))
+    predicted, curves, comparison = granudamp.predict(tmp_path / "map", structure,
+                                                      out=tmp_path / "predicted")
+    assert comparison is None
+    assert [p["excitation.frequency"] for p in predicted] == [8.0, 9.0]
+    assert list(curves[0]["y"]) == [p["rms_displacement"] for p in predicted]
