@@ -218,18 +218,20 @@ PlotSpec damperMapSpec(const StudyPlan& plan, const StudyOutcome& outcome, bool 
   }
   std::sort(frequencies.begin(), frequencies.end());
   for (const double f : frequencies) {
-    std::vector<const DamperResponse*> row;
+    std::vector<const PointOutcome*> row;
     for (const StudyPointRecord& r : outcome.points) {
-      if (r.frequency == f && r.outcome.damper) row.push_back(&*r.outcome.damper);
+      if (r.frequency == f && r.outcome.damper) row.push_back(&r.outcome);
     }
-    std::sort(row.begin(), row.end(), [](const DamperResponse* a, const DamperResponse* b) {
-      return a->acceleration < b->acceleration;
+    std::sort(row.begin(), row.end(), [](const PointOutcome* a, const PointOutcome* b) {
+      return a->damper->acceleration < b->damper->acceleration;
     });
     PlotSeries s;
     s.label = "f = " + formatValue(f, 4) + " Hz";
-    for (const DamperResponse* d : row) {
+    for (const PointOutcome* o : row) {
+      const DamperResponse* d = &*o->damper;
       const Interval& y = mass ? d->effectiveMass : d->effectiveDamping;
       const double scale = mass ? 1.0 / d->bedMass : 1.0;
+      s.converged.push_back(o->converged);
       s.x.push_back(d->acceleration);
       s.y.push_back(scale * y.value);
       s.yLow.push_back(scale * y.low);

@@ -108,5 +108,39 @@ TEST(StudyFile, EverySteadyStateKeyIsReadIntoItsSettingAndWrittenBack) {
   EXPECT_EQ(plan.resolved["steady_state"], study["steady_state"]);
 }
 
+// A characterization: its levels make its curves (each point's amplitude from Gamma and f),
+// its cavity is prescribed whatever the base case's mode, and what it cannot mean is refused.
+TEST(StudyFile, CharacterizationLevelsAreCurvesAndItsCavityIsPrescribed) {
+  nlohmann::json study = smallStudy();
+  study["kind"] = "characterization";
+  study["accelerations"] = {0.5, 2.0};
+  const StudyPlan plan = resolveStudy(study, "study.json", ".", {});
+  ASSERT_EQ(plan.curves.size(), 2u);
+  EXPECT_EQ(plan.curves[1].label, "Gamma = 2");
+  EXPECT_TRUE(plan.steadyState.resolveBedForce);
+  const nlohmann::json point = pointCase(plan, plan.curves[1], 10.0, 10.0);
+  EXPECT_EQ(point["excitation"]["mode"], "prescribed");
+  const double w = 2.0 * M_PI * 10.0;
+  EXPECT_NEAR(point["excitation"]["amplitude"].get<double>(), 2.0 * 9.81 / (w * w), 1e-15);
+
+  nlohmann::json both = study;
+  both["curves"] = {{{"label", "a"}, {"set", {{"excitation.amplitude", 0.001}}}}};
+  EXPECT_NE(studyProblems(both).find("/accelerations: give accelerations or curves, not both"),
+            std::string::npos);
+  nlohmann::json other = study;
+  other.erase("accelerations");
+  other["curves"] = {{{"label", "a"}, {"set", {{"particles.count", 10}}}}};
+  EXPECT_NE(studyProblems(other).find("curve 'a' sets particles.count: a characterization's "
+                                      "curves set only excitation.amplitude"),
+            std::string::npos);
+  nlohmann::json negative = study;
+  negative["accelerations"] = {-1.0};
+  EXPECT_NE(studyProblems(negative).find("must be positive"), std::string::npos);
+  nlohmann::json response = smallStudy();
+  response["accelerations"] = {1.0};
+  EXPECT_NE(studyProblems(response).find("only a characterization has acceleration levels"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace granudamp
