@@ -151,11 +151,12 @@ void writePlotCommand(std::ostream& gp, const PlotSpec& spec, bool anyUnsteady) 
   gp << "plot ";
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
     const PlotSeries& s = spec.series[k];
-    const std::size_t style = k % 8;
+    const std::size_t style = (s.style >= 0 ? static_cast<std::size_t>(s.style) : k) % 8;
     if (k > 0) gp << ", \\\n     ";
-    gp << "$curve" << k << " using 1:2 title " << quoted(s.label);
+    gp << "$curve" << k << " using 1:2 " << (s.label.empty() ? "notitle" : "title " + quoted(s.label));
     if (s.lineOnly) {
-      gp << " with lines lw 1 lc rgb \"#777777\" dt " << (s.dashed ? 2 : 1);
+      gp << " with lines lw " << (s.style >= 0 ? 1.5 : 1.0) << " lc rgb \""
+         << (s.style >= 0 ? kColours[style] : "#777777") << "\" dt " << (s.dashed ? 2 : 1);
     } else if (s.pointsOnly) {
       gp << " with points lc rgb \"" << kColours[style] << "\" pt " << kPointTypes[style]
          << " ps 1.3";

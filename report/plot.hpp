@@ -23,6 +23,10 @@ struct PlotSeries {
   bool dashed = false;           // with lineOnly: a dashed line (a level, not a curve)
   bool bare = false;             // the system without damper: may run off the top
   std::vector<double> yLow, yHigh;  // empty: none; else each point's interval (error bars)
+  // The colour and marker of another series (its index), so that two views of one curve (a
+  // prediction's line, the simulation's points) read as one; -1: its own. A lineOnly series
+  // with a style takes its colour instead of the closed form's grey.
+  int style = -1;
 };
 
 struct PlotLabel {  // text next to a data point

@@ -120,31 +120,22 @@ json comparisonJson(const std::vector<CurveSeries>& predicted,
 PlotSpec predictionPlot(const StudyPlan& plan, const std::vector<CurveSeries>& predicted,
                         const std::vector<CurveSeries>& coupled) {
   PlotSpec spec;
-  spec.title = (plan.title.empty() ? plan.source : plan.title) + ": predicted from the map";
+  spec.title = plan.title.empty() ? plan.source : plan.title;
   spec.xLabel = "frequency [Hz]";
   spec.yLabel = "r.m.s. amplitude [mm]";
-  for (const CurveSeries& c : coupled) {
-    if (c.direction != SweepDirection::Up) continue;
-    PlotSeries s;
-    s.label = c.curve + " (coupled)";
-    s.pointsOnly = true;
-    s.bare = c.bare;
-    for (const CurvePoint& p : c.points) {
-      s.x.push_back(p.x);
-      s.y.push_back(p.measured ? 1e3 * p.rms.value : NAN);
-      s.yLow.push_back(p.measured ? 1e3 * p.rms.low : NAN);
-      s.yHigh.push_back(p.measured ? 1e3 * p.rms.high : NAN);
-    }
-    spec.series.push_back(std::move(s));
-  }
-  for (const CurveSeries& c : predicted) {
+  // Each curve's points, its line and its band in one colour.
+  for (std::size_t k = 0; k < predicted.size(); ++k) {
+    const CurveSeries& c = predicted[k];
+    const int style = static_cast<int>(k);
+    const auto simulated = std::find_if(coupled.begin(), coupled.end(), [&](const CurveSeries& s) {
+      return s.curve == c.curve && s.direction == SweepDirection::Up;
+    });
     PlotSeries line, low, high;
     line.label = c.curve + " (predicted)";
-    line.lineOnly = true;
-    line.bare = c.bare;
-    low.lineOnly = high.lineOnly = low.dashed = high.dashed = true;
-    low.bare = high.bare = c.bare;
-    low.label = c.bare ? "" : c.curve + ": the map's band";
+    low.label = c.bare ? "" : "(the map's band)";
+    line.lineOnly = low.lineOnly = high.lineOnly = low.dashed = high.dashed = true;
+    line.bare = low.bare = high.bare = c.bare;
+    line.style = low.style = high.style = style;
     for (const CurvePoint& p : c.points) {
       line.x.push_back(p.x);
       line.y.push_back(1e3 * p.rms.value);
@@ -157,6 +148,21 @@ PlotSpec predictionPlot(const StudyPlan& plan, const std::vector<CurveSeries>& p
     if (!c.bare) {
       spec.series.push_back(std::move(low));
       spec.series.push_back(std::move(high));
+    }
+    // The simulation's points over the lines.
+    if (simulated != coupled.end()) {
+      PlotSeries s;
+      s.label = c.curve + " (coupled)";
+      s.pointsOnly = true;
+      s.bare = c.bare;
+      s.style = style;
+      for (const CurvePoint& p : simulated->points) {
+        s.x.push_back(p.x);
+        s.y.push_back(p.measured ? 1e3 * p.rms.value : NAN);
+        s.yLow.push_back(p.measured ? 1e3 * p.rms.low : NAN);
+        s.yHigh.push_back(p.measured ? 1e3 * p.rms.high : NAN);
+      }
+      spec.series.push_back(std::move(s));
     }
   }
   fitRanges(spec);
