@@ -38,14 +38,17 @@ double bedMass(const Scene& scene) {
   return m;
 }
 
-// Gamma = 0.25, half the friction coefficient 0.52: Table 1's bed (200 spheres, packed in
-// layers across the floor) neither slides nor lifts, so on the fundamental it is its own mass.
-// Its contacts' damping still takes a little from the bed's elastic jiggle, a real loss
-// (c_eff's interval need not hold 0, measured 0.013-0.025 N s/m over 9-14 Hz): the dashpot's
-// force stays below 2% of the inertial one (measured 0.8-1.1%).
-TEST(Characterization, BedBelowSlidingMovesWithTheCavity) {
+// Gamma = 0.25, half the friction coefficient 0.52: a packed bed (80 spheres in a cavity two
+// diameters wide, in layers across the floor) neither slides nor lifts, so on the fundamental
+// it is its own mass. Its contacts' damping still takes a little from the bed's elastic jiggle,
+// a real loss (c_eff's interval need not hold 0; Table 1's bed measured 0.013-0.025 N s/m over
+// 9-14 Hz): the dashpot's force stays below 2% of the inertial one (measured: m_eff / m_bed
+// 1.0013, the dashpot's 1.2%).
+TEST(Characterization, PackedBedBelowSlidingMovesWithTheCavity) {
   FloatingPointTraps traps;
-  const Scene scene = prescribedScene(testing::table1Scene(200), 0.25, 11.5);
+  Scene packed = testing::table1Scene(80);
+  packed.cavity.width = 0.0125;
+  const Scene scene = prescribedScene(packed, 0.25, 11.5);
   const SteadyRun run = runSteadyState(scene, characterization(0.02));
   ASSERT_TRUE(run.run.bedForce.has_value());
   const BedForceEstimate& f = *run.run.bedForce;
@@ -58,13 +61,13 @@ TEST(Characterization, BedBelowSlidingMovesWithTheCavity) {
 // 30 spheres scattered over the floor roll on it without slipping (Gamma 0.1, mu 0.52): a
 // solid sphere rolling on a floor of acceleration A accelerates at 2/7 A (the friction force
 // F = m x'' turns it, F r = 2/5 m r^2 (A - x'') / r), so the bed's effective mass is 2/7 of its
-// mass. Their rare collisions with each other and the walls bound it at 2% (measured 0.6%).
+// mass. Their rare collisions with each other and the walls bound it at 1% (measured 0.07%).
 TEST(Characterization, SpheresRollingOnTheFloorAreTwoSeventhsOfTheirMass) {
   FloatingPointTraps traps;
   const Scene scene = prescribedScene(testing::table1Scene(30), 0.1, 11.5);
-  const SteadyRun run = runSteadyState(scene, characterization(0.01));
+  const SteadyRun run = runSteadyState(scene, characterization(0.02));
   ASSERT_TRUE(run.run.bedForce.has_value());
-  EXPECT_NEAR(run.run.bedForce->effectiveMass.value / bedMass(scene) / (2.0 / 7.0), 1.0, 0.02);
+  EXPECT_NEAR(run.run.bedForce->effectiveMass.value / bedMass(scene) / (2.0 / 7.0), 1.0, 0.01);
 }
 
 // One frictionless sphere without gravity on the symmetric two-impact motion
@@ -111,7 +114,7 @@ TEST(Characterization, OneSphereIsTheTwoImpactImpulseTrain) {
 TEST(Characterization, PowerInputIsTheLedgersDissipationOverTheWindow) {
   FloatingPointTraps traps;
   const Scene scene = prescribedScene(testing::table1Scene(30), 2.5, 11.5);
-  const SteadyRun run = runSteadyState(scene, characterization(0.03));
+  const SteadyRun run = runSteadyState(scene, characterization(0.05));
   ASSERT_TRUE(run.run.bedForce.has_value());
   const BedForceEstimate& f = *run.run.bedForce;
   EXPECT_GT(f.power.value, 0.0);
