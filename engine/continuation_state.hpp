@@ -10,10 +10,11 @@ namespace granudamp {
 class World;
 
 // Particles in the cavity frame, in placement order, and the cavity's displacement and
-// velocity.
+// velocity; a structure of several modes also each mode's q and q'.
 struct ContinuationState {
   std::vector<double> position, velocity, angularVelocity;  // 3 per particle
   double cavityPosition = 0.0, cavityVelocity = 0.0;
+  std::vector<double> modePosition, modeVelocity;  // one a mode; empty: one mode (the cavity's)
 
   std::vector<unsigned char> toBytes() const;
   // Throws std::invalid_argument on a truncated or foreign buffer.

@@ -106,8 +106,10 @@ std::string describeRemedy(const Remedy& r, const SettingNames& names) {
 
 void checkPrimaryFinite(const CheckPoint& at, const PrimaryState& primary,
                         const SettingNames& names) {
+  const auto finite = [](double x) { return std::isfinite(x); };
   if (!std::isfinite(primary.position) || !std::isfinite(primary.velocity) ||
-      !std::isfinite(primary.force)) {
+      !std::isfinite(primary.force) ||
+      !std::all_of(primary.modeForce.begin(), primary.modeForce.end(), finite)) {
     failNonFinite(at, "primary", "primary displacement", primary.position, names);
   }
 }

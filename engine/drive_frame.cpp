@@ -1,5 +1,6 @@
 #include "drive_frame.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -34,7 +35,7 @@ unsigned DriveFrame::wallMask(unsigned engineMask) const {
   return mask;
 }
 
-double naturalFrequency(const PrimarySystem& primary) {
+double naturalFrequency(const StructureMode& primary) {
   return std::sqrt(primary.stiffness / primary.mass) / (2.0 * M_PI);
 }
 
@@ -45,9 +46,14 @@ double referenceFrequency(const Scene& scene) {
 }
 
 double fastestFrequency(const Scene& scene) {
-  if (scene.excitation.mode == ExcitationMode::Free) return naturalFrequency(scene.primary);
-  if (scene.excitation.signal == SignalKind::Random) return scene.excitation.random.fHigh;
-  return scene.excitation.frequency;
+  double fastest = scene.excitation.mode == ExcitationMode::Free ? naturalFrequency(scene.primary)
+                   : scene.excitation.signal == SignalKind::Random ? scene.excitation.random.fHigh
+                                                                   : scene.excitation.frequency;
+  // The step resolves every mode the engine integrates.
+  for (const StructureMode& m : scene.primary.moreModes) {
+    fastest = std::max(fastest, naturalFrequency(m));
+  }
+  return fastest;
 }
 
 }  // namespace granudamp

@@ -53,9 +53,10 @@ class DriveFrame {
 // harmonic one, the band's lowest for a random one, the bare primary's natural frequency for
 // a free decay.
 double referenceFrequency(const Scene& scene);
-// Hz: the fastest the drive moves the system: the step must resolve its period.
+// Hz: the fastest the drive or a further mode moves the system: the step must resolve its
+// period.
 double fastestFrequency(const Scene& scene);
-// Hz, sqrt(k / M) / 2 pi of the bare primary.
-double naturalFrequency(const PrimarySystem& primary);
+// Hz, sqrt(k / M) / 2 pi of the bare primary (or of one mode).
+double naturalFrequency(const StructureMode& primary);
 
 }  // namespace granudamp

@@ -1,6 +1,7 @@
 #pragma once
 // The cavity and the primary system it is fixed to (eq. (1)): their state between steps and
 // the primary's stages of a step. Its parameters are PrimarySystem (scene.hpp).
+#include <array>
 #include <cmath>
 
 #include "drive_signal.hpp"
@@ -44,19 +45,33 @@ struct PrimaryState {
   double supportForce = 0.0;      // N, k (u - x) + c (u' - x'), last evaluation
   double damperForce = 0.0;       // N, c (u' - x'), last evaluation
   double drivingForce = 0.0;      // N, F = s(t) on M (SignalTarget::Mass), last evaluation
+  // A structure of several modes (scene.hpp): position and velocity above are the cavity's
+  // X = rigidShare u + sum phi q and its velocity, force and supportForce unused; each mode's
+  // q, q' (half step inside a step), total force, support force k (p u - q) + c (p u' - q')
+  // and damper force c (p u' - q'), at the last evaluation. Fixed arrays: the state stays POD.
+  std::array<double, kMaxModes> modePosition{}, modeVelocity{}, modeForce{}, modeSupportForce{},
+      modeDamperForce{};
+  double supportRate = 0.0;  // m/s, u' at the last move (the cavity velocity's rigid part)
+};
+
+// Each mode's q and q' at the start of a coupled phase of several modes (the cavity's X and V
+// follow from them; one mode starts from the cavity's).
+struct ModalStart {
+  std::array<double, kMaxModes> position{}, velocity{};
 };
 
 // The state at the start of a phase (t = 0 there). Only Coupled may start displaced and
-// moving; wallForceX is the particles' push at that instant.
+// moving (several modes: as `modes` says); wallForceX is the particles' push at that instant.
 PrimaryState startDrive(CavityDrive drive, const PrimaryLoad& load, const PrimarySystem& primary,
                         const DriveSignal& signal, double startPosition, double startVelocity,
-                        double wallForceX);
+                        const ModalStart& modes, double wallForceX);
 
-// Half kick of the primary mass (the particles' kick beside it).
+// Half kick of the primary mass, or of each mode (the particles' kick beside it).
 void kickPrimary(PrimaryState& s, const PrimarySystem& primary, double halfStep);
 
 // Moves the cavity to the drive's time t (the end of the step); dt: the step.
-void moveCavity(PrimaryState& s, const DriveSignal& signal, double t, double dt);
+void moveCavity(PrimaryState& s, const PrimarySystem& primary, const DriveSignal& signal,
+                double t, double dt);
 
 // Takes the walls' x force of a new evaluation: books the walls' work on the particles and
 // the primary's forces (dt = 0: a refresh, nothing advanced or booked).
@@ -65,7 +80,8 @@ void applyWallForce(PrimaryState& s, const PrimarySystem& primary, const DriveSi
                     double t, double wallForceX, double dt, EnergyLedger& ledger);
 
 // Kinetic (shadow form, as the particles') and spring energy of the primary (the spring's
-// about the static equilibrium: 1/2 k (x - u)^2 - P x, P the preload).
+// about the static equilibrium: 1/2 k (x - u)^2 - P x, P the preload), summed over the modes
+// of several (1/2 k (q - p u)^2 - phi P q each).
 void addPrimaryEnergy(const PrimaryState& s, const PrimarySystem& primary, double dt,
                       EnergyState& e);
 

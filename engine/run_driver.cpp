@@ -58,7 +58,7 @@ struct DriverProgress {
 };
 
 constexpr std::uint32_t kRunStateMagic = 0x53524447;  // "GDRS"
-constexpr std::uint32_t kRunStateVersion = 4;  // 4: blocks hold the bed force's sums
+constexpr std::uint32_t kRunStateVersion = 5;  // 4: blocks hold the bed force's sums; 5: modes
 
 double dissipatedSoFar(const EnergyLedger& ledger) {
   return ledger.normalDamping + ledger.friction;
@@ -262,11 +262,11 @@ RunResult driveRun(const Scene& userScene, const RunStart& start, const Excite& 
       // A settled bed may start moving, on a moving primary: the energy that puts in counts
       // as initial energy, as it would have been had the run started that way.
       const EnergyState before = world.energyState();
-      world.setDrive(excitedDrive(scene), start.cavityPosition, start.cavityVelocity);
+      world.setDrive(excitedDrive(scene), start.cavityPosition, start.cavityVelocity, start.modes);
       world.shiftParticleVelocities(start.bedVelocityShift);
       addChange(progress.initial, before, world.energyState());
     } else {
-      world.setDrive(excitedDrive(scene), start.cavityPosition, start.cavityVelocity);
+      world.setDrive(excitedDrive(scene), start.cavityPosition, start.cavityVelocity, start.modes);
       world.shiftParticleVelocities(start.bedVelocityShift);
       progress.initial = world.energyState();
     }

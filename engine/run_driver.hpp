@@ -99,11 +99,12 @@ class RunStopped : public std::runtime_error {
 
 // How a run starts. Settling: the placed particles settle for time.settle with the cavity
 // held. Otherwise the excitation starts at once, the primary (base mode) at the given
-// displacement and velocity.
+// displacement and velocity, a structure of several modes each mode at its own.
 struct RunStart {
   const ContinuationState* state = nullptr;  // the particles' start; none: the placement
   bool settle = true;
   double cavityPosition = 0.0, cavityVelocity = 0.0;  // m, m/s
+  ModalStart modes;  // several modes: each mode's q and q' (the cavity's X, V follow from them)
   double bedVelocityShift = 0.0;  // m/s in x, added to every particle as the excitation starts
   const FrameRecorder* recorder = nullptr;            // frames also track orientations
   const SeriesRecorder* series = nullptr;

@@ -4,11 +4,10 @@
 #include <cmath>
 #include <complex>
 #include <numeric>
-#include <tuple>
-#include <utility>
 
 #include "drive_frame.hpp"
 #include "run_driver.hpp"
+#include "structure_response.hpp"
 
 namespace granudamp {
 
@@ -91,36 +90,84 @@ bool startsOnClosedForm(const Scene& scene) {
 
 namespace {
 
+double bedMass(const Scene& scene) {
+  double m = 0.0;
+  for (const Species& s : scene.species) m += s.count * sphereMass(s);
+  return m;
+}
+
 // The primary with the bed's mass added: the system when the bed moves with the cavity.
 PrimarySystem rigidSystem(const Scene& scene) {
   PrimarySystem rigid = scene.primary;
-  for (const Species& s : scene.species) rigid.mass += s.count * sphereMass(s);
+  rigid.mass += bedMass(scene);
   return rigid;
+}
+
+// Several modes with the bed moving with the cavity: its impedance m_bed w^2.
+StructureHarmonic rigidStructureResponse(const Scene& scene) {
+  const double w = 2.0 * M_PI * scene.excitation.frequency;
+  return structureResponse(scene.primary, scene.excitation, bedMass(scene) * w * w);
+}
+
+// |X| of several modes over the static response (a, or F0 sum phi p / k).
+double structureAmplification(const Scene& scene) {
+  const Excitation& e = scene.excitation;
+  double statics = e.amplitude;
+  if (e.mode == ExcitationMode::Force) {
+    double flexibility = 0.0;
+    for (int i = 0; i < modeCount(scene.primary); ++i) {
+      const StructureMode& m = mode(scene.primary, i);
+      flexibility += m.shape * m.participation / m.stiffness;
+    }
+    statics = std::abs(e.forceAmplitude * flexibility);
+  }
+  return std::abs(rigidStructureResponse(scene).cavity) / statics;
 }
 
 }  // namespace
 
 bool startsOnRigidSteadyState(const Scene& scene) {
-  return harmonicOnPrimary(scene.excitation) && !startsOnClosedForm(scene) &&
-         amplification(rigidSystem(scene), scene.excitation) <= kRigidStartAmplification;
+  if (!harmonicOnPrimary(scene.excitation) || startsOnClosedForm(scene)) return false;
+  const double rigid = scene.primary.moreModes.empty()
+                           ? amplification(rigidSystem(scene), scene.excitation)
+                           : structureAmplification(scene);
+  return rigid <= kRigidStartAmplification;
 }
 
 namespace {
 
 // x and v at t = 0 of a linear primary system's steady state under the scene's excitation.
-std::pair<double, double> linearSteadyStateStart(const PrimarySystem& primary,
-                                                 const Excitation& excitation) {
+SteadyStateStart linearSteadyStateStart(const PrimarySystem& primary,
+                                        const Excitation& excitation) {
   const std::complex<double> amplitude = harmonicResponse(primary, excitation);
-  return {amplitude.imag(), 2.0 * M_PI * excitation.frequency * amplitude.real()};
+  return {amplitude.imag(), 2.0 * M_PI * excitation.frequency * amplitude.real(), {}};
+}
+
+// The same of several modes: x = Im(X e^{iwt}) is Im(X) at t = 0, x' = w Re(X); each mode's.
+SteadyStateStart modalSteadyStateStart(const StructureHarmonic& h, double frequency) {
+  const double w = 2.0 * M_PI * frequency;
+  SteadyStateStart start{h.cavity.imag(), w * h.cavity.real(), {}};
+  for (std::size_t i = 0; i < h.modes.size(); ++i) {
+    start.modes.position[i] = h.modes[i].imag();
+    start.modes.velocity[i] = w * h.modes[i].real();
+  }
+  return start;
 }
 
 }  // namespace
 
-std::pair<double, double> rigidSteadyStateStart(const Scene& scene) {
+SteadyStateStart rigidSteadyStateStart(const Scene& scene) {
+  if (!scene.primary.moreModes.empty()) {
+    return modalSteadyStateStart(rigidStructureResponse(scene), scene.excitation.frequency);
+  }
   return linearSteadyStateStart(rigidSystem(scene), scene.excitation);
 }
 
-std::pair<double, double> bareSteadyStateStart(const Scene& scene) {
+SteadyStateStart bareSteadyStateStart(const Scene& scene) {
+  if (!scene.primary.moreModes.empty()) {
+    return modalSteadyStateStart(structureResponse(scene.primary, scene.excitation, 0.0),
+                                 scene.excitation.frequency);
+  }
   return linearSteadyStateStart(scene.primary, scene.excitation);
 }
 
@@ -150,15 +197,24 @@ RunStart steadyStart(const Scene& scene, const ContinuationState* state, bool ri
   RunStart start;
   start.state = state;
   start.settle = !state && !startsOnClosedForm(scene);
+  const auto startOn = [&start](const SteadyStateStart& steady) {
+    start.cavityPosition = steady.position;
+    start.cavityVelocity = steady.velocity;
+    start.modes = steady.modes;
+  };
   if (startsOnClosedForm(scene)) {
-    std::tie(start.cavityPosition, start.cavityVelocity) = bareSteadyStateStart(scene);
+    startOn(bareSteadyStateStart(scene));
   } else if (rigidStart && startsOnRigidSteadyState(scene)) {
-    std::tie(start.cavityPosition, start.cavityVelocity) = rigidSteadyStateStart(scene);
+    startOn(rigidSteadyStateStart(scene));
     // The particles keep their velocity relative to the cavity: at rest after settling.
     start.bedVelocityShift = start.cavityVelocity - (state ? state->cavityVelocity : 0.0);
   } else if (state && scene.excitation.mode != ExcitationMode::Prescribed) {
     start.cavityPosition = state->cavityPosition;
     start.cavityVelocity = state->cavityVelocity;
+    std::copy(state->modePosition.begin(), state->modePosition.end(),
+              start.modes.position.begin());
+    std::copy(state->modeVelocity.begin(), state->modeVelocity.end(),
+              start.modes.velocity.begin());
   }
   // A prescribed cavity starts at X = 0 on its own motion; a chain ends on whole periods,
   // where the particles last saw it there.

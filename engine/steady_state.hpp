@@ -5,11 +5,11 @@
 // output_analysis.hpp). The run stops as soon as that interval is narrow enough.
 #include <complex>
 #include <span>
-#include <utility>
 #include <vector>
 
 #include "continuation_state.hpp"
 #include "output_analysis.hpp"
+#include "primary_state.hpp"
 #include "scene.hpp"
 #include "simulation.hpp"
 
@@ -85,18 +85,26 @@ std::complex<double> receptance(const PrimarySystem& primary, double frequency);
 // A harmonic base or force drive without particles is linear: it starts on its closed-form
 // steady state.
 bool startsOnClosedForm(const Scene& scene);
-// The displacement and velocity at t = 0 of that steady state.
-std::pair<double, double> bareSteadyStateStart(const Scene& scene);
+// The structure at t = 0 of a linear steady state: the cavity's displacement and velocity,
+// with several modes also each mode's q and q' (structure_response.hpp).
+struct SteadyStateStart {
+  double position = 0.0, velocity = 0.0;  // m, m/s
+  ModalStart modes;
+};
+// That of the bare structure.
+SteadyStateStart bareSteadyStateStart(const Scene& scene);
 
 // Base mode with particles, far enough from resonance that the bed moves with the cavity
-// (|X / a| of the rigid system, primary plus bed mass, at most kRigidStartAmplification):
+// (|X / a| of the rigid system, primary plus bed mass, at most kRigidStartAmplification; a
+// force drive's over the static response):
 // the excitation starts the primary on that system's closed-form steady state and the bed
 // with the cavity's velocity, instead of at rest. Below resonance that removes the free
 // vibration which decays over 2M/c = 5 s.
 inline constexpr double kRigidStartAmplification = 5.0;
 bool startsOnRigidSteadyState(const Scene& scene);
-// The displacement and velocity at t = 0 of the rigid system's steady state.
-std::pair<double, double> rigidSteadyStateStart(const Scene& scene);
+// The structure at t = 0 of the rigid system's steady state (several modes: the bed a mass
+// on the cavity, Z = m_bed w^2).
+SteadyStateStart rigidSteadyStateStart(const Scene& scene);
 
 // A scene that startsOnClosedForm starts there, instead of waiting some 5 decay times 2M/c
 // (25 s for Table 1) for its free vibration to die out; it takes no `start`. Otherwise,

@@ -137,16 +137,18 @@ ActiveTerms World::activeTerms() const {
   return t;
 }
 
-void World::setDrive(CavityDrive drive, double startPosition, double startVelocity) {
+void World::setDrive(CavityDrive drive, double startPosition, double startVelocity,
+                     const ModalStart& modes) {
   if (drive != CavityDrive::Coupled && (startPosition != 0.0 || startVelocity != 0.0)) {
     throw std::invalid_argument("only the coupled drive starts from a moving cavity");
   }
   // A prescribed cavity starts where its signal is (a random one's s(0) is not 0).
   if (drive == CavityDrive::Prescribed) startPosition = signal_.at(0.0);
-  particles_.position.row(0).array() += startPosition - primary_.position;
+  const double before = primary_.position;
   driveStart_ = step_;
-  primary_ = startDrive(drive, load_, scene_.primary, signal_, startPosition, startVelocity,
+  primary_ = startDrive(drive, load_, scene_.primary, signal_, startPosition, startVelocity, modes,
                         primary_.wallForceX);
+  particles_.position.row(0).array() += primary_.position - before;
 }
 
 void World::shiftParticleVelocities(double dx) {
@@ -158,7 +160,7 @@ void World::step() {
   const double half = 0.5 * dt_;
   kickPrimary(primary_, scene_.primary, half);
   ++step_;
-  moveCavity(primary_, signal_, driveTime(), dt_);
+  moveCavity(primary_, scene_.primary, signal_, driveTime(), dt_);
   timer_.lap(&StageTimes::cavity);
   const bool moved = advance(half);
   timer_.lap(&StageTimes::advance);

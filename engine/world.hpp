@@ -34,9 +34,11 @@ class World {
   World(const Scene& scene, ParticleStore particles);
 
   // Starts a phase. Harmonic and Coupled take their time origin (t = 0) at this step.
-  // Coupled may start with the primary mass displaced and moving (a continuation); the
-  // particles move along with the cavity so that no contact changes.
-  void setDrive(CavityDrive drive, double startPosition = 0.0, double startVelocity = 0.0);
+  // Coupled may start with the primary mass displaced and moving (a continuation), a
+  // structure of several modes with each mode's q and q' in `modes` (the cavity's follow);
+  // the particles move along with the cavity so that no contact changes.
+  void setDrive(CavityDrive drive, double startPosition = 0.0, double startVelocity = 0.0,
+                const ModalStart& modes = {});
   // Adds `dx` (m/s) to every particle's x velocity: a bed set moving with its cavity.
   void shiftParticleVelocities(double dx);
   void step();

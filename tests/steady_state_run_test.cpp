@@ -132,7 +132,7 @@ TEST(SteadyStateRun, ContinuedBedKeepsItsVelocityRelativeToTheCavity) {
   Scene next = first;
   next.excitation.frequency = 8.0;
   ASSERT_TRUE(startsOnRigidSteadyState(next));
-  const double startVelocity = rigidSteadyStateStart(next).second;
+  const double startVelocity = rigidSteadyStateStart(next).velocity;
   ASSERT_GT(std::abs(startVelocity - before.end.cavityVelocity), 0.01);  // a real shift
   const SteadyRun after = runSteadyState(next, brief, &before.end);
   const double mass = sphereMass(first.species[0]);
