@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <optional>
 
 #include "case_reader.hpp"
 #include "case_schema.hpp"
@@ -42,12 +44,23 @@ void checkKeys(const json& document, Validator& v) {
   v.throwIfFailed();
 }
 
+// The first mode's keys, which primary.modes replaces.
+constexpr const char* kFirstModeKeys[] = {"primary.mass", "primary.stiffness", "primary.damping"};
+
+bool replacedByModes(const json& document, const std::string& path) {
+  return findPath(document, "primary.modes") &&
+         std::find(std::begin(kFirstModeKeys), std::end(kFirstModeKeys), path) !=
+             std::end(kFirstModeKeys);
+}
+
 // The case with every default of the schema filled in (material sub-keys come with objects).
 json withDefaults(const json& document) {
   json resolved = document;
   const auto missing = [&](const std::string& path) { return findPath(resolved, path) == nullptr; };
   for (const KeySpec& k : caseSchema()) {
-    if (k.path.find(".material.") != std::string::npos) continue;
+    if (k.path.find(".material.") != std::string::npos || replacedByModes(document, k.path)) {
+      continue;
+    }
     if (!k.fallback.is_null() && missing(k.path)) {
       *locateKey(resolved, k.path, true) = k.fallback;
     }
@@ -63,11 +76,103 @@ json withDefaults(const json& document) {
   return resolved;
 }
 
+enum class Bound { Positive, NonNegative, Any };
+
+// A member of mode `at` that must be a finite number within `bound`; nullopt after saying why
+// not.
+std::optional<double> modeNumber(const json& mode, const std::string& at, const char* name,
+                                 const char* rule, Bound bound, Validator& v) {
+  if (!mode.contains(name)) {
+    v.fail(at + "." + name, std::string("missing: a mode needs ") + rule);
+    return std::nullopt;
+  }
+  const json& value = mode[name];
+  const bool number = value.is_number() && std::isfinite(value.get<double>());
+  if (!number || (bound == Bound::Positive && value.get<double>() <= 0.0) ||
+      (bound == Bound::NonNegative && value.get<double>() < 0.0)) {
+    v.fail(at + "." + name, std::string("must be ") + rule, value);
+    return std::nullopt;
+  }
+  return value.get<double>();
+}
+
+// One of primary.modes (docs/structures.md).
+StructureMode readMode(const json& m, const std::string& at, Validator& v) {
+  StructureMode mode;
+  if (!m.is_object()) {
+    v.fail(at, "must be an object {mass, stiffness, damping or damping_ratio, shape, "
+               "participation}", m);
+    return mode;
+  }
+  for (const auto& [key, value] : m.items()) {
+    if (key != "mass" && key != "stiffness" && key != "damping" && key != "damping_ratio" &&
+        key != "shape" && key != "participation") {
+      v.fail(at + "." + key, "unknown key; a mode has mass, stiffness, damping or "
+                             "damping_ratio, shape, participation");
+    }
+  }
+  mode.mass = modeNumber(m, at, "mass", "a modal mass > 0 (kg)", Bound::Positive, v).value_or(1.0);
+  mode.stiffness = modeNumber(m, at, "stiffness", "a modal stiffness > 0 (N/m)",
+                              Bound::Positive, v)
+                       .value_or(1.0);
+  const bool byRatio = m.contains("damping_ratio");
+  if (byRatio && m.contains("damping")) {
+    v.fail(at, "give either damping or damping_ratio, not both");
+  } else if (byRatio) {
+    const auto zeta =
+        modeNumber(m, at, "damping_ratio", "a damping ratio >= 0", Bound::NonNegative, v);
+    mode.damping = 2.0 * zeta.value_or(0.0) * std::sqrt(mode.stiffness * mode.mass);
+  } else {
+    mode.damping = modeNumber(m, at, "damping", "a damping >= 0 (N s/m), or damping_ratio",
+                              Bound::NonNegative, v)
+                       .value_or(0.0);
+  }
+  mode.shape =
+      modeNumber(m, at, "shape", "its shape at the cavity (a number)", Bound::Any, v).value_or(1.0);
+  mode.participation = modeNumber(m, at, "participation", "its participation (a number)",
+                                  Bound::Any, v)
+                           .value_or(1.0);
+  return mode;
+}
+
+// primary.modes in place of primary.mass, stiffness, damping (the first mode).
+void readModes(const json& document, const json& list, PrimarySystem& p, Validator& v) {
+  for (const char* replaced : kFirstModeKeys) {
+    if (findPath(document, replaced)) {
+      v.fail(replaced, "is the first mode's, which primary.modes gives: give one or the other");
+    }
+  }
+  if (!list.is_array() || list.empty() || list.size() > static_cast<std::size_t>(kMaxModes)) {
+    v.fail("primary.modes", "must be a list of 1 to " + std::to_string(kMaxModes) + " modes",
+           list);
+    return;
+  }
+  std::vector<StructureMode> modes;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    modes.push_back(readMode(list[i], "primary.modes." + std::to_string(i), v));
+  }
+  if (std::all_of(modes.begin(), modes.end(),
+                  [](const StructureMode& m) { return m.shape == 0.0; })) {
+    v.fail("primary.modes", "every mode's shape is 0: the cavity is at a node of every mode");
+  }
+  static_cast<StructureMode&>(p) = modes.front();
+  p.moreModes.assign(modes.begin() + 1, modes.end());
+}
+
 void readSystem(const json& document, const CaseReader& r, Scene& s, Validator& v) {
-  s.primary.mass = r.number("primary.mass");
-  s.primary.stiffness = r.number("primary.stiffness");
-  s.primary.damping = r.number("primary.damping");
+  if (r.has("primary.modes")) {
+    readModes(document, r.get("primary.modes"), s.primary, v);
+  } else {
+    s.primary.mass = r.number("primary.mass");
+    s.primary.stiffness = r.number("primary.stiffness");
+    s.primary.damping = r.number("primary.damping");
+  }
   readExcitation(document, r, s, v);
+  if (!s.primary.moreModes.empty() && s.excitation.mode == ExcitationMode::Free) {
+    v.fail("primary.modes", "has " + std::to_string(modeCount(s.primary)) +
+                                " modes: a free decay of several modes is not supported (a "
+                                "free decay releases one primary)");
+  }
   s.cavity = CavityGeometry{r.number("cavity.length"), r.number("cavity.height"),
                             r.number("cavity.width"), materialFrom(r.get("cavity.material"))};
   s.seed = r.get("particles.seed").get<std::uint64_t>();

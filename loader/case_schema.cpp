@@ -99,6 +99,10 @@ Schema buildSchema() {
       numberKey("primary.mass", scene.primary.mass, "kg", "primary mass M (eq. 1)", 0.0, true),
       numberKey("primary.stiffness", scene.primary.stiffness, "N/m", "primary spring k", 0.0, true),
       numberKey("primary.damping", scene.primary.damping, "N s/m", "primary damper c", 0.0, false),
+      structured("primary.modes", "-",
+                 "the structure's modes instead: a list of {mass, stiffness, damping or "
+                 "damping_ratio, shape, participation}, the first in place of primary.mass, "
+                 "stiffness, damping (docs/structures.md)"),
 
       numberKey("cavity.length", scene.cavity.length, "m", "L, along x (excitation)", 0.0, true),
       numberKey("cavity.height", scene.cavity.height, "m", "H, along y (gravity along -y)", 0.0,
