@@ -48,6 +48,15 @@ std::complex<double> bareCavityResponse(const PrimarySystem& structure,
   return x;
 }
 
+std::complex<double> bareTransfer(const PrimarySystem& structure, ExcitationMode mode,
+                                  double frequency) {
+  Excitation unit;
+  unit.mode = mode;
+  unit.amplitude = unit.forceAmplitude = 1.0;
+  unit.frequency = frequency;
+  return bareCavityResponse(structure, unit);
+}
+
 StructureHarmonic structureResponse(const PrimarySystem& structure, const Excitation& excitation,
                                     std::complex<double> bedImpedance) {
   const double w = 2.0 * M_PI * excitation.frequency;

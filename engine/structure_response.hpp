@@ -18,6 +18,11 @@ std::complex<double> cavityReceptance(const PrimarySystem& structure, double fre
 std::complex<double> bareCavityResponse(const PrimarySystem& structure,
                                         const Excitation& excitation);
 
+// X per unit drive of the bare structure at f: per m of a base drive's u, per N of a force
+// (eq. (1)'s bareResponse and receptance for one mode).
+std::complex<double> bareTransfer(const PrimarySystem& structure, ExcitationMode mode,
+                                  double frequency);
+
 struct StructureHarmonic {
   std::complex<double> cavity;               // X
   std::vector<std::complex<double>> modes;   // Q of each mode, in order

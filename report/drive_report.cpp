@@ -12,7 +12,7 @@
 #include "file_io.hpp"
 #include "plot.hpp"
 #include "random_signal.hpp"
-#include "steady_state.hpp"
+#include "structure_response.hpp"
 
 namespace granudamp {
 
@@ -123,8 +123,7 @@ PlotSeries bareTransfer(const Excitation& e, const PrimarySystem& primary) {
   for (int k = 0; k <= 200; ++k) {
     const double f = e.random.fLow + (e.random.fHigh - e.random.fLow) * k / 200.0;
     bare.x.push_back(f);
-    bare.y.push_back(std::abs(e.mode == ExcitationMode::Force ? receptance(primary, f)
-                                                              : bareResponse(primary, f)));
+    bare.y.push_back(std::abs(bareTransfer(primary, e.mode, f)));
   }
   return bare;
 }

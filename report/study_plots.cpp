@@ -9,7 +9,7 @@
 
 #include "case_loader.hpp"
 #include "case_schema.hpp"
-#include "steady_state.hpp"
+#include "structure_response.hpp"
 
 namespace granudamp {
 
@@ -167,7 +167,8 @@ PlotSeries bareSeries(const PrimarySystem& primary, double amplitude, double fMi
   for (int i = 0; i < kSamples; ++i) {
     const double f = fMin + (fMax - fMin) * i / (kSamples - 1);
     s.x.push_back(f);
-    const std::complex<double> h = force ? receptance(primary, f) : bareResponse(primary, f);
+    const std::complex<double> h =
+        bareTransfer(primary, force ? ExcitationMode::Force : ExcitationMode::Base, f);
     s.y.push_back(1e3 * amplitude * std::abs(h) / std::sqrt(2.0));
   }
   return s;
