@@ -62,7 +62,7 @@ granudamp_test(verify_primary verification verify_primary.cpp COST 50)
 # The drives beyond the paper's shaker (one program: each test program costs a precompiled
 # header and a link in the quick suite's build).
 granudamp_test(verify_drives verification verify_drives.cpp verify_drive_energy.cpp
-               verify_vertical.cpp verify_characterization.cpp COST 50)
+               verify_vertical.cpp verify_characterization.cpp verify_modes.cpp COST 50)
 granudamp_test(verify_bed verification verify_bed.cpp COST 200
                TWO_CORES Determinism.AnyThreadCountGivesTheOneThreadBits)
 
@@ -97,7 +97,7 @@ granudamp_test(unit_neighbor unit unit_neighbor.cpp)
 granudamp_test(unit_allocation unit unit_allocation.cpp)
 granudamp_test(unit_checkpoint unit unit_checkpoint.cpp COST 30)
 granudamp_test(unit_drives unit unit_decay.cpp unit_drive_frame.cpp unit_spectral.cpp
-               unit_random_signal.cpp)
+               unit_random_signal.cpp unit_structure_response.cpp)
 # One translation unit each (their files share no file-local names): 10 s of CPU less.
 set_target_properties(unit_drives verify_drives PROPERTIES UNITY_BUILD ON)
 

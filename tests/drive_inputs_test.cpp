@@ -1,5 +1,7 @@
-// `granudamp run` refusing the drives' bad keys: exit 2, the loader's exact message naming the
-// file, the key and the reason, nothing written under --out.
+// `granudamp run` refusing the drives' bad keys and a structure's bad modes: exit 2, the
+// loader's exact message naming the file, the key and the reason, nothing written under --out.
+#include <nlohmann/json.hpp>
+
 #include "cli_fixture.hpp"
 
 namespace {
@@ -65,5 +67,71 @@ INSTANTIATE_TEST_SUITE_P(
                  "/excitation/random/f_low: belongs to a random drive; excitation.signal is "
                  "harmonic"}),
     [](const ::testing::TestParamInfo<BadDrive>& param) { return std::string(param.param.name); });
+
+struct BadModes {
+  const char* name;
+  void (*edit)(nlohmann::json& primary);  // on the cantilever case's primary
+  const char* expectedError;              // after "FILE: "
+};
+
+class ModesInput : public CliTest, public ::testing::WithParamInterface<BadModes> {};
+
+TEST_P(ModesInput, ExitsTwoWithTheExactMessageAndWritesNothing) {
+  const BadModes& c = GetParam();
+  nlohmann::json document =
+      nlohmann::json::parse(slurp(std::string(GRANUDAMP_CASES) + "/cantilever_two_modes.json"));
+  c.edit(document["primary"]);
+  const fs::path file = dir_ / "modes.json";
+  std::ofstream(file) << document.dump();
+  const fs::path out = dir_ / "out";
+  const Outcome o = granudamp("run " + file.string() + " --out " + out.string());
+  EXPECT_EQ(o.exitCode, 2);
+  const std::string expected = file.string() + ": " + c.expectedError;
+  EXPECT_NE(o.err.find(expected), std::string::npos) << "stderr was:\n" << o.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Messages, ModesInput,
+    ::testing::Values(
+        BadModes{"ModesBesideTheFirstModesKeys", [](nlohmann::json& p) { p["mass"] = 0.3; },
+                 "/primary/mass: is the first mode's, which primary.modes gives: give one or "
+                 "the other"},
+        BadModes{"ModeWithoutMass", [](nlohmann::json& p) { p["modes"][1].erase("mass"); },
+                 "/primary/modes/1/mass: missing: a mode needs a modal mass > 0 (kg)"},
+        BadModes{"ModeOfZeroMass", [](nlohmann::json& p) { p["modes"][0]["mass"] = 0; },
+                 "/primary/modes/0/mass: must be a modal mass > 0 (kg), got 0"},
+        BadModes{"NegativeStiffness", [](nlohmann::json& p) { p["modes"][1]["stiffness"] = -1; },
+                 "/primary/modes/1/stiffness: must be a modal stiffness > 0 (N/m), got -1"},
+        BadModes{"CavityAtANodeOfEveryMode",
+                 [](nlohmann::json& p) {
+                   for (nlohmann::json& m : p["modes"]) m["shape"] = 0;
+                 },
+                 "/primary/modes: every mode's shape is 0: the cavity is at a node of every "
+                 "mode"},
+        BadModes{"DampingAndDampingRatio",
+                 [](nlohmann::json& p) { p["modes"][0]["damping"] = 0.1; },
+                 "/primary/modes/0: give either damping or damping_ratio, not both"},
+        BadModes{"MoreThanSixModes",
+                 [](nlohmann::json& p) {
+                   while (p["modes"].size() < 7) p["modes"].push_back(p["modes"][0]);
+                 },
+                 "/primary/modes: must be a list of 1 to 6 modes, got"}),
+    [](const ::testing::TestParamInfo<BadModes>& param) { return std::string(param.param.name); });
+
+// A free decay releases one primary: several modes are refused.
+TEST_F(CliTest, AFreeDecayOfSeveralModesIsRefused) {
+  const std::string file = std::string(GRANUDAMP_CASES) + "/cantilever_two_modes.json";
+  const fs::path out = dir_ / "out";
+  const Outcome o =
+      granudamp("run " + file + " --out " + out.string() +
+                " --set excitation.mode=free --set primary.initial_displacement=0.01");
+  EXPECT_EQ(o.exitCode, 2);
+  EXPECT_NE(o.err.find(file + ": /primary/modes: has 2 modes: a free decay of several modes is "
+                              "not supported (a free decay releases one primary)"),
+            std::string::npos)
+      << "stderr was:\n" << o.err;
+  EXPECT_FALSE(fs::exists(out));
+}
 
 }  // namespace

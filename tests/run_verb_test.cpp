@@ -33,6 +33,25 @@ TEST_F(RunVerb, RunWritesResultWithContractKeys) {
               1.0 / 11.2, 1e-6);  // one whole period fits in 0.1 s, to the nearest 2 us step
 }
 
+// primary.modes of one mode {M, k, c, 1, 1} is primary.mass, stiffness, damping: the same bits.
+TEST_F(RunVerb, OneModeListIsThePrimarysBits) {
+  const std::string table1 = std::string(GRANUDAMP_CASES) + "/table1.json";
+  nlohmann::json document = nlohmann::json::parse(slurp(table1));
+  document["primary"] = {{"modes", {{{"mass", 0.293}, {"stiffness", 1602.7}, {"damping", 0.116},
+                                     {"shape", 1}, {"participation", 1}}}}};
+  const fs::path file = dir_ / "one_mode.json";
+  std::ofstream(file) << document.dump();
+  const std::string settings = quickCase().substr(table1.size());
+  ASSERT_EQ(granudamp("run " + quickCase() + " --out " + (dir_ / "primary").string()).exitCode, 0);
+  const Outcome o =
+      granudamp("run " + file.string() + settings + " --out " + (dir_ / "modes").string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const nlohmann::json primary = nlohmann::json::parse(slurp(dir_ / "primary" / "result.json"));
+  const nlohmann::json modes = nlohmann::json::parse(slurp(dir_ / "modes" / "result.json"));
+  EXPECT_EQ(modes["state_hash"], primary["state_hash"]);
+  EXPECT_EQ(modes["rms_displacement"], primary["rms_displacement"]);
+}
+
 struct BadCase {
   const char* name;
   const char* caseText;  // written to case.json

@@ -90,7 +90,8 @@ TEST(Schema, StiffnessScaleLengthensTheContactAndTheAutoStep) {
 TEST(Schema, MisspelledCaseKeyGetsTheNearestKey) {
   EXPECT_EQ(caseSchema().unknownKeyHint("lenght", "cavity"), "did you mean 'cavity.length'?");
   EXPECT_EQ(caseSchema().unknownKeyHint("zzzzzzzz", "primary"),
-            "known keys here: mass, stiffness, damping, initial_displacement, initial_velocity");
+            "known keys here: mass, stiffness, damping, modes, initial_displacement, "
+            "initial_velocity");
 }
 
 }  // namespace

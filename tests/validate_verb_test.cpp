@@ -23,6 +23,19 @@ TEST_F(ValidateVerb, ValidatePrintsResolvedCaseThatValidatesAgain) {
   EXPECT_NE(o.err.find("\"particle_count\":200"), std::string::npos) << o.err;
 }
 
+// The modes are the structure: no first-mode keys filled in beside them.
+TEST_F(ValidateVerb, ResolvedCaseShowsTheModesAlone) {
+  const Outcome o = granudamp("validate " + std::string(GRANUDAMP_CASES) +
+                              "/cantilever_two_modes.json");
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const nlohmann::json primary = nlohmann::json::parse(o.out)["primary"];
+  ASSERT_EQ(primary["modes"].size(), 2u);
+  EXPECT_EQ(primary["modes"][1]["participation"], -0.867872);
+  EXPECT_FALSE(primary.contains("mass"));
+  EXPECT_FALSE(primary.contains("damping"));
+  EXPECT_EQ(granudamp("validate " + write("resolved.json", o.out)).exitCode, 0);
+}
+
 TEST_F(ValidateVerb, SetMaterialMemberStartsFromTheDefaultMaterial) {
   const Outcome o = granudamp("validate " + write("empty.json", "{}") +
                               " --set particles.material.density=2000");

@@ -108,5 +108,32 @@ INSTANTIATE_TEST_SUITE_P(
         DriveCase{ExcitationMode::Prescribed, SignalKind::Random, DriveDirection::Vertical}),
     caseName);
 
+// A structure of two modes (the cantilever's, docs/structures.md) carrying the same bed: the
+// modes' ledger (support work through each mode and on the walls' rigid share, each damper,
+// the force's work on sum p dq) closes as the one mode's, at the same bounds.
+class ModalLedger : public ::testing::TestWithParam<DriveCase> {};
+
+TEST_P(ModalLedger, BalanceClosesWithABed) {
+  FloatingPointTraps traps;
+  Scene scene = driveScene(GetParam());
+  scene.primary = testing::cantileverModes();
+  const RunResult r = runSimulation(scene);
+  EXPECT_LT(r.balance.relativeError,
+            scene.excitation.direction == DriveDirection::Vertical ? 1e-3 : 1e-4);
+  EXPECT_EQ(r.particlesOutside, 0);
+  EXPECT_GT(r.ledger.normalDamping + r.ledger.friction, 0.01 * r.balance.dissipated);
+  EXPECT_GT(r.balance.workIn, 0.0);
+  EXPECT_GT(r.ledger.primaryDamping, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    TwoModes, ModalLedger,
+    ::testing::Values(
+        DriveCase{ExcitationMode::Base, SignalKind::Harmonic, DriveDirection::Horizontal},
+        DriveCase{ExcitationMode::Force, SignalKind::Harmonic, DriveDirection::Horizontal},
+        DriveCase{ExcitationMode::Base, SignalKind::Random, DriveDirection::Horizontal},
+        DriveCase{ExcitationMode::Base, SignalKind::Harmonic, DriveDirection::Vertical}),
+    caseName);
+
 }  // namespace
 }  // namespace granudamp

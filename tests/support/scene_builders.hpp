@@ -27,6 +27,19 @@ inline Scene table1Scene(int count) {
   return s;
 }
 
+// cases/cantilever_two_modes.json's structure (docs/structures.md): a steel cantilever's first
+// two bending modes, tip-normalized, the cavity at 0.95 L, each mode at `dampingRatio`.
+inline PrimarySystem cantileverModes(double dampingRatio = 0.005) {
+  const auto withRatio = [dampingRatio](StructureMode m) {
+    m.damping = 2.0 * dampingRatio * std::sqrt(m.stiffness * m.mass);
+    return m;
+  };
+  PrimarySystem p;
+  static_cast<StructureMode&>(p) = withRatio({0.180712, 876.535, 0.0, 0.931178, 1.56598});
+  p.moreModes = {withRatio({0.180712, 34425.0, 0.0, 0.761081, -0.867872})};
+  return p;
+}
+
 // A large, still, gravity-free cavity with `count` Table-1 particles.
 inline Scene isolatedScene(int count, double alpha = 0.0, double friction = 0.0) {
   Scene s;
