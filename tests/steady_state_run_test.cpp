@@ -145,6 +145,44 @@ TEST(SteadyStateRun, ContinuedBedKeepsItsVelocityRelativeToTheCavity) {
   EXPECT_NEAR(after.run.initialEnergy.translational / expected, 1.0, 1e-4);
 }
 
+// A structure of two modes (the cantilever's) with a bed below its first resonance: the run
+// starts every mode on the rigid system's steady state (the bed a mass on the cavity), hands
+// the modes' q and q' on in its end state, and a continued point starts them there. The spring
+// energy the run starts with, sum 1/2 k q^2 (u(0) = 0), says where they started.
+TEST(SteadyStateRun, SeveralModesStartOnTheRigidStateAndContinue) {
+  Scene scene = testing::table1Scene(30);
+  scene.primary = testing::cantileverModes();
+  scene.excitation.frequency = 8.0;
+  scene.time.step = 5.0e-6;
+  scene.time.settle = 0.1;
+  ASSERT_TRUE(startsOnRigidSteadyState(scene));
+  const auto springEnergy = [&scene](const auto& q) {
+    double e = 0.0;
+    for (int i = 0; i < modeCount(scene.primary); ++i) {
+      e += 0.5 * mode(scene.primary, i).stiffness * q[i] * q[i];
+    }
+    return e;
+  };
+  SteadyStateSettings brief = rigidSettings();
+  brief.maxTime = 0.5;
+  const SteadyRun first = runSteadyState(scene, brief);
+  EXPECT_TRUE(first.rigidStart);
+  EXPECT_NEAR(first.run.initialEnergy.primarySpring /
+                  springEnergy(rigidSteadyStateStart(scene).modes.position),
+              1.0, 1e-12);
+  EXPECT_LT(first.run.balance.relativeError, 1e-3);
+  const ContinuationState handed = ContinuationState::fromBytes(first.end.toBytes());
+  ASSERT_EQ(handed.modePosition.size(), 2u);
+  ASSERT_EQ(handed.modeVelocity.size(), 2u);
+  brief.rigidStart = false;
+  const SteadyRun next = runSteadyState(scene, brief, &handed);
+  EXPECT_EQ(next.run.settleSteps, 0);
+  EXPECT_NEAR(next.run.initialEnergy.primarySpring / springEnergy(handed.modePosition), 1.0,
+              1e-12);
+  EXPECT_LT(next.run.balance.relativeError, 1e-3);
+  EXPECT_EQ(next.run.particlesOutside, 0);
+}
+
 TEST(SteadyStateRun, PrescribedCavityContinuesToo) {
   // The cavity's motion is given: a continued point starts it at X = 0 again, where the
   // chain's previous point ended (whole periods), with the particles as they were.

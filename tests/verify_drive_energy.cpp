@@ -110,7 +110,9 @@ INSTANTIATE_TEST_SUITE_P(
 
 // A structure of two modes (the cantilever's, docs/structures.md) carrying the same bed: the
 // modes' ledger (support work through each mode and on the walls' rigid share, each damper,
-// the force's work on sum p dq) closes as the one mode's, at the same bounds.
+// the force's work on sum p dq) closes as the one mode's, at the same bounds. Measured:
+// 2.5e-6, 6e-8 and 3.3e-6 horizontal (base, force, random), 3.1e-6 vertical; the rigid share's
+// work left out opens base, random and vertical to 1e-3, 8e-3 and 2.3e-3 (a force moves no base).
 class ModalLedger : public ::testing::TestWithParam<DriveCase> {};
 
 TEST_P(ModalLedger, BalanceClosesWithABed) {
