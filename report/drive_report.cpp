@@ -116,7 +116,7 @@ void writeSpectraCsv(const TransferEstimate& s, const std::string& dir) {
 // Two panels as two PNGs: the response's PSD, and |H1| (log axes over the band).
 // |x / u| or |x / F| of the bare primary: the transfer the bed changes (none for a prescribed
 // cavity, whose response is the bed's force).
-PlotSeries bareTransfer(const Excitation& e, const PrimarySystem& primary) {
+PlotSeries bareTransferSeries(const Excitation& e, const PrimarySystem& primary) {
   PlotSeries bare{"bare primary, closed form", {}, {}};
   bare.lineOnly = bare.dashed = true;
   if (e.mode == ExcitationMode::Prescribed) return bare;
@@ -153,7 +153,7 @@ void plotSpectra(const TransferEstimate& s, const SpectraQuantities& q, const Lo
     spec.yLabel = series->label;
     spec.series.push_back(*series);
     if (series == &gain) {
-      PlotSeries bare = bareTransfer(loaded.scene.excitation, loaded.scene.primary);
+      PlotSeries bare = bareTransferSeries(loaded.scene.excitation, loaded.scene.primary);
       if (!bare.x.empty()) spec.series.push_back(std::move(bare));
     }
     spec.yLog = true;
