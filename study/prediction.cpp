@@ -146,7 +146,9 @@ Roots balanceRoots(const DamperMap& map, const PrimarySystem& structure,
   const double f = excitation.frequency, w = 2.0 * M_PI * f;
   const std::complex<double> g = cavityReceptance(structure, f);
   const double bare = std::abs(bareCavityResponse(structure, excitation));
-  const auto [gammaLow, gammaHigh] = accelerationRange(map, f);
+  // Plain names: a lambda may not capture structured bindings before C++20.
+  const std::pair<double, double> range = accelerationRange(map, f);
+  const double gammaLow = range.first, gammaHigh = range.second;
   const double toAmplitude = map.gravity / (w * w);
   const auto balance = [&](double amplitude) {
     const DamperValue d =
@@ -192,9 +194,9 @@ PredictedResponse predictResponse(const DamperMap& map, const PrimarySystem& str
     return out;
   }
   const Roots roots = balanceRoots(map, structure, excitation, IntervalEnd::Value, IntervalEnd::Value);
+  const auto [gammaLow, gammaHigh] = accelerationRange(map, f);
   out.amplitudes = roots.amplitudes;
   if (out.amplitudes.empty()) {
-    const auto [gammaLow, gammaHigh] = accelerationRange(map, f);
     out.outside = true;
     out.outsideReason = "f = " + formatValue(f) + " Hz: the cavity's response lies " +
                         (roots.below ? "below the map's smallest Gamma " + formatValue(gammaLow)
@@ -203,13 +205,12 @@ PredictedResponse predictResponse(const DamperMap& map, const PrimarySystem& str
                         (roots.below ? "at smaller" : "at larger") + " accelerations)";
     return out;
   }
+  const double w = 2.0 * M_PI * f, toAmplitude = map.gravity / (w * w);
   out.low = out.high = out.amplitudes.back();
   for (const IntervalEnd m : {IntervalEnd::Low, IntervalEnd::High}) {
     for (const IntervalEnd c : {IntervalEnd::Low, IntervalEnd::High}) {
       const Roots corner = balanceRoots(map, structure, excitation, m, c);
       // A corner whose root left the map bounds the band by the map's edge.
-      const auto [gammaLow, gammaHigh] = accelerationRange(map, f);
-      const double w = 2.0 * M_PI * f, toAmplitude = map.gravity / (w * w);
       const double largest = !corner.amplitudes.empty() ? corner.amplitudes.back()
                              : corner.below              ? gammaLow * toAmplitude
                                                          : gammaHigh * toAmplitude;
