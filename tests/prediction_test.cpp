@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <complex>
+#include <vector>
 
 #include "prediction.hpp"
 
@@ -14,16 +15,17 @@ namespace {
 
 constexpr double kBedMass = 0.027;
 
-// Rows at 9-14 Hz, Gamma 0.1-100, m_eff and c_eff from `mass(gamma, f)` and `damping`.
+// Rows at 9-14 Hz at the levels, m_eff and c_eff from `mass(gamma, f)` and `damping`.
 template <class Mass, class Damping>
-DamperMap syntheticMap(Mass mass, Damping damping) {
+DamperMap syntheticMap(Mass mass, Damping damping,
+                       std::vector<double> levels = {0.1, 1.0, 10.0, 100.0}) {
   DamperMap map;
   map.source = "synthetic";
   map.gravity = 9.81;
   for (const double f : {9.0, 11.5, 14.0}) {
     map.frequencies.push_back(f);
     auto& row = map.rows.emplace_back();
-    for (const double gamma : {0.1, 1.0, 10.0, 100.0}) {
+    for (const double gamma : levels) {
       const double m = mass(gamma, f), c = damping(gamma, f);
       row.push_back({gamma, Interval{m, 0.98 * m, 1.02 * m, kConfidence, 10.0},
                      Interval{c, 0.9 * c, 1.1 * c, kConfidence, 10.0}});
@@ -110,6 +112,28 @@ TEST(Prediction, ResponseOutsideTheMapIsSaidNotExtrapolated) {
   const PredictedResponse off = predictResponse(map, structure, baseDrive(15.0));
   EXPECT_TRUE(off.outside);
   EXPECT_NE(off.outsideReason.find("outside the map's"), std::string::npos);
+}
+
+// A bed that lets go of the cavity between Gamma 1 and 3 (m_eff from m_bed to 0, linear in
+// log Gamma): just below the bare resonance the light system's response is large and the heavy
+// one's small, so the balance folds: three amplitudes at 11.6 Hz for a = 0.1 mm (Gamma 0.89,
+// 1.233 and 2.676 by an independent bisection), each balancing the closed form at its m_eff.
+TEST(Prediction, AFoldedBalanceReportsEverySolution) {
+  const DamperMap map = syntheticMap(
+      [](double gamma, double) { return gamma <= 1.0 ? kBedMass : 0.0; },
+      [](double, double) { return 0.0; }, {0.1, 1.0, 3.0, 100.0});
+  PrimarySystem structure;
+  Excitation drive = baseDrive(11.6);
+  drive.amplitude = 1e-4;
+  const PredictedResponse r = predictResponse(map, structure, drive);
+  ASSERT_EQ(r.amplitudes.size(), 3u);
+  const double w = 2.0 * M_PI * 11.6;
+  const std::vector<double> expected{0.88945, 1.23270, 2.67618};
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(r.amplitudes[i] * w * w / 9.81, expected[i], 1e-4);
+    const double m = damperAt(map, 11.6, r.amplitudes[i] * w * w / 9.81)->mass;
+    EXPECT_NEAR(r.amplitudes[i] / closedFormAmplitude(structure, m, 0.0, 11.6, 1e-4), 1.0, 1e-6);
+  }
 }
 
 }  // namespace
