@@ -88,11 +88,12 @@ TEST(Prediction, MapIsReadLinearlyInLogGammaAndInFrequency) {
   const DamperMap map =
       syntheticMap([](double gamma, double f) { return 0.01 + 0.002 * std::log10(gamma) + 0.001 * f; },
                    [](double gamma, double) { return std::log10(gamma) + 1.0; });
-  const auto d = damperAt(map, 10.25, std::sqrt(10.0));
+  // Gamma 2, off the middle of [1, 10] in log: reversed weights would not pass.
+  const auto d = damperAt(map, 10.25, 2.0);
   ASSERT_TRUE(d.has_value());
-  EXPECT_NEAR(d->mass, 0.01 + 0.001 + 0.01025, 1e-12);
-  EXPECT_NEAR(d->damping, 1.5, 1e-12);
-  const auto high = damperAt(map, 10.25, std::sqrt(10.0), IntervalEnd::High, IntervalEnd::Low);
+  EXPECT_NEAR(d->mass, 0.01 + 0.002 * std::log10(2.0) + 0.01025, 1e-12);
+  EXPECT_NEAR(d->damping, std::log10(2.0) + 1.0, 1e-12);
+  const auto high = damperAt(map, 10.25, 2.0, IntervalEnd::High, IntervalEnd::Low);
   EXPECT_NEAR(high->mass, 1.02 * d->mass, 1e-12);
   EXPECT_NEAR(high->damping, 0.9 * d->damping, 1e-12);
   EXPECT_FALSE(damperAt(map, 8.9, 1.0).has_value());
