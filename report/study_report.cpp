@@ -40,6 +40,10 @@ json pointJson(const StudyPlan& plan, const StudyPointRecord& r) {
   json outcome = r.outcome;
   for (const char* omitted : kReportOmits) outcome.erase(omitted);
   for (const auto& [key, value] : outcome.items()) p[key] = value;
+  // A characterization's level as the study gave it (the point's own is a w^2 / g again).
+  if (const double level = plan.curves[r.curve].acceleration; level > 0.0 && p.contains("acceleration")) {
+    p["acceleration"] = level;
+  }
   if (!r.outcome.failed()) {
     const LoadedCase loaded =
         resolveCase(pointCase(plan, plan.curves[r.curve], r.x, r.frequency), plan.source);

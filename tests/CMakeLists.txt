@@ -197,3 +197,8 @@ if(pybind11_FOUND)
                        LABELS python
                        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MPLBACKEND=Agg")
 endif()
+
+# More programs as one translation unit each (their files share no file-local names): each
+# source of a test program costs a compile of GoogleTest's and the fixtures' headers, which the
+# quick suite's build pays in full (docs/testing.md).
+set_target_properties(unit_study cli_test stability_test report_test PROPERTIES UNITY_BUILD ON)
