@@ -57,3 +57,15 @@ function(granudamp_precompiled_headers target kind)
   endif()
   target_precompile_headers(${target} REUSE_FROM ${pch})
 endfunction()
+
+# Unity builds (GRANUDAMP_UNITY, on by default): the layers above the engine and the test
+# programs of several files compile as one translation unit each, which parses the common
+# headers once instead of once per file (the quick suite's build, docs/testing.md). Not the
+# engine: its kernels' code generation is what the bits depend on. scripts/sanitize.sh builds
+# without them too, so that a file that forgets an include still fails there.
+option(GRANUDAMP_UNITY "Build the layers above the engine and the larger test programs as unity units" ON)
+function(granudamp_unity_build)
+  if(GRANUDAMP_UNITY)
+    set_target_properties(${ARGN} PROPERTIES UNITY_BUILD ON)
+  endif()
+endfunction()

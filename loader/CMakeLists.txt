@@ -22,5 +22,4 @@ target_include_directories(granudamp_loader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granudamp_loader PUBLIC granudamp_engine nlohmann_json::nlohmann_json)
 target_compile_options(granudamp_loader PRIVATE ${GRANUDAMP_WARNINGS})
 granudamp_precompiled_headers(granudamp_loader LIBRARY)
-# One translation unit (docs/testing.md: the quick suite's build).
-set_target_properties(granudamp_loader PROPERTIES UNITY_BUILD ON)
+granudamp_unity_build(granudamp_loader)

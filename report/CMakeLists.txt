@@ -27,5 +27,4 @@ target_link_libraries(granudamp_report PUBLIC granudamp_study)
 target_compile_definitions(granudamp_report PRIVATE GRANUDAMP_VERSION="${PROJECT_VERSION}")
 target_compile_options(granudamp_report PRIVATE ${GRANUDAMP_WARNINGS})
 granudamp_precompiled_headers(granudamp_report LIBRARY)
-# One translation unit (docs/testing.md: the quick suite's build).
-set_target_properties(granudamp_report PROPERTIES UNITY_BUILD ON)
+granudamp_unity_build(granudamp_report)

@@ -13,9 +13,9 @@ build="$root/build-sanitize"
 all=false
 [ "${1:-}" = "--all" ] && all=true
 # -O1 -g1: what the sanitizers advise, and a build that fits in CI's time. Without precompiled
-# headers: a file that forgets an include fails here.
+# headers and unity builds: a file that forgets an include fails here.
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRANUDAMP_BUILD_BENCHMARKS=OFF \
-  -DGRANUDAMP_MPI=OFF -DGRANUDAMP_PYTHON=OFF -DGRANUDAMP_PCH=OFF \
+  -DGRANUDAMP_MPI=OFF -DGRANUDAMP_PYTHON=OFF -DGRANUDAMP_PCH=OFF -DGRANUDAMP_UNITY=OFF \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer"
 targets=(verify_impact verify_energy verify_friction unit_contact unit_lanes unit_neighbor

@@ -41,8 +41,7 @@ target_include_directories(granudamp_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(granudamp_study PUBLIC granudamp_loader Threads::Threads)
 target_compile_options(granudamp_study PRIVATE ${GRANUDAMP_WARNINGS})
 granudamp_precompiled_headers(granudamp_study LIBRARY)
-# One translation unit (docs/testing.md: the quick suite's build).
-set_target_properties(granudamp_study PROPERTIES UNITY_BUILD ON)
+granudamp_unity_build(granudamp_study)
 if(MPI_CXX_FOUND)
   target_link_libraries(granudamp_study PRIVATE MPI::MPI_CXX)
 endif()

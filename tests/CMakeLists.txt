@@ -99,7 +99,7 @@ granudamp_test(unit_checkpoint unit unit_checkpoint.cpp COST 30)
 granudamp_test(unit_drives unit unit_decay.cpp unit_drive_frame.cpp unit_spectral.cpp
                unit_random_signal.cpp unit_structure_response.cpp)
 # One translation unit each (their files share no file-local names): 10 s of CPU less.
-set_target_properties(unit_drives verify_drives PROPERTIES UNITY_BUILD ON)
+granudamp_unity_build(unit_drives verify_drives)
 
 granudamp_library_test(stability_test stability granudamp_loader
                        stability_bed_test.cpp stability_contacts_test.cpp stability_energy_test.cpp
@@ -201,4 +201,4 @@ endif()
 # More programs as one translation unit each (their files share no file-local names): each
 # source of a test program costs a compile of GoogleTest's and the fixtures' headers, which the
 # quick suite's build pays in full (docs/testing.md).
-set_target_properties(unit_study cli_test stability_test report_test PROPERTIES UNITY_BUILD ON)
+granudamp_unity_build(unit_study cli_test stability_test report_test)

@@ -15,5 +15,4 @@ target_link_libraries(granudamp_service PUBLIC granudamp_report granudamp_render
 target_compile_definitions(granudamp_service PRIVATE GRANUDAMP_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 target_compile_options(granudamp_service PRIVATE ${GRANUDAMP_WARNINGS})
 granudamp_precompiled_headers(granudamp_service LIBRARY)
-# One translation unit (docs/testing.md: the quick suite's build).
-set_target_properties(granudamp_service PROPERTIES UNITY_BUILD ON)
+granudamp_unity_build(granudamp_service)
