@@ -138,11 +138,15 @@ std::string warningsParagraph(const json& warnings, std::size_t points) {
 }
 
 // The study's points' warnings by code, in order of first appearance: code, message (the
-// first point's), count.
+// first point's), count: the points that have the code (a point warning twice under one code,
+// of the particles' stiffness and the walls', counts once).
 json countWarnings(const json& points) {
   json byCode = json::array();
   for (const json& p : points) {
+    std::vector<json> seen;
     for (const json& w : p.value("warnings", json::array())) {
+      if (std::find(seen.begin(), seen.end(), w["code"]) != seen.end()) continue;
+      seen.push_back(w["code"]);
       auto it = std::find_if(byCode.begin(), byCode.end(),
                              [&w](const json& e) { return e["code"] == w["code"]; });
       if (it == byCode.end()) {

@@ -48,6 +48,14 @@ TEST(ReproductionPage, CountsTheStudysWarningsByCode) {
   data.studies["fig5a"] = r;
   EXPECT_NE(page(data).find("<b>not_precise</b> on 2 of 3 points, e.g. short of +-5%"),
             std::string::npos);
+  // Two warnings of one code on a point (the particles' stiffness and the walls') count once:
+  // never more points than the figure has.
+  const json twice = json::array({{{"code", "stiffness_material"}, {"message", "particles"}},
+                                  {{"code", "stiffness_material"}, {"message", "walls"}}});
+  r["points"] = json::array({{{"warnings", twice}}, {{"warnings", twice}}, {{"warnings", precise}}});
+  data.studies["fig5a"] = r;
+  EXPECT_NE(page(data).find("<b>stiffness_material</b> on 2 of 3 points, e.g. particles"),
+            std::string::npos);
 }
 
 // The introduction names the level the studies' intervals were made at (their
