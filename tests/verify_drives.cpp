@@ -11,6 +11,7 @@
 
 #include "random_signal.hpp"
 #include "real_fft.hpp"
+#include "phasor_projection.hpp"
 #include "scene_builders.hpp"
 #include "simulation.hpp"
 #include "steady_state.hpp"
@@ -100,25 +101,6 @@ TEST(FreeDecay, VerticalWithoutABedIsTheHorizontalBits) {
   EXPECT_EQ(vertical.decay->peakTime, horizontal.decay->peakTime);
 }
 
-// The complex amplitude of a series sampled at times t over whole periods of w: z with
-// y = Im(z e^(iwt)), from its projections on sin and cos.
-class PhasorProjection {
- public:
-  explicit PhasorProjection(double omega) : omega_(omega) {}
-  void add(double t, double y) {
-    sinSum_ += y * std::sin(omega_ * t);
-    cosSum_ += y * std::cos(omega_ * t);
-    ++samples_;
-  }
-  std::complex<double> phasor() const {
-    return 2.0 / static_cast<double>(samples_) * std::complex<double>(sinSum_, cosSum_);
-  }
-
- private:
-  double omega_, sinSum_ = 0.0, cosSum_ = 0.0;
-  long samples_ = 0;
-};
-
 // A harmonic force F0 sin(wt) on M, from rest: after 45 s the free vibration is e^(-c t /
 // 2M) = 1e-4 of its start, so the window's r.m.s. is |F0 R| / sqrt(2) and x leads F by arg R
 // to about 1e-4 (verify_primary's argument for the base drive). 5,000 steps a period: Verlet's
@@ -141,7 +123,7 @@ TEST_P(ForceReceptance, SteadyRmsAndPhaseAreTheReceptances) {
   scene.time.window = 15.0;
   const std::complex<double> expected = force * receptanceAt(scene.primary, omega);
   const double windowStart = scene.time.duration - measurementWindow(scene).periods / frequency;
-  PhasorProjection x(omega), f(omega);
+  testing::PhasorProjection x(omega), f(omega);
   const SeriesRecorder series{1, [&](const World& world) {
                                 if (world.driveTime() <= windowStart + 0.5 * scene.time.step) return;
                                 x.add(world.driveTime(), world.cavityPosition());

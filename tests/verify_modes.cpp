@@ -7,6 +7,7 @@
 #include <cmath>
 #include <complex>
 
+#include "phasor_projection.hpp"
 #include "scene_builders.hpp"
 #include "simulation.hpp"
 #include "steady_state.hpp"
@@ -16,24 +17,6 @@ namespace granudamp {
 namespace {
 
 using testing::FloatingPointTraps;
-
-// y = Im(z e^(iwt)) of samples over whole periods of w, from their projections on sin, cos.
-class ModalPhasor {
- public:
-  explicit ModalPhasor(double omega) : omega_(omega) {}
-  void add(double t, double y) {
-    sinSum_ += y * std::sin(omega_ * t);
-    cosSum_ += y * std::cos(omega_ * t);
-    ++samples_;
-  }
-  std::complex<double> phasor() const {
-    return 2.0 / static_cast<double>(samples_) * std::complex<double>(sinSum_, cosSum_);
-  }
-
- private:
-  double omega_, sinSum_ = 0.0, cosSum_ = 0.0;
-  long samples_ = 0;
-};
 
 struct ModalDrive {
   ExcitationMode mode;
@@ -71,7 +54,7 @@ TEST_P(BareModes, CavityAndModesAreTheClosedForm) {
   const StructureHarmonic expected = structureResponse(scene.primary, scene.excitation, 0.0);
   const double windowStart =
       scene.time.duration - measurementWindow(scene).periods / scene.excitation.frequency;
-  ModalPhasor x(omega), q0(omega), q1(omega);
+  testing::PhasorProjection x(omega), q0(omega), q1(omega);
   const SeriesRecorder series{1, [&](const World& world) {
                                 const double t = world.driveTime();
                                 if (t <= windowStart + 0.5 * scene.time.step) return;
