@@ -158,4 +158,11 @@ struct Scene {
   SettingNames settingNames;
 };
 
+// kg, every species' spheres together.
+inline double bedMass(const Scene& scene) {
+  double m = 0.0;
+  for (const Species& s : scene.species) m += s.count * sphereMass(s);
+  return m;
+}
+
 }  // namespace granudamp

@@ -90,12 +90,6 @@ bool startsOnClosedForm(const Scene& scene) {
 
 namespace {
 
-double bedMass(const Scene& scene) {
-  double m = 0.0;
-  for (const Species& s : scene.species) m += s.count * sphereMass(s);
-  return m;
-}
-
 // The primary with the bed's mass added: the system when the bed moves with the cavity.
 PrimarySystem rigidSystem(const Scene& scene) {
   PrimarySystem rigid = scene.primary;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <complex>
 #include <filesystem>
+#include <map>
 
 #include "number_format.hpp"
 #include "structure_response.hpp"
@@ -75,39 +76,27 @@ DamperMap readDamperMap(const std::string& dir) {
   }
   map.damper = resolveCase(report.at("study").at("base_case"), map.source);
   map.gravity = map.damper.scene.gravity.norm();
+  // Rows by increasing frequency (the map's order), each by increasing Gamma.
+  std::map<double, std::vector<DamperMapPoint>> rows;
   for (const json& p : report.at("points")) {
     if (!p.contains("effective_mass") || p.contains("error")) continue;
-    const double f = p.at("frequency").get<double>();
-    auto where = std::find(map.frequencies.begin(), map.frequencies.end(), f);
-    if (where == map.frequencies.end()) {
-      map.frequencies.push_back(f);
-      map.rows.emplace_back();
-      where = map.frequencies.end() - 1;
-    }
-    map.rows[static_cast<std::size_t>(where - map.frequencies.begin())].push_back(
+    rows[p.at("frequency").get<double>()].push_back(
         DamperMapPoint{p.at("acceleration").get<double>(), intervalOf(p, "effective_mass"),
                        intervalOf(p, "effective_damping")});
   }
-  // Rows by increasing frequency, each by increasing Gamma.
-  std::vector<std::size_t> order(map.frequencies.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return map.frequencies[a] < map.frequencies[b]; });
-  DamperMap sorted = map;
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    sorted.frequencies[i] = map.frequencies[order[i]];
-    sorted.rows[i] = map.rows[order[i]];
-    std::sort(sorted.rows[i].begin(), sorted.rows[i].end(),
-              [](const DamperMapPoint& a, const DamperMapPoint& b) {
-                return a.acceleration < b.acceleration;
-              });
-    if (sorted.rows[i].size() < 2) {
-      throw mapError(map.source, "f = " + formatValue(sorted.frequencies[i]) +
+  if (rows.empty()) throw mapError(map.source, "holds no measured point");
+  for (auto& [frequency, row] : rows) {
+    std::sort(row.begin(), row.end(), [](const DamperMapPoint& a, const DamperMapPoint& b) {
+      return a.acceleration < b.acceleration;
+    });
+    if (row.size() < 2) {
+      throw mapError(map.source, "f = " + formatValue(frequency) +
                                      " Hz has fewer than two measured levels: no map to read");
     }
+    map.frequencies.push_back(frequency);
+    map.rows.push_back(std::move(row));
   }
-  if (sorted.frequencies.empty()) throw mapError(map.source, "holds no measured point");
-  return sorted;
+  return map;
 }
 
 std::pair<double, double> accelerationRange(const DamperMap& map, double frequency) {

@@ -32,12 +32,6 @@ SteadyStateSettings characterization(double precision) {
   return s;
 }
 
-double bedMass(const Scene& scene) {
-  double m = 0.0;
-  for (const Species& s : scene.species) m += s.count * sphereMass(s);
-  return m;
-}
-
 // Gamma = 0.25, half the friction coefficient 0.52: a packed bed (80 spheres in a cavity two
 // diameters wide, in layers across the floor) neither slides nor lifts, so on the fundamental
 // it is its own mass. Its contacts' damping still takes a little from the bed's elastic jiggle,

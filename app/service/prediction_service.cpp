@@ -7,6 +7,7 @@
 #include "case_document.hpp"
 #include "code_version.hpp"
 #include "curve_series.hpp"
+#include "decay_analysis.hpp"
 #include "file_io.hpp"
 #include "output_directory.hpp"
 #include "plot.hpp"
@@ -58,8 +59,9 @@ std::vector<CurveSeries> predictedSeries(const StudyPlan& plan, const StructureP
   return all;
 }
 
-// The curve's maximum: the grid's, refined by the parabola through it and its neighbours.
-std::pair<double, double> refinedPeak(const CurveSeries& s) {
+// The curve's maximum: the grid's (its first), refined by the parabola through it and its
+// neighbours where both are measured.
+DecayPeak refinedPeak(const CurveSeries& s) {
   std::size_t best = 0;
   for (std::size_t i = 0; i < s.points.size(); ++i) {
     if (s.points[i].rms.value > s.points[best].rms.value) best = i;
@@ -67,11 +69,8 @@ std::pair<double, double> refinedPeak(const CurveSeries& s) {
   const CurvePoint& m = s.points[best];
   if (best == 0 || best + 1 >= s.points.size()) return {m.x, m.rms.value};
   const CurvePoint &a = s.points[best - 1], &b = s.points[best + 1];
-  const double h = 0.5 * (b.x - a.x);
-  const double curvature = a.rms.value - 2.0 * m.rms.value + b.rms.value;
-  if (curvature >= 0.0) return {m.x, m.rms.value};
-  const double shift = 0.5 * h * (a.rms.value - b.rms.value) / curvature;
-  return {m.x + shift, m.rms.value - 0.25 * (a.rms.value - b.rms.value) * shift / h};
+  if (!a.measured || !b.measured) return {m.x, m.rms.value};
+  return parabolaVertex(a.x, a.rms.value, m.x, m.rms.value, b.x, b.rms.value);
 }
 
 // Each predicted curve against the coupled study's of the same name, point by point.
@@ -103,7 +102,7 @@ json comparisonJson(const std::vector<CurveSeries>& predicted,
                       {"coupled_ci_rel", m->rms.relativeHalfWidth()}});
     }
     const auto [fp, yp] = refinedPeak(p);
-    const auto [fc, yc] = refinedPeak(*c);
+    const auto [fc, yc] = refinedPeak(*c);  // DecayPeak: {time (here Hz), amplitude}
     curves.push_back({{"curve", p.curve},
                       {"points", rows},
                       {"worst_relative_difference", worst},

@@ -6,16 +6,15 @@
 #include <numbers>
 
 namespace granudamp {
-namespace {
 
-// The vertex of the parabola through three samples whose middle one is the largest, in
-// Newton's form about the first two (x1 > x0 and x1 >= x2 make the curvature negative).
 DecayPeak parabolaVertex(double t0, double x0, double t1, double x1, double t2, double x2) {
   const double slope01 = (x1 - x0) / (t1 - t0), slope12 = (x2 - x1) / (t2 - t1);
   const double curvature = (slope12 - slope01) / (t2 - t0);
   const double time = 0.5 * (t0 + t1) - slope01 / (2.0 * curvature);
   return {time, x1 + (time - t1) * (slope01 + curvature * (time - t0))};
 }
+
+namespace {
 
 // The largest peak from which on every cycle's relative speed is under `fraction` of its
 // velocity amplitude (see DecayAnalysis::stickAmplitude).

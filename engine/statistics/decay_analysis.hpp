@@ -15,6 +15,11 @@ struct DecayPeak {
   double amplitude = 0.0;  // m, the maximum of x about the static equilibrium
 };
 
+// The vertex of the parabola through three samples whose middle one is the largest (any
+// series' maximum refined, a decay's peak among them), in Newton's form about the first two
+// (x1 > x0 and x1 >= x2 make the curvature negative).
+DecayPeak parabolaVertex(double t0, double x0, double t1, double x1, double t2, double x2);
+
 struct DecaySettings {
   // A lobe of x > 0 begins when x rises past +fraction x the last lobe's maximum (|x| of the
   // first sample before any lobe) and ends when it falls past -fraction x its own maximum:
