@@ -256,7 +256,9 @@ StructurePrediction predictStudy(const DamperMap& map, const StudyPlan& plan) {
         throw CaseError({plan.source + ": curve '" + curve.label +
                          "': a prediction needs a harmonic base or force drive"});
       }
-      PredictedPoint p{c, f};
+      PredictedPoint p;
+      p.curve = c;
+      p.frequency = f;
       p.bare = point.derived.particleCount == 0;
       if (p.bare) {
         p.rms = p.rmsLow = p.rmsHigh = std::abs(bareCavityResponse(point.scene.primary, e)) / M_SQRT2;

@@ -1,4 +1,5 @@
 // The neighbour list against brute force, and the initial placement.
+#include <limits>
 #include <gtest/gtest.h>
 
 #include <set>
@@ -109,6 +110,24 @@ TEST(Placement, NoOverlapInsideTheCavityAndSeeded) {
   scene.species[0].count = 394;
   EXPECT_THROW(placeParticles(scene), std::invalid_argument);
   EXPECT_GE(placementCapacity(scene.cavity, 0.0065), 20);
+}
+
+// The capacity is counted, not enumerated: it matches the sites placement makes (capacity
+// particles fit, one more does not) on cavities whose sides are not whole numbers of rows, and
+// a cavity a hundred thousand radii wide is counted at once and saturates instead of
+// overflowing (the fuzzer found the enumeration taking minutes and gigabytes).
+TEST(Placement, CapacityIsCountedAndSaturates) {
+  Scene scene = testing::table1Scene(1);
+  for (const double length : {0.0331, 0.0617, 0.1}) {
+    scene.cavity.length = length;
+    scene.cavity.width = 0.8 * length;
+    scene.species[0].count = placementCapacity(scene.cavity, 0.003);
+    EXPECT_NO_THROW(placeParticles(scene)) << length;
+    ++scene.species[0].count;
+    EXPECT_THROW(placeParticles(scene), std::invalid_argument) << length;
+  }
+  const CavityGeometry huge{1.0, 1.0, 1.0};
+  EXPECT_EQ(placementCapacity(huge, 1e-5), std::numeric_limits<int>::max());
 }
 
 }  // namespace
