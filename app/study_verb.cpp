@@ -45,10 +45,19 @@ void printSummary(const StudyPlan& plan, const StudyRecord& study) {
               outcome.points.size(), outcome.ran, outcome.reused, converged,
               formatValue(100.0 * plan.steadyState.precision, 3).c_str(), multistable,
               outcome.failures.size(), outcome.wallSeconds, study.reportPath.c_str());
-  if (!outcome.peaks.empty()) {
+  if (plan.kind == StudyKind::PeakOverFrequency) {
     std::printf("%zu peaks, %d placed by the intervals more widely than the search's bracket "
                 "(points the intervals cannot tell from the maximum lie outside it)\n",
                 outcome.peaks.size(), widenedPeaks(outcome));
+  }
+  // A frequency response's refined peaks, a line a curve.
+  for (const StudyPeak& p : outcome.peaks) {
+    if (plan.kind == StudyKind::PeakOverFrequency || !p.found) continue;
+    std::printf("peak of '%s': %s Hz [%s, %s], r.m.s. %s mm [%s, %s]\n",
+                curveLabel(plan, p.curve, p.direction).c_str(), formatFixed(p.frequency, 3).c_str(),
+                formatFixed(p.frequencyLow, 3).c_str(), formatFixed(p.frequencyHigh, 3).c_str(),
+                formatValue(1e3 * p.rms.value, 4).c_str(), formatValue(1e3 * p.rms.low, 4).c_str(),
+                formatValue(1e3 * p.rms.high, 4).c_str());
   }
 }
 

@@ -115,6 +115,8 @@ std::string readBaseCase(const json& document, const std::string& directory,
   plan.fidelity = preset.name;
   plan.steadyState = preset.steadyState;
   plan.frequency.tolerance = preset.frequencyTolerance;
+  plan.energyBalanceLimit = preset.energyBalanceLimit;
+  plan.leastStepsPerContact = preset.leastStepsPerContact;
   json studySettings = json::object();
   if (const json* set = memberOf(document, "set")) studySettings = caseSettings(*set, "/set", v);
   if (base.is_object()) {
@@ -195,6 +197,30 @@ void readFrequencySearch(const json& document, StudyPlan& plan, Validator& v) {
   }
 }
 
+// A frequency response's peak refinement: on by default, its tolerance a fifth of the grid's
+// mean spacing (sub-grid, and a handful of golden sections from the grid's bracket).
+void readPeakRefinement(const json& document, StudyPlan& plan, Validator& v) {
+  const json* peak = memberOf(document, "peak");
+  if (plan.kind != StudyKind::FrequencyResponse) {
+    if (peak) v.fail("peak", "only a frequency_response refines its curves' peaks");
+    return;
+  }
+  plan.refinePeaks = studySchema().find("peak.refine")->fallback.get<bool>();
+  if (plan.xValues.size() >= 2) {
+    plan.frequency.tolerance = (plan.xValues.back() - plan.xValues.front()) /
+                               static_cast<double>(plan.xValues.size() - 1) / 5.0;
+  }
+  if (!peak || !v.checkIsObject("peak", *peak)) return;
+  for (const auto& [key, value] : peak->items()) {
+    if (!v.checkMember("peak", key, value)) continue;
+    if (key == "refine") {
+      plan.refinePeaks = value;
+    } else {
+      plan.frequency.tolerance = value;
+    }
+  }
+}
+
 std::vector<SweepDirection> directionsNamed(const json& name) {
   if (name == "both") return {SweepDirection::Up, SweepDirection::Down};
   return {name == "up" ? SweepDirection::Up : SweepDirection::Down};
@@ -259,6 +285,9 @@ void fillResolved(StudyPlan& plan, const std::string& baseName) {
   r["steady_state"] = steadyStateJson(plan.steadyState);
   if (peak) {
     r["frequency"] = {{"values", plan.frequency.coarse}, {"tolerance", plan.frequency.tolerance}};
+  }
+  if (plan.kind == StudyKind::FrequencyResponse) {
+    r["peak"] = {{"refine", plan.refinePeaks}, {"tolerance", plan.frequency.tolerance}};
   }
 }
 
@@ -340,6 +369,7 @@ StudyPlan resolveStudy(const json& input, const std::string& source, const std::
   if (plan.curves.empty()) plan.curves.push_back(StudyCurve{"base case", json::object()});
   checkCurvesAgainstSweep(caseOverrides, plan, v);
   readContinuation(document, plan, v);
+  readPeakRefinement(document, plan, v);
   readSteadyState(document, plan, v);
   v.throwIfFailed();
   checkEveryPoint(plan, v);

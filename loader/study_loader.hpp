@@ -4,6 +4,7 @@
 // Validator on study_schema), and every point's case resolved before anything runs.
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,9 +57,14 @@ struct StudyPlan {
   std::vector<StudyCurve> curves;
   std::string xKey;            // dotted case path of the x axis
   std::vector<double> xValues; // increasing
-  FrequencySearch frequency;   // peak studies only
+  // Peak studies: the search. Frequency responses: `tolerance` of the refinement of each
+  // curve's grid maximum, when refinePeaks (the grid is the coarse pass).
+  FrequencySearch frequency;
+  bool refinePeaks = false;
   double sweepFrequency = 0.0; // Hz, a sweep's points' excitation.frequency (the base case's)
   bool continuation = true;
+  // The fidelity's warning limits (FidelityPreset); none: the run's.
+  std::optional<double> energyBalanceLimit, leastStepsPerContact;
   std::vector<SweepDirection> directions;
   SteadyStateSettings steadyState;
   nlohmann::json resolved;     // the study with defaults filled in (validate, report.json)

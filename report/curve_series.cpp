@@ -1,6 +1,7 @@
 #include "curve_series.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace granudamp {
@@ -32,7 +33,56 @@ CurvePoint peakPoint(const StudyPeak& peak) {
   p.bracketed = peak.found && peak.bracketed;
   p.widened = peak.found && peak.widened;
   p.candidates = peak.candidates;
+  p.runnerUp = peak.runnerUp;
   return p;
+}
+
+// report.json's "peak" of a frequency response's curve.
+json refinedPeakJson(const CurvePoint& p) {
+  return {{"frequency", p.frequency},         {"frequency_low", p.frequencyLow},
+          {"frequency_high", p.frequencyHigh}, {"rms_displacement", p.rms.value},
+          {"rms_ci_low", p.rms.low},           {"rms_ci_high", p.rms.high},
+          {"converged", p.converged},          {"multistable", p.multistable},
+          {"bracketed", p.bracketed},          {"candidates", p.candidates},
+          {"widened", p.widened},              {"runner_up_precision", p.runnerUp}};
+}
+
+CurvePoint refinedPeakOfJson(const json& j, double confidence) {
+  CurvePoint p;
+  p.measured = true;
+  p.frequency = p.x = j.at("frequency");
+  p.frequencyLow = j.at("frequency_low");
+  p.frequencyHigh = j.at("frequency_high");
+  p.rms = Interval{j.at("rms_displacement"), j.at("rms_ci_low"), j.at("rms_ci_high"), confidence,
+                   INFINITY};
+  p.converged = j.value("converged", false);
+  p.multistable = j.value("multistable", false);
+  p.bracketed = j.value("bracketed", false);
+  p.candidates = j.value("candidates", 0);
+  p.widened = j.value("widened", false);
+  p.runnerUp = j.value("runner_up_precision", 1.0);
+  return p;
+}
+
+// A case document's values by dotted path ({"particles": {"material": "x"}} ->
+// {"particles.material": "x"}), arrays as values.
+void addDottedLeaves(const json& document, const std::string& prefix, json& out) {
+  for (const auto& [key, value] : document.items()) {
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    if (value.is_object()) {
+      addDottedLeaves(value, path, out);
+    } else {
+      out[path] = value;
+    }
+  }
+}
+
+// A curve's case values as the findings read them: the base case's, under the curve's own.
+json curveSettings(const json& baseCase, const json& own) {
+  json settings = json::object();
+  if (baseCase.is_object()) addDottedLeaves(baseCase, "", settings);
+  for (const auto& [key, value] : own.items()) settings[key] = value;
+  return settings;
 }
 
 // A measured value, or null where the point failed.
@@ -50,7 +100,7 @@ std::vector<CurveSeries> curveSeries(const StudyPlan& plan, const StudyOutcome& 
   for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
     for (const SweepDirection d : plan.directions) {
       CurveSeries s{curveLabel(plan, c, d), plan.curves[c].label, d, peaks, false,
-                    plan.curves[c].settings, {}};
+                    curveSettings(plan.baseCase, plan.curves[c].settings), {}, std::nullopt};
       // Bare: the curve's first point (the report's order) ran without particles.
       const auto first = std::find_if(outcome.points.begin(), outcome.points.end(),
                                       [&](const StudyPointRecord& r) {
@@ -64,6 +114,8 @@ std::vector<CurveSeries> curveSeries(const StudyPlan& plan, const StudyOutcome& 
         for (const StudyPointRecord* r : sortedPoints(outcome, c, d)) {
           s.points.push_back(responsePoint(*r));
         }
+        const std::vector<StudyPeak> found = sortedPeaks(outcome, c, d);
+        if (!found.empty() && found.front().found) s.refinedPeak = peakPoint(found.front());
       }
       all.push_back(std::move(s));
     }
@@ -102,6 +154,7 @@ json curveJson(const CurveSeries& s) {
     curve["peak_candidates"] = candidates;
     curve["peak_widened"] = widened;
   }
+  if (s.refinedPeak) curve["peak"] = refinedPeakJson(*s.refinedPeak);
   return curve;
 }
 
@@ -140,9 +193,10 @@ std::vector<CurveSeries> curveSeriesOfReport(const json& report) {
       }
       s.points.push_back(p);
     }
+    if (c.contains("peak")) s.refinedPeak = refinedPeakOfJson(c["peak"], confidence);
     for (const json& point : report.at("points")) {
       if (point.at("curve") != c.at("curve") || point.at("direction") != c.at("direction")) continue;
-      s.settings = point;
+      s.settings = curveSettings(report.value("/study/base_case"_json_pointer, json::object()), point);
       s.bare = point.value("particle_count", -1) == 0;
       break;
     }

@@ -32,6 +32,7 @@ json evaluationStudy(const DesignPlan& plan, const std::vector<double>& x) {
     study["x"] = band;
     study.erase("frequency");
     study["curves"] = json::array({{{"label", "design"}, {"set", settings}}});
+    study["peak"] = {{"refine", false}};  // the objective is the band's points, not its peak
     return study;
   }
   study["kind"] = "peak_over_frequency";

@@ -27,6 +27,11 @@ void widenToCandidates(const std::vector<Evaluated>& points, std::size_t best,
     const Evaluated& p = points[k];
     if (k != best && !mayBeLargest(p.estimate, result.value)) continue;
     ++result.candidates;
+    const double sum = p.estimate.value + points[best].estimate.value;
+    if (k != best && sum > 0.0) {
+      result.runnerUp =
+          std::min(result.runnerUp, std::abs(points[best].estimate.value - p.estimate.value) / sum);
+    }
     result.bracketLow = std::min(result.bracketLow, p.frequency);
     result.bracketHigh = std::max(result.bracketHigh, p.frequency);
   }

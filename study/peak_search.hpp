@@ -27,6 +27,9 @@ struct PeakSearchResult {
   // A candidate lies outside the search's last bracket: the intervals, not the tolerance,
   // limit where the peak is known to be.
   bool widened = false;
+  // The relative precision at which every other candidate's interval would part from the
+  // best's: the smallest |a - b| / (a + b) of their values (1 with one candidate).
+  double runnerUp = 1.0;
   int evaluations = 0;
   int coarseEvaluations = 0;  // of them, the coarse pass's (or the window's), the first ones
 };

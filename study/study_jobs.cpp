@@ -36,6 +36,10 @@ std::vector<Job> planJobs(const StudyPlan& plan) {
         for (const double x : xs) jobs.push_back(Job{c, d, {x}, cost});
         continue;
       }
+      if (plan.refinePeaks) {  // the curve's grid, then its peak: every start in one job
+        jobs.push_back(Job{c, d, xs, particles * static_cast<double>(xs.size()) * starts});
+        continue;
+      }
       // The starts of a sweep are chains of their own, run side by side.
       for (int j = 0; j < starts; ++j) {
         if (plan.continuation) {
@@ -50,15 +54,18 @@ std::vector<Job> planJobs(const StudyPlan& plan) {
 }
 
 int expectedRuns(const StudyPlan& plan) {
-  const int perCurve =
-      sweepsPoints(plan.kind)
-          ? static_cast<int>(plan.xValues.size())
-          : static_cast<int>(plan.xValues.size()) *
-                (static_cast<int>(plan.frequency.coarse.size()) +
-                 refinementEvaluations(
-                     (plan.frequency.coarse.back() - plan.frequency.coarse.front()) * 2.0 /
-                         static_cast<double>(plan.frequency.coarse.size() - 1),
-                     plan.frequency.tolerance));
+  // A search from a bracket of two coarse spacings.
+  const auto searched = [&plan](const std::vector<double>& coarse) {
+    return static_cast<int>(coarse.size()) +
+           refinementEvaluations((coarse.back() - coarse.front()) * 2.0 /
+                                     static_cast<double>(coarse.size() - 1),
+                                 plan.frequency.tolerance);
+  };
+  const int perCurve = !sweepsPoints(plan.kind)
+                           ? static_cast<int>(plan.xValues.size()) * searched(plan.frequency.coarse)
+                       : plan.refinePeaks && plan.xValues.size() > 1
+                           ? searched(plan.xValues)
+                           : static_cast<int>(plan.xValues.size());
   int runs = 0;  // a point of S starts is S runs
   for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
     runs += perCurve * static_cast<int>(plan.directions.size()) *

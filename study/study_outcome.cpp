@@ -15,7 +15,7 @@ std::vector<const StudyPointRecord*> sortedPoints(const StudyOutcome& outcome, i
                                                   SweepDirection direction) {
   std::vector<const StudyPointRecord*> points;
   for (const StudyPointRecord& r : outcome.points) {
-    if (r.curve == curve && r.direction == direction) points.push_back(&r);
+    if (r.curve == curve && r.direction == direction && r.role != "refine") points.push_back(&r);
   }
   std::sort(points.begin(), points.end(),
             [](const auto* a, const auto* b) { return a->x < b->x; });

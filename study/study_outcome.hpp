@@ -34,6 +34,7 @@ struct StudyPeak {  // peak studies: one per curve, direction and x
   int evaluations = 0;
   int candidates = 1;  // points the intervals cannot tell from the maximum
   bool widened = false;  // some lie outside the search's last bracket
+  double runnerUp = 1.0;  // the precision that would single the maximum out (PeakSearchResult)
 };
 
 struct RankLoad {  // what one process did, for the load balance
@@ -66,7 +67,8 @@ struct StudyOutcome {
 // This machine's name, for the report's load balance.
 std::string hostName();
 
-// The points of one curve and direction of a frequency response, in increasing x.
+// The points of one curve and direction of a frequency response, in increasing x: its grid
+// (a refined peak's probes are the peak's, not the curve's).
 std::vector<const StudyPointRecord*> sortedPoints(const StudyOutcome& outcome, int curve,
                                                   SweepDirection direction);
 // The peaks of one curve and direction in increasing x (a downward sweep finds them in

@@ -15,7 +15,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPointRecord, curve, direction, role, x, 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Interval, value, low, high, confidence, dof)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StudyPeak, curve, direction, x, found, frequency, rms,
                                    frequencyLow, frequencyHigh, bracketed,
-                                   converged, multistable, evaluations, candidates, widened)
+                                   converged, multistable, evaluations, candidates, widened,
+                                   runnerUp)
 
 namespace {
 

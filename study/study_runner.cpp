@@ -39,7 +39,7 @@ StudyExecution::StudyExecution(const StudyPlan& plan, PointStore& store, long st
 JobResult StudyExecution::runJob(const Job& job) {
   const auto begin = std::chrono::steady_clock::now();
   JobResult result =
-      sweepsPoints(plan_.kind) ? runSweep(job) : runPeakSearch(job);
+      sweepsPoints(plan_.kind) && !plan_.refinePeaks ? runSweep(job) : runPeakSearch(job);
   result.busySeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return result;
@@ -75,12 +75,12 @@ JobResult StudyExecution::runSweep(const Job& job) {
 
 namespace {
 
-// One start of a peak search's point at frequency f.
-StudyPointRecord peakSearchRecord(const Job& job, double f, int start) {
+// One start of a peak search's point at frequency f (a frequency response's x is f).
+StudyPointRecord peakSearchRecord(const StudyPlan& plan, const Job& job, double f, int start) {
   StudyPointRecord r;
   r.curve = job.curve;
   r.direction = job.direction;
-  r.x = job.xs.front();
+  r.x = plan.kind == StudyKind::PeakOverFrequency ? job.xs.front() : f;
   r.frequency = f;
   r.start = start;
   return r;
@@ -101,7 +101,7 @@ StudyPeak foundPeak(const Job& job, const PeakSearchResult& found, bool failed,
   StudyPeak peak;
   peak.curve = job.curve;
   peak.direction = job.direction;
-  peak.x = job.xs.front();
+  peak.x = job.xs.size() == 1 ? job.xs.front() : found.frequency;
   peak.found = !failed;
   peak.frequency = found.frequency;
   peak.frequencyLow = found.bracketLow;
@@ -110,6 +110,7 @@ StudyPeak foundPeak(const Job& job, const PeakSearchResult& found, bool failed,
   peak.bracketed = found.bracketed;
   peak.candidates = found.candidates;
   peak.widened = found.widened;
+  peak.runnerUp = found.runnerUp;
   peak.evaluations = found.evaluations;
   for (const auto& [f, o] : pooled) {
     if (failed || f != found.frequency) continue;
@@ -121,11 +122,18 @@ StudyPeak foundPeak(const Job& job, const PeakSearchResult& found, bool failed,
 
 }  // namespace
 
+// A peak study's search at one x, or a frequency response's curve with its peak refined: its
+// grid (job.xs, in sweep order) is the coarse pass, each start chained along it as a sweep
+// chains it (the same points, the same keys), and a failed grid point ends the refinement,
+// not the grid.
 JobResult StudyExecution::runPeakSearch(const Job& job) {
   JobResult result;
   std::vector<StudyPointRecord>& records = result.points;
-  std::vector<double> coarse = plan_.frequency.coarse;
-  if (job.direction == SweepDirection::Down) std::reverse(coarse.begin(), coarse.end());
+  const bool curveOfResponse = plan_.kind != StudyKind::PeakOverFrequency;
+  std::vector<double> coarse = curveOfResponse ? job.xs : plan_.frequency.coarse;
+  if (!curveOfResponse && job.direction == SweepDirection::Down) {
+    std::reverse(coarse.begin(), coarse.end());
+  }
   // Each start keeps its own chain: frequency -> its end state there.
   std::vector<std::vector<std::pair<double, ChainLink>>> evaluated(plan_.steadyState.starts);
   std::vector<std::pair<double, PointOutcome>> pooled;  // frequency, its starts pooled
@@ -133,7 +141,9 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
   std::vector<int> evaluationOf;  // of each record: which call of the search made it
   int calls = 0;
   const auto response = [&](double f) {
-    if (failed) return Interval{};  // the search is already void; run nothing more
+    // A void search runs nothing more, but a response's grid is run whole.
+    const bool onGrid = curveOfResponse && calls < static_cast<int>(coarse.size());
+    if (failed && !onGrid) return Interval{};
     const int call = calls++;
     // The starts are independent chains: they run side by side on the threads this job has
     // to itself, and are taken in order after (the same records whatever the thread count).
@@ -141,7 +151,7 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
     std::vector<char> ran(runs.size(), 0);
     parallelFor(static_cast<int>(runs.size()), startThreads_, [&](int j) {
       const std::size_t s = static_cast<std::size_t>(j);
-      runs[s] = peakSearchRecord(job, f, j);
+      runs[s] = peakSearchRecord(plan_, job, f, j);
       // Continue from the nearest frequency this start has done (the previous one).
       std::vector<std::pair<double, ChainLink>>& chain = evaluated[s];
       const ChainLink from = plan_.continuation && !chain.empty() ? nearestLink(chain, f) : ChainLink{};
@@ -151,13 +161,15 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
       ran[s] = 1;
     });
     std::vector<PointOutcome> starts;
+    bool thisFailed = false;
     for (std::size_t j = 0; j < runs.size() && ran[j]; ++j) {
-      failed = failed || runs[j].outcome.failed();
+      thisFailed = thisFailed || runs[j].outcome.failed();
       starts.push_back(runs[j].outcome);
       records.push_back(std::move(runs[j]));
       evaluationOf.push_back(call);
     }
-    if (failed) return Interval{};
+    failed = failed || thisFailed;
+    if (thisFailed) return Interval{};
     pooled.emplace_back(f, pooledOutcome(starts));
     return pooled.back().second.rms;
   };
@@ -168,8 +180,9 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
     result.stopped = true;
     return result;
   }
+  const char* const coarseRole = curveOfResponse ? "sweep" : "coarse";
   for (std::size_t k = 0; k < records.size(); ++k) {
-    records[k].role = evaluationOf[k] < found.coarseEvaluations ? "coarse" : "refine";
+    records[k].role = evaluationOf[k] < found.coarseEvaluations ? coarseRole : "refine";
   }
   result.peaks.push_back(foundPeak(job, found, failed, pooled));
   return result;

@@ -6,10 +6,11 @@ namespace granudamp {
 
 namespace {
 
-// Threads the jobs leave idle (a design's one peak search) go to each search's starts; over
-// MPI ranks rank 0's threads also serve the other ranks, and a search runs its starts in turn.
+// Threads the jobs leave idle (a design's one peak search, a response of one curve) go to
+// each search's starts; over MPI ranks rank 0's threads also serve the other ranks, and a
+// search runs its starts in turn.
 int startThreads(const StudyPlan& plan, const StudyOptions& options, std::size_t jobs) {
-  if (plan.kind != StudyKind::PeakOverFrequency || options.ranks) return 1;
+  if ((plan.kind != StudyKind::PeakOverFrequency && !plan.refinePeaks) || options.ranks) return 1;
   return std::max(1, options.jobs / std::max(1, static_cast<int>(jobs)));
 }
 

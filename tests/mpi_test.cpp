@@ -17,10 +17,12 @@ std::string ranks(int n) {
 }
 
 // Two curves; without continuation every point is its own job, so six jobs for three ranks.
+// Per-start jobs (a refined peak would run a curve's starts in one job).
 std::string twoCurveStudy(bool continuation) {
   return smallStudy(std::string(R"(,
   "curves": [ { "label": "30 spheres", "set": {} },
               { "label": "15 spheres", "set": { "particles.count": 15 } } ],
+  "peak": { "refine": false },
   "continuation": { "enabled": )") + (continuation ? "true" : "false") + " }");
 }
 
@@ -228,6 +230,7 @@ TEST_F(StudyVerb, TerminatedJobSaysWhatWasInFlightAndResumes) {
   // SIGTERM, as every task does from Slurm's time limit or scancel (sent to the rank itself:
   // through mpirun, its last words may not be forwarded before mpirun goes).
   const std::string study = write("long.json", smallStudy(R"(,
+  "peak": { "refine": false },
   "continuation": { "enabled": false })"));
   const std::string out = (dir_ / "out").string();
   const std::string terminate = write("terminate.sh", R"SH(#!/bin/sh

@@ -320,6 +320,54 @@ TEST_F(StudyVerb, PeakStudyWithTheMaximumAtTheRangesEndSaysItIsNotBracketed) {
   EXPECT_EQ(report["points"].size(), 3u);
 }
 
+// A frequency response refines each curve's grid maximum with the peak studies' search: the
+// bare oscillator's to 11.77 Hz from a 0.5 Hz grid, exactly the peak a peak study of the same
+// grid finds (the same points: that study, run on the same folder, simulates nothing), and a
+// bed's whose refined peak is an evaluated point at least as high as its grid's, inside its
+// own frequency interval. The curve itself stays the grid.
+TEST_F(StudyVerb, FrequencyResponseRefinesEachCurvesPeakAsAPeakStudyWould) {
+  const std::string response = write("response.json", R"({
+  "kind": "frequency_response",
+  "base": ")" + std::string(GRANUDAMP_CASES) + R"(/table1.json",
+  "x": { "key": "excitation.frequency", "from": 11.0, "to": 12.5, "step": 0.5 },
+  "peak": { "tolerance": 0.02 },
+  "curves": [ { "label": "bare", "set": { "particles.count": 0 } },
+              { "label": "bed", "set": { "particles.count": 30 } } ],
+  "steady_state": { "block_periods": 2, "max_time": 1.0 }
+})");
+  const fs::path out = dir_ / "response";
+  const Outcome o = granudamp("study " + response + " --out " + out.string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const json report = readJson(out / "report.json");
+  ASSERT_EQ(report["curves"].size(), 2u);
+  int refined = 0;
+  for (const json& p : report["points"]) refined += p["role"] == "refine";
+  EXPECT_GE(refined, 8) << "the bare curve alone takes eight golden sections to 0.02 Hz";
+  for (const json& curve : report["curves"]) {
+    ASSERT_EQ(curve["x"].size(), 4u) << curve["label"];
+    ASSERT_TRUE(curve.contains("peak")) << curve["label"];
+    const json& peak = curve["peak"];
+    EXPECT_TRUE(peak["bracketed"].get<bool>());
+    EXPECT_LE(peak["frequency_low"].get<double>(), peak["frequency"].get<double>());
+    EXPECT_GE(peak["frequency_high"].get<double>(), peak["frequency"].get<double>());
+    EXPECT_LE(peak["rms_ci_low"].get<double>(), peak["rms_displacement"].get<double>());
+    EXPECT_GE(peak["rms_ci_high"].get<double>(), peak["rms_displacement"].get<double>());
+    for (const json& y : curve["y"]) EXPECT_GE(peak["rms_displacement"].get<double>(), y.get<double>());
+  }
+  const json& bare = report["curves"][0]["peak"];
+  EXPECT_NEAR(bare["frequency"].get<double>(), 11.77, 0.02);
+
+  const std::string peakStudy = write("peak.json", barePeakStudy("[0.116]", 11.0, 12.5));
+  const Outcome again = granudamp("study " + peakStudy + " --out " + out.string());
+  ASSERT_EQ(again.exitCode, 0) << again.err;
+  EXPECT_NE(again.out.find("(0 run,"), std::string::npos) << again.out;
+  const json found = readJson(out / "report.json")["curves"][0];
+  EXPECT_EQ(found["peak_frequency"][0], bare["frequency"]);
+  EXPECT_EQ(found["y"][0], bare["rms_displacement"]);
+  EXPECT_EQ(found["peak_frequency_low"][0], bare["frequency_low"]);
+  EXPECT_EQ(found["peak_frequency_high"][0], bare["frequency_high"]);
+}
+
 TEST_F(StudyVerb, BadStudyIsRefusedBeforeAnythingRuns) {
   const std::string out = (dir_ / "never").string();
   const auto refused = [&](const std::string& extra, const std::string& options,
