@@ -50,6 +50,13 @@ Schema buildStudySchema() {
               "each point starts from the state of the point before it"},
       withChoiceRule(choiceKey("continuation.direction", "up", {"up", "down", "both"},
                                "direction of the sweep along x (both: two curves)")),
+      KeySpec{"peak.refine", KeyType::Boolean, true, "",
+              "frequency responses: each curve's maximum refined by golden sections around "
+              "its grid maximum (the peak studies' search)"},
+      optionalNumberKey("peak.tolerance", "Hz",
+                        "frequency responses: the refinement stops when the bracket is this "
+                        "narrow (default: a fifth of the grid's spacing)",
+                        1e-4, false),
   };
   std::string steadyStateNames;
   for (const SteadyStateKey& k : steadyStateKeys()) {
@@ -59,9 +66,10 @@ Schema buildStudySchema() {
   std::vector<SchemaSection> sections = {
       {"",
        "a study has schema_version, kind, title, base, set, fidelity, x, frequency, curves, "
-       "grid, accelerations, continuation, steady_state",
+       "grid, accelerations, continuation, peak, steady_state",
        "must be an object"},
       {"continuation", "continuation has enabled and direction", "must be {enabled, direction}"},
+      {"peak", "peak has refine and tolerance", "must be {refine, tolerance}"},
       {"steady_state", "steady_state has " + steadyStateNames, "must be an object"},
   };
   return Schema(std::move(keys), std::move(sections), "");
@@ -282,7 +290,12 @@ const std::vector<FidelityPreset>& fidelityPresets() {
         .starts = 2,
         .maxTime = 30.0,
         .resonanceTime = 10.0},
-       0.2},
+       0.2,
+       // 8 steps a contact close the ledger to 0.1-1% (the paper's figures at preview: the
+       // worst 0.8%): within the 3% the response ladder allows this step, so the warnings
+       // speak only past what the preset chose: above 1%, or contacts shorter than its 8
+       // steps (faster impacts than time.impact_speed assumed).
+       1e-2, 8.0},
       {"paper",
        {{"time.step", "auto"}, {"time.steps_per_contact", 50}, {"time.settle", 0.5}},
        {.blockPeriods = 1,
@@ -292,7 +305,8 @@ const std::vector<FidelityPreset>& fidelityPresets() {
         .starts = 2,
         .maxTime = 30.0,
         .resonanceTime = 10.0},
-       0.02},
+       0.02,
+       std::nullopt, std::nullopt},
   };
   return table;
 }

@@ -3,6 +3,7 @@
 // study's counterpart of case_schema, checked by the same Validator. What the keys mean:
 // docs/studies.md.
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -39,6 +40,12 @@ struct FidelityPreset {
   nlohmann::json caseSettings;  // dotted case path -> value
   SteadyStateSettings steadyState;
   double frequencyTolerance;  // Hz
+  // The ledger's relative error a point may show before it warns (energy_balance), where the
+  // preset's step is knowingly coarser than the run's default limit assumes; none: the run's.
+  std::optional<double> energyBalanceLimit;
+  // The fewest steps a contact a point may take before it warns (steps_per_contact): the
+  // preset's own step rule where it is coarser than the run's; none: the run's.
+  std::optional<double> leastStepsPerContact;
 };
 
 const std::vector<FidelityPreset>& fidelityPresets();  // the first is the default

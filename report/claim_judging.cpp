@@ -32,7 +32,7 @@ std::string list(const std::vector<std::string>& parts, const char* separator) {
 Tri below(const Interval& a, const Interval& b) {
   if (!a.exists() || !b.exists()) return Tri::Undecided;
   if (a.high < b.low) return Tri::Yes;
-  if (a.low >= b.high) return Tri::No;
+  if (a.low > b.high) return Tri::No;
   return Tri::Undecided;
 }
 
@@ -61,9 +61,17 @@ std::vector<double> values(const CurveSeries& c) {
 }
 
 Interval peakOf(const CurveSeries& c) {
+  if (c.refinedPeak) return c.refinedPeak->rms;
   std::vector<Interval> rms;
   for (const CurvePoint& p : c.points) rms.push_back(p.rms);
   return maximumHull(rms);
+}
+
+Location peakLocation(const CurveSeries& c) {
+  if (!c.refinedPeak) return locate(c, true);
+  const CurvePoint& p = *c.refinedPeak;
+  return Location{Interval{p.frequency, p.frequencyLow, p.frequencyHigh, p.rms.confidence, INFINITY},
+                  p.runnerUp};
 }
 
 Location locate(const CurveSeries& c, bool maximum) {
@@ -167,7 +175,7 @@ void setVerdict(ClaimCheck& c, const Tally& t, double confidence) {
       c.verdict = ClaimVerdict::Undecided;
       c.neededPrecision = t.needed;
       c.evidence += "; the intervals overlap: deciding needs values within +-" +
-                    percent(t.needed, 1) + " (" + confidenceLabel(confidence) + ")";
+                    formatValue(100.0 * t.needed, 2) + "% (" + confidenceLabel(confidence) + ")";
       break;
   }
 }

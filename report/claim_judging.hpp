@@ -20,9 +20,10 @@ std::string mmWithInterval(const Interval& e);
 std::string spreadText(const Interval& e);  // a relative spread: "6% [2%, 9%]"
 std::string list(const std::vector<std::string>& parts, const char* separator = "; ");
 
-// What the data say of "a < b": yes when the intervals separate that way, no when b is
-// surely not above a (a tie of exact numbers is not below), undecided otherwise, and always
-// undecided when either has no interval.
+// What the data say of "a < b": yes when the intervals separate that way, no when they
+// separate the other way, undecided otherwise (a tie too: two peaks on one grid point are as
+// likely either way until a finer look decides), and always undecided when either has no
+// interval.
 enum class Tri { Yes, No, Undecided };
 Tri below(const Interval& a, const Interval& b);
 
@@ -40,8 +41,9 @@ struct Tally {
 
 // The curve's values, in x order.
 std::vector<double> values(const CurveSeries& c);
-// A curve's peak: the largest value, the interval the points' maximumHull (a noisy maximum is
-// not a maximum: a neighbour may be the true one).
+// A curve's peak: its refined peak's value when the study refined it; else the grid's
+// largest value, the interval the points' maximumHull (a noisy maximum is not a maximum: a
+// neighbour may be the true one).
 Interval peakOf(const CurveSeries& c);
 
 // Where a curve's extremum may lie: the x of every point whose interval reaches the best
@@ -51,6 +53,9 @@ struct Location {
   double runnerUp = 0.0;  // relative precision that would single the best one out
 };
 Location locate(const CurveSeries& c, bool maximum);
+// Where a frequency response's maximum lies: its refined peak's frequency interval (every
+// point the intervals cannot tell from the maximum, probes and grid), else locate's.
+Location peakLocation(const CurveSeries& c);
 std::string lengthRange(const Location& l);
 
 // Relative spread (max - min) / mean across curves at each x, for curves on the same x, with

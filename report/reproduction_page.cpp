@@ -121,16 +121,35 @@ std::string runParameters(const json& result) {
   return out.str();
 }
 
+// Table 1's contact stiffnesses (N/m^1.5): softer than acrylic's E and nu give, which the
+// paper chose and the reproduction keeps.
+constexpr double kTable1ParticleStiffness = 1.0e7, kTable1WallStiffness = 1.3e7;
+
+// Whether a warning is the paper's own choice in a case (its `contact` section): the
+// stiffness warning where the case keeps Table 1's stiffnesses.
+bool paperChoice(const json& warning, const json& contact) {
+  return warning["code"] == "stiffness_material" &&
+         contact.value("stiffness_particle", json()) == kTable1ParticleStiffness &&
+         contact.value("stiffness_wall", json()) == kTable1WallStiffness;
+}
+
 // Warnings as a paragraph (empty when none): a run's, each with its message, or a study's
-// by code (countWarnings), with how many of its `points` have it and one point's message.
-std::string warningsParagraph(const json& warnings, std::size_t points) {
+// by code (countWarnings), with how many of its `points` have it and one point's message. A
+// warning the paper's own parameters cause (paperChoice, of the base case's `contact`) is
+// said once, as the paper's choice, without a count: it is the figure's, not its points'.
+std::string warningsParagraph(const json& warnings, std::size_t points, const json& contact) {
   if (warnings.empty()) return "";
   std::ostringstream out;
   out << "<p class=\"warnings\">Warnings (docs/physics.md): ";
   for (std::size_t k = 0; k < warnings.size(); ++k) {
     const json& w = warnings[k];
     out << (k ? "; " : "") << "<b>" << escaped(w["code"].get<std::string>()) << "</b> ";
-    if (w.contains("count")) out << "on " << w["count"].get<int>() << " of " << points << " points, e.g. ";
+    if (paperChoice(w, contact)) {
+      out << "(the paper's choice: Table 1's stiffnesses, 1.0e7 and 1.3e7 N/m^1.5, kept "
+             "where the figure's curves keep them) ";
+    } else if (w.contains("count")) {
+      out << "on " << w["count"].get<int>() << " of " << points << " points, e.g. ";
+    }
     out << escaped(w["message"].get<std::string>());
   }
   out << ".</p>";
@@ -235,6 +254,9 @@ std::string studySummary(const PaperFigure& f, const json& report) {
   int converged = 0, multistable = 0;
   std::vector<double> relative;
   const json points = report.value("points", json::array());
+  const auto refining = std::count_if(points.begin(), points.end(), [](const json& p) {
+    return p.value("role", "") == "refine";
+  });
   for (const json& p : points) {
     simulated += p.value("wall_seconds", 0.0);
     converged += p.value("converged", false);
@@ -245,7 +267,9 @@ std::string studySummary(const PaperFigure& f, const json& report) {
   const json summary = report.value("summary", json::object());
   const json study = report.value("study", json::object());
   std::ostringstream html;
-  html << "<p>" << points.size() << " points (" << converged << " within +-"
+  html << "<p>" << points.size() << " points";
+  if (refining > 0) html << " (" << refining << " of them refining the curves' peaks)";
+  html << " (" << converged << " within +-"
        << formatValue(100.0 * study.value("steady_state", json::object()).value("precision", 0.0), 3)
        << "%, " << multistable << " multistable";
   if (!relative.empty()) {
@@ -258,8 +282,32 @@ std::string studySummary(const PaperFigure& f, const json& report) {
        << " (" << summary.value("ran", 0) << " points run, " << summary.value("reused", 0)
        << " reused). <a href=\"" << f.name << "/report.json\">report.json</a>, <a href=\""
        << f.name << "/points.csv\">points.csv</a>.</p>\n"
-       << warningsParagraph(countWarnings(points), points.size()) << "\n";
+       << warningsParagraph(countWarnings(points), points.size(),
+                            study.value("base_case", json::object()).value("contact", json::object()))
+       << "\n";
   return html.str();
+}
+
+// A frequency response's refined peaks (report.json's curves' `peak`): where each curve's
+// maximum lies and how high, with the intervals the findings compare; empty when none.
+std::string refinedPeaksTable(const json& curves) {
+  std::ostringstream rows;
+  for (const json& c : curves) {
+    if (!c.contains("peak")) continue;
+    const json& p = c["peak"];
+    const auto mmText = [](const json& v) { return formatFixed(1e3 * v.get<double>(), 2); };
+    rows << "<tr><th>" << escaped(c["label"].get<std::string>()) << "</th><td>"
+         << formatFixed(p["frequency"].get<double>(), 3) << " Hz ["
+         << formatFixed(p["frequency_low"].get<double>(), 3) << ", "
+         << formatFixed(p["frequency_high"].get<double>(), 3) << "]</td><td>"
+         << mmText(p["rms_displacement"]) << " mm [" << mmText(p["rms_ci_low"]) << ", "
+         << mmText(p["rms_ci_high"]) << "]</td><td>" << p.value("candidates", 1) << "</td></tr>\n";
+  }
+  if (rows.str().empty()) return "";
+  return "<table class=\"parameters\"><tr><th>refined peak</th><th>frequency [where the "
+         "intervals allow it]</th><th>r.m.s. [interval]</th><th>points the intervals cannot "
+         "tell from it</th></tr>\n" +
+         rows.str() + "</table>\n";
 }
 
 // A study's figure: its title and caption, the summary, its first curve's plots, its settings.
@@ -276,7 +324,7 @@ std::string studySection(const PaperFigure& f, const json& report) {
       html << image(std::string(f.name) + "/" + curve[key].get<std::string>(), f.caption) << "\n";
     }
   }
-  html << studyParameters(report) << "\n";
+  html << refinedPeaksTable(curves) << studyParameters(report) << "\n";
   return html.str();
 }
 
@@ -331,7 +379,9 @@ std::string runSection(const PaperFigure& f, const fs::path& folder, const json&
        << "<p class=\"caption\">" << escaped(f.caption) << "</p>\n"
        << runSummary(result, floor == data.floorContacts.end() ? nullptr : &floor->second)
        << runFrames(f, folder)
-       << warningsParagraph(result.value("warnings", json::array()), 0) << "\n"
+       << warningsParagraph(result.value("warnings", json::array()), 0,
+                            result.value("case", json::object()).value("contact", json::object()))
+       << "\n"
        << runParameters(result) << "\n";
   return html.str();
 }

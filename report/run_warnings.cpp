@@ -58,29 +58,29 @@ void addStepsPerContactWarning(const LoadedCase& loaded, const RunFacts& facts,
       if (t < contactTime) contactTime = t, speed = v;
     }
     const double steps = contactTime / loaded.scene.time.step;
-    if (steps < kLeastStepsPerContact) {
+    if (steps < facts.leastStepsPerContact) {
       out.push_back({"steps_per_contact",
                      "the largest overlap means impacts of about " + formatValue(speed, 3) +
                          " m/s (time.impact_speed assumed " +
                          formatValue(loaded.resolved["time"]["impact_speed"].get<double>(), 3) +
                          " m/s), whose Hertz contact time " + formatValue(contactTime, 3) +
                          " s is " + formatValue(steps, 3) + " steps, fewer than " +
-                         formatValue(kLeastStepsPerContact) +
+                         formatValue(facts.leastStepsPerContact) +
                          " (50 are accurate): set time.impact_speed to " + formatValue(speed, 2) +
                          " or time.step smaller",
-                     steps, kLeastStepsPerContact});
+                     steps, facts.leastStepsPerContact});
     }
   }
 }
 
 void addEnergyBalanceWarning(const RunFacts& facts, std::vector<RunWarning>& out) {
   const double error = std::abs(facts.energyBalanceError);
-  if (error > kEnergyBalanceLimit) {
+  if (error > facts.energyBalanceLimit) {
     out.push_back({"energy_balance",
                    "the energy balance is off by " + percent(error) + " of the work put in, above " +
-                       percent(kEnergyBalanceLimit) +
+                       percent(facts.energyBalanceLimit) +
                        ": the step is too coarse for the forces (a smaller time.step)",
-                   error, kEnergyBalanceLimit});
+                   error, facts.energyBalanceLimit});
   }
 }
 

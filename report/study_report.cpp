@@ -52,6 +52,7 @@ json pointJson(const StudyPlan& plan, const StudyPointRecord& r) {
     facts.maxOverlapRatio = o.maxOverlapRatio;
     facts.energyBalanceError = o.energyBalanceError;
     facts.particlesOutside = o.particlesOutside;
+    if (plan.energyBalanceLimit) facts.energyBalanceLimit = *plan.energyBalanceLimit;
     facts.reachedPrecision = o.converged;
     facts.relativeHalfWidth = o.rms.relativeHalfWidth();
     facts.precision = plan.steadyState.precision;

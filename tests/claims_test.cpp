@@ -150,15 +150,49 @@ TEST(Claims, AcrylicPeaksAtTheLowestFrequency) {
                                   {"lead", {}, kFrequencies, {1e-3, 3e-3, 1e-3}},
                                   {"acrylic resin", {{"particles.material", "acrylic"}}, kFrequencies, {3e-3, 2e-3, 1e-3}}});
   EXPECT_EQ(verdict(data, 6), ClaimVerdict::Pass);
-  data.studies["fig3a"] = report({{"lead", {}, kFrequencies, {3e-3, 1e-3, 1e-3}},
-                                  {"acrylic resin", {{"particles.material", "acrylic"}}, kFrequencies, {3e-3, 2e-3, 1e-3}}});
-  EXPECT_EQ(verdict(data, 6), ClaimVerdict::Fail);  // a tie is not lower
-  // A tie with one metal fails it, even when another metal's peak may lie anywhere from 10
+  data.studies["fig3a"] = report({{"lead", {}, kFrequencies, {1e-3, 3e-3, 1e-3}},
+                                  {"acrylic resin", {{"particles.material", "acrylic"}}, kFrequencies, {1e-3, 2e-3, 3e-3}}});
+  EXPECT_EQ(verdict(data, 6), ClaimVerdict::Fail);  // acrylic's peak surely above lead's
+  // A tie on the grid is undecided (a finer look decides it), not a contradiction.
+  data.studies["fig3a"] = report({{"lead", {}, kFrequencies, {1e-3, 3e-3, 1e-3}},
+                                  {"acrylic resin", {{"particles.material", "acrylic"}}, kFrequencies, {1e-3, 2e-3, 1e-3}}});
+  EXPECT_EQ(verdict(data, 6), ClaimVerdict::Undecided);
+  // Surely above one metal fails it, even when another metal's peak may lie anywhere from 10
   // to 12 Hz (judged against that one alone it would be undecided).
   data.studies["fig3a"] = report({{"lead", {}, kFrequencies, {2.9e-3, 3e-3, 2.9e-3}, 200, 0.05},
                                   {"steel", {}, kFrequencies, {1e-3, 3e-3, 1e-3}},
-                                  {"acrylic resin", {{"particles.material", "acrylic"}}, kFrequencies, {1e-3, 3e-3, 1e-3}}});
+                                  {"acrylic resin", {{"particles.material", "acrylic"}}, kFrequencies, {1e-3, 1e-3, 3e-3}}});
   EXPECT_EQ(verdict(data, 6), ClaimVerdict::Fail);
+}
+
+// A refined peak (the curve's `peak`) decides where the grid ties: every curve peaks at
+// 11 Hz on the grid, and the refined frequencies' intervals say which is lower; where they
+// overlap, the precision that would single the peaks out is what deciding needs.
+TEST(Claims, AcrylicIsJudgedOnTheRefinedPeaks) {
+  const auto refined = [](double f, double low, double high, double runnerUp) {
+    return json{{"frequency", f},          {"frequency_low", low}, {"frequency_high", high},
+                {"rms_displacement", 3e-3}, {"rms_ci_low", 2.9e-3}, {"rms_ci_high", 3.1e-3},
+                {"runner_up_precision", runnerUp}};
+  };
+  const auto study = [&](const json& acrylic, const json& lead) {
+    json r = report({{"lead", {}, kFrequencies, {1e-3, 3e-3, 1e-3}},
+                     {"acrylic resin", {{"particles.material", "acrylic"}}, kFrequencies,
+                      {1e-3, 3e-3, 1e-3}}});
+    r["curves"][0]["peak"] = lead;
+    r["curves"][1]["peak"] = acrylic;
+    return r;
+  };
+  ReproductionData data;
+  data.studies["fig3a"] = study(refined(10.9, 10.85, 10.95, 0.02), refined(11.1, 11.05, 11.2, 0.03));
+  EXPECT_EQ(verdict(data, 6), ClaimVerdict::Pass);
+  data.studies["fig3a"] = study(refined(11.2, 11.15, 11.25, 0.02), refined(11.0, 10.9, 11.1, 0.03));
+  EXPECT_EQ(verdict(data, 6), ClaimVerdict::Fail);
+  data.studies["fig3a"] = study(refined(11.0, 10.9, 11.1, 0.02), refined(11.05, 11.0, 11.2, 0.03));
+  const ClaimCheck open = finding(data, 6);
+  EXPECT_EQ(open.verdict, ClaimVerdict::Undecided);
+  EXPECT_NEAR(open.neededPrecision, 0.02, 1e-12);
+  EXPECT_NE(open.evidence.find("acrylic resin 11.00 Hz (10.90-11.10)"), std::string::npos)
+      << open.evidence;
 }
 
 // Frames at the given times with the given floor counts.

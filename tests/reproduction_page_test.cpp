@@ -56,6 +56,17 @@ TEST(ReproductionPage, CountsTheStudysWarningsByCode) {
   data.studies["fig5a"] = r;
   EXPECT_NE(page(data).find("<b>stiffness_material</b> on 2 of 3 points, e.g. particles"),
             std::string::npos);
+  // Where the base case keeps Table 1's stiffnesses, the paper's own choice, the same warning
+  // is the figure's: said once as the paper's, without a count of points.
+  r["study"]["base_case"] = {{"contact", {{"stiffness_particle", 1e7}, {"stiffness_wall", 1.3e7}}}};
+  data.studies["fig5a"] = r;
+  const std::string paper = page(data);
+  EXPECT_NE(paper.find("<b>stiffness_material</b> (the paper's choice: Table 1's stiffnesses"),
+            std::string::npos);
+  EXPECT_EQ(paper.find("stiffness_material</b> on "), std::string::npos);
+  r["study"]["base_case"]["contact"]["stiffness_wall"] = 2e7;  // not the paper's
+  data.studies["fig5a"] = r;
+  EXPECT_NE(page(data).find("<b>stiffness_material</b> on 2 of 3 points"), std::string::npos);
 }
 
 // The introduction names the level the studies' intervals were made at (their

@@ -28,7 +28,7 @@ ClaimCheck acrylicPeaksLowest(const ReproductionData& data) {
               std::string evidence;
               for (const CurveSeries& k : curves) {
                 if (k.bare) continue;
-                const Location peak = locate(k, true);
+                const Location peak = peakLocation(k);
                 evidence += (evidence.empty() ? "" : ", ") + peakFrequencyText(k, peak);
                 if (isAcrylic(k)) {
                   acrylic = peak;
@@ -44,7 +44,8 @@ ClaimCheck acrylicPeaksLowest(const ReproductionData& data) {
               }
               return v;
             },
-            "frequency of the largest r.m.s. (where the intervals allow it): ",
+            "frequency of the largest r.m.s. (refined around the grid's maximum where the "
+            "study refined it; where the intervals allow it): ",
             "needs fig3a or fig3b");
   return c;
 }
