@@ -6,10 +6,13 @@ find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
 
 add_library(granudamp_render STATIC
+  cavity_trace.cpp
+  contact_sheet.cpp
   frame_renderer.cpp
   gl_program.cpp
   glyph_atlas.cpp
   osmesa_context.cpp
+  overlay.cpp
   png_io.cpp
   trajectory_renderer.cpp
   video_encoder.cpp

@@ -31,22 +31,147 @@ std::array<float, 3> colourMap(float t) {
           stops[i][2] + f * (stops[i + 1][2] - stops[i][2])};
 }
 
+namespace {
+
+double boxPad(const FrameScene& s) { return std::max(s.length, s.height) * 0.02; }
+
+// The cavity over the displacements [from, to] along the drive's axis, padded along it.
+void motionBox(const FrameScene& s, double from, double to, Eigen::Vector3d& low,
+               Eigen::Vector3d& high) {
+  low = Eigen::Vector3d::Zero();
+  high = Eigen::Vector3d(s.length, s.height, s.width);
+  low[s.driveAxis] += from - boxPad(s);
+  high[s.driveAxis] += to + boxPad(s);
+}
+
+// A tile's box: the cavity displaced by `at`, padded all round, so that a tile that fits it
+// tightly still shows its edges.
+void tileBox(const FrameScene& s, double at, Eigen::Vector3d& low, Eigen::Vector3d& high) {
+  motionBox(s, at, at, low, high);
+  for (int axis = 0; axis < 3; ++axis) {
+    if (axis == s.driveAxis) continue;
+    low[axis] -= boxPad(s);
+    high[axis] += boxPad(s);
+  }
+}
+
+}  // namespace
+
+TextPixels textPixelsFor(int height) {
+  return {std::max(10, height / 30), std::max(9, height / 40)};
+}
+
+FrameLayout frameLayout(int width, int height, bool withTrace) {
+  const float w = static_cast<float>(width), h = static_cast<float>(height);
+  FrameLayout layout;
+  layout.scene = {0.0f, 0.0f, w, h};
+  if (!withTrace) return layout;
+  // Tall enough for the plot and a line of labels under it, however small the frame.
+  const TextPixels text = textPixelsFor(height);
+  const float small = static_cast<float>(text.small), line = text.smallLine();
+  const float stripHeight = std::round(std::max(0.22f * h, 3.2f * line));
+  const PixelRect strip{0.0f, h - stripHeight, w, h};
+  const PixelRect plot{0.02f * h + 6.0f * small, strip.y0 + 0.5f * line, w - 0.02f * h,
+                       h - 1.4f * line};
+  if (plot.width() < 8.0f || plot.height() < 4.0f || strip.y0 < 0.25f * h) return layout;
+  layout.scene.y1 = strip.y0;
+  layout.strip = strip;
+  layout.plot = plot;
+  return layout;
+}
+
 Camera frameCamera(const FrameScene& s, ViewChoice view, int width, int height) {
   // The cavity fills the left 84% of the image; the right keeps the colour bar clear.
   constexpr float kUsed = 0.84f;
-  const double pad = std::max(s.length, s.height) * 0.02;
-  // The box over its motion range: padded along the drive's axis.
-  Eigen::Vector3d low = Eigen::Vector3d::Zero(), high(s.length, s.height, s.width);
-  low[s.driveAxis] += s.motionMin - pad;
-  high[s.driveAxis] += s.motionMax + pad;
+  Eigen::Vector3d low, high;
+  motionBox(s, s.motionMin, s.motionMax, low, high);
   Camera c = frameCavity(view, low, high,
-                         kUsed * static_cast<double>(width) / static_cast<double>(height));
+                         kUsed * static_cast<double>(width) / static_cast<double>(height), 1.3);
   Eigen::Matrix4f squeeze = Eigen::Matrix4f::Identity();
   squeeze(0, 0) = kUsed;
   squeeze(0, 3) = kUsed - 1.0f;  // x_clip' = kUsed x_clip - (1 - kUsed) w_clip
   c.projection = squeeze * c.projection;
   return c;
 }
+
+Camera tileCamera(const FrameScene& s, ViewChoice view, int width, int height) {
+  Eigen::Vector3d low, high;
+  tileBox(s, s.cavityDisplacement, low, high);
+  return frameCavity(view, low, high, static_cast<double>(width) / static_cast<double>(height),
+                     1.0);
+}
+
+double tileAspect(const FrameScene& s, ViewChoice view) {
+  Eigen::Vector3d low, high;
+  tileBox(s, 0.0, low, high);
+  return filledAspect(view, low, high);
+}
+
+void addColourBar(Marks& marks, const PixelRect& bar, float min, float max, float smallLine) {
+  const int segments = 32;
+  for (int k = 0; k < segments; ++k) {
+    const float t0 = static_cast<float>(k) / static_cast<float>(segments);
+    const float t1 = static_cast<float>(k + 1) / static_cast<float>(segments);
+    const auto c0 = colourMap(t0), c1 = colourMap(t1);
+    const float ya = bar.y0 + bar.height() * (1 - t0), yb = bar.y0 + bar.height() * (1 - t1);
+    const GlyphQuadVertex a{bar.x0, ya, c0[0], c0[1], c0[2], 1, 0, 0},
+        b{bar.x1, ya, c0[0], c0[1], c0[2], 1, 0, 0}, cc{bar.x1, yb, c1[0], c1[1], c1[2], 1, 0, 0},
+        d{bar.x0, yb, c1[0], c1[1], c1[2], 1, 0, 0};
+    marks.shapes.insert(marks.shapes.end(), {a, b, cc, a, cc, d});
+  }
+  const float labelX = bar.x1 + 0.3f * bar.width();
+  marks.text(formatValue(max, 3), labelX, bar.y0 + 0.3f * smallLine, TextSize::Small);
+  marks.text(formatValue(min, 3), labelX, bar.y1 + 0.3f * smallLine, TextSize::Small);
+}
+
+namespace {
+
+// The strip under a frame: the trace's displacement against time, the excitation's periods
+// marked, and the cursor at the frame's time.
+void addTraceStrip(Marks& marks, const PixelRect& p, const FrameScene& s, float smallLine,
+                   int height) {
+  const CavityTrace& trace = *s.trace;
+  const float h = static_cast<float>(height);
+  const double t0 = trace.time.front(), span = std::max(trace.time.back() - t0, 1e-12);
+  const auto column = [&](double t) {
+    return p.x0 + static_cast<float>((t - t0) / span) * p.width();
+  };
+  const auto row = [&](double x) {
+    return p.y0 + 0.5f * p.height() * (1.0f - static_cast<float>(x / trace.amplitude));
+  };
+  const Rgba rule{0.80f, 0.81f, 0.83f, 1.0f};
+  marks.rectangle({p.x0 - 1.0f, p.y0 - 1.0f, p.x1 + 1.0f, p.y1 + 1.0f}, rule);
+  marks.rectangle(p, {1.0f, 1.0f, 1.0f, 1.0f});
+  marks.segment(p.x0, row(0.0), p.x1, row(0.0), 1.0f, rule);
+  if (trace.period > 0.0) {
+    for (double n = std::ceil(t0 / trace.period); n * trace.period < t0 + span; ++n) {
+      marks.segment(column(n * trace.period), p.y0, column(n * trace.period), p.y1, 1.0f, rule);
+    }
+  }
+  const float stroke = std::max(1.5f, h / 360.0f);
+  for (std::size_t k = 1; k < trace.time.size(); ++k) {
+    marks.segment(column(trace.time[k - 1]), row(trace.displacement[k - 1]), column(trace.time[k]),
+                  row(trace.displacement[k]), stroke, kInk);
+  }
+  const float cursor = column(s.time), thick = std::max(2.0f, h / 300.0f);
+  marks.segment(cursor, p.y0, cursor, p.y1, thick, kMarker);
+  const float dot = 1.5f * thick, y = row(s.cavityDisplacement);
+  marks.rectangle({cursor - dot, y - dot, cursor + dot, y + dot}, kMarker);
+  const char* axis = s.driveAxis == 1 ? "y" : "x";
+  const float gap = 0.3f * smallLine;
+  marks.text(signedMillimetres(trace.amplitude), p.x0 - gap, p.y0 + 0.8f * smallLine,
+             TextSize::Small, Anchor::Right);
+  marks.text(axis, p.x0 - gap, 0.5f * (p.y0 + p.y1) + 0.4f * smallLine, TextSize::Small,
+             Anchor::Right);
+  marks.text(signedMillimetres(-trace.amplitude), p.x0 - gap, p.y1, TextSize::Small, Anchor::Right);
+  const float below = p.y1 + 1.05f * smallLine;
+  marks.text(formatFixed(t0, 4) + " s", p.x0, below, TextSize::Small);
+  marks.text(formatFixed(t0 + span, 4) + " s", p.x1, below, TextSize::Small, Anchor::Right);
+  marks.text(std::string("cavity ") + axis + "(t) (" + trace.source + "), red: this frame",
+             0.5f * (p.x0 + p.x1), below, TextSize::Small, Anchor::Centre);
+}
+
+}  // namespace
 
 struct FrameRenderer::Impl {
   int width, height;
@@ -58,17 +183,16 @@ struct FrameRenderer::Impl {
   std::unique_ptr<GlyphAtlas> text, smallText;
   std::vector<float> instances, depth;
   std::vector<int> order;
-  std::vector<GlyphQuadVertex> overlay;
 
-  Impl(int w, int h, ViewChoice v) : width(w), height(h), view(v) {
+  Impl(int w, int h, ViewChoice v, TextPixels textPixels) : width(w), height(h), view(v) {
     MaskedFloatingPointTraps masked;
     createFramebuffers(w, h);
     sphereProgram = linkProgram(shaders::kSphereVertex, shaders::kSphereFragment);
     flatProgram = linkProgram(shaders::kFlatVertex, shaders::kFlatFragment);
     overlayProgram = linkProgram(shaders::kOverlayVertex, shaders::kOverlayFragment);
     createVertexArrays();
-    text = std::make_unique<GlyphAtlas>(std::max(10, h / 30));
-    smallText = std::make_unique<GlyphAtlas>(std::max(9, h / 40));
+    text = std::make_unique<GlyphAtlas>(textPixels.normal);
+    smallText = std::make_unique<GlyphAtlas>(textPixels.small);
   }
 
   // Drawing goes to a multisampled framebuffer, resolved into a plain one to be read back.
@@ -216,45 +340,40 @@ struct FrameRenderer::Impl {
     glDrawArrays(GL_LINES, 36, 24);
   }
 
-  // Vertical bar in the top-right corner, minimum at the bottom, with its range and label.
-  void layoutColourBar(const ColourBar& colourBar, const std::array<float, 4>& ink,
-                       std::vector<GlyphQuadVertex>& bar, std::vector<GlyphQuadVertex>& labels) {
-    const float w = 0.025f * static_cast<float>(height), h = 0.3f * static_cast<float>(height);
-    const float x0 = static_cast<float>(width) - 0.1f * static_cast<float>(height) - w;
-    const float y0 = 0.08f * static_cast<float>(height);
-    const int segments = 32;
-    for (int k = 0; k < segments; ++k) {
-      const float t0 = static_cast<float>(k) / static_cast<float>(segments);
-      const float t1 = static_cast<float>(k + 1) / static_cast<float>(segments);
-      const auto c0 = colourMap(t0), c1 = colourMap(t1);
-      const float ya = y0 + h * (1 - t0), yb = y0 + h * (1 - t1);
-      const GlyphQuadVertex a{x0, ya, c0[0], c0[1], c0[2], 1, 0, 0},
-          b{x0 + w, ya, c0[0], c0[1], c0[2], 1, 0, 0}, cc{x0 + w, yb, c1[0], c1[1], c1[2], 1, 0, 0},
-          d{x0, yb, c1[0], c1[1], c1[2], 1, 0, 0};
-      bar.insert(bar.end(), {a, b, cc, a, cc, d});
-    }
-    const float labelX = x0 + w * 1.3f;
-    const float line = static_cast<float>(smallText->lineHeight());
-    smallText->layout(formatValue(colourBar.max, 3), labelX, y0 + 0.3f * line, ink, labels);
-    smallText->layout(formatValue(colourBar.min, 3), labelX, y0 + h + 0.3f * line, ink, labels);
-    const float labelWidth = smallText->width(colourBar.label);
-    smallText->layout(colourBar.label,
-                      static_cast<float>(width) - labelWidth - 0.02f * static_cast<float>(height),
-                      y0 + h + 1.5f * line, ink, labels);
-  }
-
-  void drawOverlay(const FrameScene& s) {
-    overlay.clear();
-    const std::array<float, 4> ink{0.1f, 0.1f, 0.12f, 1.0f};
+  // A frame's marks: its lines top left, the colour bar in the top-right corner with its
+  // range and label, the trace strip.
+  Marks frameMarks(const FrameScene& s, const FrameLayout& layout) const {
+    Marks marks;
+    const float h = static_cast<float>(height), w = static_cast<float>(width);
     float y = static_cast<float>(text->lineHeight()) * 1.1f;
     for (const std::string& line : s.lines) {
-      text->layout(line, 0.02f * static_cast<float>(height), y, ink, overlay);
+      marks.text(line, 0.02f * h, y, TextSize::Normal);
       y += static_cast<float>(text->lineHeight());
     }
-    const std::size_t textVertices = overlay.size();
-    std::vector<GlyphQuadVertex> bar;
-    std::vector<GlyphQuadVertex> labels;
-    if (s.colourBar.shown) layoutColourBar(s.colourBar, ink, bar, labels);
+    const float smallLine = static_cast<float>(smallText->lineHeight());
+    if (s.colourBar.shown) {
+      const PixelRect bar{w - 0.1f * h - 0.025f * h, 0.08f * h, w - 0.1f * h, 0.38f * h};
+      addColourBar(marks, bar, s.colourBar.min, s.colourBar.max, smallLine);
+      marks.text(s.colourBar.label, w - 0.02f * h, bar.y1 + 1.5f * smallLine, TextSize::Small,
+                 Anchor::Right);
+    }
+    if (s.trace && layout.plot.width() > 0.0f) {
+      addTraceStrip(marks, layout.plot, s, smallLine, height);
+    }
+    return marks;
+  }
+
+  void drawMarks(const Marks& marks) {
+    std::vector<GlyphQuadVertex> normal, small;
+    for (const Marks::Text& t : marks.texts) {
+      const GlyphAtlas& atlas = t.size == TextSize::Normal ? *text : *smallText;
+      const float w = atlas.width(t.text);
+      const float x = t.anchor == Anchor::Left    ? t.x
+                      : t.anchor == Anchor::Right ? t.x - w
+                                                  : t.x - 0.5f * w;
+      atlas.layout(t.text, x, t.baseline, t.colour, t.size == TextSize::Normal ? normal : small);
+    }
+    glViewport(0, 0, width, height);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -266,35 +385,55 @@ struct FrameRenderer::Impl {
     glBindVertexArray(overlayVao);
     glBindBuffer(GL_ARRAY_BUFFER, overlayVbo);
     glActiveTexture(GL_TEXTURE0);
-    const auto draw = [&](const std::vector<GlyphQuadVertex>& vertices, std::size_t first,
-                          std::size_t count, bool withTexture, unsigned textureId) {
-      if (count == 0) return;
+    const auto draw = [&](const std::vector<GlyphQuadVertex>& vertices, bool withTexture,
+                          unsigned textureId) {
+      if (vertices.empty()) return;
       glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(GlyphQuadVertex)),
                    vertices.data(), GL_STREAM_DRAW);
       glUniform1i(textured, withTexture ? 1 : 0);
       glBindTexture(GL_TEXTURE_2D, textureId);
-      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(first), static_cast<GLsizei>(count));
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
     };
-    draw(overlay, 0, textVertices, true, text->texture());
-    draw(bar, 0, bar.size(), false, text->texture());
-    draw(labels, 0, labels.size(), true, smallText->texture());
+    draw(marks.shapes, false, text->texture());
+    draw(normal, true, text->texture());
+    draw(small, true, smallText->texture());
     glEnable(GL_DEPTH_TEST);
   }
 
   Image render(const FrameScene& s) {
+    const FrameLayout layout = frameLayout(width, height, s.trace != nullptr);
+    clear();
+    drawScene(s,
+              frameCamera(s, view, static_cast<int>(layout.scene.width()),
+                          static_cast<int>(layout.scene.height())),
+              layout.scene);
+    return finish(frameMarks(s, layout));
+  }
+
+  // The scene in `where`, clipped to it.
+  void drawScene(const FrameScene& s, const Camera& camera, const PixelRect& where) {
     MaskedFloatingPointTraps masked;
-    const Camera camera = frameCamera(s, view, width, height);
+    const GLint x = static_cast<GLint>(where.x0), y = height - static_cast<GLint>(where.y1);
+    const GLsizei w = static_cast<GLsizei>(where.width()), h = static_cast<GLsizei>(where.height());
+    glViewport(x, y, w, h);
+    glScissor(x, y, w, h);
+    glEnable(GL_SCISSOR_TEST);
     const Eigen::Matrix4f viewProjection = camera.projection * camera.view;
-    clearFrame();
     uploadCavity(s);
     drawBackWalls(s, viewProjection);
     if (s.count > 0) drawSpheres(s, camera);
     drawEdges(s, viewProjection);
-    drawOverlay(s);
+    glDisable(GL_SCISSOR_TEST);
+  }
+
+  Image finish(const Marks& marks) {
+    MaskedFloatingPointTraps masked;
+    drawMarks(marks);
     return readBack();
   }
 
-  void clearFrame() {
+  void clear() {
+    MaskedFloatingPointTraps masked;
     glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo);
     glViewport(0, 0, width, height);
     glClearColor(0.97f, 0.97f, 0.96f, 1.0f);
@@ -380,9 +519,17 @@ struct FrameRenderer::Impl {
 };
 
 FrameRenderer::FrameRenderer(int width, int height, ViewChoice view)
-    : impl_(std::make_unique<Impl>(width, height, view)) {}
+    : FrameRenderer(width, height, view, textPixelsFor(height)) {}
+FrameRenderer::FrameRenderer(int width, int height, ViewChoice view, TextPixels text)
+    : impl_(std::make_unique<Impl>(width, height, view, text)) {}
 FrameRenderer::~FrameRenderer() = default;
 Image FrameRenderer::render(const FrameScene& scene) { return impl_->render(scene); }
+void FrameRenderer::clear() { impl_->clear(); }
+void FrameRenderer::drawScene(const FrameScene& scene, const Camera& camera,
+                              const PixelRect& where) {
+  impl_->drawScene(scene, camera, where);
+}
+Image FrameRenderer::finish(const Marks& marks) { return impl_->finish(marks); }
 int FrameRenderer::width() const { return impl_->width; }
 int FrameRenderer::height() const { return impl_->height; }
 

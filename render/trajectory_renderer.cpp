@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "case_schema.hpp"
+#include "cavity_trace.hpp"
+#include "contact_sheet.hpp"
 #include "frame_renderer.hpp"
 #include "offscreen_context.hpp"
 #include "file_io.hpp"
@@ -128,22 +130,25 @@ void writeVtkCavity(const std::string& path, const Trajectory& t, std::size_t k)
   if (!out) throw RenderError(path + ": write failed");
 }
 
-// Draws frames of one trajectory: the colour scale and framing fixed over the whole sequence,
-// the per-frame arrays reused from frame to frame.
+// The scenes of one trajectory's frames: the colour scale and framing fixed over the whole
+// sequence, the per-frame arrays reused from frame to frame.
 class FramePainter {
  public:
-  FramePainter(const Trajectory& t, const RenderSettings& settings, float speedScale)
-      : t_(t), settings_(settings), speedScale_(speedScale) {
+  FramePainter(const Trajectory& t, const RenderSettings& settings, float speedScale,
+               const CavityTrace& trace)
+      : t_(t), settings_(settings), speedScale_(speedScale), trace_(trace) {
     for (const TrajectoryFrame& f : t.frames) {
       motionMin_ = std::min(motionMin_, f.cavityDisplacement);
       motionMax_ = std::max(motionMax_, f.cavityDisplacement);
     }
   }
 
-  Image draw(FrameRenderer& renderer, std::size_t k) {
+  // Frame k's scene; its arrays hold until the next call.
+  const FrameScene& scene(std::size_t k) {
     splitRecords(t_, k, positions_, orientations_);
     colourFrame(t_, k, settings_, speedScale_, colours_);
-    return renderer.render(sceneOf(k));
+    scene_ = sceneOf(k);
+    return scene_;
   }
 
  private:
@@ -163,22 +168,25 @@ class FramePainter {
     s.motionMax = motionMax_;
     const TrajectoryFrame& f = t_.frames[k];
     s.lines = {format("t = %.4f s", f.time) + format("   phase %.0f deg", f.phase),
-               format(t_.driveAxis() == 1 ? "y = %+.2f mm" : "x = %+.2f mm",
-                      1e3 * f.cavityDisplacement) +
+               (t_.driveAxis() == 1 ? "y = " : "x = ") + signedMillimetres(f.cavityDisplacement) +
                    format("   %.0f on the floor", static_cast<double>(f.floorContacts))};
     if (settings_.colour == ColourChoice::Speed) {
       s.colourBar = ColourBar{true, 0.0f, speedScale_, "speed rel. to cavity (m/s)"};
     } else if (settings_.colour == ColourChoice::Contact) {
       s.lines.push_back("orange: on the floor, blue: not");
     }
+    s.trace = &trace_;
+    s.time = f.time;
     return s;
   }
 
   const Trajectory& t_;
   const RenderSettings& settings_;
   float speedScale_;
+  const CavityTrace& trace_;
   double motionMin_ = 0.0, motionMax_ = 0.0;  // m, range of the displacement over the sequence
   std::vector<float> positions_, orientations_, colours_;
+  FrameScene scene_;
 };
 
 // Creates outDir and removes the frames and video of an earlier rendering there, which would
@@ -225,7 +233,7 @@ json writeFrames(const Trajectory& t, const RenderSettings& settings, FramePaint
   const Clock::time_point start = Clock::now();
   for (std::size_t k = 0; k < t.frames.size(); ++k) {
     const Clock::time_point mark = Clock::now();
-    Image image = painter.draw(renderer, k);
+    Image image = renderer.render(painter.scene(k));
     summary.renderSeconds += std::chrono::duration<double>(Clock::now() - mark).count();
     if (encoding.valid()) summary.encodeSeconds += encoding.get();
     const std::string name = numbered("frame", k, "png");
@@ -248,47 +256,40 @@ json writeFrames(const Trajectory& t, const RenderSettings& settings, FramePaint
   return frames;
 }
 
-// The frame whose phase is nearest `wanted` (degrees) in the last recorded period (or the
-// whole recording when it is shorter).
-std::size_t frameNearestPhase(const Trajectory& t, double wanted) {
-  const double period = 1.0 / t.frequency;
-  const double lastPeriodStart = t.frames.back().time - period * (1.0 - 1e-9);
-  const auto phaseDistance = [](double a, double b) {
-    const double d = std::fmod(std::abs(a - b), 360.0);
-    return std::min(d, 360.0 - d);
-  };
-  std::size_t best = t.frames.size() - 1;
-  for (std::size_t k = 0; k < t.frames.size(); ++k) {
-    if (t.frames[k].time < lastPeriodStart && t.frames.front().time < lastPeriodStart) continue;
-    if (phaseDistance(t.frames[k].phase, wanted) < phaseDistance(t.frames[best].phase, wanted)) {
-      best = k;
-    }
-  }
-  return best;
-}
+json rectangle(const PixelRect& r) { return json::array({r.x0, r.y0, r.x1, r.y1}); }
 
-// Eight tiles at phases 0, 45, ..., 315 degrees in two rows, into outDir/contact_sheet.png;
-// returns its path.
-std::string writeContactSheet(const Trajectory& t, const RenderSettings& settings,
-                              FramePainter& painter, const std::string& outDir) {
-  const int columns = 4, rows = 2;
-  const int tileW = std::max(16, settings.width / 2), tileH = std::max(16, settings.height / 2);
-  Image sheet;
-  sheet.width = columns * tileW;
-  sheet.height = rows * tileH;
-  sheet.rgba.assign(4 * static_cast<std::size_t>(sheet.width) * sheet.height, 255);
-  FrameRenderer tiles(tileW, tileH, settings.view);
-  for (int tile = 0; tile < columns * rows; ++tile) {
-    const double wanted = 360.0 * tile / (columns * rows);
-    const Image image = painter.draw(tiles, frameNearestPhase(t, wanted));
-    const int x0 = (tile % columns) * tileW, y0 = (tile / columns) * tileH;
-    for (int y = 0; y < tileH; ++y) {
-      std::copy_n(image.pixel(0, y), 4 * static_cast<std::size_t>(tileW), sheet.pixel(x0, y0 + y));
-    }
+// outDir/contact_sheet.png (contact_sheet.hpp); returns its entry in frames.json: the tiles'
+// frames and where the sheet put them.
+json writeContactSheet(const Trajectory& t, const RenderSettings& settings, FramePainter& painter,
+                       const CavityTrace& trace, float speedScale, const std::string& outDir) {
+  const ContactSheetLayout layout = contactSheetLayout(
+      contactSheetFrames(t), tileAspect(painter.scene(0), settings.view), t.driveAxis(), settings);
+  FrameRenderer canvas(layout.width, layout.height, settings.view, layout.text);
+  canvas.clear();
+  json tiles = json::array();
+  for (const ContactSheetTile& tile : layout.tiles) {
+    const FrameScene& s = painter.scene(tile.frame);
+    canvas.drawScene(s,
+                     tileCamera(s, settings.view, static_cast<int>(tile.scene.width()),
+                                static_cast<int>(tile.scene.height())),
+                     tile.scene);
+    const TrajectoryFrame& f = t.frames[tile.frame];
+    tiles.push_back({{"frame", tile.frame},
+                     {"time", f.time},
+                     {"phase_degrees", f.phase},
+                     {"cavity_displacement", f.cavityDisplacement},
+                     {"scene", rectangle(tile.scene)},
+                     {"gauge", rectangle(tile.gauge)}});
   }
   const std::string path = (fs::path(outDir) / "contact_sheet.png").string();
-  writePng(path, sheet);
-  return path;
+  writePng(path, canvas.finish(contactSheetMarks(layout, t, trace, settings, speedScale)));
+  json entry = {{"file", "contact_sheet.png"},
+                {"width", layout.width},
+                {"height", layout.height},
+                {"amplitude", trace.amplitude},
+                {"tiles", tiles}};
+  if (layout.colourBar.width() > 0.0f) entry["colour_bar"] = rectangle(layout.colourBar);
+  return entry;
 }
 
 // outDir/vtk: particles and cavity of every frame, and the .pvd series that ties them to times.
@@ -317,7 +318,8 @@ RenderSummary renderTrajectory(const std::string& runDir, const std::string& out
   prepareFrameFolder(outDir);
   const float speedScale = speedScaleOf(t, settings);
   const auto context = OffscreenContext::create();
-  FramePainter painter(t, settings, speedScale);
+  const CavityTrace trace = cavityTrace(runDir, t);
+  FramePainter painter(t, settings, speedScale, trace);
   RenderSummary summary;
   std::optional<VideoEncoder> video;
   if (settings.video) video.emplace(outDir, settings.width, settings.height);
@@ -330,7 +332,11 @@ RenderSummary renderTrajectory(const std::string& runDir, const std::string& out
       videoProblem = e.what();
     }
   }
-  if (settings.contactSheet) summary.contactSheet = writeContactSheet(t, settings, painter, outDir);
+  json sheet;
+  if (settings.contactSheet) {
+    sheet = writeContactSheet(t, settings, painter, trace, speedScale, outDir);
+    summary.contactSheet = (fs::path(outDir) / "contact_sheet.png").string();
+  }
   if (settings.vtk) writeVtkSeries(t, outDir);
   json index = {{"frames", frames},
                       {"direction", nameOf(kDriveDirections, t.direction)},
@@ -341,6 +347,15 @@ RenderSummary renderTrajectory(const std::string& runDir, const std::string& out
                       {"encode_seconds", summary.encodeSeconds},
                       {"frames_wall_seconds", summary.wallSeconds},
                       {"renderer", context->description()}};
+  const FrameLayout layout = frameLayout(settings.width, settings.height, true);
+  if (layout.plot.width() > 0.0f) {
+    index["trace"] = {{"source", trace.source},
+                      {"samples", trace.time.size()},
+                      {"amplitude", trace.amplitude},
+                      {"time_range", {trace.time.front(), trace.time.back()}},
+                      {"plot", rectangle(layout.plot)}};
+  }
+  if (!sheet.is_null()) index["contact_sheet"] = sheet;
   if (summary.video) {
     index["video"] = {{"file", fs::path(summary.video->video).filename().string()},
                       {"animation", fs::path(summary.video->animation).filename().string()},

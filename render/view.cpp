@@ -46,24 +46,23 @@ Eigen::Matrix4f perspective(float fovY, float aspect, float nearPlane, float far
 }  // namespace
 
 Camera frameCavity(ViewChoice kind, const Eigen::Vector3d& low, const Eigen::Vector3d& high,
-                   double aspect) {
+                   double aspect, double margin) {
   const Eigen::Vector3f centre = (0.5 * (low + high)).cast<float>();
   const Eigen::Vector3f size = (high - low).cast<float>();
   const float lengthX = size.x(), height = size.y(), width = size.z();
-  const float a = static_cast<float>(aspect);
-  const float margin = 1.3f;  // room above for the text lines
+  const float a = static_cast<float>(aspect), m = static_cast<float>(margin);
   Camera c;
   const float depth = 4.0f * size.sum();
   switch (kind) {
     case ViewChoice::Side: {  // looking along -z: x to the right, y up
       c.view = lookAt(centre + Eigen::Vector3f(0, 0, depth / 2), centre, Eigen::Vector3f::UnitY());
-      const float halfH = 0.5f * margin * std::max(height, lengthX / a);
+      const float halfH = 0.5f * m * std::max(height, lengthX / a);
       c.projection = ortho(halfH * a, halfH, 0.01f * depth, depth);
       break;
     }
     case ViewChoice::Top: {  // looking down -y: x to the right, z towards the bottom
       c.view = lookAt(centre + Eigen::Vector3f(0, depth / 2, 0), centre, -Eigen::Vector3f::UnitZ());
-      const float halfH = 0.5f * margin * std::max(width, lengthX / a);
+      const float halfH = 0.5f * m * std::max(width, lengthX / a);
       c.projection = ortho(halfH * a, halfH, 0.01f * depth, depth);
       break;
     }
@@ -79,6 +78,19 @@ Camera frameCavity(ViewChoice kind, const Eigen::Vector3d& low, const Eigen::Vec
     }
   }
   return c;
+}
+
+double filledAspect(ViewChoice kind, const Eigen::Vector3d& low, const Eigen::Vector3d& high) {
+  const Eigen::Vector3d size = high - low;
+  switch (kind) {
+    case ViewChoice::Side:
+      return size.x() / size.y();
+    case ViewChoice::Top:
+      return size.x() / size.z();
+    case ViewChoice::Perspective:
+      break;
+  }
+  return 1.6;  // the three-quarter view fits the box's bounding sphere: any aspect serves
 }
 
 Eigen::Vector2f projectToPixel(const Camera& camera, const Eigen::Vector3f& point, int width,

@@ -315,7 +315,7 @@ std::string runFrames(const PaperFigure& f, const fs::path& folder) {
          << escaped(frames + "flow.webp") << "\">flow.webp</a>, a looping animation).</p>\n";
   }
   if (sheet) {
-    html << "<p>One period, 0 to 315 degrees of the excitation phase:</p>\n"
+    html << "<p>The last recorded period, eight instants in time order:</p>\n"
          << image(frames + "contact_sheet.png", f.caption) << "\n";
   }
   return html.str();

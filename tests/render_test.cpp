@@ -16,8 +16,10 @@
 #include "offscreen_context.hpp"
 #include "placement.hpp"
 #include "case_schema.hpp"
+#include "contact_sheet.hpp"
 #include "render_builders.hpp"
 #include "scene_builders.hpp"
+#include "timeseries_file.hpp"
 #include "trajectory_file.hpp"
 #include "trajectory_renderer.hpp"
 
@@ -217,9 +219,15 @@ TEST_F(Render, TrajectoryRoundTripsAndRendersFramesAndSheet) {
   const RenderSummary summary = renderTrajectory(dir_.string(), out.string(), settings);
   EXPECT_EQ(summary.frames, 12);
   EXPECT_EQ(readPng((out / "frame_0011.png").string()).width, 160);
+  // The sheet as frames.json describes it: tiles half the frames' width.
   const Image sheet = readPng((out / "contact_sheet.png").string());
-  EXPECT_EQ(sheet.width, 4 * 80);
-  EXPECT_EQ(sheet.height, 2 * 45);
+  const nlohmann::json described =
+      nlohmann::json::parse(fileText(out / "frames.json"))["contact_sheet"];
+  EXPECT_EQ(sheet.width, described["width"].get<int>());
+  EXPECT_EQ(sheet.height, described["height"].get<int>());
+  ASSERT_FALSE(described["tiles"].empty());
+  const nlohmann::json& corners = described["tiles"][0]["scene"];
+  EXPECT_EQ(corners[2].get<float>() - corners[0].get<float>(), 80.0f);
   // The VTK series: a collection of both parts at every frame; a frame's points are the
   // trajectory's positions, with its radius, velocity and orientation arrays.
   const std::string collection = fileText(out / "vtk" / "trajectory.pvd");
@@ -245,6 +253,246 @@ TEST_F(Render, TrajectoryRoundTripsAndRendersFramesAndSheet) {
             std::string::npos);
   std::ifstream index(out / "frames.json");
   EXPECT_EQ(nlohmann::json::parse(index)["frames"].size(), 12u);
+}
+
+// A trajectory made by hand: one sphere on the floor of the Table-1 cavity, which moves as
+// X = a sin(w t + 0.7) along the drive (a = 1 mm, f = 10 Hz), `count` frames at `perPeriod` a
+// period ending at t = 3.375 periods (phase 135 degrees, so that the last period's phases wrap).
+constexpr double kHandAmplitude = 1e-3, kHandFrequency = 10.0;
+double handDisplacement(double t) {
+  return kHandAmplitude * std::sin(2.0 * M_PI * kHandFrequency * t + 0.7);
+}
+Trajectory handTrajectory(int perPeriod, int count, DriveDirection direction) {
+  Trajectory t;
+  t.particleCount = 1;
+  t.radii = {0.003f};
+  t.length = 0.058;
+  t.height = 0.038;
+  t.width = 0.038;
+  t.mode = ExcitationMode::Prescribed;
+  t.direction = direction;
+  t.amplitude = kHandAmplitude;
+  t.frequency = kHandFrequency;
+  const double period = 1.0 / kHandFrequency, end = 3.375 * period;
+  for (int k = 0; k < count; ++k) {
+    TrajectoryFrame f;
+    f.time = end - (count - 1 - k) * period / perPeriod;
+    const double turns = kHandFrequency * f.time;
+    f.phase = 360.0 * (turns - std::floor(turns));
+    f.cavityDisplacement = handDisplacement(f.time);
+    f.floorContacts = 1;
+    t.frames.push_back(f);
+    const float floor = static_cast<float>(t.floorHeight(t.frames.size() - 1));
+    t.records.insert(t.records.end(), {0.029f, floor + 0.003f, 0.019f, 1, 0, 0, 0, 0, 0, 0});
+  }
+  return t;
+}
+
+// Writes `t` as trajectory.json and .bin, as TrajectoryWriter lays them out.
+void writeTrajectory(const fs::path& dir, const Trajectory& t) {
+  nlohmann::json frames = nlohmann::json::array();
+  for (const TrajectoryFrame& f : t.frames) {
+    frames.push_back({{"time", f.time},
+                      {"phase_degrees", f.phase},
+                      {"cavity_displacement", f.cavityDisplacement},
+                      {"cavity_velocity", 0.0},
+                      {"floor_contacts", f.floorContacts},
+                      {"floor_overlaps", 0}});
+  }
+  const nlohmann::json index = {
+      {"format", "granudamp-trajectory"},
+      {"version", kTrajectoryVersion},
+      {"particle_count", t.particleCount},
+      {"radii", t.radii},
+      {"cavity", {{"length", t.length}, {"height", t.height}, {"width", t.width}}},
+      {"excitation",
+       {{"mode", "prescribed"},
+        {"direction", nameOf(kDriveDirections, t.direction)},
+        {"amplitude", t.amplitude},
+        {"frequency", t.frequency}}},
+      {"frames", frames}};
+  std::ofstream(dir / "trajectory.json") << index.dump(1);
+  std::ofstream(dir / "trajectory.bin", std::ios::binary)
+      .write(reinterpret_cast<const char*>(t.records.data()),
+             static_cast<std::streamsize>(t.records.size() * sizeof(float)));
+}
+
+// The sheet's tiles: eight instants of the last recorded period, 1/8 of it apart, ending at
+// the last frame, in time order (not in phase order, which wraps within the period).
+TEST(ContactSheet, TilesAreTheLastPeriodInTimeOrder) {
+  const double period = 1.0 / kHandFrequency;
+  for (const int perPeriod : {24, 8, 10}) {
+    SCOPED_TRACE(perPeriod);
+    const Trajectory t = handTrajectory(perPeriod, 3 * perPeriod, DriveDirection::Horizontal);
+    const std::vector<std::size_t> tiles = contactSheetFrames(t);
+    ASSERT_EQ(tiles.size(), 8u);
+    EXPECT_EQ(tiles.back(), t.frames.size() - 1);
+    EXPECT_GT(t.frames[tiles.front()].time, t.frames.back().time - period);
+    for (std::size_t i = 1; i < tiles.size(); ++i) {
+      const double step = t.frames[tiles[i]].time - t.frames[tiles[i - 1]].time;
+      // The frames nearest instants P/8 apart (each within half a frame's interval of its
+      // instant): exactly that at 24 and 8 frames a period.
+      const double within = perPeriod % 8 == 0 ? 1e-9 : period / perPeriod + 1e-9;
+      EXPECT_NEAR(step, period / 8, within) << i;
+    }
+    EXPECT_GT(t.frames[tiles.front()].phase, t.frames[tiles.back()].phase);
+  }
+  // Five frames, 1/24 of a period apart: the instants within them fall on frames 0 (every
+  // instant before the recording), 1 and 4, each once.
+  EXPECT_EQ(contactSheetFrames(handTrajectory(24, 5, DriveDirection::Horizontal)),
+            (std::vector<std::size_t>{0, 1, 4}));
+}
+
+// The mean column and row of the marker red's pixels within `area` (x0, y0, x1, y1), and
+// how many there are.
+struct RedPixels {
+  double column = 0.0, row = 0.0;
+  int count = 0;
+};
+RedPixels redPixelsIn(const Image& image, int x0, int y0, int x1, int y1) {
+  RedPixels red;
+  for (int y = std::max(0, y0); y <= std::min(image.height - 1, y1); ++y) {
+    for (int x = std::max(0, x0); x <= std::min(image.width - 1, x1); ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      if (p[0] < 150 || p[0] - p[1] < 100 || p[0] - p[2] < 100) continue;
+      red.column += x;
+      red.row += y;
+      ++red.count;
+    }
+  }
+  if (red.count > 0) {
+    red.column /= red.count;
+    red.row /= red.count;
+  }
+  return red;
+}
+
+// Each tile's gauge marks the cavity's displacement at that tile's frame against the largest
+// displacement recorded: under the tile along x for a horizontal drive (+ to the right),
+// beside it along y for a vertical one (+ up).
+TEST_F(Render, ContactSheetGaugesMarkEachTilesDisplacement) {
+  for (const DriveDirection direction : {DriveDirection::Horizontal, DriveDirection::Vertical}) {
+    const bool vertical = direction == DriveDirection::Vertical;
+    SCOPED_TRACE(vertical ? "vertical" : "horizontal");
+    const fs::path run = dir_ / (vertical ? "vertical" : "horizontal");
+    fs::create_directories(run);
+    const Trajectory t = handTrajectory(24, 48, direction);
+    writeTrajectory(run, t);
+    RenderSettings settings;
+    settings.width = 320;
+    settings.height = 180;
+    settings.view = ViewChoice::Side;
+    settings.colour = ColourChoice::Contact;
+    renderTrajectory(run.string(), (run / "frames").string(), settings);
+    const Image sheet = readPng((run / "frames" / "contact_sheet.png").string());
+    const nlohmann::json described =
+        nlohmann::json::parse(fileText(run / "frames" / "frames.json"))["contact_sheet"];
+    double largest = 0.0;
+    for (const TrajectoryFrame& f : t.frames) {
+      largest = std::max(largest, std::abs(f.cavityDisplacement));
+    }
+    const double amplitude = described["amplitude"].get<double>();
+    EXPECT_DOUBLE_EQ(amplitude, largest);  // no time series here: the frames'
+    ASSERT_EQ(described["tiles"].size(), 8u);
+    for (const nlohmann::json& tile : described["tiles"]) {
+      const double x = t.frames[tile["frame"].get<std::size_t>()].cavityDisplacement;
+      const std::vector<float> g = tile["gauge"].get<std::vector<float>>();
+      // Around the gauge, a few pixels beyond it for the marker's width.
+      const RedPixels marker =
+          redPixelsIn(sheet, static_cast<int>(g[0]) - 4, static_cast<int>(g[1]) - 4,
+                      static_cast<int>(g[2]) + 4, static_cast<int>(g[3]) + 4);
+      ASSERT_GT(marker.count, 3) << tile.dump();
+      const double share = 0.5 * (x / amplitude + 1.0);  // 0 at -amplitude, 1 at +amplitude
+      if (vertical) {
+        EXPECT_NEAR(marker.row, g[3] - share * (g[3] - g[1]), 1.0) << "x = " << x;
+      } else {
+        EXPECT_NEAR(marker.column, g[0] + share * (g[2] - g[0]), 1.0) << "x = " << x;
+      }
+    }
+  }
+}
+
+// The strip under every frame plots the cavity's displacement from the run's timeseries.csv
+// (+ up), its cursor at the frame's time; a time series that does not pass through the
+// frames (another run's) is not used, the frames' own displacements are.
+TEST_F(Render, FramesTraceTheDisplacementWithACursorAtTheirTime) {
+  const Trajectory t = handTrajectory(16, 32, DriveDirection::Horizontal);
+  writeTrajectory(dir_, t);
+  const auto writeSeries = [&](double shift) {
+    std::ofstream series(dir_ / "timeseries.csv");
+    series.precision(9);  // as TimeSeriesWriter writes them
+    series << kTimeSeriesHeader << "\n";
+    // 48 rows a period, none at the first or last frame's time, one beyond the last.
+    const double interval = 1.0 / (48 * kHandFrequency);
+    for (double row = interval / 3; row < t.frames.back().time + interval; row += interval) {
+      series << row << "," << handDisplacement(row + shift) << ",0,0,0,0,0,0,0,0\n";
+    }
+  };
+  writeSeries(0.0);
+  RenderSettings settings;
+  settings.width = 320;
+  settings.height = 180;
+  settings.view = ViewChoice::Side;
+  settings.colour = ColourChoice::Contact;
+  settings.contactSheet = false;
+  const fs::path out = dir_ / "frames";
+  renderTrajectory(dir_.string(), out.string(), settings);
+  const nlohmann::json index = nlohmann::json::parse(fileText(out / "frames.json"));
+  const nlohmann::json& trace = index["trace"];
+  EXPECT_EQ(trace["source"], "timeseries.csv");
+  EXPECT_GT(trace["samples"].get<int>(), 2 * 32);  // 48 rows a period against 16 frames
+  const std::vector<float> plot = trace["plot"].get<std::vector<float>>();
+  const double t0 = t.frames.front().time, t1 = t.frames.back().time;
+  EXPECT_DOUBLE_EQ(trace["time_range"][0].get<double>(), t0);
+  EXPECT_DOUBLE_EQ(trace["time_range"][1].get<double>(), t1);
+  const auto columnOf = [&](double time) {
+    return plot[0] + (time - t0) / (t1 - t0) * (plot[2] - plot[0]);
+  };
+  double previous = -1.0;
+  for (const std::size_t k : {5u, 20u}) {
+    const Image frame = readPng((out / index["frames"][k]["file"].get<std::string>()).string());
+    // The cursor: the column where the red runs the plot's height (its dot aside).
+    int best = -1, bestCount = 0;
+    for (int x = static_cast<int>(plot[0]); x < static_cast<int>(plot[2]); ++x) {
+      const int count =
+          redPixelsIn(frame, x, static_cast<int>(plot[1]), x, static_cast<int>(plot[3])).count;
+      if (count > bestCount) {
+        bestCount = count;
+        best = x;
+      }
+    }
+    const RedPixels cursor = redPixelsIn(frame, best - 3, static_cast<int>(plot[1]), best + 3,
+                                         static_cast<int>(plot[3]));
+    EXPECT_GT(bestCount, 0.7 * (plot[3] - plot[1])) << k;
+    EXPECT_NEAR(cursor.column, columnOf(t.frames[k].time), 1.0) << k;
+    EXPECT_GT(cursor.column, previous) << k;  // later: further right
+    previous = cursor.column;
+    if (k != 20u) continue;
+    // The curve (dark ink) crosses a column at the row of the displacement there.
+    for (const double share : {0.1, 0.35, 0.85}) {
+      const double time = t0 + share * (t1 - t0);
+      const int x = static_cast<int>(std::lround(columnOf(time)));
+      double rows = 0.0;
+      int dark = 0;
+      for (int y = static_cast<int>(plot[1]); y <= static_cast<int>(plot[3]); ++y) {
+        const std::uint8_t* p = frame.pixel(x, y);
+        if (p[0] < 90 && p[1] < 90 && p[2] < 90) {
+          rows += y;
+          ++dark;
+        }
+      }
+      ASSERT_GT(dark, 0) << share;
+      const double expected =
+          plot[1] + 0.5 * (plot[3] - plot[1]) *
+                        (1.0 - handDisplacement(time) / trace["amplitude"].get<double>());
+      EXPECT_NEAR(rows / dark, expected, 1.5) << share;
+    }
+  }
+  writeSeries(0.25 / kHandFrequency);  // a quarter period off: not this run's
+  renderTrajectory(dir_.string(), out.string(), settings);
+  const nlohmann::json again = nlohmann::json::parse(fileText(out / "frames.json"))["trace"];
+  EXPECT_EQ(again["source"], "trajectory.json");
+  EXPECT_EQ(again["samples"].get<int>(), 32);
 }
 
 // Colour by speed and by contact, end to end from a trajectory: a sphere at rest on the floor

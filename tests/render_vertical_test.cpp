@@ -75,7 +75,8 @@ PixelBox orangePixels(const Image& image) {
 }
 
 // The image row of height y (m) at mid-length in frame 0's side view, framed as the painter
-// frames the sequence (the cavity over its motion range along y).
+// frames the sequence (the cavity over its motion range along y) in the part of the frame
+// above the trace strip.
 float sideViewRow(const Trajectory& t, double y) {
   FrameScene framing;
   framing.length = t.length;
@@ -86,9 +87,11 @@ float sideViewRow(const Trajectory& t, double y) {
     framing.motionMin = std::min(framing.motionMin, f.cavityDisplacement);
     framing.motionMax = std::max(framing.motionMax, f.cavityDisplacement);
   }
-  const Camera camera = frameCamera(framing, ViewChoice::Side, 320, 180);
+  const FrameLayout layout = frameLayout(320, 180, true);
+  const Camera camera =
+      frameCamera(framing, ViewChoice::Side, 320, static_cast<int>(layout.scene.height()));
   const Eigen::Vector3f point(0.5f * static_cast<float>(t.length), static_cast<float>(y), 0.0f);
-  return projectToPixel(camera, point, 320, 180).y();
+  return projectToPixel(camera, point, 320, static_cast<int>(layout.scene.height())).y();
 }
 
 TEST(VerticalTrajectory, BedRestsOnTheFloorAtTheBottomOfTheSideView) {

@@ -245,7 +245,8 @@ TEST_F(RunVerb, RunRecordsATrajectoryAndRendersIt) {
                               " --set output.trajectory.frames_per_period=8 --out " + out.string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
   // 2 periods x 8 frames: the trajectory's frames and the PNGs, each 160 x 90, 45 degrees of
-  // the excitation apart; the contact sheet two rows of four half-size tiles.
+  // the excitation apart; the contact sheet the last period's eight frames in time order, in
+  // tiles half the frames' width.
   const nlohmann::json trajectory = nlohmann::json::parse(slurp(out / "trajectory.json"));
   EXPECT_EQ(trajectory["frames"].size(), 16u);
   const nlohmann::json index = nlohmann::json::parse(slurp(out / "frames" / "frames.json"));
@@ -260,7 +261,15 @@ TEST_F(RunVerb, RunRecordsATrajectoryAndRendersIt) {
     }
   }
   EXPECT_FALSE(fs::exists(out / "frames" / "frame_0016.png"));
-  EXPECT_EQ(pngSize(out / "frames" / "contact_sheet.png"), (PngSize{4 * 80, 2 * 45}));
+  const nlohmann::json& sheet = index["contact_sheet"];
+  EXPECT_EQ(pngSize(out / "frames" / "contact_sheet.png"),
+            (PngSize{sheet["width"].get<std::uint32_t>(), sheet["height"].get<std::uint32_t>()}));
+  ASSERT_EQ(sheet["tiles"].size(), 8u);
+  for (std::size_t k = 0; k < 8; ++k) {
+    const nlohmann::json& tile = sheet["tiles"][k];
+    EXPECT_EQ(tile["frame"], 8 + k);
+    EXPECT_EQ(tile["scene"][2].get<float>() - tile["scene"][0].get<float>(), 80.0f);
+  }
   // Rendering again, into another folder, with other settings: their size, and a VTK series
   // of both parts at every frame with the run's 20 spheres.
   const fs::path top = dir_ / "top";
