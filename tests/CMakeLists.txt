@@ -169,15 +169,16 @@ target_compile_definitions(browser_test PRIVATE
                            GRANUDAMP_REPRODUCTION_FIG6="${CMAKE_BINARY_DIR}/artefacts/reproduce_fig6b")
 target_compile_options(browser_test PRIVATE ${GRANUDAMP_WARNINGS})
 granudamp_precompiled_headers(browser_test TEST)
-add_test(NAME browser_test COMMAND browser_test --gtest_filter=-*Figure6Video*)
+add_test(NAME browser_test COMMAND browser_test --gtest_filter=-*Figure6*)
 set_tests_properties(browser_test PROPERTIES LABELS reproduce FIXTURES_REQUIRED reproduction)
-# Figure 6(b) short and small, its page with the video, played in the browser (seconds).
+# Figure 6(b) short and small, its page with the video, played in the browser, and a
+# screenshot of its contact sheet, frames and video frames checked (seconds).
 add_test(NAME reproduce_fig6b_short
          COMMAND granudamp reproduce fig6b --out ${CMAKE_BINARY_DIR}/artefacts/reproduce_fig6b
                  --set time.settle=0.2 --set time.duration=0.6
                  --set output.render.width=640 --set output.render.height=360)
 set_tests_properties(reproduce_fig6b_short PROPERTIES LABELS render FIXTURES_SETUP fig6_reproduction)
-add_test(NAME browser_video_test COMMAND browser_test --gtest_filter=*Figure6Video*)
+add_test(NAME browser_video_test COMMAND browser_test --gtest_filter=*Figure6*)
 set_tests_properties(browser_video_test PROPERTIES LABELS render FIXTURES_REQUIRED fig6_reproduction)
 
 # The Python module (python/) with pytest, and the example that plots a study with matplotlib

@@ -376,7 +376,7 @@ TEST_F(Render, ContactSheetGaugesMarkEachTilesDisplacement) {
     SCOPED_TRACE(vertical ? "vertical" : "horizontal");
     const fs::path run = dir_ / (vertical ? "vertical" : "horizontal");
     fs::create_directories(run);
-    const Trajectory t = handTrajectory(24, 48, direction);
+    const Trajectory t = handTrajectory(24, 24, direction);  // one period
     writeTrajectory(run, t);
     RenderSettings settings;
     settings.width = 320;
