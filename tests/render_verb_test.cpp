@@ -12,8 +12,9 @@ namespace {
 using namespace granudamp_test;
 
 // --video: flow.mp4 is H.264 in yuv420p with one video frame a frame at 24 a second (what
-// ffprobe reads back), flow.webp an animated WebP; without ffmpeg on PATH the frames are
-// still written and the error names the package (exit 1).
+// ffprobe reads back), flow.webp an animated WebP, the frames' trace from the run's
+// timeseries.csv; without ffmpeg on PATH the frames are still written and the error names the
+// package (exit 1).
 TEST_F(RenderVerb, RenderVideoIsH264WithEveryFrameAndAMissingFfmpegNamesThePackage) {
   const fs::path out = dir_ / "run";
   ASSERT_EQ(granudamp("run " + quickCase() + " --set output.trajectory.enabled=true" +
@@ -40,6 +41,8 @@ TEST_F(RenderVerb, RenderVideoIsH264WithEveryFrameAndAMissingFfmpegNamesThePacka
   EXPECT_NE(webp.find("ANIM"), std::string::npos);  // animated, not a still
   const nlohmann::json index = nlohmann::json::parse(slurp(frames / "frames.json"));
   EXPECT_EQ(index["video"]["file"], "flow.mp4");
+  // The strip under the frames plots the run's time series (48 rows a period, against 8 frames).
+  EXPECT_EQ(index["trace"]["source"], "timeseries.csv");
   EXPECT_EQ(index["video"]["bytes"].get<long>(), static_cast<long>(fs::file_size(frames / "flow.mp4")));
 
   const fs::path bare = dir_ / "no-ffmpeg";
