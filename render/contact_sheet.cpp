@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "case_schema.hpp"
 #include "number_format.hpp"

@@ -6,7 +6,9 @@
 // Without chromium the browser part skips with a warning, and fails under CI=true.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
