@@ -21,6 +21,7 @@
 
 #include "cli_fixture.hpp"
 #include "frame_renderer.hpp"
+#include "marker_pixels.hpp"
 #include "png_io.hpp"
 #include "video_encoder.hpp"
 
@@ -246,39 +247,6 @@ TEST_F(ReproduceVerb, Figure6SheetShowsOneColourBar) {
       << "the two PNG frames' bars";
 }
 
-// The column of the trace's cursor in a frame drawn at (left, top) of the screenshot: the
-// column in the plot with the most red, refined to the red's mean column around it. `loose`
-// for a video frame, whose colours the encoding shifts.
-double cursorColumn(const granudamp::Image& image, int left, int top,
-                    const std::vector<float>& plot, bool loose) {
-  const auto red = [&](int x, int y) {
-    const std::uint8_t* p = image.pixel(left + x, top + y);
-    const int lead = p[0] - std::max(p[1], p[2]);
-    return loose ? lead > 70 : p[0] > 150 && lead > 100;
-  };
-  int best = -1, bestCount = 0;
-  for (int x = static_cast<int>(plot[0]); x < static_cast<int>(plot[2]); ++x) {
-    int count = 0;
-    for (int y = static_cast<int>(plot[1]); y <= static_cast<int>(plot[3]); ++y) count += red(x, y);
-    if (count > bestCount) {
-      bestCount = count;
-      best = x;
-    }
-  }
-  if (bestCount < 0.6 * (plot[3] - plot[1])) return -1.0;  // no cursor running the plot's height
-  double sum = 0.0;
-  int n = 0;
-  for (int x = best - 3; x <= best + 3; ++x) {
-    for (int y = static_cast<int>(plot[1]); y <= static_cast<int>(plot[3]); ++y) {
-      if (red(x, y)) {
-        sum += x;
-        ++n;
-      }
-    }
-  }
-  return sum / n;
-}
-
 // Two frames, a half of the recording apart, as PNGs and as video frames: the cursor stands at
 // each frame's time on the strip's time axis, the later one further right.
 TEST_F(ReproduceVerb, Figure6CursorMovesWithTheFramesTime) {
@@ -298,7 +266,8 @@ TEST_F(ReproduceVerb, Figure6CursorMovesWithTheFramesTime) {
     for (std::size_t i = 0; i < 2; ++i) {
       const double time = s.frames["frames"][s.shown[i]]["time"];
       const double expected = plot[0] + (time - t0) / (t1 - t0) * (plot[2] - plot[0]);
-      columns[i] = cursorColumn(s.image, static_cast<int>(i) * s.frameWidth, top, plot, video);
+      columns[i] = granudamp::testing::cursorColumn(s.image, static_cast<int>(i) * s.frameWidth,
+                                                    top, plot, video);
       EXPECT_NEAR(columns[i], expected, video ? 2.5 : 1.5)
           << "frame " << s.shown[i] << " at t = " << time;
     }

@@ -17,6 +17,7 @@
 #include "placement.hpp"
 #include "case_schema.hpp"
 #include "contact_sheet.hpp"
+#include "marker_pixels.hpp"
 #include "render_builders.hpp"
 #include "scene_builders.hpp"
 #include "timeseries_file.hpp"
@@ -343,30 +344,6 @@ TEST(ContactSheet, TilesAreTheLastPeriodInTimeOrder) {
             (std::vector<std::size_t>{0, 1, 4}));
 }
 
-// The mean column and row of the marker red's pixels within `area` (x0, y0, x1, y1), and
-// how many there are.
-struct RedPixels {
-  double column = 0.0, row = 0.0;
-  int count = 0;
-};
-RedPixels redPixelsIn(const Image& image, int x0, int y0, int x1, int y1) {
-  RedPixels red;
-  for (int y = std::max(0, y0); y <= std::min(image.height - 1, y1); ++y) {
-    for (int x = std::max(0, x0); x <= std::min(image.width - 1, x1); ++x) {
-      const std::uint8_t* p = image.pixel(x, y);
-      if (p[0] < 150 || p[0] - p[1] < 100 || p[0] - p[2] < 100) continue;
-      red.column += x;
-      red.row += y;
-      ++red.count;
-    }
-  }
-  if (red.count > 0) {
-    red.column /= red.count;
-    red.row /= red.count;
-  }
-  return red;
-}
-
 // Each tile's gauge marks the cavity's displacement at that tile's frame against the largest
 // displacement recorded: under the tile along x for a horizontal drive (+ to the right),
 // beside it along y for a vertical one (+ up).
@@ -398,9 +375,9 @@ TEST_F(Render, ContactSheetGaugesMarkEachTilesDisplacement) {
       const double x = t.frames[tile["frame"].get<std::size_t>()].cavityDisplacement;
       const std::vector<float> g = tile["gauge"].get<std::vector<float>>();
       // Around the gauge, a few pixels beyond it for the marker's width.
-      const RedPixels marker =
-          redPixelsIn(sheet, static_cast<int>(g[0]) - 4, static_cast<int>(g[1]) - 4,
-                      static_cast<int>(g[2]) + 4, static_cast<int>(g[3]) + 4);
+      const testing::RedPixels marker =
+          testing::redPixelsIn(sheet, static_cast<int>(g[0]) - 4, static_cast<int>(g[1]) - 4,
+                               static_cast<int>(g[2]) + 4, static_cast<int>(g[3]) + 4);
       ASSERT_GT(marker.count, 3) << tile.dump();
       const double share = 0.5 * (x / amplitude + 1.0);  // 0 at -amplitude, 1 at +amplitude
       if (vertical) {
@@ -451,22 +428,10 @@ TEST_F(Render, FramesTraceTheDisplacementWithACursorAtTheirTime) {
   double previous = -1.0;
   for (const std::size_t k : {5u, 20u}) {
     const Image frame = readPng((out / index["frames"][k]["file"].get<std::string>()).string());
-    // The cursor: the column where the red runs the plot's height (its dot aside).
-    int best = -1, bestCount = 0;
-    for (int x = static_cast<int>(plot[0]); x < static_cast<int>(plot[2]); ++x) {
-      const int count =
-          redPixelsIn(frame, x, static_cast<int>(plot[1]), x, static_cast<int>(plot[3])).count;
-      if (count > bestCount) {
-        bestCount = count;
-        best = x;
-      }
-    }
-    const RedPixels cursor = redPixelsIn(frame, best - 3, static_cast<int>(plot[1]), best + 3,
-                                         static_cast<int>(plot[3]));
-    EXPECT_GT(bestCount, 0.7 * (plot[3] - plot[1])) << k;
-    EXPECT_NEAR(cursor.column, columnOf(t.frames[k].time), 1.0) << k;
-    EXPECT_GT(cursor.column, previous) << k;  // later: further right
-    previous = cursor.column;
+    const double cursor = testing::cursorColumn(frame, 0, 0, plot, false);
+    EXPECT_NEAR(cursor, columnOf(t.frames[k].time), 1.0) << k;
+    EXPECT_GT(cursor, previous) << k;  // later: further right
+    previous = cursor;
     if (k != 20u) continue;
     // The curve (dark ink) crosses a column at the row of the displacement there.
     for (const double share : {0.1, 0.35, 0.85}) {
