@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
+#include <utility>
 
 #include "child_process.hpp"
 #include "file_io.hpp"
@@ -15,14 +17,20 @@ namespace granudamp {
 
 namespace {
 
-// The plot area in screen fractions (gnuplot's "at screen"): fixed, so pixels are known.
-constexpr double kLeft = 0.10, kRight = 0.74, kBottom = 0.12, kTop = 0.88;
+// The plot area in screen fractions (gnuplot's "at screen"): fixed, so pixels are known. The
+// right 30% is the key's: at 12 pt an entry of 20-odd characters fits on one line.
+constexpr double kLeft = 0.10, kRight = 0.70, kBottom = 0.12, kTop = 0.88;
+// The key's top left corner (screen fraction), clear of the end points' caps and the tick
+// labels, and how far right of it its text starts (pixels: samplen 2 and the gap, measured).
+constexpr double kKeyLeft = kRight + 0.015;
+constexpr double kKeyTextPixels = 48.0;
 
 // Distinct in grey too: colour, marker and dash differ from curve to curve.
-const char* const kColours[] = {"#000000", "#d62728", "#1f77b4", "#2ca02c",
+const char* const kColours[kPlotStyles] = {"#000000", "#d62728", "#1f77b4", "#2ca02c",
                                 "#9467bd", "#ff7f0e", "#8c564b", "#17becf"};
-const int kPointTypes[] = {7, 9, 5, 13, 11, 15, 3, 2};  // filled circle, triangle, square, ...
-const int kDashTypes[] = {1, 2, 4, 5, 3, 1, 2, 4};
+// Filled circle, triangle, square, ...
+const int kPointTypes[kPlotStyles] = {7, 9, 5, 13, 11, 15, 3, 2};
+const int kDashTypes[kPlotStyles] = {1, 2, 4, 5, 3, 1, 2, 4};
 
 std::string quoted(const std::string& text) {
   std::string out = "\"";
@@ -39,18 +47,24 @@ std::string quoted(const std::string& text) {
 
 std::string number(double v) { return formatValue(v, 10); }
 
+// The plot area's width in pixels.
+double areaPixels(const PlotSpec& spec) { return (kRight - kLeft) * (spec.width - 1); }
+
 }  // namespace
 
 void fitRanges(PlotSpec& spec, double clipFactor) {
-  double xMin = INFINITY, xMax = -INFINITY, damped = 0.0, all = 0.0;
+  double xMin = INFINITY, xMax = -INFINITY, damped = 0.0, all = 0.0, lowest = 0.0;
   for (const PlotSeries& s : spec.series) {
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (!std::isfinite(s.y[i])) continue;
       const double top =
           s.yHigh.empty() || !std::isfinite(s.yHigh[i]) ? s.y[i] : std::max(s.y[i], s.yHigh[i]);
+      const double bottom =
+          s.yLow.empty() || !std::isfinite(s.yLow[i]) ? s.y[i] : std::min(s.y[i], s.yLow[i]);
       xMin = std::min(xMin, s.x[i]);
       xMax = std::max(xMax, s.x[i]);
       all = std::max(all, top);
+      lowest = std::min(lowest, bottom);
       if (!s.bare) damped = std::max(damped, top);
     }
   }
@@ -58,9 +72,18 @@ void fitRanges(PlotSpec& spec, double clipFactor) {
     xMin = std::isfinite(xMin) ? xMin - 0.5 : 0.0;
     xMax = xMin + 1.0;
   }
-  spec.xMin = xMin;
-  spec.xMax = xMax;
-  spec.yMin = 0.0;
+  // The end points half a cap and 4 pixels inside the axes: a cap on the border would be cut.
+  const double pad = (kErrorBarCapPixels / 2.0 + 4.0) / areaPixels(spec);
+  const double widen = pad / (1.0 - 2.0 * pad);  // of the data's range, each side
+  if (spec.xLog) {
+    const double factor = std::pow(xMax / xMin, widen);
+    spec.xMin = xMin / factor;
+    spec.xMax = xMax * factor;
+  } else {
+    spec.xMin = xMin - widen * (xMax - xMin);
+    spec.xMax = xMax + widen * (xMax - xMin);
+  }
+  spec.yMin = 1.1 * lowest;
   const double top = damped > 0.0 && all > clipFactor * damped ? clipFactor * damped : all;
   spec.yMax = top > 0.0 ? 1.1 * top : 1.0;
   if (all > spec.yMax) {
@@ -83,8 +106,8 @@ double axisFraction(double v, double lo, double hi, bool logarithmic) {
 Pixel plotPixel(const PlotSpec& spec, double x, double y) {
   const double fx = axisFraction(x, spec.xMin, spec.xMax, spec.xLog);
   const double fy = axisFraction(y, spec.yMin, spec.yMax, spec.yLog);
-  return {(kLeft + fx * (kRight - kLeft)) * spec.width,
-          (1.0 - (kBottom + fy * (kTop - kBottom))) * spec.height};
+  return {(kLeft + fx * (kRight - kLeft)) * (spec.width - 1),
+          (1.0 - (kBottom + fy * (kTop - kBottom))) * (spec.height - 1)};
 }
 
 namespace {
@@ -125,62 +148,140 @@ void writeLogTics(std::ostream& gp, const char* axis, double lo, double hi) {
   gp << ")\n";
 }
 
-// Each series as an inline data block $curveK (x, y, 1 if precise, interval low and high);
-// returns whether any point is not precise.
+// The x ends of a cap centred on x, kErrorBarCapPixels wide on the axis as drawn.
+std::pair<double, double> capEnds(const PlotSpec& spec, double x) {
+  const double half = kErrorBarCapPixels / 2.0 / areaPixels(spec);
+  if (spec.xLog) {
+    const double factor = std::pow(spec.xMax / spec.xMin, half);
+    return {x / factor, x * factor};
+  }
+  return {x - half * (spec.xMax - spec.xMin), x + half * (spec.xMax - spec.xMin)};
+}
+
+// Each series as an inline data block $curveK: x, y, 1 if precise, the interval's low and
+// high ends, the caps' left and right ends (NaN where there is no interval); returns whether
+// any point is not precise.
 bool writeDataBlocks(std::ostream& gp, const PlotSpec& spec) {
   bool anyUnsteady = false;
+  const auto value = [](double v) { return std::isfinite(v) ? number(v) : "NaN"; };
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
     const PlotSeries& s = spec.series[k];
     gp << "$curve" << k << " << EOD\n";
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       const bool steady = s.converged.empty() || s.converged[i];
       anyUnsteady = anyUnsteady || !steady;
-      const auto value = [](double v) { return std::isfinite(v) ? number(v) : "NaN"; };
+      const auto [left, right] = capEnds(spec, s.x[i]);
+      const bool bar = !s.yLow.empty();
       gp << number(s.x[i]) << " " << value(s.y[i]) << " " << (steady ? 1 : 0) << " "
-         << value(s.yLow.empty() ? NAN : s.yLow[i]) << " "
-         << value(s.yHigh.empty() ? NAN : s.yHigh[i]) << "\n";
+         << value(bar ? s.yLow[i] : NAN) << " " << value(bar ? s.yHigh[i] : NAN) << " "
+         << value(bar ? left : NAN) << " " << value(bar ? right : NAN) << "\n";
     }
     gp << "EOD\n";
   }
   return anyUnsteady;
 }
 
-// The plot command: one clause per series, its error bars, then open rings around the
-// points that did not reach the precision asked for.
+// The text's width in pixels at the plots' 12 pt DejaVu Sans: each character's advance as
+// pngcairo draws it (whole pixels, measured), 16 for one not measured (any byte beyond ASCII).
+double textPixels(const std::string& text) {
+  static const std::pair<std::string_view, int> kAdvances[] = {
+      {"ijl", 4},        {" .,:;|/I'J", 5},  {"tfr()[]-!", 6},  {"s_", 8},
+      {"cxvykzFLT", 9},  {"EKPSY", 10},      {"ABCRVXZ", 11},   {"DGHNU&", 12},
+      {"OQw=+^<>~", 13}, {"M", 14},          {"%", 15},         {"mW", 16}};
+  double width = 0.0;
+  for (const char c : text) {
+    int advance = (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') ? 10 : 16;
+    for (const auto& [characters, pixels] : kAdvances) {
+      if (characters.find(c) != std::string_view::npos) advance = pixels;
+    }
+    width += advance;
+  }
+  return width;
+}
+
+// A key entry's text in lines of at most `pixels`, broken between words (a longer word keeps a
+// line of its own); none for an empty label.
+std::vector<std::string> keyLines(const std::string& label, double pixels) {
+  std::vector<std::string> lines;
+  std::istringstream words(label);
+  for (std::string word; words >> word;) {
+    if (!lines.empty() && textPixels(lines.back() + " " + word) <= pixels) {
+      lines.back() += " " + word;
+    } else {
+      lines.push_back(word);
+    }
+  }
+  return lines;
+}
+
+// The plot command: per series its clause, its error bars (the bar, then the low and the
+// high cap, as vectors over the marker) and its key's further lines; then open rings around
+// the points that did not reach the precision asked for.
 void writePlotCommand(std::ostream& gp, const PlotSpec& spec, bool anyUnsteady) {
-  gp << "plot ";
+  const double keyWidth =
+      (1.0 - kKeyLeft) * (spec.width - 1) - kKeyTextPixels - 2.0;  // 2 pixels from the edge
+  std::vector<std::string> clauses;
+  // A clause drawn with `title`'s lines in the key.
+  const auto titled = [&](const std::string& clause, const std::string& title) {
+    const std::vector<std::string> lines = keyLines(title, keyWidth);
+    const std::size_t split = clause.find(" with ");
+    clauses.push_back(clause.substr(0, split) +
+                      (lines.empty() ? " notitle" : " title " + quoted(lines.front())) +
+                      clause.substr(split));
+    // Indented: read as the entry above continued.
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+      clauses.push_back("keyentry with lines lc bgnd title " + quoted("  " + lines[i]));
+    }
+  };
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
     const PlotSeries& s = spec.series[k];
-    const std::size_t style = (s.style >= 0 ? static_cast<std::size_t>(s.style) : k) % 8;
-    if (k > 0) gp << ", \\\n     ";
-    gp << "$curve" << k << " using 1:2 " << (s.label.empty() ? "notitle" : "title " + quoted(s.label));
+    const std::size_t style = (s.style >= 0 ? static_cast<std::size_t>(s.style) : k) % kPlotStyles;
+    const std::string data = "$curve" + std::to_string(k);
+    const std::string colour = std::string(" lc rgb \"") +
+                               (s.lineOnly && s.style < 0 ? "#777777" : kColours[style]) + "\"";
+    std::ostringstream clause;
+    clause << data << " using 1:2";
     if (s.lineOnly) {
-      gp << " with lines lw " << (s.style >= 0 ? 1.5 : 1.0) << " lc rgb \""
-         << (s.style >= 0 ? kColours[style] : "#777777") << "\" dt " << (s.dashed ? 2 : 1);
+      clause << " with lines lw " << (s.style >= 0 ? 1.5 : 1.0) << colour << " dt "
+             << (s.dashed ? 2 : 1);
     } else if (s.pointsOnly) {
-      gp << " with points lc rgb \"" << kColours[style] << "\" pt " << kPointTypes[style]
-         << " ps 1.3";
+      clause << " with points" << colour << " pt " << kPointTypes[style] << " ps 1.3";
     } else {
-      gp << " with linespoints lc rgb \"" << kColours[style] << "\" pt " << kPointTypes[style]
-         << " ps 1.1 dt " << kDashTypes[style];
+      clause << " with linespoints" << colour << " pt " << kPointTypes[style] << " ps 1.1 dt "
+             << kDashTypes[style];
     }
+    titled(clause.str(), s.label);
     if (!s.yLow.empty()) {
-      gp << ", \\\n     $curve" << k << " using 1:2:4:5 notitle with yerrorbars lc rgb \""
-         << kColours[style] << "\" pt 7 ps 0";
+      for (const char* ends : {"1:4:(0):($5-$4)", "6:4:($7-$6):(0)", "6:5:($7-$6):(0)"}) {
+        clauses.push_back(data + " using " + ends + " notitle with vectors nohead" + colour);
+      }
     }
   }
   if (anyUnsteady) {
-    bool titled = false;
+    bool first = true;
     for (std::size_t k = 0; k < spec.series.size(); ++k) {
       const std::vector<bool>& steady = spec.series[k].converged;
       if (std::find(steady.begin(), steady.end(), false) == steady.end()) continue;
-      gp << ", \\\n     $curve" << k << " using 1:($3 == 0 ? $2 : NaN) "
-         << (titled ? "notitle" : "title \"not precise by max_time\"")
-         << " with points pt 6 ps 2.2 lc rgb \"#000000\"";
-      titled = true;
+      titled("$curve" + std::to_string(k) +
+                 " using 1:($3 == 0 ? $2 : NaN) with points pt 6 ps 2.2 lc rgb \"#000000\"",
+             first ? "not precise by max_time" : "");
+      first = false;
     }
   }
+  gp << "plot ";
+  for (std::size_t i = 0; i < clauses.size(); ++i) gp << (i ? ", \\\n     " : "") << clauses[i];
   gp << "\n";
+}
+
+// Labels beside their points, on the side toward the middle of the axes: text that runs from
+// a point near the right edge would cross into the key.
+void writeLabels(std::ostream& gp, const PlotSpec& spec) {
+  for (const PlotLabel& l : spec.labels) {
+    const bool leftOfPoint = axisFraction(l.x, spec.xMin, spec.xMax, spec.xLog) > 0.5;
+    gp << "set label " << quoted(l.text) << " at " << number(l.x) << "," << number(l.y)
+       << (leftOfPoint ? " right offset -0.8,0.8" : " left offset 0.8,0.8")
+       << " noenhanced front\n";
+  }
 }
 
 }  // namespace
@@ -190,12 +291,11 @@ std::string gnuplotScript(const PlotSpec& spec, const std::string& pngName) {
   writeFrame(gp, spec, pngName);
   if (spec.xLog) writeLogTics(gp, "x", spec.xMin, spec.xMax);
   if (spec.yLog) writeLogTics(gp, "y", spec.yMin, spec.yMax);
-  for (const PlotLabel& l : spec.labels) {
-    gp << "set label " << quoted(l.text) << " at " << number(l.x) << "," << number(l.y)
-       << " offset 0.8,0.8 noenhanced front\n";
-  }
+  writeLabels(gp, spec);
   gp << "set grid lc rgb \"#dddddd\"\nset border lw 1\nset tics out nomirror\n";
-  gp << "set key outside right top vertical Left reverse noenhanced samplen 3 spacing 1.3\n";
+  // Right of the axes, where nothing else is drawn.
+  gp << "set key at screen " << kKeyLeft << "," << kTop
+     << " left top vertical Left reverse noenhanced samplen 2 spacing 1.3\n";
   gp << "set datafile missing \"NaN\"\n";
   writePlotCommand(gp, spec, writeDataBlocks(gp, spec));
   return gp.str();

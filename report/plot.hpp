@@ -3,6 +3,11 @@
 // self-contained script with its data inline (STEM.gp beside STEM.png), so a user can restyle
 // a figure by editing the script and running `gnuplot STEM.gp`. Margins and ranges are fixed
 // in the script, so a data point's pixel follows from plotPixel().
+//
+// What a reader can trust at a glance: the key stands right of the axes, in a margin nothing
+// else is drawn in (long entries wrapped to fit it), and a label next to a point stays inside
+// the axes; every point with an interval has its error bar, drawn over its marker with caps
+// wider than any marker, so that a bar shorter than the marker still shows both ends.
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -13,6 +18,9 @@ class PlotError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// The styles a series can take (PlotSeries::style): each a colour, a marker and a dash pattern.
+constexpr int kPlotStyles = 8;
 
 struct PlotSeries {
   std::string label;
@@ -44,10 +52,14 @@ struct PlotSpec {
   std::string note;  // a line under the title (e.g. what is off scale)
 };
 
-// Axis ranges from the data: x over the data, y from 0 to the largest value (error bars
-// included) with 10%
-// headroom, but at most `clipFactor` times the largest value of the damped series when a
-// bare one rises far above them (its resonance would flatten everything else).
+// The width of an error bar's caps in pixels (the widest marker is 12).
+constexpr double kErrorBarCapPixels = 20.0;
+
+// Axis ranges from the data: x over the data with room for the end points' caps inside the
+// axes, y from 0 (or 10% below the lowest value or bar end, where one is negative) to the
+// largest value (error bars included) with 10% headroom, but at most `clipFactor` times the
+// largest value of the damped series when a bare one rises far above them (its resonance
+// would flatten everything else).
 void fitRanges(PlotSpec& spec, double clipFactor = 2.5);
 
 // The gnuplot script that draws `spec` into `pngName` (relative to the script's folder).
@@ -57,7 +69,8 @@ std::string gnuplotScript(const PlotSpec& spec, const std::string& pngName);
 // gnuplot is missing or fails (its messages included).
 void renderPlot(const PlotSpec& spec, const std::string& dir, const std::string& stem);
 
-// The pixel (column, row from the top) of a data point in the PNG of `spec`.
+// The pixel (column, row from the top; the centre of pixel k is k) of a data point in the PNG
+// of `spec`: gnuplot maps a screen fraction f to f (N - 1) of an image N pixels across.
 struct Pixel {
   double column, row;
 };

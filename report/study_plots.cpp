@@ -138,11 +138,13 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const std::vector<Cu
   std::vector<PlotSpec> specs{response};
   if (peak) {
     fitRanges(frequency);
-    // Frequencies sit far from zero: frame them with a margin instead.
+    // Frequencies sit far from zero: frame them, their bars' ends too, with a margin instead.
     double low = INFINITY, high = -INFINITY;
     for (const PlotSeries& s : frequency.series) {
-      for (const double y : s.y) {
-        if (std::isfinite(y)) low = std::min(low, y), high = std::max(high, y);
+      for (const std::vector<double>* ends : {&s.y, &s.yLow, &s.yHigh}) {
+        for (const double y : *ends) {
+          if (std::isfinite(y)) low = std::min(low, y), high = std::max(high, y);
+        }
       }
     }
     if (std::isfinite(low)) {
