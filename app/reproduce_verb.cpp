@@ -22,7 +22,7 @@ int reproduceVerb(const Ranks& ranks, const ReproduceArguments& a) {
   prepareOutputDirectory(a.outDir);
   const FigureRunners runners{
       [&](const StudyPlan& study, const std::string& name, const std::string& dir) {
-        return studyAndPrint(study, name, studyOptions(ranks, dir, a.jobs));
+        return studyAndPrint(study, name, studyOptions(ranks, dir, a.jobs), plan.curveStyles);
       },
       [](const LoadedCase& run, const std::string& dir) {
         return runAndPrint(run, dir, false, false);

@@ -82,23 +82,24 @@ int studyVerb(const Ranks& ranks, const StudyArguments& a) {
     return runStudyOnEveryRank(
         ranks, StudyStart{a.studyPath, a.overrides, options, [&] { prepareOutputDirectory(a.outDir); },
                           [&](const StudyPlan& plan, const StudyOptions& primary) {
-                            return studyAndPrint(plan, stem, primary);
+                            return studyAndPrint(plan, stem, primary, curveStyles({plan}));
                           }});
   }
   const StudyPlan plan = loadStudy(a.studyPath, a.overrides);
   prepareOutputDirectory(a.outDir);
-  return studyAndPrint(plan, stem, options);
+  return studyAndPrint(plan, stem, options, curveStyles({plan}));
 }
 
 }  // namespace
 
-int studyAndPrint(const StudyPlan& plan, const std::string& stem, const StudyOptions& options) {
+int studyAndPrint(const StudyPlan& plan, const std::string& stem, const StudyOptions& options,
+                  const CurveStyles& styles) {
   std::cerr << "granudamp study " << stem << ": " << plan.curves.size() << " curves, "
             << plan.xValues.size() << " values of " << plan.xKey << ", fidelity "
             << plan.fidelity << ", ";
   if (options.ranks) std::cerr << options.ranks->size() << " ranks x ";
   std::cerr << options.jobs << " jobs\n";
-  const StudyRecord study = runStudyInto(plan, stem, options);
+  const StudyRecord study = runStudyInto(plan, stem, options, styles);
   std::cerr << timeSplitLine(study.outcome.time) << "\n";  // the progress log's last line
   printSummary(plan, study);
   if (options.ranks) printRanksBusy(study.outcome);

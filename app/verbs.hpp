@@ -11,6 +11,7 @@
 
 #include "case_loader.hpp"
 #include "study_plan.hpp"
+#include "study_plots.hpp"
 #include "study_ranks.hpp"
 #include "trajectory_renderer.hpp"
 
@@ -32,9 +33,11 @@ Verb addRenderVerb(CLI::App& app);
 Verb addPredictVerb(CLI::App& app);
 
 // A run and a study into a prepared directory, printed as `run` and `study` print them
-// (reproduce runs its figures so). strict: a run with warnings exits 1.
+// (reproduce runs its figures so). strict: a run with warnings exits 1. styles: the study's
+// curves' in its plots (curveStyles).
 int runAndPrint(const LoadedCase& loaded, const std::string& outDir, bool strict, bool resume);
-int studyAndPrint(const StudyPlan& plan, const std::string& stem, const StudyOptions& options);
+int studyAndPrint(const StudyPlan& plan, const std::string& stem, const StudyOptions& options,
+                  const CurveStyles& styles);
 // The frames written into dir, as `run` and `render` print them.
 void printRenderSummary(const RenderSummary& summary, const std::string& dir);
 

@@ -66,7 +66,8 @@ std::string study(const std::string& text, const std::string& path,
   StudyOptions options;
   options.outDir = out;
   options.jobs = std::max(1, jobs);
-  return runStudyInto(plan, fs::path(source).stem().string(), options).report.dump();
+  return runStudyInto(plan, fs::path(source).stem().string(), options, curveStyles({plan}))
+      .report.dump();
 }
 
 // report.json's content of `granudamp predict`.

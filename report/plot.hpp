@@ -31,9 +31,11 @@ struct PlotSeries {
   bool dashed = false;           // with lineOnly: a dashed line (a level, not a curve)
   bool bare = false;             // the system without damper: may run off the top
   std::vector<double> yLow, yHigh;  // empty: none; else each point's interval (error bars)
-  // The colour and marker of another series (its index), so that two views of one curve (a
-  // prediction's line, the simulation's points) read as one; -1: its own. A lineOnly series
-  // with a style takes its colour instead of the closed form's grey.
+  // The colour and marker: an index of the style table (0 is black, which the studies' plots
+  // give the system without damper), so that one curve reads the same in every view and
+  // figure of it (a prediction's line and the simulation's points; a label across a page's
+  // figures); -1: the series' own index. A lineOnly series with a style takes its colour
+  // instead of the closed form's grey.
   int style = -1;
 };
 

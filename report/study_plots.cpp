@@ -5,6 +5,7 @@
 #include <complex>
 #include <limits>
 #include <optional>
+#include <set>
 #include <utility>
 
 #include "case_loader.hpp"
@@ -83,11 +84,13 @@ std::optional<PlotSeries> bareCurve(const StudyPlan& plan, const StudyCurve& cur
 }
 
 // A curve's r.m.s. (mm) against x, and for a peak study its peak frequency (Hz; the bars
-// the search's last bracket, where the maximum lies).
+// the search's last bracket, where the maximum lies), both in the label's style.
 std::pair<PlotSeries, PlotSeries> seriesOf(const CurveSeries& curve, double xScale,
-                                           double yScale) {
+                                           double yScale, const CurveStyles& styles) {
   PlotSeries s, f;
   s.label = f.label = curve.label;
+  const auto style = styles.find(curve.label);
+  s.style = f.style = style != styles.end() ? style->second : -1;
   for (const CurvePoint& p : curve.points) {
     s.x.push_back(p.x * xScale);
     s.y.push_back(p.measured ? yScale * p.rms.value : kNaN);
@@ -105,8 +108,10 @@ std::pair<PlotSeries, PlotSeries> seriesOf(const CurveSeries& curve, double xSca
   return {s, f};
 }
 
-// The response plot and, for a peak study, the peak-frequency plot.
-std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const std::vector<CurveSeries>& curves) {
+}  // namespace
+
+std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const std::vector<CurveSeries>& curves,
+                                     const CurveStyles& styles) {
   const Axis xAxis = axisFor(plan.xKey);
   const std::string title = plan.title.empty() ? plan.source : plan.title;
   const bool peak = plan.kind == StudyKind::PeakOverFrequency;
@@ -122,7 +127,7 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const std::vector<Cu
                                 [&](const StudyCurve& k) { return k.label == curve.curve; });
     const ResponseScale y = c != plan.curves.end() ? responseScale(plan, *c) : ResponseScale{};
     if (y.receptance) response.yLabel = "receptance r.m.s. x / F0 [mm/N]";
-    auto [s, f] = seriesOf(curve, xAxis.scale, y.scale);
+    auto [s, f] = seriesOf(curve, xAxis.scale, y.scale, styles);
     // The closed form once a bare curve, drawn after every simulated one.
     if (s.bare && curve.direction == plan.directions.front() &&
         plan.kind == StudyKind::FrequencyResponse && c != plan.curves.end()) {
@@ -157,7 +162,43 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const std::vector<Cu
   return specs;
 }
 
-}  // namespace
+CurveStyles curveStyles(const std::vector<StudyPlan>& studies) {
+  CurveStyles styles;
+  std::vector<std::vector<std::string>> damped;  // each study's labels with particles
+  for (const StudyPlan& plan : studies) {
+    std::vector<std::string>& labels = damped.emplace_back();
+    const double x = plan.xValues.front();
+    for (int c = 0; c < static_cast<int>(plan.curves.size()); ++c) {
+      const bool bare = resolveCase(pointCase(plan, plan.curves[c], x, pointFrequency(plan, x)),
+                                    plan.source)
+                            .derived.particleCount == 0;
+      for (const SweepDirection d : plan.directions) {
+        if (bare) {
+          styles[curveLabel(plan, c, d)] = 0;
+        } else {
+          labels.push_back(curveLabel(plan, c, d));
+        }
+      }
+    }
+  }
+  for (const std::vector<std::string>& labels : damped) {
+    for (const std::string& label : labels) {
+      if (styles.count(label)) continue;
+      std::set<int> taken;  // by the labels drawn beside this one
+      for (const std::vector<std::string>& beside : damped) {
+        if (std::find(beside.begin(), beside.end(), label) == beside.end()) continue;
+        for (const std::string& other : beside) {
+          if (const auto it = styles.find(other); it != styles.end()) taken.insert(it->second);
+        }
+      }
+      int style = 1;
+      while (style < kPlotStyles && taken.count(style)) ++style;
+      styles[label] =
+          style < kPlotStyles ? style : 1 + static_cast<int>(taken.size()) % (kPlotStyles - 1);
+    }
+  }
+  return styles;
+}
 
 PlotSeries bareSeries(const PrimarySystem& primary, double amplitude, double fMin, double fMax,
                       const std::string& label, bool force) {
@@ -250,7 +291,7 @@ PlotSpec damperMapSpec(const StudyPlan& plan, const StudyOutcome& outcome, bool 
 
 StudyPlots renderStudyPlots(const StudyPlan& plan, const StudyOutcome& outcome,
                             const std::vector<CurveSeries>& curves, const std::string& dir,
-                            const std::string& stem) {
+                            const std::string& stem, const CurveStyles& styles) {
   StudyPlots plots;
   if (plan.kind == StudyKind::Characterization) {
     renderPlot(damperMapSpec(plan, outcome, true), dir, stem);
@@ -259,7 +300,7 @@ StudyPlots renderStudyPlots(const StudyPlan& plan, const StudyOutcome& outcome,
     plots.effectiveDamping = stem + "_effective_damping.png";
     return plots;
   }
-  const std::vector<PlotSpec> specs = studyPlotSpecs(plan, curves);
+  const std::vector<PlotSpec> specs = studyPlotSpecs(plan, curves, styles);
   renderPlot(specs[0], dir, stem);
   plots.curves = stem + ".png";
   if (specs.size() > 1) {
@@ -271,6 +312,61 @@ StudyPlots renderStudyPlots(const StudyPlan& plan, const StudyOutcome& outcome,
     plots.decay = stem + "_decay.png";
   }
   return plots;
+}
+
+PlotSpec predictionPlot(const StudyPlan& plan, const std::vector<CurveSeries>& predicted,
+                        const std::vector<CurveSeries>& coupled) {
+  PlotSpec spec;
+  spec.title = plan.title.empty() ? plan.source : plan.title;
+  spec.xLabel = "frequency [Hz]";
+  spec.yLabel = "r.m.s. amplitude [mm]";
+  const CurveStyles styles = curveStyles({plan});
+  // Each curve's points, its line and its band in one colour: the curve's in the study's plot.
+  for (const CurveSeries& c : predicted) {
+    const auto curve = std::find_if(plan.curves.begin(), plan.curves.end(),
+                                    [&](const StudyCurve& k) { return k.label == c.curve; });
+    const int style = styles.at(curveLabel(plan, static_cast<int>(curve - plan.curves.begin()),
+                                           SweepDirection::Up));
+    const auto simulated = std::find_if(coupled.begin(), coupled.end(), [&](const CurveSeries& s) {
+      return s.curve == c.curve && s.direction == SweepDirection::Up;
+    });
+    PlotSeries line, low, high;
+    line.label = c.curve + " (predicted)";
+    low.label = c.bare ? "" : "(the map's band)";
+    line.lineOnly = low.lineOnly = high.lineOnly = low.dashed = high.dashed = true;
+    line.bare = low.bare = high.bare = c.bare;
+    line.style = low.style = high.style = style;
+    for (const CurvePoint& p : c.points) {
+      line.x.push_back(p.x);
+      line.y.push_back(1e3 * p.rms.value);
+      low.x.push_back(p.x);
+      low.y.push_back(1e3 * p.rms.low);
+      high.x.push_back(p.x);
+      high.y.push_back(1e3 * p.rms.high);
+    }
+    spec.series.push_back(std::move(line));
+    if (!c.bare) {
+      spec.series.push_back(std::move(low));
+      spec.series.push_back(std::move(high));
+    }
+    // The simulation's points over the lines.
+    if (simulated != coupled.end()) {
+      PlotSeries s;
+      s.label = c.curve + " (coupled)";
+      s.pointsOnly = true;
+      s.bare = c.bare;
+      s.style = style;
+      for (const CurvePoint& p : simulated->points) {
+        s.x.push_back(p.x);
+        s.y.push_back(p.measured ? 1e3 * p.rms.value : NAN);
+        s.yLow.push_back(p.measured ? 1e3 * p.rms.low : NAN);
+        s.yHigh.push_back(p.measured ? 1e3 * p.rms.high : NAN);
+      }
+      spec.series.push_back(std::move(s));
+    }
+  }
+  fitRanges(spec);
+  return spec;
 }
 
 }  // namespace granudamp

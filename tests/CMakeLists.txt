@@ -137,7 +137,7 @@ granudamp_library_test(unit_output_analysis unit granudamp_engine unit_output_an
 
 granudamp_library_test(report_test unit granudamp_report
                        claims_test.cpp design_report_test.cpp plot_test.cpp
-                       reproduction_page_test.cpp run_warnings_test.cpp)
+                       reproduction_page_test.cpp run_warnings_test.cpp study_plots_test.cpp)
 target_link_libraries(report_test PRIVATE granudamp_render)  # reads the plots back as PNG
 target_compile_definitions(report_test PRIVATE GRANUDAMP_CASES="${PROJECT_SOURCE_DIR}/cases")
 granudamp_library_test(render_test render granudamp_render render_test.cpp

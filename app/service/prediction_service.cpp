@@ -10,9 +10,9 @@
 #include "decay_analysis.hpp"
 #include "file_io.hpp"
 #include "output_directory.hpp"
-#include "plot.hpp"
 #include "prediction.hpp"
 #include "study_loader.hpp"
+#include "study_plots.hpp"
 
 namespace granudamp {
 
@@ -114,58 +114,6 @@ json comparisonJson(const std::vector<CurveSeries>& predicted,
                       {"peak_relative_difference", yp / yc - 1.0}});
   }
   return {{"study", source}, {"curves", curves}};
-}
-
-PlotSpec predictionPlot(const StudyPlan& plan, const std::vector<CurveSeries>& predicted,
-                        const std::vector<CurveSeries>& coupled) {
-  PlotSpec spec;
-  spec.title = plan.title.empty() ? plan.source : plan.title;
-  spec.xLabel = "frequency [Hz]";
-  spec.yLabel = "r.m.s. amplitude [mm]";
-  // Each curve's points, its line and its band in one colour.
-  for (std::size_t k = 0; k < predicted.size(); ++k) {
-    const CurveSeries& c = predicted[k];
-    const int style = static_cast<int>(k);
-    const auto simulated = std::find_if(coupled.begin(), coupled.end(), [&](const CurveSeries& s) {
-      return s.curve == c.curve && s.direction == SweepDirection::Up;
-    });
-    PlotSeries line, low, high;
-    line.label = c.curve + " (predicted)";
-    low.label = c.bare ? "" : "(the map's band)";
-    line.lineOnly = low.lineOnly = high.lineOnly = low.dashed = high.dashed = true;
-    line.bare = low.bare = high.bare = c.bare;
-    line.style = low.style = high.style = style;
-    for (const CurvePoint& p : c.points) {
-      line.x.push_back(p.x);
-      line.y.push_back(1e3 * p.rms.value);
-      low.x.push_back(p.x);
-      low.y.push_back(1e3 * p.rms.low);
-      high.x.push_back(p.x);
-      high.y.push_back(1e3 * p.rms.high);
-    }
-    spec.series.push_back(std::move(line));
-    if (!c.bare) {
-      spec.series.push_back(std::move(low));
-      spec.series.push_back(std::move(high));
-    }
-    // The simulation's points over the lines.
-    if (simulated != coupled.end()) {
-      PlotSeries s;
-      s.label = c.curve + " (coupled)";
-      s.pointsOnly = true;
-      s.bare = c.bare;
-      s.style = style;
-      for (const CurvePoint& p : simulated->points) {
-        s.x.push_back(p.x);
-        s.y.push_back(p.measured ? 1e3 * p.rms.value : NAN);
-        s.yLow.push_back(p.measured ? 1e3 * p.rms.low : NAN);
-        s.yHigh.push_back(p.measured ? 1e3 * p.rms.high : NAN);
-      }
-      spec.series.push_back(std::move(s));
-    }
-  }
-  fitRanges(spec);
-  return spec;
 }
 
 }  // namespace

@@ -36,14 +36,21 @@ ReproductionPlan loadReproduction(const std::string& figure,
   for (const std::string& o : overrides) {
     if (!isStudyKey(o.substr(0, o.find('=')))) caseOverrides.push_back(o);
   }
+  const auto file = [](const PaperFigure& f) {
+    return (fs::path(casesDirectory()) / (std::string(f.name) + ".json")).string();
+  };
   for (const PaperFigure* f : plan.figures) {
-    const std::string file = (fs::path(casesDirectory()) / (std::string(f->name) + ".json")).string();
     if (f->study) {
-      plan.studies.push_back(loadStudy(file, overrides));
+      plan.studies.push_back(loadStudy(file(*f), overrides));
     } else {
-      plan.runs.push_back(loadCase(file, caseOverrides));
+      plan.runs.push_back(loadCase(file(*f), caseOverrides));
     }
   }
+  std::vector<StudyPlan> page;
+  for (const PaperFigure& f : paperFigures()) {
+    if (f.study) page.push_back(loadStudy(file(f), overrides));
+  }
+  plan.curveStyles = curveStyles(page);
   return plan;
 }
 

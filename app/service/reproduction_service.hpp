@@ -9,6 +9,7 @@
 #include "claims.hpp"
 #include "reproduction_page.hpp"
 #include "study_plan.hpp"
+#include "study_plots.hpp"
 
 namespace granudamp {
 
@@ -17,6 +18,9 @@ struct ReproductionPlan {
   std::vector<const PaperFigure*> figures;
   std::vector<StudyPlan> studies;  // of the figures that are studies, in their order
   std::vector<LoadedCase> runs;    // of the others
+  // The page's: every study figure's curves (those not run too), so that a label looks the
+  // same in each figure it is in, whichever figures a reproduction runs.
+  CurveStyles curveStyles;
 };
 // `figure`: a name of paperFigures() or "all" (BadInput otherwise). Study keys of the
 // overrides (fidelity, steady_state...) go to the studies only; case keys to all.

@@ -28,13 +28,14 @@ StudyOptions studyOptions(const Ranks& ranks, const std::string& outDir, int job
 }
 
 StudyRecord runStudyInto(const StudyPlan& plan, const std::string& stem,
-                         const StudyOptions& options) {
+                         const StudyOptions& options, const CurveStyles& styles) {
   StudyRecord study;
   study.outcome = runStudy(plan, options);
   study.curves = curveSeries(plan, study.outcome);
   const fs::path dir(options.outDir);
   try {
-    study.plots = renderStudyPlots(plan, study.outcome, study.curves, options.outDir, stem);
+    study.plots = renderStudyPlots(plan, study.outcome, study.curves, options.outDir, stem,
+                                   styles);
   } catch (const PlotError& e) {
     study.plotProblem = e.what();
   }

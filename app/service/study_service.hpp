@@ -32,9 +32,9 @@ struct StudyRecord {
 // A loaded study into options.outDir (prepared): points, plots, report.json, points.csv. With
 // options.ranks, this is rank 0 of an MPI job whose other ranks run runStudyWorker. The report
 // is written even when plotting fails: the points are what took the time. Prints nothing but
-// the study's progress.
+// the study's progress. The plots draw each curve in its style of `styles` (curveStyles).
 StudyRecord runStudyInto(const StudyPlan& plan, const std::string& stem,
-                         const StudyOptions& options);
+                         const StudyOptions& options, const CurveStyles& styles);
 
 // 0; 1 when a point failed or the plots could not be drawn; 128 + the signal that stopped it.
 int studyExitCode(const StudyRecord& study);
