@@ -3,10 +3,10 @@
 // too short to mean anything); judgeLadder's arithmetic is tested in unit_study.
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
+#include "plot_script.hpp"
 
 namespace granudamp_test {
 namespace {
@@ -14,31 +14,26 @@ namespace {
 using nlohmann::json;
 
 // A ladder's plot: a 960 x 640 PNG, and beside it the gnuplot script whose inline data put
-// each rung at (its time, its error in percent; errors below 0.05% at 0.05%).
+// each rung at (its time, its error in percent; errors below 0.05% at 0.05%) with the
+// error's interval as its bar (its ends likewise).
 void expectPlotOfRungs(const fs::path& png, const json& rungs) {
   EXPECT_EQ(pngSize(png), (PngSize{960, 640})) << png;
-  std::istringstream script(slurp(fs::path(png).replace_extension(".gp")));
-  std::vector<std::pair<double, double>> points;
-  bool inData = false;
-  for (std::string line; std::getline(script, line);) {
-    if (line.rfind("$curve", 0) == 0 && line.find("<< EOD") != std::string::npos) inData = true;
-    else if (line == "EOD") inData = false;
-    else if (inData) {
-      std::istringstream row(line);
-      double x = 0.0, y = 0.0;
-      row >> x >> y;
-      points.emplace_back(x, y);
-    }
-  }
+  const PlotScript script = readPlotScript(slurp(fs::path(png).replace_extension(".gp")));
+  const auto percent = [](double error) { return 100.0 * std::max(error, 5e-4); };
+  const auto same = [](double drawn, double data) { return std::abs(drawn - data) <= 1e-9 * data; };
   for (const json& rung : rungs) {
-    const double seconds = rung["seconds"].get<double>();
-    const double percent = 100.0 * std::max(rung["error"].get<double>(), 5e-4);
-    const bool drawn = std::any_of(points.begin(), points.end(), [&](const auto& p) {
-      return std::abs(p.first - seconds) <= 1e-9 * seconds &&
-             std::abs(p.second - percent) <= 1e-9 * percent;
-    });
-    EXPECT_TRUE(drawn) << png << ": " << rung["label"] << " at " << seconds << " s, " << percent
-                       << " %";
+    const double seconds = rung["seconds"].get<double>(), error = rung["error"].get<double>();
+    const double uncertainty = rung["uncertainty"].get<double>();
+    const ScriptRow* drawn = nullptr;  // in a series with bars (the Pareto front's line has none)
+    for (const ScriptSeries& s : script.series) {
+      for (const ScriptRow& r : s.rows) {
+        if (s.bars && same(r.x, seconds) && same(r.y, percent(error))) drawn = &r;
+      }
+    }
+    ASSERT_NE(drawn, nullptr) << png << ": " << rung["label"] << " at " << seconds << " s, "
+                              << percent(error) << " %";
+    EXPECT_TRUE(same(drawn->low, percent(error - uncertainty))) << png << ": " << rung["label"];
+    EXPECT_TRUE(same(drawn->high, percent(error + uncertainty))) << png << ": " << rung["label"];
   }
 }
 

@@ -1,6 +1,6 @@
 // design.json's numbers and the design page (report/design_report, report/design_page): the
-// equivalent damping ratio against the oscillator it inverts, and the page's intervals named at
-// the level the design's study asked for.
+// equivalent damping ratio against the oscillator it inverts, the page's intervals named at
+// the level the design's study asked for, and its plots' error bars the designs' intervals.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -13,6 +13,7 @@
 
 #include "design_page.hpp"
 #include "design_report.hpp"
+#include "plot_script.hpp"
 
 namespace granudamp {
 namespace {
@@ -39,7 +40,8 @@ TEST(EquivalentDamping, InvertsTheBaseExcitedOscillatorsPeak) {
 
 // A design of the cavity length at steady_state.confidence 0.9, evaluated (by hand: no run)
 // at three lengths, each its peak found from three points: the best design's interval, the
-// evaluations' table and the plot's legend name 90%, never the default's 95%.
+// evaluations' table and the plot's legend name 90%, never the default's 95%; the objective's
+// plot has each design's peak interval as its bar, the response plot each design's points'.
 TEST(DesignPage, NamesTheConfidenceTheDesignAskedFor) {
   const fs::path dir = fs::temp_directory_path() / ("granudamp-design-" + std::to_string(::getpid()));
   fs::create_directories(dir);
@@ -69,9 +71,40 @@ TEST(DesignPage, NamesTheConfidenceTheDesignAskedFor) {
   outcome.best = bestDesign(plan.axes, outcome.observations);
   std::ifstream in(writeDesignPage(plan, outcome, designReportJson(plan, outcome), dir.string()));
   const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::ifstream script(dir / "objective_length.gp");
-  const std::string gp((std::istreambuf_iterator<char>(script)), std::istreambuf_iterator<char>());
+  const auto text = [&dir](const char* name) {
+    std::ifstream script(dir / name);
+    return std::string((std::istreambuf_iterator<char>(script)), std::istreambuf_iterator<char>());
+  };
+  const std::string gp = text("objective_length.gp");
+  const granudamp_test::PlotScript response = granudamp_test::readPlotScript(text("response.gp"));
   fs::remove_all(dir);
+  std::vector<double> lengths, peakLow, peakHigh;
+  for (const DesignEvaluation& e : outcome.evaluations) {
+    lengths.push_back(e.x[0]);
+    peakLow.push_back(1e3 * e.peak.rms.low);
+    peakHigh.push_back(1e3 * e.peak.rms.high);
+    std::vector<double> f, low, high;  // the records are in increasing frequency
+    for (const StudyPointRecord& r : e.records) {
+      f.push_back(r.frequency);
+      low.push_back(1e3 * r.outcome.rms.low);
+      high.push_back(1e3 * r.outcome.rms.high);
+    }
+    // Its curve: the one through its points (0.03 and 0.09 m have the same).
+    const auto drawn = std::find_if(response.series.begin(), response.series.end(),
+                                    [&](const granudamp_test::ScriptSeries& s) {
+                                      return s.rows.size() == 3 && std::abs(s.rows[1].y - 1e3 *
+                                          e.peak.rms.value) <= 1e-9 * s.rows[1].y;
+                                    });
+    ASSERT_NE(drawn, response.series.end()) << e.x[0];
+    granudamp_test::expectBars(*drawn, f, low, high, "response, " + drawn->title);
+  }
+  EXPECT_EQ(std::count_if(response.series.begin(), response.series.end(),
+                          [](const granudamp_test::ScriptSeries& s) { return s.bars; }),
+            3);  // every design, the closed form of the bare structure without
+  const granudamp_test::PlotScript objective = granudamp_test::readPlotScript(gp);
+  ASSERT_NE(objective.titled("evaluations (90% intervals)"), nullptr);
+  granudamp_test::expectBars(*objective.titled("evaluations (90% intervals)"), lengths, peakLow,
+                             peakHigh, "objective");
   EXPECT_NE(page.find("] (90%), largest at"), std::string::npos) << page;
   EXPECT_NE(page.find("(mm, 90%)"), std::string::npos);
   EXPECT_EQ(page.find("95%"), std::string::npos);
