@@ -244,6 +244,8 @@ void writePlotCommand(std::ostream& gp, const PlotSpec& spec, bool anyUnsteady) 
     if (s.lineOnly) {
       clause << " with lines lw " << (s.style >= 0 ? 1.5 : 1.0) << colour << " dt "
              << (s.dashed ? 2 : 1);
+    } else if (s.peakMarker) {
+      clause << " with points" << colour << " pt 12 ps 2.4 lw 2";
     } else if (s.pointsOnly) {
       clause << " with points" << colour << " pt " << kPointTypes[style] << " ps 1.3";
     } else {

@@ -30,6 +30,7 @@ struct PlotSeries {
   bool pointsOnly = false;       // a scatter: markers, no line
   bool dashed = false;           // with lineOnly: a dashed line (a level, not a curve)
   bool bare = false;             // the system without damper: may run off the top
+  bool peakMarker = false;       // a curve's refined peak: a large open diamond, markers only
   std::vector<double> yLow, yHigh;  // empty: none; else each point's interval (error bars)
   // The colour and marker: an index of the style table (0 is black, which the studies' plots
   // give the system without damper), so that one curve reads the same in every view and

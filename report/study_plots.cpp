@@ -121,7 +121,7 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const std::vector<Cu
   response.yLabel = peak ? "peak r.m.s. amplitude [mm]" : "r.m.s. amplitude [mm]";
   PlotSpec frequency = response;
   frequency.yLabel = "peak frequency [Hz]";
-  std::vector<PlotSeries> bare;
+  std::vector<PlotSeries> bare, refinedPeaks;
   for (const CurveSeries& curve : curves) {
     const auto c = std::find_if(plan.curves.begin(), plan.curves.end(),
                                 [&](const StudyCurve& k) { return k.label == curve.curve; });
@@ -135,9 +135,24 @@ std::vector<PlotSpec> studyPlotSpecs(const StudyPlan& plan, const std::vector<Cu
           bareCurve(plan, *c, plan.xValues.front(), plan.xValues.back());
       if (line) bare.push_back(std::move(*line));
     }
+    if (curve.refinedPeak && curve.refinedPeak->measured) {
+      // Its refined peak in its colour, the legend's one entry for them all.
+      const CurvePoint& p = *curve.refinedPeak;
+      PlotSeries top;
+      top.label = refinedPeaks.empty() ? "refined peak (each curve's colour)" : "";
+      top.style = s.style >= 0 ? s.style : static_cast<int>(response.series.size());
+      top.peakMarker = true;
+      top.x = {p.frequency * xAxis.scale};
+      top.y = {y.scale * p.rms.value};
+      top.yLow = {y.scale * p.rms.low};
+      top.yHigh = {y.scale * p.rms.high};
+      top.bare = s.bare;
+      refinedPeaks.push_back(std::move(top));
+    }
     response.series.push_back(std::move(s));
     frequency.series.push_back(std::move(f));
   }
+  for (PlotSeries& s : refinedPeaks) response.series.push_back(std::move(s));
   for (PlotSeries& s : bare) response.series.push_back(std::move(s));
   fitRanges(response);
   std::vector<PlotSpec> specs{response};

@@ -164,6 +164,19 @@ MUTANTS = [
     ("modes: the bed's force on a mode without its shape", "engine/primary_state.cpp",
      "                     m.shape * (s.preload - s.wallForceX);",
      "                     (s.preload - s.wallForceX);"),
+    ("refined peak: a failed grid point ends the curve's grid, not only its refinement",
+     "study/study_runner.cpp",
+     "const bool onGrid = curveOfResponse && calls < static_cast<int>(coarse.size());",
+     "const bool onGrid = false;"),
+    ("findings: a tie of intervals counted as a contradiction", "report/claim_judging.cpp",
+     "if (a.low > b.high) return Tri::No;", "if (a.low >= b.high) return Tri::No;"),
+    ("findings: a curve's settings without the base case's", "report/curve_series.cpp",
+     "if (baseCase.is_object()) addDottedLeaves(baseCase, \"\", settings);", ""),
+    ("warnings: a preview study warns at the run's energy-balance limit",
+     "report/study_report.cpp",
+     "if (plan.energyBalanceLimit) facts.energyBalanceLimit = *plan.energyBalanceLimit;", ""),
+    ("page: Table 1's stiffness the paper's choice whatever the wall's", "report/reproduction_page.cpp",
+     "contact.value(\"stiffness_wall\", json()) == kTable1WallStiffness;", "true;"),
 ]
 
 # The fast programs first: most bugs fail them, and the slower CLI tests only run on the rest.

@@ -48,10 +48,19 @@ TEST_F(ReproduceVerb, ReproductionReportHasTheFiguresPointsAndFindings) {
   std::ifstream in(fs::path(GRANUDAMP_REPRODUCTION) / "report.json");
   ASSERT_TRUE(in) << "run the reproduce_fig5a test first";
   const nlohmann::json report = nlohmann::json::parse(in);
-  EXPECT_EQ(report["points"].size(), 63u);  // 3 curves x 21 frequencies
+  int grid = 0, refining = 0;
+  for (const auto& p : report["points"]) {
+    grid += p["role"] == "sweep";
+    refining += p["role"] == "refine";
+  }
+  EXPECT_EQ(grid, 63);  // 3 curves x 21 frequencies
+  EXPECT_GE(refining, 3) << "each curve's peak refined";
   ASSERT_EQ(report["curves"].size(), 3u);
   for (const auto& c : report["curves"]) {
     EXPECT_TRUE(fs::exists(fs::path(GRANUDAMP_REPRODUCTION) / c["png"].get<std::string>()));
+    ASSERT_TRUE(c.contains("peak")) << c["label"];
+    EXPECT_LE(c["peak"]["frequency_low"].get<double>(), c["peak"]["frequency"].get<double>());
+    EXPECT_GE(c["peak"]["frequency_high"].get<double>(), c["peak"]["frequency"].get<double>());
   }
   EXPECT_EQ(report["findings"][0]["verdict"], "PASS") << report["findings"][0]["evidence"];
 }
@@ -74,6 +83,7 @@ TEST_F(ReproduceVerb, ReproductionPageLoadsEveryImageAndFits) {
   EXPECT_EQ(loaded[1], loaded[2]) << "images that did not load";
   ASSERT_TRUE(std::regex_search(text, overflow, std::regex("data-overflow=\"(\\w+)\"")));
   EXPECT_EQ(overflow[1], "no");
+  EXPECT_NE(text.find("<th>refined peak</th>"), std::string::npos) << "the refined peaks' table";
 
   const fs::path shot = dir_ / "page.png";
   ASSERT_EQ(std::system((browser + "--screenshot=" + shot.string() + " file://" + page.string() +

@@ -165,6 +165,20 @@ TEST(Claims, AcrylicPeaksAtTheLowestFrequency) {
   EXPECT_EQ(verdict(data, 6), ClaimVerdict::Fail);
 }
 
+// A curve that keeps the base case's material is of that material (fig3a's acrylic curve sets
+// only its mass ratio): judged as acrylic, not left out.
+TEST(Claims, ACurveKeepingTheBasesMaterialIsOfIt) {
+  ReproductionData data;
+  json r = report({{"lead", {{"particles.material", "lead"}}, kFrequencies, {1e-3, 3e-3, 1e-3}},
+                   {"acrylic resin", {{"particles.mass_ratio", 0.092}}, kFrequencies, {3e-3, 2e-3, 1e-3}}});
+  r["study"] = {{"base_case", {{"particles", {{"material", "acrylic"}, {"radius", 0.003}}}}}};
+  data.studies["fig3a"] = r;
+  EXPECT_EQ(verdict(data, 6), ClaimVerdict::Pass) << finding(data, 6).evidence;
+  r["study"]["base_case"]["particles"]["material"] = "steel";
+  data.studies["fig3a"] = r;
+  EXPECT_EQ(verdict(data, 6), ClaimVerdict::NotRun) << "no acrylic curve";
+}
+
 // A refined peak (the curve's `peak`) decides where the grid ties: every curve peaks at
 // 11 Hz on the grid, and the refined frequencies' intervals say which is lower; where they
 // overlap, the precision that would single the peaks out is what deciding needs.

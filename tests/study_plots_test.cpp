@@ -126,13 +126,32 @@ void expectCurveBars(const PlotScript& script, const std::string& title, const E
 // system a line without bars.
 TEST_F(StudyPlotsTest, FrequencyResponseDrawsEveryCurvesIntervals) {
   const StudyPlan plan = paperStudy("fig5a");
-  const std::vector<CurveSeries> curves = syntheticCurves(plan, true);
+  std::vector<CurveSeries> curves = syntheticCurves(plan, true);
+  // Each curve's refined peak, between its grid points, in its colour with its bar.
+  for (CurveSeries& c : curves) {
+    CurvePoint top = c.points[7];
+    top.frequency = top.x = c.points[7].x + 0.1;
+    top.rms = Interval{1.1 * top.rms.value, 1.05 * top.rms.value, 1.2 * top.rms.value, kConfidence, 9.0};
+    c.refinedPeak = top;
+  }
   renderStudyPlots(plan, StudyOutcome{}, curves, dir_.string(), "fig5a", curveStyles({plan}));
   const PlotScript drawn = script("fig5a");
   for (const CurveSeries& c : curves) expectCurveBars(drawn, c.label, rmsEnds(c, 1.0), "fig5a");
   const ScriptSeries* closedForm = drawn.titled("no damper, closed form");
   ASSERT_NE(closedForm, nullptr);
   EXPECT_FALSE(closedForm->bars);
+  // The refined peaks follow the curves, in their order: the first names them in the key.
+  const ScriptSeries* first = drawn.titled("refined peak (each curve's colour)");
+  ASSERT_NE(first, nullptr);
+  const std::size_t at = static_cast<std::size_t>(first - drawn.series.data());
+  ASSERT_GE(drawn.series.size(), at + curves.size());
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    const CurvePoint& p = *curves[k].refinedPeak;
+    const ScriptSeries& peak = drawn.series[at + k];
+    EXPECT_EQ(peak.colour, drawn.titled(curves[k].label)->colour) << curves[k].label;
+    expectBars(peak, {p.frequency}, {1e3 * p.rms.low}, {1e3 * p.rms.high},
+               "refined peak of " + curves[k].label);
+  }
 }
 
 // Both plots of a peak study, script and pixels: every bar's ends the data's, and both caps

@@ -356,6 +356,17 @@ TEST_F(StudyVerb, FrequencyResponseRefinesEachCurvesPeakAsAPeakStudyWould) {
   }
   const json& bare = report["curves"][0]["peak"];
   EXPECT_NEAR(bare["frequency"].get<double>(), 11.77, 0.02);
+  // At preview a point warns of its energy balance past the preset's 1%, not the run's 0.1%:
+  // its 8 steps a contact put these between the two.
+  int betweenTheLimits = 0;
+  for (const json& p : report["points"]) {
+    const double error = p["energy_balance_error"].get<double>();
+    bool warned = false;
+    for (const json& w : p["warnings"]) warned = warned || w["code"] == "energy_balance";
+    EXPECT_EQ(warned, error > 0.01) << p.dump();
+    betweenTheLimits += error > 1e-3 && error <= 0.01;
+  }
+  EXPECT_GT(betweenTheLimits, 0);
 
   const std::string peakStudy = write("peak.json", barePeakStudy("[0.116]", 11.0, 12.5));
   const Outcome again = granudamp("study " + peakStudy + " --out " + out.string());
@@ -366,6 +377,29 @@ TEST_F(StudyVerb, FrequencyResponseRefinesEachCurvesPeakAsAPeakStudyWould) {
   EXPECT_EQ(found["y"][0], bare["rms_displacement"]);
   EXPECT_EQ(found["peak_frequency_low"][0], bare["frequency_low"]);
   EXPECT_EQ(found["peak_frequency_high"][0], bare["frequency_high"]);
+}
+
+// A failed grid point ends its curve's refinement, not its grid: every point of the curve
+// whose step is too long runs (and fails, with its diagnosis), its peak is not refined, and
+// the other curve's grid and peak are whole.
+TEST_F(StudyVerb, AFailedGridPointLeavesTheRestOfTheGridToRun) {
+  const std::string study = write("failing.json", smallStudy(R"(,
+  "x": { "key": "excitation.frequency", "values": [11.0, 11.5, 12.0] },
+  "curves": [ { "label": "fits", "set": {} },
+              { "label": "step too long",
+                "set": { "time.impact_speed": 0.0001, "time.steps_per_contact": 10 } } ])"));
+  const Outcome o = granudamp("study " + study + " --out " + (dir_ / "out").string());
+  EXPECT_EQ(o.exitCode, 1) << o.err;
+  for (const char* f : {"11", "11.5", "12"}) {
+    EXPECT_NE(o.err.find(std::string("failed point: curve 'step too long', excitation.frequency = ") +
+                         f + ", f = " + f + " Hz: unstable simulation"),
+              std::string::npos)
+        << o.err;
+  }
+  const json report = readJson(dir_ / "out" / "report.json");
+  ASSERT_EQ(report["curves"].size(), 2u);
+  EXPECT_EQ(report["curves"][0]["x"].size(), 3u);
+  EXPECT_FALSE(report["curves"][1].contains("peak"));
 }
 
 TEST_F(StudyVerb, BadStudyIsRefusedBeforeAnythingRuns) {
