@@ -1,5 +1,6 @@
 #include "study_loader.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "case_loader.hpp"
@@ -198,7 +199,10 @@ void readFrequencySearch(const json& document, StudyPlan& plan, Validator& v) {
 }
 
 // A frequency response's peak refinement: on by default, its tolerance a fifth of the grid's
-// mean spacing (sub-grid, and a handful of golden sections from the grid's bracket).
+// mean spacing (sub-grid, a handful of golden sections from the grid's bracket) but no finer
+// than the fidelity's peak tolerance (the preset's `frequency.tolerance`, set before): at
+// preview's 5% a resonance top is flat within the intervals over about 0.2 Hz, and probes
+// closer than that cost a point each and narrow nothing.
 void readPeakRefinement(const json& document, StudyPlan& plan, Validator& v) {
   const json* peak = memberOf(document, "peak");
   if (plan.kind != StudyKind::FrequencyResponse) {
@@ -207,8 +211,9 @@ void readPeakRefinement(const json& document, StudyPlan& plan, Validator& v) {
   }
   plan.refinePeaks = studySchema().find("peak.refine")->fallback.get<bool>();
   if (plan.xValues.size() >= 2) {
-    plan.frequency.tolerance = (plan.xValues.back() - plan.xValues.front()) /
-                               static_cast<double>(plan.xValues.size() - 1) / 5.0;
+    plan.frequency.tolerance =
+        std::max(plan.frequency.tolerance, (plan.xValues.back() - plan.xValues.front()) /
+                                               static_cast<double>(plan.xValues.size() - 1) / 5.0);
   }
   if (!peak || !v.checkIsObject("peak", *peak)) return;
   for (const auto& [key, value] : peak->items()) {

@@ -55,7 +55,8 @@ Schema buildStudySchema() {
               "its grid maximum (the peak studies' search)"},
       optionalNumberKey("peak.tolerance", "Hz",
                         "frequency responses: the refinement stops when the bracket is this "
-                        "narrow (default: a fifth of the grid's spacing)",
+                        "narrow (default: a fifth of the grid's spacing, at least the fidelity's peak "
+                        "tolerance)",
                         1e-4, false),
   };
   std::string steadyStateNames;

@@ -53,6 +53,7 @@ json pointJson(const StudyPlan& plan, const StudyPointRecord& r) {
     facts.energyBalanceError = o.energyBalanceError;
     facts.particlesOutside = o.particlesOutside;
     if (plan.energyBalanceLimit) facts.energyBalanceLimit = *plan.energyBalanceLimit;
+    if (plan.leastStepsPerContact) facts.leastStepsPerContact = *plan.leastStepsPerContact;
     facts.reachedPrecision = o.converged;
     facts.relativeHalfWidth = o.rms.relativeHalfWidth();
     facts.precision = plan.steadyState.precision;
