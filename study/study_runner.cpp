@@ -165,6 +165,8 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
     for (std::size_t j = 0; j < runs.size() && ran[j]; ++j) {
       thisFailed = thisFailed || runs[j].outcome.failed();
       starts.push_back(runs[j].outcome);
+      // A response's grid is known before the search ends (a stopped study reports it so).
+      if (curveOfResponse) runs[j].role = onGrid ? "sweep" : "refine";
       records.push_back(std::move(runs[j]));
       evaluationOf.push_back(call);
     }
@@ -180,9 +182,10 @@ JobResult StudyExecution::runPeakSearch(const Job& job) {
     result.stopped = true;
     return result;
   }
-  const char* const coarseRole = curveOfResponse ? "sweep" : "coarse";
-  for (std::size_t k = 0; k < records.size(); ++k) {
-    records[k].role = evaluationOf[k] < found.coarseEvaluations ? coarseRole : "refine";
+  if (!curveOfResponse) {
+    for (std::size_t k = 0; k < records.size(); ++k) {
+      records[k].role = evaluationOf[k] < found.coarseEvaluations ? "coarse" : "refine";
+    }
   }
   result.peaks.push_back(foundPeak(job, found, failed, pooled));
   return result;
