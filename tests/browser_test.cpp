@@ -237,15 +237,23 @@ std::vector<std::pair<int, int>> colourBars(const granudamp::Image& image, int x
   return bars;
 }
 
+// The shared screenshot is there, or what is missing: the fig6b folder or chromium's image.
+::testing::AssertionResult haveFigure6Screenshot() {
+  if (!fs::exists(fs::path(GRANUDAMP_REPRODUCTION_FIG6) / "fig6b" / "frames" / "frames.json")) {
+    return ::testing::AssertionFailure() << "run the reproduce_fig6b_short test first";
+  }
+  if (figure6Screenshot().image.width <= 0) {
+    return ::testing::AssertionFailure() << "chromium made no screenshot";
+  }
+  return ::testing::AssertionSuccess();
+}
+
 // The colour bar is the sheet's, once, where frames.json says; each frame has its own (the
 // check finds a bar where there is one).
 TEST_F(ReproduceVerb, Figure6SheetShowsOneColourBar) {
   REQUIRE_CHROMIUM();
-  ASSERT_TRUE(
-      fs::exists(fs::path(GRANUDAMP_REPRODUCTION_FIG6) / "fig6b" / "frames" / "frames.json"))
-      << "run the reproduce_fig6b_short test first";
+  ASSERT_TRUE(haveFigure6Screenshot());
   const Figure6Screenshot& s = figure6Screenshot();
-  ASSERT_GT(s.image.width, 0) << "chromium made no screenshot";
   const auto sheetBars = colourBars(s.image, 0, 0, s.sheetWidth, s.sheetHeight);
   ASSERT_EQ(sheetBars.size(), 1u) << "colour bars on the sheet";
   const std::vector<float> bar = s.frames["contact_sheet"]["colour_bar"].get<std::vector<float>>();
@@ -261,11 +269,8 @@ TEST_F(ReproduceVerb, Figure6SheetShowsOneColourBar) {
 // each frame's time on the strip's time axis, the later one further right.
 TEST_F(ReproduceVerb, Figure6CursorMovesWithTheFramesTime) {
   REQUIRE_CHROMIUM();
-  ASSERT_TRUE(
-      fs::exists(fs::path(GRANUDAMP_REPRODUCTION_FIG6) / "fig6b" / "frames" / "frames.json"))
-      << "run the reproduce_fig6b_short test first";
+  ASSERT_TRUE(haveFigure6Screenshot());
   const Figure6Screenshot& s = figure6Screenshot();
-  ASSERT_GT(s.image.width, 0) << "chromium made no screenshot";
   const nlohmann::json& trace = s.frames["trace"];
   const std::vector<float> plot = trace["plot"].get<std::vector<float>>();
   const double t0 = trace["time_range"][0], t1 = trace["time_range"][1];
